@@ -1,0 +1,399 @@
+// The C API: every entry point checks its handles and arguments, runs inside one try/catch,
+// and turns exceptions into PlbError codes, so nothing but an error code crosses the boundary.
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+#include "errors.h"
+#include "handles.h"
+#include "image_io.h"
+#include "opencl_device.h"
+#include "params.h"
+
+using namespace plb;
+
+namespace {
+
+// A reference held for the duration of one call.
+template <class T>
+class Ref {
+ public:
+  Ref(const void* handle, Tag tag, const char* what)
+      : p_(static_cast<T*>(acquire(handle, tag, what))) {}
+  ~Ref() { release_ref(p_); }
+  Ref(const Ref&) = delete;
+  Ref& operator=(const Ref&) = delete;
+  explicit operator bool() const { return p_ != nullptr; }
+  T* operator->() const { return p_; }
+  T* get() const { return p_; }
+
+ private:
+  T* p_;
+};
+
+template <class T>
+PlbDeviceImpl* owner_of(T* o) { return o ? o->owner : nullptr; }
+
+#define PLB_TRY try {
+#define PLB_CATCH(dev, result)                                                  \
+  }                                                                             \
+  catch (const plb::Error& e) {                                                 \
+    record_error(dev, e.code(), e.what());                                      \
+    return result(e.code());                                                    \
+  }                                                                             \
+  catch (const std::bad_alloc&) {                                               \
+    record_error(dev, PLB_ERROR_OUT_OF_MEMORY, "out of host memory");           \
+    return result(PLB_ERROR_OUT_OF_MEMORY);                                     \
+  }                                                                             \
+  catch (const std::exception& e) {                                             \
+    record_error(dev, PLB_ERROR_UNKNOWN, std::string("internal error: ") + e.what()); \
+    return result(PLB_ERROR_UNKNOWN);                                           \
+  }                                                                             \
+  catch (...) {                                                                 \
+    record_error(dev, PLB_ERROR_UNKNOWN, "internal error");                     \
+    return result(PLB_ERROR_UNKNOWN);                                           \
+  }
+
+#define AS_CODE(c) (c)
+#define AS_NULL(c) nullptr
+#define AS_VOID(c)
+#define AS_NAN(c) NAN
+#define AS_MINUS1(c) (-1)
+#define AS_ZERO(c) 0
+
+std::string checked_name(const char* name) {
+  if (!name) fail(PLB_ERROR_INVALID_ARGUMENT, "the parameter name is NULL");
+  return name;
+}
+
+thread_local std::string t_string;  // storage for strings returned to C
+
+}  // namespace
+
+extern "C" {
+
+PLB_API int plbGetVersion(void) { return PLB_VERSION; }
+PLB_API const char* plbGetVersionString(void) { return PLB_VERSION_STRING; }
+
+// ---- devices -----------------------------------------------------------------------------
+
+PLB_API int plbGetDeviceCount(void) {
+  PLB_TRY
+  return int(Device::list().size());
+  PLB_CATCH(nullptr, AS_ZERO)
+}
+
+PLB_API const char* plbGetDeviceConfig(int index) {
+  PLB_TRY
+  auto l = Device::list();
+  if (index < 0 || index >= int(l.size()))
+    fail(PLB_ERROR_OUT_OF_RANGE, "device index " + std::to_string(index) + " is out of range");
+  t_string = l[size_t(index)].config;
+  return t_string.c_str();
+  PLB_CATCH(nullptr, AS_NULL)
+}
+
+PLB_API const char* plbGetDeviceDescription(int index) {
+  PLB_TRY
+  auto l = Device::list();
+  if (index < 0 || index >= int(l.size()))
+    fail(PLB_ERROR_OUT_OF_RANGE, "device index " + std::to_string(index) + " is out of range");
+  t_string = l[size_t(index)].description;
+  return t_string.c_str();
+  PLB_CATCH(nullptr, AS_NULL)
+}
+
+PLB_API PlbDevice plbNewDevice(const char* config) {
+  PLB_TRY
+  auto impl = std::make_unique<PlbDeviceImpl>();
+  impl->device = Device::open(config ? config : "");
+  register_object(impl.get());
+  return impl.release();
+  PLB_CATCH(nullptr, AS_NULL)
+}
+
+PLB_API void plbRetainDevice(PlbDevice d) { retain_handle(d, Tag::Device, "plbRetainDevice"); }
+PLB_API void plbReleaseDevice(PlbDevice d) { release_handle(d, Tag::Device, "plbReleaseDevice"); }
+
+PLB_API PlbError plbGetDeviceError(PlbDevice d, const char** outMessage) {
+  if (!d) return take_error(nullptr, outMessage);
+  Ref<PlbDeviceImpl> dev(d, Tag::Device, "plbGetDeviceError");
+  if (!dev) return take_error(nullptr, outMessage);
+  return take_error(dev.get(), outMessage);
+}
+
+PLB_API void plbSetDeviceErrorFunction(PlbDevice d, PlbErrorFunction func, void* userPtr) {
+  if (!d) {
+    set_global_error_function(func, userPtr);
+    return;
+  }
+  Ref<PlbDeviceImpl> dev(d, Tag::Device, "plbSetDeviceErrorFunction");
+  if (!dev) return;
+  std::lock_guard<std::mutex> g(dev->callback_mutex);
+  dev->callback = func;
+  dev->callback_user = userPtr;
+}
+
+PLB_API const char* plbGetDeviceString(PlbDevice d, const char* name) {
+  Ref<PlbDeviceImpl> dev(d, Tag::Device, "plbGetDeviceString");
+  if (!dev) return nullptr;
+  PLB_TRY
+  const std::string n = checked_name(name);
+  const Device& x = *dev->device;
+  std::string v;
+  if (n == "name") v = x.name;
+  else if (n == "kind") v = x.kind;
+  else if (n == "version") v = x.version;
+  else if (n == "notice") v = x.notice;
+  else fail(PLB_ERROR_UNKNOWN_PARAMETER, "devices have no string property '" + n + "'");
+  t_string = v;
+  return t_string.c_str();
+  PLB_CATCH(dev.get(), AS_NULL)
+}
+
+PLB_API int64_t plbGetDeviceInt(PlbDevice d, const char* name) {
+  Ref<PlbDeviceImpl> dev(d, Tag::Device, "plbGetDeviceInt");
+  if (!dev) return -1;
+  PLB_TRY
+  const std::string n = checked_name(name);
+  const Device& x = *dev->device;
+  if (n == "compute_units") return x.compute_units;
+  if (n == "global_memory_mb") return int64_t(x.global_mem >> 20);
+  if (n == "max_allocation_mb") return int64_t(x.max_alloc >> 20);
+  if (n == "program_builds") return x.cl() ? x.cl()->builds() : 0;
+  fail(PLB_ERROR_UNKNOWN_PARAMETER, "devices have no integer property '" + n + "'");
+  PLB_CATCH(dev.get(), AS_MINUS1)
+}
+
+// ---- pencils -----------------------------------------------------------------------------
+
+PLB_API PlbPencil plbNewPencil(PlbDevice d) {
+  Ref<PlbDeviceImpl> dev(d, Tag::Device, "plbNewPencil");
+  if (!dev) return nullptr;
+  PLB_TRY
+  auto impl = std::make_unique<PlbPencilImpl>();
+  impl->owner = dev.get();
+  dev->refs.fetch_add(1);  // the pencil's reference to its device
+  register_object(impl.get());
+  return impl.release();
+  PLB_CATCH(dev.get(), AS_NULL)
+}
+PLB_API void plbRetainPencil(PlbPencil p) { retain_handle(p, Tag::Pencil, "plbRetainPencil"); }
+PLB_API void plbReleasePencil(PlbPencil p) { release_handle(p, Tag::Pencil, "plbReleasePencil"); }
+
+#define PLB_PARAM_SETTER(Fn, Impl, TagV, Field, Type, Call)                      \
+  PLB_API PlbError Fn(Impl* h, const char* name, Type value) {                   \
+    Ref<Impl> o(h, TagV, #Fn);                                                   \
+    if (!o) return PLB_ERROR_INVALID_HANDLE;                                     \
+    PLB_TRY                                                                      \
+    const std::string n = checked_name(name);                                    \
+    std::lock_guard<std::mutex> g(o->mutex);                                     \
+    Call;                                                                        \
+    return PLB_ERROR_NONE;                                                       \
+    PLB_CATCH(owner_of(o.get()), AS_CODE)                                        \
+  }
+
+PLB_PARAM_SETTER(plbSetPencilInt, PlbPencilImpl, Tag::Pencil, pencil, int,
+                 o->pencil.pending.set_int(n, value))
+PLB_PARAM_SETTER(plbSetPencilFloat, PlbPencilImpl, Tag::Pencil, pencil, float,
+                 o->pencil.pending.set_float(n, double(value)))
+PLB_PARAM_SETTER(plbSetPencilString, PlbPencilImpl, Tag::Pencil, pencil, const char*,
+                 if (!value) fail(PLB_ERROR_INVALID_ARGUMENT, "the string value is NULL");
+                 o->pencil.pending.set_string(n, value))
+PLB_PARAM_SETTER(plbSetPaperInt, PlbPaperImpl, Tag::Paper, paper, int,
+                 o->paper->pending.set_int(n, value))
+PLB_PARAM_SETTER(plbSetPaperFloat, PlbPaperImpl, Tag::Paper, paper, float,
+                 o->paper->pending.set_float(n, double(value)))
+PLB_PARAM_SETTER(plbSetPaperString, PlbPaperImpl, Tag::Paper, paper, const char*,
+                 if (!value) fail(PLB_ERROR_INVALID_ARGUMENT, "the string value is NULL");
+                 o->paper->pending.set_string(n, value))
+
+PLB_API PlbError plbSetPencilFloats(PlbPencil h, const char* name, const float* values,
+                                    size_t count) {
+  Ref<PlbPencilImpl> o(h, Tag::Pencil, "plbSetPencilFloats");
+  if (!o) return PLB_ERROR_INVALID_HANDLE;
+  PLB_TRY
+  const std::string n = checked_name(name);
+  if (count && !values) fail(PLB_ERROR_INVALID_ARGUMENT, "values is NULL");
+  if (count > 4096) fail(PLB_ERROR_INVALID_ARGUMENT, "too many values");
+  std::lock_guard<std::mutex> g(o->mutex);
+  o->pencil.pending.set_floats(n, std::vector<float>(values, values + count));
+  if (n == "tip_polygon" && count) o->pencil.pending.set_string("tip", "custom");
+  return PLB_ERROR_NONE;
+  PLB_CATCH(owner_of(o.get()), AS_CODE)
+}
+
+PLB_API float plbGetPencilFloat(PlbPencil h, const char* name) {
+  Ref<PlbPencilImpl> o(h, Tag::Pencil, "plbGetPencilFloat");
+  if (!o) return NAN;
+  PLB_TRY
+  std::lock_guard<std::mutex> g(o->mutex);
+  return float(o->pencil.committed().get_number(checked_name(name)));
+  PLB_CATCH(owner_of(o.get()), AS_NAN)
+}
+
+PLB_API PlbError plbCommitPencil(PlbPencil h) {
+  Ref<PlbPencilImpl> o(h, Tag::Pencil, "plbCommitPencil");
+  if (!o) return PLB_ERROR_INVALID_HANDLE;
+  PLB_TRY
+  std::lock_guard<std::mutex> g(o->mutex);
+  o->pencil.commit();
+  return PLB_ERROR_NONE;
+  PLB_CATCH(owner_of(o.get()), AS_CODE)
+}
+
+// ---- paper -------------------------------------------------------------------------------
+
+PLB_API PlbPaper plbNewPaper(PlbDevice d, int width, int height) {
+  Ref<PlbDeviceImpl> dev(d, Tag::Device, "plbNewPaper");
+  if (!dev) return nullptr;
+  PLB_TRY
+  auto impl = std::make_unique<PlbPaperImpl>();
+  impl->paper = std::make_unique<Paper>(dev->device, width, height);
+  impl->owner = dev.get();
+  dev->refs.fetch_add(1);
+  register_object(impl.get());
+  return impl.release();
+  PLB_CATCH(dev.get(), AS_NULL)
+}
+PLB_API void plbRetainPaper(PlbPaper p) { retain_handle(p, Tag::Paper, "plbRetainPaper"); }
+PLB_API void plbReleasePaper(PlbPaper p) { release_handle(p, Tag::Paper, "plbReleasePaper"); }
+
+PLB_API float plbGetPaperFloat(PlbPaper h, const char* name) {
+  Ref<PlbPaperImpl> o(h, Tag::Paper, "plbGetPaperFloat");
+  if (!o) return NAN;
+  PLB_TRY
+  const std::string n = checked_name(name);
+  std::lock_guard<std::mutex> g(o->mutex);
+  if (n == "width") return float(o->paper->width());
+  if (n == "height") return float(o->paper->height());
+  if (n == "memory_mb") return float(double(o->paper->bytes()) / (1024.0 * 1024.0));
+  return float(o->paper->committed().get_number(n));
+  PLB_CATCH(owner_of(o.get()), AS_NAN)
+}
+
+#define PLB_PAPER_CALL(Fn, Body)                     \
+  Ref<PlbPaperImpl> o(h, Tag::Paper, Fn);            \
+  if (!o) return PLB_ERROR_INVALID_HANDLE;           \
+  PLB_TRY                                            \
+  std::lock_guard<std::mutex> g(o->mutex);           \
+  Body;                                              \
+  return PLB_ERROR_NONE;                             \
+  PLB_CATCH(owner_of(o.get()), AS_CODE)
+
+PLB_API PlbError plbCommitPaper(PlbPaper h) { PLB_PAPER_CALL("plbCommitPaper", o->paper->commit()) }
+PLB_API PlbError plbClearPaper(PlbPaper h) { PLB_PAPER_CALL("plbClearPaper", o->paper->clear()) }
+
+namespace {
+void check_count(const Paper& p, const void* dst, size_t count) {
+  if (!dst) fail(PLB_ERROR_INVALID_ARGUMENT, "the destination is NULL");
+  const size_t need = size_t(p.width()) * size_t(p.height());
+  if (count != need)
+    fail(PLB_ERROR_INVALID_ARGUMENT, "the destination holds " + std::to_string(count) +
+                                         " values; the paper has " + std::to_string(need) + " cells");
+}
+std::vector<float> read_intensity(Paper& p) {
+  std::vector<float> v(size_t(p.width()) * size_t(p.height()));
+  p.read(PLB_FIELD_INTENSITY, v.data());
+  return v;
+}
+}  // namespace
+
+PLB_API PlbError plbReadPaperField(PlbPaper h, PlbField field, float* dst, size_t count) {
+  PLB_PAPER_CALL("plbReadPaperField", {
+    check_count(*o->paper, dst, count);
+    if (int(field) < 0 || int(field) > int(PLB_FIELD_SATURATION))
+      fail(PLB_ERROR_OUT_OF_RANGE, "unknown field " + std::to_string(int(field)));
+    o->paper->read(field, dst);
+  })
+}
+
+PLB_API PlbError plbReadPaperIntensity8(PlbPaper h, uint8_t* dst, size_t count) {
+  PLB_PAPER_CALL("plbReadPaperIntensity8", {
+    check_count(*o->paper, dst, count);
+    auto v = read_intensity(*o->paper);
+    for (size_t i = 0; i < count; ++i) dst[i] = uint8_t(std::lround(v[i] * 255.0f));
+  })
+}
+
+PLB_API PlbError plbReadPaperIntensity16(PlbPaper h, uint16_t* dst, size_t count) {
+  PLB_PAPER_CALL("plbReadPaperIntensity16", {
+    check_count(*o->paper, dst, count);
+    auto v = read_intensity(*o->paper);
+    for (size_t i = 0; i < count; ++i) dst[i] = uint16_t(std::lround(v[i] * 65535.0f));
+  })
+}
+
+PLB_API PlbError plbSavePaperImage(PlbPaper h, const char* path) {
+  PLB_PAPER_CALL("plbSavePaperImage", {
+    if (!path || !*path) fail(PLB_ERROR_INVALID_ARGUMENT, "the path is NULL or empty");
+    if (!o->paper->is_committed()) fail(PLB_ERROR_INVALID_OPERATION, "the paper is not committed yet");
+    write_grey(path, o->paper->width(), o->paper->height(), read_intensity(*o->paper));
+  })
+}
+
+// ---- batches -----------------------------------------------------------------------------
+
+PLB_API PlbBatch plbNewBatch(PlbDevice d) {
+  Ref<PlbDeviceImpl> dev(d, Tag::Device, "plbNewBatch");
+  if (!dev) return nullptr;
+  PLB_TRY
+  auto impl = std::make_unique<PlbBatchImpl>();
+  impl->owner = dev.get();
+  dev->refs.fetch_add(1);
+  register_object(impl.get());
+  return impl.release();
+  PLB_CATCH(dev.get(), AS_NULL)
+}
+PLB_API void plbRetainBatch(PlbBatch b) { retain_handle(b, Tag::Batch, "plbRetainBatch"); }
+PLB_API void plbReleaseBatch(PlbBatch b) { release_handle(b, Tag::Batch, "plbReleaseBatch"); }
+
+PLB_API PlbError plbBatchAddDabs(PlbBatch hb, PlbPencil hp, const float* records, size_t count,
+                                 size_t stride) {
+  Ref<PlbBatchImpl> b(hb, Tag::Batch, "plbBatchAddDabs");
+  if (!b) return PLB_ERROR_INVALID_HANDLE;
+  Ref<PlbPencilImpl> p(hp, Tag::Pencil, "plbBatchAddDabs");
+  if (!p) return PLB_ERROR_INVALID_HANDLE;
+  PLB_TRY
+  if (b->owner != p->owner && b->owner->device != p->owner->device)
+    fail(PLB_ERROR_INVALID_OPERATION, "the pencil and the batch belong to different devices");
+  std::lock_guard<std::mutex> gp(p->mutex);
+  std::lock_guard<std::mutex> gb(b->mutex);
+  b->batch.add(p->pencil.state(), p.get(), p->pencil.version(), records, count, stride);
+  return PLB_ERROR_NONE;
+  PLB_CATCH(owner_of(b.get()), AS_CODE)
+}
+
+PLB_API PlbError plbBatchAddDab(PlbBatch hb, PlbPencil hp, float x, float y, float pressure,
+                                float slant, float rotation) {
+  const float r[5] = {x, y, pressure, slant, rotation};
+  return plbBatchAddDabs(hb, hp, r, 1, 5);
+}
+
+PLB_API size_t plbGetBatchSize(PlbBatch hb) {
+  Ref<PlbBatchImpl> b(hb, Tag::Batch, "plbGetBatchSize");
+  if (!b) return 0;
+  std::lock_guard<std::mutex> g(b->mutex);
+  return b->batch.dabs.size();
+}
+
+PLB_API PlbError plbClearBatch(PlbBatch hb) {
+  Ref<PlbBatchImpl> b(hb, Tag::Batch, "plbClearBatch");
+  if (!b) return PLB_ERROR_INVALID_HANDLE;
+  std::lock_guard<std::mutex> g(b->mutex);
+  b->batch.clear();
+  return PLB_ERROR_NONE;
+}
+
+PLB_API PlbError plbApplyBatch(PlbPaper h, PlbBatch hb) {
+  Ref<PlbBatchImpl> b(hb, Tag::Batch, "plbApplyBatch");
+  if (!b) return PLB_ERROR_INVALID_HANDLE;
+  PLB_PAPER_CALL("plbApplyBatch", {
+    if (b->owner->device != o->owner->device)
+      fail(PLB_ERROR_INVALID_OPERATION, "the batch and the paper belong to different devices");
+    std::lock_guard<std::mutex> gb(b->mutex);
+    o->paper->apply(b->batch);
+  })
+}
+
+}  // extern "C"

@@ -1,0 +1,81 @@
+// The objects behind the C handles, their registry (so NULL, released and wrong-type handles
+// are caught, never dereferenced) and the per-thread error state.
+#pragma once
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "dab.h"
+#include "device.h"
+#include "paper.h"
+#include "plumbago/plumbago.h"
+
+namespace plb {
+
+enum class Tag : uint32_t { Device = 0x50444556, Pencil = 0x5050454e, Paper = 0x50504150, Batch = 0x50424154 };
+
+struct Object {
+  explicit Object(Tag t) : tag(t) {}
+  virtual ~Object() = default;
+  Tag tag;
+  std::atomic<int> refs{1};
+};
+
+}  // namespace plb
+
+struct PlbDeviceImpl : plb::Object {
+  PlbDeviceImpl() : Object(plb::Tag::Device) {}
+  std::shared_ptr<plb::Device> device;
+  std::mutex callback_mutex;
+  PlbErrorFunction callback = nullptr;
+  void* callback_user = nullptr;
+  std::string string_result;  // storage for plbGetDeviceString
+};
+
+// Each object keeps its device handle alive (released with the object).
+struct PlbPencilImpl : plb::Object {
+  PlbPencilImpl() : Object(plb::Tag::Pencil) {}
+  PlbDeviceImpl* owner = nullptr;
+  std::mutex mutex;
+  plb::Pencil pencil;
+};
+
+struct PlbPaperImpl : plb::Object {
+  PlbPaperImpl() : Object(plb::Tag::Paper) {}
+  PlbDeviceImpl* owner = nullptr;
+  std::mutex mutex;
+  std::unique_ptr<plb::Paper> paper;
+};
+
+struct PlbBatchImpl : plb::Object {
+  PlbBatchImpl() : Object(plb::Tag::Batch) {}
+  PlbDeviceImpl* owner = nullptr;
+  std::mutex mutex;
+  plb::DabBatch batch;
+};
+
+namespace plb {
+
+// Registers a new object as live.
+void register_object(Object* o);
+// Returns o as T if it is a live object with T's tag, else records PLB_ERROR_INVALID_HANDLE
+// and returns nullptr. The registry lock is held while the reference is taken, so a handle
+// cannot be freed between the check and its use.
+Object* acquire(const void* handle, Tag tag, const char* what);
+// Drops the reference that acquire() took.
+void release_ref(Object* o);
+// The user's plbRetain* / plbRelease*.
+void retain_handle(const void* handle, Tag tag, const char* what);
+void release_handle(const void* handle, Tag tag, const char* what);
+
+// Records an error for this thread (first unqueried one wins) and calls the callback.
+void record_error(PlbDeviceImpl* device, PlbError code, const std::string& message);
+// Returns and clears this thread's error for the device (nullptr: device-less errors).
+PlbError take_error(PlbDeviceImpl* device, const char** message);
+// Sets the callback for errors that have no device (NULL handles, failed device creation).
+void set_global_error_function(PlbErrorFunction f, void* user);
+// Forgets a freed device's per-thread slot (on this thread).
+void forget_device(PlbDeviceImpl* device);
+
+}  // namespace plb

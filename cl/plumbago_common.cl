@@ -1,0 +1,141 @@
+/*
+ * The pencil-and-paper equations of chapter 3, written once in the subset of C that is both
+ * OpenCL C 1.2 and C++17. The OpenCL kernels include this text with PLB_REAL = float; the host
+ * reference (lib/reference.cpp) includes it with PLB_REAL = double. Keeping one text means the
+ * device and the reference cannot drift apart in the equations; they differ only in precision
+ * and in how the work is scheduled (gather per cell on the device, scatter per grain on the host).
+ *
+ * The host defines PLB_REAL, PLB_LONG, PLB_INLINE, PLB_FMIN/FMAX before including.
+ */
+#ifndef PLB_COMMON_CL
+#define PLB_COMMON_CL
+
+/* A grain whose heights span no more than this is flat (step 2 of docs/model.md, eq. 3.3). */
+#define PLB_FLAT_EPS 1e-6
+/* Heights summing to no more than this distribute lead evenly, D_k = 1/4 (eq. 3.6). */
+#define PLB_SUM_EPS 1e-6
+/* Floor of the saturation factor S: it stays positive and a normal float however many
+ * saturated passes a cell takes (0.97^10000 would underflow to zero). */
+#define PLB_SAT_FLOOR 1e-20
+/* Tip vertices are snapped to 1/256 of a cell so that the inside test is exact integer
+ * arithmetic, identical on every device and in the reference. */
+#define PLB_FIXED_ONE 256
+
+/* Per-dab record: 8 integers and 8 reals (see lib/dab.h). */
+#define PLB_DI_BX0 0
+#define PLB_DI_BY0 1
+#define PLB_DI_BX1 2
+#define PLB_DI_BY1 3
+#define PLB_DI_VFIRST 4
+#define PLB_DI_NVERTS 5
+#define PLB_DI_CX 6
+#define PLB_DI_CY 7
+#define PLB_DF_CVAL 0
+#define PLB_DF_P 1
+#define PLB_DF_GP 2
+#define PLB_DF_CP 3
+#define PLB_DF_WP 4
+#define PLB_DF_BA 5
+#define PLB_DF_DA 6
+#define PLB_DF_MSAT 7
+#define PLB_DAB_INTS 8
+#define PLB_DAB_REALS 8
+
+/* Twice the signed area of (a, b, p), exact in 64-bit integers (fixed-point inputs). */
+PLB_INLINE PLB_LONG plb_edge(PLB_LONG ax, PLB_LONG ay, PLB_LONG bx, PLB_LONG by,
+                             PLB_LONG px, PLB_LONG py) {
+  return (bx - ax) * (py - ay) - (by - ay) * (px - ax);
+}
+
+/*
+ * Pressure distribution (3.4.2, eq. 3.1): the tip polygon is fan-triangulated from the main
+ * coefficient point c; the pressure at a point is the barycentric interpolation of
+ * (p*c, p*c_i, p*c_{i+1}) over the fan triangle that holds it, 0 outside the polygon.
+ * (px, py): the point in fixed point. Vertices are (vx[2i], vx[2i+1]) with value vv[i].
+ * Triangles of zero area are skipped; the first triangle holding the point wins (the
+ * interpolation agrees on shared edges, so the choice does not change the value).
+ */
+#ifdef __OPENCL_VERSION__
+#define PLB_VERTS_INT __global const int*
+#define PLB_VERTS_REAL __global const float*
+#else
+#define PLB_VERTS_INT const int32_t*
+#define PLB_VERTS_REAL const float*
+#endif
+PLB_INLINE PLB_REAL plb_tip_pressure(PLB_LONG px, PLB_LONG py, PLB_LONG cx, PLB_LONG cy,
+                                     PLB_REAL cval, PLB_VERTS_INT vx, PLB_VERTS_REAL vv,
+                                     int n) {
+  for (int i = 0; i < n; ++i) {
+    int j = (i + 1 == n) ? 0 : i + 1;
+    PLB_LONG ax = vx[2 * i], ay = vx[2 * i + 1];
+    PLB_LONG bx = vx[2 * j], by = vx[2 * j + 1];
+    PLB_LONG area = plb_edge(cx, cy, ax, ay, bx, by);
+    if (area == 0) continue;
+    PLB_LONG e0 = plb_edge(ax, ay, bx, by, px, py); /* weight of c   */
+    PLB_LONG e1 = plb_edge(bx, by, cx, cy, px, py); /* weight of v_i */
+    PLB_LONG e2 = plb_edge(cx, cy, ax, ay, px, py); /* weight of v_j */
+    int inside = (area > 0) ? (e0 >= 0 && e1 >= 0 && e2 >= 0) : (e0 <= 0 && e1 <= 0 && e2 <= 0);
+    if (!inside) continue;
+    PLB_REAL inv = (PLB_REAL)1 / (PLB_REAL)area;
+    PLB_REAL v = ((PLB_REAL)e0 * cval + (PLB_REAL)e1 * (PLB_REAL)vv[i] +
+                  (PLB_REAL)e2 * (PLB_REAL)vv[j]) * inv;
+    return PLB_FMAX(v, (PLB_REAL)0);
+  }
+  return (PLB_REAL)0;
+}
+
+/*
+ * One grain biting the lead (3.4.3-3.4.5, as docs/model.md reads them). Inputs: the four
+ * corner heights h[k] and pressures ps[k] in the order h1=(x,y), h2=(x,y+1), h3=(x+1,y+1),
+ * h4=(x+1,y). Outputs per corner: the lead threshold share L[k] = D_k T_v (eq. 3.5), the bitten
+ * share B[k] = B_v ba D_k (eqs. 3.8-3.12) and the damage E[k] (3.4.5 by penetration).
+ * The caller only calls this for a touched grain (some ps[k] > 0).
+ */
+PLB_INLINE void plb_grain(const PLB_REAL* h, const PLB_REAL* ps, PLB_REAL Fs, PLB_REAL Fv,
+                          PLB_REAL ba, PLB_REAL da, PLB_REAL w, PLB_REAL* L, PLB_REAL* B,
+                          PLB_REAL* E) {
+  PLB_REAL hmax = PLB_FMAX(PLB_FMAX(h[0], h[1]), PLB_FMAX(h[2], h[3]));
+  PLB_REAL hmin = PLB_FMIN(PLB_FMIN(h[0], h[1]), PLB_FMIN(h[2], h[3]));
+  PLB_REAL span = hmax - hmin;
+  PLB_REAL sum = h[0] + h[1] + h[2] + h[3];
+  /* eqs. 3.2-3.4: V_g = mean(h_max - h_k) */
+  PLB_REAL Tv = (span <= (PLB_REAL)PLB_FLAT_EPS) ? Fs : (hmax - (PLB_REAL)0.25 * sum) * Fv;
+  PLB_REAL Pa = (PLB_REAL)0.25 * (ps[0] + ps[1] + ps[2] + ps[3]);
+  /* eq. 3.7 with the clamp to h_min */
+  PLB_REAL Dl = PLB_FMAX(hmin, hmax * ((PLB_REAL)1 - Pa));
+  /* eqs. 3.8-3.10: the fraction of the grain's height span above the depth plane */
+  PLB_REAL frac = (span > (PLB_REAL)0) ? (hmax - Dl) / span : (PLB_REAL)1;
+  frac = PLB_FMIN(PLB_FMAX(frac, (PLB_REAL)0), (PLB_REAL)1);
+  PLB_REAL Bv = Tv * frac * ba; /* eq. 3.11 */
+  for (int k = 0; k < 4; ++k) {
+    PLB_REAL Dk = (sum <= (PLB_REAL)PLB_SUM_EPS) ? (PLB_REAL)0.25 : h[k] / sum; /* eq. 3.6 */
+    L[k] = Dk * Tv;  /* eq. 3.5 */
+    B[k] = Bv * Dk;  /* eq. 3.12 */
+    E[k] = (h[k] > Dl) ? (h[k] - Dl) * da * w : (PLB_REAL)0;
+  }
+}
+
+/*
+ * The per-cell end of a dab (3.4.4 steps "paper grain is full" and 5): L and B are the sums over
+ * the cell's touched grains. The saturation factor S shrinks by M^p when the lead already there
+ * reaches the threshold (eq. 3.13), and the deposit is B*S split by the lead's composition
+ * (eq. 3.14). Returns through the pointers.
+ */
+PLB_INLINE void plb_cell_deposit(PLB_REAL L, PLB_REAL B, PLB_REAL msat, PLB_REAL gp,
+                                 PLB_REAL cp, PLB_REAL wp, PLB_REAL* G, PLB_REAL* C,
+                                 PLB_REAL* W, PLB_REAL* S) {
+  PLB_REAL T = *G + *C + *W; /* eq. 3.15 */
+  if (T >= L && L > (PLB_REAL)0) *S = PLB_FMAX(*S * msat, (PLB_REAL)PLB_SAT_FLOOR);
+  PLB_REAL dep = B * *S;
+  *G += gp * dep;
+  *C += cp * dep;
+  *W += wp * dep;
+}
+
+/* eqs. 3.18-3.19 */
+PLB_INLINE PLB_REAL plb_intensity(PLB_REAL G, PLB_REAL Ft) {
+  PLB_REAL I = (PLB_REAL)1 - G / Ft;
+  return PLB_FMIN(PLB_FMAX(I, (PLB_REAL)0), (PLB_REAL)1);
+}
+
+#endif

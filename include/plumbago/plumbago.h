@@ -1,0 +1,195 @@
+/*
+ * Plumbago: graphite pencil drawing on OpenCL devices (C99 API).
+ *
+ * Objects are opaque, reference-counted handles. Every object keeps its device alive, so the
+ * order of releases never matters. Functions that can fail return a PlbError (or NULL for
+ * constructors) and also record the error: the first error not yet queried on this thread is
+ * kept with its message and returned by plbGetDeviceError(). An error callback, if set, sees
+ * every error as it happens. Parameters are set by name with typed setters and take effect at
+ * the next commit; docs/parameters.md lists them all.
+ */
+#ifndef PLUMBAGO_H
+#define PLUMBAGO_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "plumbago/plumbago_version.h"
+
+#if defined(_WIN32)
+#define PLB_API __declspec(dllimport)
+#else
+#define PLB_API __attribute__((visibility("default")))
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Error codes; the values are stable across versions. */
+typedef enum PlbError {
+  PLB_ERROR_NONE = 0,              /* no error */
+  PLB_ERROR_UNKNOWN = 1,           /* an unexpected internal failure */
+  PLB_ERROR_INVALID_ARGUMENT = 2,  /* a NULL pointer, a bad string or a wrong count */
+  PLB_ERROR_INVALID_HANDLE = 3,    /* a NULL, released or wrong-type handle */
+  PLB_ERROR_UNKNOWN_PARAMETER = 4, /* no parameter of that name on that object */
+  PLB_ERROR_WRONG_TYPE = 5,        /* the parameter exists with another type */
+  PLB_ERROR_OUT_OF_RANGE = 6,      /* a number outside its range, NaN or infinite */
+  PLB_ERROR_INVALID_OPERATION = 7, /* not committed, objects of different devices, ... */
+  PLB_ERROR_OUT_OF_MEMORY = 8,     /* host or device memory exhausted or too small */
+  PLB_ERROR_NO_DEVICE = 9,         /* no OpenCL platform or no device matches the config */
+  PLB_ERROR_BUILD_FAILED = 10,     /* an OpenCL program failed to build (message has the log) */
+  PLB_ERROR_IO = 11,               /* a file could not be read or written */
+  PLB_ERROR_DEVICE_FAILURE = 12,   /* the OpenCL runtime reported an error */
+  PLB_ERROR_CANCELLED = 13         /* the caller cancelled a long operation */
+} PlbError;
+
+/* Fields of the paper that can be read back. */
+typedef enum PlbField {
+  PLB_FIELD_INTENSITY = 0,  /* reflected intensity I in [0,1] (eq. 3.19) */
+  PLB_FIELD_HEIGHT = 1,     /* paper height h in [0,1] */
+  PLB_FIELD_GRAPHITE = 2,   /* graphite G (lead particle units) */
+  PLB_FIELD_CLAY = 3,       /* clay C (lpu) */
+  PLB_FIELD_WAX = 4,        /* wax W (lpu) */
+  PLB_FIELD_SATURATION = 5  /* saturation factor S in (0,1] */
+} PlbField;
+
+typedef struct PlbDeviceImpl* PlbDevice;
+typedef struct PlbPencilImpl* PlbPencil;
+typedef struct PlbPaperImpl* PlbPaper;
+typedef struct PlbBatchImpl* PlbBatch;
+
+/* Receives every error as it is recorded; message is valid during the call only. */
+typedef void (*PlbErrorFunction)(void* userPtr, PlbError code, const char* message);
+
+/* Returns the library's version as major*10000 + minor*100 + patch. */
+PLB_API int plbGetVersion(void);
+/* Returns the library's version as "major.minor.patch". */
+PLB_API const char* plbGetVersionString(void);
+
+/* ---- devices ------------------------------------------------------------------------------ */
+
+/* Returns how many devices plbNewDevice can open ("reference" included). */
+PLB_API int plbGetDeviceCount(void);
+/* Returns the config string that opens device `index` (valid until the next call). */
+PLB_API const char* plbGetDeviceConfig(int index);
+/* Returns a one-line description of device `index` (valid until the next call). */
+PLB_API const char* plbGetDeviceDescription(int index);
+
+/*
+ * Creates a device from a config string: "auto", "reference", "opencl",
+ * "opencl:platform=N,device=M", or a substring of an OpenCL device name. NULL or "" uses the
+ * environment variable PLUMBAGO_DEVICE, else "auto". Returns NULL on failure; the error is then
+ * read with plbGetDeviceError(NULL, ...).
+ */
+PLB_API PlbDevice plbNewDevice(const char* config);
+/* Adds a reference to the device. */
+PLB_API void plbRetainDevice(PlbDevice device);
+/* Drops a reference; the device is freed when no handle or object refers to it. */
+PLB_API void plbReleaseDevice(PlbDevice device);
+/*
+ * Returns and clears this thread's first unqueried error for the device (or for calls that had
+ * no device, when device is NULL). *outMessage, if outMessage is not NULL, points to its message
+ * (or "" when there is none), valid until the next call on this thread.
+ */
+PLB_API PlbError plbGetDeviceError(PlbDevice device, const char** outMessage);
+/* Sets the function that receives the device's errors as they happen (NULL removes it). */
+PLB_API void plbSetDeviceErrorFunction(PlbDevice device, PlbErrorFunction func, void* userPtr);
+/* Returns a device property: "name", "kind" ("reference" or "opencl"), "version",
+   "notice" (why auto chose what it chose; may be ""). NULL on error. */
+PLB_API const char* plbGetDeviceString(PlbDevice device, const char* name);
+/* Returns an integer device property: "compute_units", "global_memory_mb",
+   "max_allocation_mb", "program_builds" (OpenCL programs built so far). -1 on error. */
+PLB_API int64_t plbGetDeviceInt(PlbDevice device, const char* name);
+
+/* ---- pencils (3.2) ------------------------------------------------------------------------ */
+
+/* Creates a pencil with default parameters (HB, typical point), already committed. */
+PLB_API PlbPencil plbNewPencil(PlbDevice device);
+/* Adds a reference to the pencil. */
+PLB_API void plbRetainPencil(PlbPencil pencil);
+/* Drops a reference to the pencil. */
+PLB_API void plbReleasePencil(PlbPencil pencil);
+/* Sets an integer parameter of the pencil (takes effect at commit). */
+PLB_API PlbError plbSetPencilInt(PlbPencil pencil, const char* name, int value);
+/* Sets a float parameter of the pencil (takes effect at commit). */
+PLB_API PlbError plbSetPencilFloat(PlbPencil pencil, const char* name, float value);
+/* Sets a string parameter of the pencil, e.g. "grade" = "2B", "tip" = "broad". */
+PLB_API PlbError plbSetPencilString(PlbPencil pencil, const char* name, const char* value);
+/* Sets an array parameter of the pencil, e.g. "tip_polygon" (x0,y0,x1,y1,...) or "ci". */
+PLB_API PlbError plbSetPencilFloats(PlbPencil pencil, const char* name, const float* values,
+                                    size_t count);
+/* Returns a float (or integer, as float) parameter's committed value; NaN on error. */
+PLB_API float plbGetPencilFloat(PlbPencil pencil, const char* name);
+/* Validates the pending parameters and makes them the pencil's state. */
+PLB_API PlbError plbCommitPencil(PlbPencil pencil);
+
+/* ---- paper (3.3) -------------------------------------------------------------------------- */
+
+/* Creates a paper of width x height cells on the device; set parameters, then commit. */
+PLB_API PlbPaper plbNewPaper(PlbDevice device, int width, int height);
+/* Adds a reference to the paper. */
+PLB_API void plbRetainPaper(PlbPaper paper);
+/* Drops a reference to the paper; its device memory is freed with the last one. */
+PLB_API void plbReleasePaper(PlbPaper paper);
+/* Sets an integer parameter of the paper, e.g. "seed". */
+PLB_API PlbError plbSetPaperInt(PlbPaper paper, const char* name, int value);
+/* Sets a float parameter of the paper, e.g. "dpi", "weight", "Fs", "Fv", "M". */
+PLB_API PlbError plbSetPaperFloat(PlbPaper paper, const char* name, float value);
+/* Sets a string parameter of the paper, e.g. "texture" = "rough", "height_image" = path. */
+PLB_API PlbError plbSetPaperString(PlbPaper paper, const char* name, const char* value);
+/* Returns a float (or integer, as float) parameter's committed value; NaN on error. */
+PLB_API float plbGetPaperFloat(PlbPaper paper, const char* name);
+/*
+ * Validates the pending parameters and applies them. The first commit, and any commit that
+ * changes "texture", "seed" or "height_image", (re)makes the heights and clears the lead;
+ * other parameters apply to the dabs that follow.
+ */
+PLB_API PlbError plbCommitPaper(PlbPaper paper);
+/* Clears all lead and restores the paper's undamaged heights. */
+PLB_API PlbError plbClearPaper(PlbPaper paper);
+/*
+ * Copies a field into dst (count must be width*height, row-major, row 0 at the top).
+ * PLB_FIELD_INTENSITY is eq. 3.19; the others are the raw state.
+ */
+PLB_API PlbError plbReadPaperField(PlbPaper paper, PlbField field, float* dst, size_t count);
+/* Copies the intensity quantised to 8 bits (0 = black) into dst (count = width*height). */
+PLB_API PlbError plbReadPaperIntensity8(PlbPaper paper, uint8_t* dst, size_t count);
+/* Copies the intensity quantised to 16 bits into dst (count = width*height). */
+PLB_API PlbError plbReadPaperIntensity16(PlbPaper paper, uint16_t* dst, size_t count);
+/* Writes the intensity to an image file: .png (8-bit), .tif/.tiff (16-bit), .exr (float). */
+PLB_API PlbError plbSavePaperImage(PlbPaper paper, const char* path);
+
+/* ---- dab batches (3.4) -------------------------------------------------------------------- */
+
+/* Creates an empty batch of dabs. */
+PLB_API PlbBatch plbNewBatch(PlbDevice device);
+/* Adds a reference to the batch. */
+PLB_API void plbRetainBatch(PlbBatch batch);
+/* Drops a reference to the batch. */
+PLB_API void plbReleaseBatch(PlbBatch batch);
+/*
+ * Appends one dab of the pencil (its committed state is copied): position (x, y) in cells
+ * (cell centres at i + 0.5), pressure in [0,1], slant alpha and rotation beta in degrees
+ * (slant in [0, 75]). NaN or infinite values are PLB_ERROR_OUT_OF_RANGE and add nothing.
+ */
+PLB_API PlbError plbBatchAddDab(PlbBatch batch, PlbPencil pencil, float x, float y,
+                                float pressure, float slant, float rotation);
+/*
+ * Appends count dabs of the pencil from an array of records of `stride` floats (stride >= 5),
+ * each starting x, y, pressure, slant, rotation. If any record is invalid nothing is added.
+ */
+PLB_API PlbError plbBatchAddDabs(PlbBatch batch, PlbPencil pencil, const float* records,
+                                 size_t count, size_t stride);
+/* Returns the number of dabs in the batch (0 on error). */
+PLB_API size_t plbGetBatchSize(PlbBatch batch);
+/* Removes all dabs from the batch. */
+PLB_API PlbError plbClearBatch(PlbBatch batch);
+/* Applies the batch's dabs to the paper in order (the batch is kept and can be reapplied). */
+PLB_API PlbError plbApplyBatch(PlbPaper paper, PlbBatch batch);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* PLUMBAGO_H */

@@ -1,0 +1,12 @@
+// The OpenCL C files of cl/, embedded at build time by cmake/EmbedCL.cmake.
+#pragma once
+#include <vector>
+
+namespace plb {
+struct ClSource {
+  const char* name;
+  const char* text;
+};
+// Returns the kernel files in the order they are concatenated.
+const std::vector<ClSource>& cl_sources();
+}  // namespace plb

@@ -1,0 +1,134 @@
+#include "dab.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#define PLB_REAL double
+#define PLB_LONG int64_t
+#define PLB_INLINE inline
+#define PLB_FMIN std::fmin
+#define PLB_FMAX std::fmax
+#include "../cl/plumbago_common.cl"
+#include "errors.h"
+
+namespace plb {
+
+void DabBatch::add(const PencilState& pencil, const void* key, uint64_t version,
+                   const float* records, size_t count, size_t stride) {
+  if (count && !records) fail(PLB_ERROR_INVALID_ARGUMENT, "dab records are NULL");
+  if (stride < 5) fail(PLB_ERROR_INVALID_ARGUMENT, "dab record stride must be at least 5 floats");
+  for (size_t i = 0; i < count; ++i) {
+    const float* r = records + i * stride;
+    for (int k = 0; k < 5; ++k)
+      if (!std::isfinite(r[k]))
+        fail(PLB_ERROR_OUT_OF_RANGE, "dab " + std::to_string(i) + " has a NaN or infinite " +
+                                         (k < 2 ? "position" : k == 2 ? "pressure" : k == 3 ? "slant" : "rotation"));
+    if (r[2] < 0.f || r[2] > 1.f)
+      fail(PLB_ERROR_OUT_OF_RANGE, "dab " + std::to_string(i) + " pressure " +
+                                       std::to_string(r[2]) + " is outside [0, 1]");
+    if (r[3] < 0.f || r[3] > float(kMaxSlantDeg))
+      fail(PLB_ERROR_OUT_OF_RANGE, "dab " + std::to_string(i) + " slant " + std::to_string(r[3]) +
+                                       " is outside [0, 75] degrees");
+  }
+  int32_t idx = -1;
+  for (size_t k = 0; k < pencil_keys.size(); ++k)
+    if (pencil_keys[k] == key && pencil_versions[k] == version) idx = int32_t(k);
+  if (idx < 0) {
+    idx = int32_t(pencils.size());
+    pencils.push_back(pencil);
+    pencil_keys.push_back(key);
+    pencil_versions.push_back(version);
+  }
+  dabs.reserve(dabs.size() + count);
+  for (size_t i = 0; i < count; ++i) {
+    const float* r = records + i * stride;
+    dabs.push_back(RawDab{r[0], r[1], r[2], r[3], r[4], idx});
+  }
+}
+
+void DabBatch::clear() {
+  dabs.clear();
+  pencils.clear();
+  pencil_keys.clear();
+  pencil_versions.clear();
+}
+
+PreparedBatch prepare_batch(const DabBatch& batch, const PaperGeometry& paper, double weight,
+                            size_t first, size_t last) {
+  PreparedBatch out;
+  out.count = last - first;
+  out.di.assign(out.count * PLB_DAB_INTS, 0);
+  out.df.assign(out.count * PLB_DAB_REALS, 0.f);
+  for (size_t n = 0; n < out.count; ++n) {
+    const RawDab& d = batch.dabs[first + n];
+    const PencilState& pen = batch.pencils[d.pencil];
+    int32_t* di = &out.di[n * PLB_DAB_INTS];
+    float* df = &out.df[n * PLB_DAB_REALS];
+    df[PLB_DF_P] = d.pressure;
+    df[PLB_DF_GP] = float(pen.graphite);
+    df[PLB_DF_CP] = float(pen.clay);
+    df[PLB_DF_WP] = float(pen.wax);
+    df[PLB_DF_BA] = float(pen.bite);
+    df[PLB_DF_DA] = float(pen.damage);
+    df[PLB_DF_MSAT] = float(std::pow(paper.M, double(d.pressure)));  // M^p, eq. 3.13
+    if (d.pressure <= 0.f) continue;  // pressure 0: no cell has ps > 0, nothing changes
+    PlacedTip tip = place_tip(pen, paper.dpi, d.x, d.y, d.pressure, d.slant, d.rotation);
+    const size_t nv = tip.value.size();
+    // Far off the paper the fixed-point vertices could overflow: such dabs change nothing.
+    double lim = 4.0 * double(std::max(paper.width, paper.height)) + 1e5;
+    bool far = false;
+    for (size_t i = 0; i < 2 * nv; ++i) far |= !(std::fabs(tip.xy[i]) < lim);
+    if (far) continue;
+    auto fix = [](double v) { return int64_t(std::llround(v * PLB_FIXED_ONE)); };
+    std::vector<int64_t> fx(2 * nv);
+    int64_t x0 = fix(tip.xy[0]), x1 = x0, y0 = fix(tip.xy[1]), y1 = y0;
+    for (size_t i = 0; i < nv; ++i) {
+      fx[2 * i] = fix(tip.xy[2 * i]);
+      fx[2 * i + 1] = fix(tip.xy[2 * i + 1]);
+      x0 = std::min(x0, fx[2 * i]);
+      x1 = std::max(x1, fx[2 * i]);
+      y0 = std::min(y0, fx[2 * i + 1]);
+      y1 = std::max(y1, fx[2 * i + 1]);
+    }
+    // Cells whose centre (i + 1/2) lies in the fixed-point bounds, grown by one cell (the other
+    // corners of touched grains), clipped to the paper. Computed from the snapped vertices, so
+    // the box holds every cell the exact inside test can accept.
+    const double one = PLB_FIXED_ONE, half = PLB_FIXED_ONE / 2;
+    double cx0 = std::ceil((double(x0) - half) / one) - 1;
+    double cx1 = std::floor((double(x1) - half) / one) + 2;
+    double cy0 = std::ceil((double(y0) - half) / one) - 1;
+    double cy1 = std::floor((double(y1) - half) / one) + 2;
+    cx0 = std::max(cx0, 0.0);
+    cy0 = std::max(cy0, 0.0);
+    cx1 = std::min(cx1, double(paper.width));
+    cy1 = std::min(cy1, double(paper.height));
+    if (cx0 >= cx1 || cy0 >= cy1) continue;  // entirely off the paper
+    if ((cx1 - cx0) * (cy1 - cy0) > double(kMaxDabArea))
+      fail(PLB_ERROR_OUT_OF_RANGE,
+           "a dab's tip covers more than 4M cells at this dpi; lower point_size or dpi");
+    di[PLB_DI_BX0] = int32_t(cx0);
+    di[PLB_DI_BY0] = int32_t(cy0);
+    di[PLB_DI_BX1] = int32_t(cx1);
+    di[PLB_DI_BY1] = int32_t(cy1);
+    di[PLB_DI_VFIRST] = int32_t(out.vv.size());
+    di[PLB_DI_NVERTS] = int32_t(nv);
+    di[PLB_DI_CX] = int32_t(fix(tip.cx));
+    di[PLB_DI_CY] = int32_t(fix(tip.cy));
+    df[PLB_DF_CVAL] = float(tip.cvalue);
+    for (size_t i = 0; i < nv; ++i) {
+      out.vxy.push_back(int32_t(fx[2 * i]));
+      out.vxy.push_back(int32_t(fx[2 * i + 1]));
+      out.vv.push_back(float(tip.value[i]));
+    }
+    out.max_area = std::max(out.max_area, out.area(n));
+    if (pen.damage > 0 && weight > 0) out.any_damage = true;
+  }
+  if (out.vv.empty()) {  // keep device buffers non-empty
+    out.vxy.assign(2, 0);
+    out.vv.assign(1, 0.f);
+  }
+  return out;
+}
+
+}  // namespace plb

@@ -1,0 +1,26 @@
+// Image files through OpenImageIO: intensity out (PNG 8-bit, TIFF 16-bit, EXR float), height
+// images in (luminance of any image OpenImageIO reads).
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace plb {
+
+struct GreyImage {
+  int width = 0, height = 0;
+  std::vector<float> pixels;  // row-major, row 0 at the top, values as stored (0..1 for ints)
+};
+
+// Largest image read_luminance accepts (pixels), so a hostile header cannot exhaust memory.
+constexpr uint64_t kMaxImagePixels = uint64_t(1) << 28;
+
+// Reads an image and returns its luminance (Rec. 709 weights on RGB, the channel itself for
+// grey). Throws PLB_ERROR_IO for missing, unreadable, empty or oversized files.
+GreyImage read_luminance(const std::string& path);
+
+// Writes values in [0,1] (width*height, one channel). The extension chooses the format:
+// .png -> 8-bit, .tif/.tiff -> 16-bit, .exr -> float. Throws PLB_ERROR_IO / INVALID_ARGUMENT.
+void write_grey(const std::string& path, int width, int height, const std::vector<float>& values);
+
+}  // namespace plb

@@ -1,0 +1,85 @@
+#include "paper.h"
+
+#include <algorithm>
+
+#include "errors.h"
+#include "paper_texture.h"
+
+namespace plb {
+
+Pencil::Pencil() { commit(); }
+
+void Pencil::commit() {
+  PencilState s = make_pencil_state(pending);  // throws before anything changes
+  state_ = std::move(s);
+  committed_ = pending;
+  ++version_;
+}
+
+Paper::Paper(std::shared_ptr<Device> device, int width, int height)
+    : device_(std::move(device)), width_(width), height_(height) {
+  if (width < 1 || height < 1 || width > kMaxPaperSide || height > kMaxPaperSide)
+    fail(PLB_ERROR_OUT_OF_RANGE, "paper size " + std::to_string(width) + "x" +
+                                     std::to_string(height) + " is outside 1.." +
+                                     std::to_string(kMaxPaperSide) + " cells per side");
+}
+
+void Paper::commit() {
+  const bool remake = !state_ || pending.get_string("texture") != committed_.get_string("texture") ||
+                      pending.get_int("seed") != committed_.get_int("seed") ||
+                      pending.get_string("height_image") != committed_.get_string("height_image");
+  if (remake) {
+    const std::string tex = pending.get_string("texture");
+    std::vector<float> h;
+    if (tex == "image") {
+      if (pending.get_string("height_image").empty())
+        fail(PLB_ERROR_INVALID_OPERATION, "texture = image needs height_image (a file path)");
+      h = image_heights(pending.get_string("height_image"), width_, height_);
+    } else {
+      // Allocate the state first: a paper too big for the device fails before generating.
+      if (!state_) state_ = device_->new_paper(width_, height_);
+      h = procedural_heights(tex, width_, height_, uint32_t(pending.get_int("seed")));
+    }
+    if (!state_) state_ = device_->new_paper(width_, height_);
+    state_->reset(h);
+    heights_ = std::move(h);
+  }
+  committed_ = pending;
+}
+
+void Paper::clear() {
+  if (!state_) fail(PLB_ERROR_INVALID_OPERATION, "the paper is not committed yet");
+  state_->reset(heights_);
+}
+
+PaperConstants Paper::constants() const {
+  PaperConstants k;
+  k.Fs = committed_.get_float("Fs");
+  k.Fv = committed_.get_float("Fv");
+  k.weight = committed_.get_float("weight");
+  return k;
+}
+
+void Paper::apply(const DabBatch& batch) {
+  if (!state_) fail(PLB_ERROR_INVALID_OPERATION, "commit the paper before applying dabs");
+  PaperGeometry g;
+  g.width = width_;
+  g.height = height_;
+  g.dpi = committed_.get_float("dpi");
+  g.M = committed_.get_float("M");
+  const PaperConstants k = constants();
+  constexpr size_t kChunk = size_t(1) << 16;
+  // Prepare every chunk before changing the paper, so an invalid dab leaves it unchanged.
+  std::vector<PreparedBatch> chunks;
+  for (size_t first = 0; first < batch.dabs.size(); first += kChunk)
+    chunks.push_back(prepare_batch(batch, g, k.weight, first,
+                                   std::min(batch.dabs.size(), first + kChunk)));
+  for (const auto& c : chunks) state_->apply(c, k);
+}
+
+void Paper::read(PlbField field, float* out) {
+  if (!state_) fail(PLB_ERROR_INVALID_OPERATION, "the paper is not committed yet");
+  state_->read(field, out, committed_.get_float("Fs") + committed_.get_float("Fv"));
+}
+
+}  // namespace plb

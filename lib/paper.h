@@ -1,0 +1,60 @@
+// Library objects behind the C handles: pencils (parameters + committed state), papers
+// (parameters + state on a device), and the application of dab batches.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dab.h"
+#include "device.h"
+#include "params.h"
+
+namespace plb {
+
+class Pencil {
+ public:
+  Pencil();
+  ParamSet pending{"pencil"};
+  // Validates pending and makes it the committed state.
+  void commit();
+  const PencilState& state() const { return state_; }
+  const ParamSet& committed() const { return committed_; }
+  uint64_t version() const { return version_; }
+
+ private:
+  ParamSet committed_{"pencil"};
+  PencilState state_;
+  uint64_t version_ = 0;
+};
+
+// Largest paper side accepted (cells); fixed-point tip vertices stay far from overflow.
+constexpr int kMaxPaperSide = 1 << 20;
+
+class Paper {
+ public:
+  Paper(std::shared_ptr<Device> device, int width, int height);
+  ParamSet pending{"paper"};
+  void commit();
+  void clear();
+  // Applies the batch's dabs in order (in chunks, so huge batches need bounded memory).
+  void apply(const DabBatch& batch);
+  // Copies a field; out holds width*height floats.
+  void read(PlbField field, float* out);
+  const ParamSet& committed() const { return committed_; }
+  bool is_committed() const { return state_ != nullptr; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+  const Device& device() const { return *device_; }
+  size_t bytes() const { return state_ ? state_->bytes() : 0; }
+
+ private:
+  PaperConstants constants() const;
+  std::shared_ptr<Device> device_;
+  int width_, height_;
+  ParamSet committed_{"paper"};
+  std::unique_ptr<PaperState> state_;
+  std::vector<float> heights_;  // the undamaged heights, for clear()
+};
+
+}  // namespace plb

@@ -1,0 +1,28 @@
+// The state of a paper (heights, G, C, W, S) where it lives: host (reference) or device.
+#pragma once
+#include <cstddef>
+#include <vector>
+
+#include "dab.h"
+#include "plumbago/plumbago.h"
+#include "reference.h"
+
+namespace plb {
+
+class PaperState {
+ public:
+  virtual ~PaperState() = default;
+  // Sets the heights and clears all lead (S = 1).
+  virtual void reset(const std::vector<float>& heights) = 0;
+  // Applies prepared dabs in order.
+  virtual void apply(const PreparedBatch& batch, const PaperConstants& k) = 0;
+  // Copies a field (width*height floats) to out.
+  virtual void read(PlbField field, float* out, double Ft) = 0;
+  // Returns the memory the state holds (bytes).
+  virtual size_t bytes() const = 0;
+};
+
+// Returns a paper state on the host reference. Throws PLB_ERROR_OUT_OF_MEMORY when it cannot fit.
+std::unique_ptr<PaperState> new_reference_paper(int width, int height);
+
+}  // namespace plb

@@ -1,0 +1,148 @@
+#include "tip.h"
+
+#include <cmath>
+
+#include "errors.h"
+#include "grades.h"
+
+namespace plb {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+// Regular-ish outline through nv points on an ellipse of radii (rx, ry).
+std::vector<double> ellipse(int nv, double rx, double ry) {
+  std::vector<double> v;
+  for (int i = 0; i < nv; ++i) {
+    double a = 2 * kPi * (i + 0.5) / nv;
+    v.push_back(rx * std::cos(a));
+    v.push_back(ry * std::sin(a));
+  }
+  return v;
+}
+
+double signed_area(const std::vector<double>& p) {
+  double a = 0;
+  size_t n = p.size() / 2;
+  for (size_t i = 0; i < n; ++i) {
+    size_t j = (i + 1) % n;
+    a += p[2 * i] * p[2 * j + 1] - p[2 * j] * p[2 * i + 1];
+  }
+  return 0.5 * a;
+}
+
+// Point in polygon (even-odd), for validating c's location.
+bool inside_polygon(const std::vector<double>& p, double x, double y) {
+  bool in = false;
+  size_t n = p.size() / 2;
+  for (size_t i = 0, j = n - 1; i < n; j = i++) {
+    double xi = p[2 * i], yi = p[2 * i + 1], xj = p[2 * j], yj = p[2 * j + 1];
+    if ((yi > y) != (yj > y) && x < (xj - xi) * (y - yi) / (yj - yi) + xi) in = !in;
+  }
+  return in;
+}
+}  // namespace
+
+std::vector<double> canonical_tip(const std::string& name) {
+  // Sizes are in lead diameters. A typical (conical) point meets the paper with a small round
+  // area; a broad point is worn flat into a wide oval; a chisel point is a thin straight edge.
+  if (name == "typical") return ellipse(10, 0.22, 0.22);
+  if (name == "broad") return ellipse(12, 0.45, 0.26);
+  if (name == "chisel") return {-0.5, -0.03, -0.44, -0.07, 0.44, -0.07, 0.5, -0.03,
+                                0.5, 0.03,   0.44,  0.07,  -0.44, 0.07, -0.5, 0.03};
+  fail(PLB_ERROR_OUT_OF_RANGE, "unknown tip shape '" + name + "'");
+}
+
+PencilState make_pencil_state(const ParamSet& params) {
+  PencilState s;
+  s.grade = grade_index(params.get_string("grade"));
+  if (s.grade < 0) fail(PLB_ERROR_OUT_OF_RANGE, "unknown grade " + params.get_string("grade"));
+  const std::string tip = params.get_string("tip");
+  if (tip == "custom") {
+    const auto& poly = params.get_floats("tip_polygon");
+    if (poly.size() < 6 || poly.size() % 2)
+      fail(PLB_ERROR_INVALID_OPERATION,
+           "tip = custom needs tip_polygon with at least 3 vertices (an even count of values)");
+    s.polygon.assign(poly.begin(), poly.end());
+  } else {
+    s.polygon = canonical_tip(tip);
+  }
+  const size_t nv = s.polygon.size() / 2;
+  // The main coefficient sits at the centroid unless placed; a polygon of zero area has no
+  // centroid, so the vertex mean stands in (such a tip deposits nothing anyway).
+  double area = signed_area(s.polygon);
+  double mx = 0, my = 0;
+  for (size_t i = 0; i < nv; ++i) {
+    mx += s.polygon[2 * i] / double(nv);
+    my += s.polygon[2 * i + 1] / double(nv);
+  }
+  s.cx = mx;
+  s.cy = my;
+  if (std::fabs(area) > 1e-12) {
+    double ax = 0, ay = 0;
+    for (size_t i = 0; i < nv; ++i) {
+      size_t j = (i + 1) % nv;
+      double cr = s.polygon[2 * i] * s.polygon[2 * j + 1] - s.polygon[2 * j] * s.polygon[2 * i + 1];
+      ax += (s.polygon[2 * i] + s.polygon[2 * j]) * cr;
+      ay += (s.polygon[2 * i + 1] + s.polygon[2 * j + 1]) * cr;
+    }
+    s.cx = ax / (6 * area);
+    s.cy = ay / (6 * area);
+  }
+  const auto& loc = params.get_floats("c_location");
+  if (!loc.empty()) {
+    if (loc.size() != 2) fail(PLB_ERROR_INVALID_ARGUMENT, "c_location takes 2 values (x, y)");
+    if (!inside_polygon(s.polygon, loc[0], loc[1]))
+      fail(PLB_ERROR_OUT_OF_RANGE, "c_location lies outside the tip polygon");
+    s.cx = loc[0];
+    s.cy = loc[1];
+  }
+  s.c = params.get_float("c");
+  const auto& civ = params.get_floats("ci_vertices");
+  if (!civ.empty() && civ.size() != nv)
+    fail(PLB_ERROR_INVALID_OPERATION, "ci_vertices has " + std::to_string(civ.size()) +
+                                          " values but the tip has " + std::to_string(nv) +
+                                          " vertices");
+  s.ci.assign(nv, params.get_float("ci"));
+  for (size_t i = 0; i < civ.size(); ++i) s.ci[i] = civ[i];
+  s.point_size = params.get_float("point_size");
+  const Grade& g = grade(s.grade);
+  s.graphite = g.graphite;
+  s.clay = g.clay;
+  s.wax = g.wax;
+  const auto& bt = params.get_floats("ba_table");
+  const auto& dt = params.get_floats("da_table");
+  if (!bt.empty() && bt.size() != size_t(kGradeCount))
+    fail(PLB_ERROR_INVALID_OPERATION, "ba_table needs 19 values (9H..8B)");
+  if (!dt.empty() && dt.size() != size_t(kGradeCount))
+    fail(PLB_ERROR_INVALID_OPERATION, "da_table needs 19 values (9H..8B)");
+  s.bite = bt.empty() ? default_bite_adjustment(s.grade) : bt[s.grade];
+  s.damage = dt.empty() ? default_damage_adjustment(s.grade) : dt[s.grade];
+  s.thickness_mm = lead_thickness_mm(s.grade);
+  return s;
+}
+
+PlacedTip place_tip(const PencilState& pencil, double dpi, double x, double y, double pressure,
+                    double slant_deg, double rotation_deg) {
+  const double scale = pencil.point_size * pencil.thickness_mm * dpi / 25.4;
+  const double stretch = 1.0 / std::cos(slant_deg * kPi / 180.0);  // fig. 3.11
+  const double cb = std::cos(rotation_deg * kPi / 180.0), sb = std::sin(rotation_deg * kPi / 180.0);
+  auto place = [&](double u, double v, double& ox, double& oy) {
+    double lx = u * scale * stretch, ly = v * scale;
+    ox = x + cb * lx - sb * ly;
+    oy = y + sb * lx + cb * ly;
+  };
+  PlacedTip t;
+  const size_t nv = pencil.polygon.size() / 2;
+  t.xy.resize(2 * nv);
+  t.value.resize(nv);
+  for (size_t i = 0; i < nv; ++i) {
+    place(pencil.polygon[2 * i], pencil.polygon[2 * i + 1], t.xy[2 * i], t.xy[2 * i + 1]);
+    t.value[i] = pressure * pencil.ci[i];  // eq. 3.1
+  }
+  place(pencil.cx, pencil.cy, t.cx, t.cy);
+  t.cvalue = pressure * pencil.c;
+  return t;
+}
+
+}  // namespace plb
