@@ -27,17 +27,24 @@ uint32_t hash4(uint32_t seed, uint32_t a, uint32_t b, uint32_t c) {
 
 namespace {
 struct Preset {
-  double lo, hi;          // height range after normalisation
-  double octave[6];       // weights of value noise at periods 64, 32, 16, 8, 4, 2 cells
+  double lo, hi;          // height range after normalisation (mean +- 3 sigma)
+  double octave[7];       // weights of noise at periods 1 (white, per cell), 2, 4, ..., 64 cells
   double fibre_density;   // fibres per cell
   double fibre_height;    // ridge height, relative to the noise's unit amplitude
   double fibre_length;    // mean length in cells
 };
 
+// The grain of the thesis is the cell: the tooth that makes light pressure skid over the tops
+// (D_l above h_min, eq. 3.7) is the height difference between neighbouring cells, so every
+// preset keeps strong noise at periods 1 and 2, and roughness adds larger clusters of peaks and
+// valleys (fig. 3.7) and fibres on top.
 Preset preset_of(const std::string& name) {
-  if (name == "smooth") return {0.55, 0.85, {0.00, 0.05, 0.10, 0.25, 0.35, 0.30}, 0.004, 0.6, 14};
-  if (name == "semi-rough") return {0.30, 0.90, {0.05, 0.15, 0.25, 0.25, 0.20, 0.10}, 0.010, 0.9, 20};
-  if (name == "rough") return {0.05, 1.00, {0.15, 0.30, 0.25, 0.15, 0.10, 0.05}, 0.016, 1.2, 28};
+  if (name == "smooth")
+    return {0.55, 0.90, {0.30, 0.25, 0.15, 0.10, 0.05, 0.00, 0.00}, 0.004, 0.5, 14};
+  if (name == "semi-rough")
+    return {0.25, 1.00, {0.30, 0.25, 0.15, 0.10, 0.10, 0.05, 0.05}, 0.010, 0.8, 20};
+  if (name == "rough")
+    return {0.00, 1.00, {0.25, 0.20, 0.15, 0.15, 0.15, 0.10, 0.10}, 0.016, 1.0, 28};
   fail(PLB_ERROR_OUT_OF_RANGE, "unknown paper texture '" + name +
                                    "' (flat, smooth, semi-rough, rough or image)");
 }
@@ -61,8 +68,8 @@ std::vector<float> procedural_heights(const std::string& name, int width, int he
   if (name == "flat") return std::vector<float>(n, 0.5f);
   const Preset pr = preset_of(name);
   std::vector<double> f(n, 0.0);
-  static const int periods[6] = {64, 32, 16, 8, 4, 2};
-  for (int o = 0; o < 6; ++o) {
+  static const int periods[7] = {1, 2, 4, 8, 16, 32, 64};
+  for (int o = 0; o < 7; ++o) {
     if (pr.octave[o] == 0) continue;
     for (int y = 0; y < height; ++y)
       for (int x = 0; x < width; ++x)
@@ -92,11 +99,13 @@ std::vector<float> procedural_heights(const std::string& name, int width, int he
         if (d2 < 1) f[size_t(y) * width + x] += amp * (1 - d2);
       }
   }
-  double mn = *std::min_element(f.begin(), f.end()), mx = *std::max_element(f.begin(), f.end());
+  double mean = 0, var = 0;
+  for (double v : f) mean += v / double(n);
+  for (double v : f) var += (v - mean) * (v - mean) / double(n);
+  const double sigma = std::sqrt(var);
   std::vector<float> h(n);
-  double span = mx - mn;
   for (size_t i = 0; i < n; ++i) {
-    double t = span > 0 ? (f[i] - mn) / span : 0.5;
+    double t = sigma > 0 ? std::clamp(0.5 + (f[i] - mean) / (6 * sigma), 0.0, 1.0) : 0.5;
     h[i] = float(std::clamp(pr.lo + (pr.hi - pr.lo) * t, 0.0, 1.0));
   }
   return h;

@@ -17,6 +17,7 @@ namespace {
 // the device, ~6e-8 per rounding, accumulated over damage; sums of lead to ~1e-6 relative).
 constexpr double kHeightMargin = 5e-6;
 constexpr double kLeadMargin = 1e-4;
+constexpr double kDivergedMargin = 0.05;
 }  // namespace
 
 ReferencePaper::ReferencePaper(int w, int hgt) : width(w), height(hgt) {
@@ -30,7 +31,8 @@ void ReferencePaper::reset(const std::vector<float>& heights) {
   C.assign(n, 0);
   W.assign(n, 0);
   S.assign(n, 1);
-  near_threshold.assign(n, 0);
+  near_flat.assign(n, 0);
+  near_saturation.assign(n, 0);
 }
 
 void ReferencePaper::apply(const PreparedBatch& b, const PaperConstants& k) {
@@ -81,8 +83,11 @@ void ReferencePaper::apply(const PreparedBatch& b, const PaperConstants& k) {
                   L4, B4, E4);
         double hmax = std::max({hh[0], hh[1], hh[2], hh[3]});
         double hmin = std::min({hh[0], hh[1], hh[2], hh[3]});
-        bool near = std::fabs((hmax - hmin) - PLB_FLAT_EPS) <= kHeightMargin ||
-                    std::fabs((hh[0] + hh[1] + hh[2] + hh[3]) - PLB_SUM_EPS) <= kHeightMargin;
+        // Exactly equal heights (flat paper) decide the same way in float; only a span or sum
+        // that is not zero but close to the threshold is ambiguous.
+        const double span = hmax - hmin, sum = hh[0] + hh[1] + hh[2] + hh[3];
+        bool near = (span > 0 && std::fabs(span - PLB_FLAT_EPS) <= kHeightMargin) ||
+                    (sum > 0 && std::fabs(sum - PLB_SUM_EPS) <= kHeightMargin);
         for (int q = 0; q < 4; ++q) {
           // every corner of a grain lies inside the grown box by construction
           if (local[q] < 0) continue;
@@ -91,7 +96,7 @@ void ReferencePaper::apply(const PreparedBatch& b, const PaperConstants& k) {
           B[c] += B4[q];
           E[c] = std::max(E[c], E4[q]);
           touched_cell[c] = 1;
-          if (near) near_threshold[size_t(ky[q]) * width + kx[q]] = 1;
+          if (near) near_flat[size_t(ky[q]) * width + kx[q]] = 1;
         }
       }
     // per cell: saturation, deposit (3.4.4), damage (3.4.5)
@@ -101,8 +106,10 @@ void ReferencePaper::apply(const PreparedBatch& b, const PaperConstants& k) {
         if (!touched_cell[l]) continue;
         size_t c = size_t(by0 + j) * width + size_t(bx0 + i);
         double T = G[c] + C[c] + W[c];
-        if (L[l] > 0 && std::fabs(T - L[l]) <= kLeadMargin * std::max({T, L[l], 1.0}))
-          near_threshold[c] = 1;
+        const double margin = near_saturation[c] ? kDivergedMargin : kLeadMargin;
+        if (L[l] > 0 && std::fabs(T - L[l]) <= margin * std::max({T, L[l], 1.0}) &&
+            near_saturation[c] < 65535)
+          near_saturation[c]++;
         plb_cell_deposit(L[l], B[l], double(df[PLB_DF_MSAT]), double(df[PLB_DF_GP]),
                          double(df[PLB_DF_CP]), double(df[PLB_DF_WP]), &G[c], &C[c], &W[c], &S[c]);
         if (E[l] > 0) h[c] = std::min(std::max(h[c] - E[l], 0.0), 1.0);

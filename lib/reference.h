@@ -23,10 +23,13 @@ class ReferencePaper {
 
   int width, height;
   std::vector<double> h, G, C, W, S;
-  // Cells where a threshold decision (flat grain, zero height sum, saturation T >= L) was taken
-  // within rounding distance of its threshold: float and double may take different branches
-  // there, so the device tests compare those cells with a looser tolerance.
-  std::vector<uint8_t> near_threshold;
+  // Threshold decisions taken within rounding distance of the threshold, where float and double
+  // may branch differently, so the device tests compare those cells more loosely:
+  // near_flat marks cells next to a flat-grain or zero-height-sum decision; near_saturation
+  // counts the saturation tests (T >= L) that were close. Once a cell's lead may have diverged,
+  // "close" widens from 1e-4 to 5% relative, the most one flip (one factor M^p) moves it.
+  std::vector<uint8_t> near_flat;
+  std::vector<uint16_t> near_saturation;
 };
 
 }  // namespace plb

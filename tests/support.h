@@ -1,0 +1,63 @@
+// Helpers shared by the tests: devices, papers and seeded random batches built on the
+// library's internals (the reference and the OpenCL device side by side).
+#pragma once
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dab.h"
+#include "device.h"
+#include "grades.h"
+#include "paper.h"
+#include "paper_texture.h"
+#include "reference.h"
+
+namespace plbtest {
+
+// A small deterministic generator for test inputs (not the library's hash, so tests do not
+// depend on what they test).
+struct Rng {
+  uint64_t s;
+  explicit Rng(uint64_t seed) : s(seed * 0x9E3779B97F4A7C15ull + 1) {}
+  uint64_t next() {
+    s ^= s << 13;
+    s ^= s >> 7;
+    s ^= s << 17;
+    return s;
+  }
+  double uniform(double a = 0, double b = 1) { return a + (b - a) * double(next() >> 11) * 0x1.0p-53; }
+  int integer(int a, int b) { return a + int(next() % uint64_t(b - a + 1)); }
+};
+
+// Returns the shared OpenCL device (PoCL here), opened once per process.
+std::shared_ptr<plb::Device> opencl_device();
+// Returns a reference device.
+std::shared_ptr<plb::Device> reference_device();
+
+struct PaperSpec {
+  int width = 32, height = 32;
+  std::string texture = "semi-rough";
+  int seed = 1;
+  double dpi = 100, weight = 0.3, Fs = 500, Fv = 2000, M = 0.98;
+};
+std::unique_ptr<plb::Paper> make_paper(const std::shared_ptr<plb::Device>& dev, const PaperSpec& s);
+
+// A pencil with the given parameters committed.
+plb::PencilState pencil_state(const std::string& grade, const std::string& tip,
+                              double point_size = 1.0, double c = 1.0, double ci = 0.6);
+
+// Adds one dab to a batch.
+void add_dab(plb::DabBatch& b, const plb::PencilState& p, int key, float x, float y, float pr,
+             float slant = 0, float rot = 0);
+
+// A seeded random batch on a paper of the given size: mixed grades, tips (custom included),
+// pressures (0 and 1 included), slants up to the bound, positions partly off the paper, and
+// sometimes all dabs piled near one spot.
+plb::DabBatch random_batch(Rng& rng, int width, int height, int dabs);
+
+// Reads a field into a vector.
+std::vector<float> field(plb::Paper& p, PlbField f);
+
+}  // namespace plbtest
