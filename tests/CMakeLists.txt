@@ -16,3 +16,31 @@ endfunction()
 
 plb_test(test_device_vs_reference test_device_vs_reference.cpp)
 plb_test(test_hard_cases test_hard_cases.cpp)
+add_executable(test_errors test_errors.cpp)
+target_link_libraries(test_errors PRIVATE plumbago_test_support Catch2::Catch2WithMain)
+target_compile_options(test_errors PRIVATE ${PLB_WARNINGS})
+add_test(NAME test_errors COMMAND test_errors "~[noplatform]")
+set_tests_properties(test_errors PROPERTIES ENVIRONMENT
+  "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/test_errors;PLUMBAGO_DEVICE=")
+# The no-platform case runs on its own, with OpenCL's vendor folder pointed at an empty one.
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/no-opencl-vendors)
+add_test(NAME test_no_platform COMMAND test_errors "[noplatform]")
+set_tests_properties(test_no_platform PROPERTIES ENVIRONMENT
+  "OCL_ICD_VENDORS=${CMAKE_BINARY_DIR}/no-opencl-vendors;OPENCL_VENDOR_PATH=${CMAKE_BINARY_DIR}/no-opencl-vendors;PLUMBAGO_DEVICE=")
+
+# The C API tests use only the public header and the shared library.
+add_executable(test_capi test_capi.cpp)
+target_link_libraries(test_capi PRIVATE plumbago Catch2::Catch2WithMain)
+target_compile_options(test_capi PRIVATE ${PLB_WARNINGS})
+add_test(NAME test_capi COMMAND test_capi)
+set_tests_properties(test_capi PROPERTIES ENVIRONMENT
+  "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/test_capi;PLUMBAGO_DEVICE=")
+
+# The public header is C99: compile a C program with -pedantic -Werror and run it.
+add_executable(test_c99 c99_api.c)
+target_link_libraries(test_c99 PRIVATE plumbago)
+set_target_properties(test_c99 PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(test_c99 PRIVATE -std=c99 -pedantic -Wall -Wextra -Werror)
+add_test(NAME test_c99 COMMAND test_c99)
+set_tests_properties(test_c99 PROPERTIES ENVIRONMENT
+  "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/test_c99;PLUMBAGO_DEVICE=reference")

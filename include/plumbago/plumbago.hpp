@@ -1,0 +1,202 @@
+// Header-only C++ wrapper over the Plumbago C API. Copies retain, moves swap; failures throw
+// plumbago::ApiError carrying the C error code and message.
+#pragma once
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "plumbago/plumbago.h"
+
+namespace plumbago {
+
+// The C error codes as a scoped enum (same values).
+enum class ErrorCode : int {
+  None = PLB_ERROR_NONE,
+  Unknown = PLB_ERROR_UNKNOWN,
+  InvalidArgument = PLB_ERROR_INVALID_ARGUMENT,
+  InvalidHandle = PLB_ERROR_INVALID_HANDLE,
+  UnknownParameter = PLB_ERROR_UNKNOWN_PARAMETER,
+  WrongType = PLB_ERROR_WRONG_TYPE,
+  OutOfRange = PLB_ERROR_OUT_OF_RANGE,
+  InvalidOperation = PLB_ERROR_INVALID_OPERATION,
+  OutOfMemory = PLB_ERROR_OUT_OF_MEMORY,
+  NoDevice = PLB_ERROR_NO_DEVICE,
+  BuildFailed = PLB_ERROR_BUILD_FAILED,
+  IO = PLB_ERROR_IO,
+  DeviceFailure = PLB_ERROR_DEVICE_FAILURE,
+  Cancelled = PLB_ERROR_CANCELLED,
+};
+
+// Fields of the paper (same values as PlbField).
+enum class Field : int {
+  Intensity = PLB_FIELD_INTENSITY,
+  Height = PLB_FIELD_HEIGHT,
+  Graphite = PLB_FIELD_GRAPHITE,
+  Clay = PLB_FIELD_CLAY,
+  Wax = PLB_FIELD_WAX,
+  Saturation = PLB_FIELD_SATURATION,
+};
+
+// Thrown by the wrapper when a C call fails.
+class ApiError : public std::runtime_error {
+ public:
+  ApiError(ErrorCode code, const std::string& message) : std::runtime_error(message), code_(code) {}
+  ErrorCode code() const { return code_; }
+
+ private:
+  ErrorCode code_;
+};
+
+namespace detail {
+// Throws the device's pending error (or the device-less one when dev is NULL).
+inline void throw_pending(PlbDevice dev) {
+  const char* msg = nullptr;
+  PlbError e = plbGetDeviceError(dev, &msg);
+  if (e == PLB_ERROR_NONE && dev) e = plbGetDeviceError(nullptr, &msg);
+  throw ApiError(ErrorCode(e == PLB_ERROR_NONE ? PLB_ERROR_UNKNOWN : e), msg ? msg : "");
+}
+inline void check(PlbError e, PlbDevice dev) {
+  if (e != PLB_ERROR_NONE) throw_pending(dev);
+}
+
+// Reference-counted handle: copies retain, moves swap.
+template <class H, void (*Retain)(H), void (*Release)(H)>
+class Handle {
+ public:
+  Handle() = default;
+  explicit Handle(H h) : h_(h) {}
+  Handle(const Handle& o) : h_(o.h_) {
+    if (h_) Retain(h_);
+  }
+  Handle(Handle&& o) noexcept : h_(o.h_) { o.h_ = nullptr; }
+  Handle& operator=(Handle o) noexcept {
+    std::swap(h_, o.h_);
+    return *this;
+  }
+  ~Handle() {
+    if (h_) Release(h_);
+  }
+  H get() const { return h_; }
+  explicit operator bool() const { return h_ != nullptr; }
+
+ protected:
+  H h_ = nullptr;
+};
+}  // namespace detail
+
+class Device : public detail::Handle<PlbDevice, plbRetainDevice, plbReleaseDevice> {
+ public:
+  Device() = default;
+  // Opens a device from a config string ("" = $PLUMBAGO_DEVICE or auto).
+  explicit Device(const std::string& config) : Handle(plbNewDevice(config.c_str())) {
+    if (!h_) detail::throw_pending(nullptr);
+  }
+  // Returns a string property ("name", "kind", "version", "notice").
+  std::string string(const char* name) const {
+    const char* s = plbGetDeviceString(h_, name);
+    if (!s) detail::throw_pending(h_);
+    return s;
+  }
+  // Returns an integer property ("compute_units", "global_memory_mb", ...).
+  int64_t integer(const char* name) const {
+    int64_t v = plbGetDeviceInt(h_, name);
+    if (v < 0) detail::throw_pending(h_);
+    return v;
+  }
+};
+
+class Pencil : public detail::Handle<PlbPencil, plbRetainPencil, plbReleasePencil> {
+ public:
+  // Creates a pencil on the device (HB, typical point).
+  explicit Pencil(const Device& d) : Handle(plbNewPencil(d.get())), dev_(d) {
+    if (!h_) detail::throw_pending(d.get());
+  }
+  // Sets a parameter (takes effect at commit()); returns *this for chaining.
+  Pencil& set(const char* name, int v) { return done(plbSetPencilInt(h_, name, v)); }
+  Pencil& set(const char* name, float v) { return done(plbSetPencilFloat(h_, name, v)); }
+  Pencil& set(const char* name, double v) { return set(name, float(v)); }
+  Pencil& set(const char* name, const char* v) { return done(plbSetPencilString(h_, name, v)); }
+  Pencil& set(const char* name, const std::string& v) { return set(name, v.c_str()); }
+  Pencil& set(const char* name, const std::vector<float>& v) {
+    return done(plbSetPencilFloats(h_, name, v.data(), v.size()));
+  }
+  // Validates and applies the pending parameters.
+  Pencil& commit() { return done(plbCommitPencil(h_)); }
+
+ private:
+  Pencil& done(PlbError e) {
+    detail::check(e, dev_.get());
+    return *this;
+  }
+  Device dev_;
+};
+
+class Batch : public detail::Handle<PlbBatch, plbRetainBatch, plbReleaseBatch> {
+ public:
+  // Creates an empty batch.
+  explicit Batch(const Device& d) : Handle(plbNewBatch(d.get())), dev_(d) {
+    if (!h_) detail::throw_pending(d.get());
+  }
+  // Appends one dab (x, y in cells; pressure in [0,1]; slant, rotation in degrees).
+  Batch& add(const Pencil& p, float x, float y, float pressure, float slant = 0, float rotation = 0) {
+    detail::check(plbBatchAddDab(h_, p.get(), x, y, pressure, slant, rotation), dev_.get());
+    return *this;
+  }
+  // Appends records of `stride` floats: x, y, pressure, slant, rotation, ...
+  Batch& add(const Pencil& p, const float* records, size_t count, size_t stride = 5) {
+    detail::check(plbBatchAddDabs(h_, p.get(), records, count, stride), dev_.get());
+    return *this;
+  }
+  size_t size() const { return plbGetBatchSize(h_); }
+  void clear() { detail::check(plbClearBatch(h_), dev_.get()); }
+
+ private:
+  Device dev_;
+};
+
+class Paper : public detail::Handle<PlbPaper, plbRetainPaper, plbReleasePaper> {
+ public:
+  // Creates a paper of width x height cells (set parameters, then commit()).
+  Paper(const Device& d, int width, int height)
+      : Handle(plbNewPaper(d.get(), width, height)), dev_(d), w_(width), h_cells_(height) {
+    if (!h_) detail::throw_pending(d.get());
+  }
+  Paper& set(const char* name, int v) { return done(plbSetPaperInt(h_, name, v)); }
+  Paper& set(const char* name, float v) { return done(plbSetPaperFloat(h_, name, v)); }
+  Paper& set(const char* name, double v) { return set(name, float(v)); }
+  Paper& set(const char* name, const char* v) { return done(plbSetPaperString(h_, name, v)); }
+  Paper& set(const char* name, const std::string& v) { return set(name, v.c_str()); }
+  // Validates and applies the pending parameters (the first commit makes the heights).
+  Paper& commit() { return done(plbCommitPaper(h_)); }
+  Paper& clear() { return done(plbClearPaper(h_)); }
+  // Applies a batch of dabs in order.
+  Paper& apply(const Batch& b) { return done(plbApplyBatch(h_, b.get())); }
+  // Returns a field, width*height floats, row-major.
+  std::vector<float> read(Field f) const {
+    std::vector<float> v(size_t(w_) * size_t(h_cells_));
+    detail::check(plbReadPaperField(h_, PlbField(f), v.data(), v.size()), dev_.get());
+    return v;
+  }
+  // Returns the intensity quantised to 8 bits.
+  std::vector<uint8_t> read8() const {
+    std::vector<uint8_t> v(size_t(w_) * size_t(h_cells_));
+    detail::check(plbReadPaperIntensity8(h_, v.data(), v.size()), dev_.get());
+    return v;
+  }
+  // Writes the intensity to .png, .tif/.tiff or .exr.
+  void save(const std::string& path) const { detail::check(plbSavePaperImage(h_, path.c_str()), dev_.get()); }
+  int width() const { return w_; }
+  int height() const { return h_cells_; }
+
+ private:
+  Paper& done(PlbError e) {
+    detail::check(e, dev_.get());
+    return *this;
+  }
+  Device dev_;
+  int w_, h_cells_;
+};
+
+}  // namespace plumbago

@@ -1,0 +1,273 @@
+// C API misuse and error discipline, through the shared library's public header only.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "plumbago/plumbago.h"
+#include "plumbago/plumbago.hpp"
+
+namespace {
+// Returns and clears the pending error, checking it is `want`.
+PlbError take(PlbDevice dev) { return plbGetDeviceError(dev, nullptr); }
+
+struct Fixture {
+  PlbDevice dev = plbNewDevice(std::getenv("PLB_TEST_DEVICE") ? std::getenv("PLB_TEST_DEVICE") : "opencl");
+  ~Fixture() { plbReleaseDevice(dev); }
+};
+
+PlbPaper committed_paper(PlbDevice dev, int w = 16, int h = 16) {
+  PlbPaper p = plbNewPaper(dev, w, h);
+  REQUIRE(p);
+  REQUIRE(plbCommitPaper(p) == PLB_ERROR_NONE);
+  return p;
+}
+}  // namespace
+
+TEST_CASE("version query", "[capi]") {
+  CHECK(plbGetVersion() == PLB_VERSION);
+  CHECK(std::string(plbGetVersionString()) == PLB_VERSION_STRING);
+}
+
+TEST_CASE("NULL handles give PLB_ERROR_INVALID_HANDLE", "[capi]") {
+  take(nullptr);
+  CHECK(plbNewPencil(nullptr) == nullptr);
+  CHECK(take(nullptr) == PLB_ERROR_INVALID_HANDLE);
+  CHECK(plbNewPaper(nullptr, 4, 4) == nullptr);
+  CHECK(take(nullptr) == PLB_ERROR_INVALID_HANDLE);
+  CHECK(plbSetPencilFloat(nullptr, "c", 1.f) == PLB_ERROR_INVALID_HANDLE);
+  CHECK(plbCommitPaper(nullptr) == PLB_ERROR_INVALID_HANDLE);
+  CHECK(plbApplyBatch(nullptr, nullptr) == PLB_ERROR_INVALID_HANDLE);
+  CHECK(plbGetBatchSize(nullptr) == 0);
+  CHECK(std::isnan(plbGetPaperFloat(nullptr, "dpi")));
+  plbReleasePaper(nullptr);  // no crash
+  plbRetainDevice(nullptr);
+  const char* msg = nullptr;
+  CHECK(plbGetDeviceError(nullptr, &msg) == PLB_ERROR_INVALID_HANDLE);
+  CHECK(std::string(msg).find("NULL") != std::string::npos);
+  CHECK(take(nullptr) == PLB_ERROR_NONE);  // queried errors are cleared
+}
+
+TEST_CASE("wrong-type and released handles are caught", "[capi]") {
+  Fixture f;
+  REQUIRE(f.dev);
+  PlbPaper paper = committed_paper(f.dev);
+  PlbPencil pencil = plbNewPencil(f.dev);
+  // a paper passed as a pencil
+  CHECK(plbSetPencilFloat(reinterpret_cast<PlbPencil>(paper), "c", 0.5f) == PLB_ERROR_INVALID_HANDLE);
+  CHECK(take(nullptr) == PLB_ERROR_INVALID_HANDLE);
+  // a pointer that was never a handle
+  int junk = 0;
+  CHECK(plbCommitPaper(reinterpret_cast<PlbPaper>(&junk)) == PLB_ERROR_INVALID_HANDLE);
+  take(nullptr);
+  plbReleasePencil(pencil);
+  CHECK(plbCommitPencil(pencil) == PLB_ERROR_INVALID_HANDLE);
+  CHECK(take(nullptr) == PLB_ERROR_INVALID_HANDLE);
+  plbReleasePencil(pencil);  // a second release is an error, not a double free
+  CHECK(take(nullptr) == PLB_ERROR_INVALID_HANDLE);
+  plbReleasePaper(paper);
+}
+
+TEST_CASE("release order never matters", "[capi]") {
+  PlbDevice dev = plbNewDevice("reference");
+  PlbPaper paper = committed_paper(dev, 8, 8);
+  PlbPencil pencil = plbNewPencil(dev);
+  PlbBatch batch = plbNewBatch(dev);
+  plbReleaseDevice(dev);  // objects keep their device alive
+  CHECK(plbBatchAddDab(batch, pencil, 4, 4, 1.f, 0, 0) == PLB_ERROR_NONE);
+  CHECK(plbApplyBatch(paper, batch) == PLB_ERROR_NONE);
+  std::vector<float> I(64);
+  CHECK(plbReadPaperField(paper, PLB_FIELD_INTENSITY, I.data(), I.size()) == PLB_ERROR_NONE);
+  CHECK(I[4 * 8 + 4] < 1.f);
+  plbReleasePaper(paper);
+  plbReleasePencil(pencil);
+  plbReleaseBatch(batch);
+}
+
+TEST_CASE("parameters: unknown names, wrong types, out-of-range values", "[capi]") {
+  Fixture f;
+  PlbPencil p = plbNewPencil(f.dev);
+  PlbPaper paper = plbNewPaper(f.dev, 8, 8);
+  CHECK(plbSetPencilFloat(p, "no_such_thing", 1.f) == PLB_ERROR_UNKNOWN_PARAMETER);
+  CHECK(take(f.dev) == PLB_ERROR_UNKNOWN_PARAMETER);
+  CHECK(plbSetPencilFloat(p, "grade", 1.f) == PLB_ERROR_WRONG_TYPE);
+  CHECK(plbSetPencilString(p, "point_size", "big") == PLB_ERROR_WRONG_TYPE);
+  CHECK(plbSetPencilFloat(p, "point_size", -1.f) == PLB_ERROR_OUT_OF_RANGE);
+  CHECK(plbSetPencilFloat(p, "c", NAN) == PLB_ERROR_OUT_OF_RANGE);
+  CHECK(plbSetPencilFloat(p, "c", INFINITY) == PLB_ERROR_OUT_OF_RANGE);
+  CHECK(plbSetPencilString(p, "grade", "10B") == PLB_ERROR_OUT_OF_RANGE);
+  CHECK(plbSetPencilString(p, "tip", "round") == PLB_ERROR_OUT_OF_RANGE);
+  CHECK(plbSetPencilString(p, "grade", nullptr) == PLB_ERROR_INVALID_ARGUMENT);
+  CHECK(plbSetPencilFloat(p, nullptr, 1.f) == PLB_ERROR_INVALID_ARGUMENT);
+  CHECK(plbSetPaperFloat(paper, "Fv", 500.f) == PLB_ERROR_OUT_OF_RANGE);  // [1000, 3000]
+  CHECK(plbSetPaperFloat(paper, "weight", 1.5f) == PLB_ERROR_OUT_OF_RANGE);
+  CHECK(plbSetPaperString(paper, "texture", "glossy") == PLB_ERROR_OUT_OF_RANGE);
+  CHECK(plbSetPaperFloat(paper, "seed", 1.5f) == PLB_ERROR_WRONG_TYPE);
+  // the first error is the one kept until queried
+  take(f.dev);
+  plbSetPencilFloat(p, "nope", 1.f);
+  plbSetPencilFloat(p, "c", -3.f);
+  CHECK(take(f.dev) == PLB_ERROR_UNKNOWN_PARAMETER);
+  CHECK(take(f.dev) == PLB_ERROR_NONE);
+  // a rejected setter leaves the committed value alone; a valid one applies at commit
+  CHECK(plbSetPencilFloat(p, "point_size", 2.f) == PLB_ERROR_NONE);
+  CHECK(plbGetPencilFloat(p, "point_size") == 1.f);
+  CHECK(plbCommitPencil(p) == PLB_ERROR_NONE);
+  CHECK(plbGetPencilFloat(p, "point_size") == 2.f);
+  // commit-time checks: per-vertex coefficients must match the vertex count
+  const float civ[3] = {0.1f, 0.2f, 0.3f};
+  CHECK(plbSetPencilFloats(p, "ci_vertices", civ, 3) == PLB_ERROR_NONE);
+  CHECK(plbCommitPencil(p) == PLB_ERROR_INVALID_OPERATION);
+  const float tri[6] = {-0.3f, -0.3f, 0.3f, -0.3f, 0.f, 0.3f};
+  CHECK(plbSetPencilFloats(p, "tip_polygon", tri, 6) == PLB_ERROR_NONE);
+  CHECK(plbCommitPencil(p) == PLB_ERROR_NONE);
+  const float outside[2] = {2.f, 2.f};
+  CHECK(plbSetPencilFloats(p, "c_location", outside, 2) == PLB_ERROR_NONE);
+  CHECK(plbCommitPencil(p) == PLB_ERROR_OUT_OF_RANGE);
+  take(f.dev);
+  plbReleasePencil(p);
+  plbReleasePaper(paper);
+}
+
+TEST_CASE("papers: bad sizes, too large for the device, not committed", "[capi]") {
+  Fixture f;
+  CHECK(plbNewPaper(f.dev, 0, 10) == nullptr);
+  CHECK(take(f.dev) == PLB_ERROR_OUT_OF_RANGE);
+  CHECK(plbNewPaper(f.dev, 10, -1) == nullptr);
+  CHECK(take(f.dev) == PLB_ERROR_OUT_OF_RANGE);
+  for (const char* config : {"opencl", "reference"}) {
+    PlbDevice dev = plbNewDevice(config);
+    PlbPaper huge = plbNewPaper(dev, 1 << 20, 1 << 20);  // 2^40 cells
+    REQUIRE(huge);
+    const char* msg = nullptr;
+    CHECK(plbCommitPaper(huge) == PLB_ERROR_OUT_OF_MEMORY);
+    CHECK(plbGetDeviceError(dev, &msg) == PLB_ERROR_OUT_OF_MEMORY);
+    CHECK(std::string(msg).find("MiB") != std::string::npos);
+    plbReleasePaper(huge);
+    plbReleaseDevice(dev);
+  }
+  PlbPaper p = plbNewPaper(f.dev, 8, 8);
+  PlbBatch b = plbNewBatch(f.dev);
+  std::vector<float> out(64);
+  CHECK(plbApplyBatch(p, b) == PLB_ERROR_INVALID_OPERATION);
+  CHECK(plbReadPaperField(p, PLB_FIELD_GRAPHITE, out.data(), 64) == PLB_ERROR_INVALID_OPERATION);
+  CHECK(plbCommitPaper(p) == PLB_ERROR_NONE);
+  CHECK(plbReadPaperField(p, PLB_FIELD_GRAPHITE, out.data(), 63) == PLB_ERROR_INVALID_ARGUMENT);
+  CHECK(plbReadPaperField(p, PLB_FIELD_GRAPHITE, nullptr, 64) == PLB_ERROR_INVALID_ARGUMENT);
+  CHECK(plbReadPaperField(p, PlbField(42), out.data(), 64) == PLB_ERROR_OUT_OF_RANGE);
+  CHECK(plbSetPaperString(p, "texture", "image") == PLB_ERROR_NONE);
+  CHECK(plbCommitPaper(p) == PLB_ERROR_INVALID_OPERATION);  // image without height_image
+  CHECK(plbSetPaperString(p, "height_image", "/no/such/file.png") == PLB_ERROR_NONE);
+  CHECK(plbCommitPaper(p) == PLB_ERROR_IO);
+  take(f.dev);
+  plbReleaseBatch(b);
+  plbReleasePaper(p);
+}
+
+TEST_CASE("bad dabs are rejected whole and leave the paper unchanged", "[capi]") {
+  Fixture f;
+  PlbPaper paper = committed_paper(f.dev);
+  PlbPencil pen = plbNewPencil(f.dev);
+  PlbBatch b = plbNewBatch(f.dev);
+  const float recs[10] = {8, 8, 0.5f, 0, 0, 8, NAN, 0.5f, 0, 0};
+  CHECK(plbBatchAddDabs(b, pen, recs, 2, 5) == PLB_ERROR_OUT_OF_RANGE);
+  CHECK(plbGetBatchSize(b) == 0);
+  CHECK(plbBatchAddDab(b, pen, 8, 8, INFINITY, 0, 0) == PLB_ERROR_OUT_OF_RANGE);
+  CHECK(plbBatchAddDabs(b, pen, recs, 1, 4) == PLB_ERROR_INVALID_ARGUMENT);  // stride < 5
+  CHECK(plbBatchAddDabs(b, pen, nullptr, 3, 5) == PLB_ERROR_INVALID_ARGUMENT);
+  CHECK(plbApplyBatch(paper, b) == PLB_ERROR_NONE);
+  std::vector<float> G(256);
+  plbReadPaperField(paper, PLB_FIELD_GRAPHITE, G.data(), G.size());
+  for (float g : G) CHECK(g == 0.f);
+  take(f.dev);
+  // objects of different devices do not mix
+  PlbDevice other = plbNewDevice("reference");
+  PlbBatch ob = plbNewBatch(other);
+  CHECK(plbBatchAddDab(ob, pen, 1, 1, 0.5f, 0, 0) == PLB_ERROR_INVALID_OPERATION);
+  plbReleaseBatch(ob);
+  plbReleaseDevice(other);
+  plbReleaseBatch(b);
+  plbReleasePencil(pen);
+  plbReleasePaper(paper);
+}
+
+TEST_CASE("device configs", "[capi]") {
+  take(nullptr);
+  CHECK(plbNewDevice("opencl:platform=99,device=0") == nullptr);
+  CHECK(take(nullptr) == PLB_ERROR_NO_DEVICE);
+  CHECK(plbNewDevice("opencl:gpu") == nullptr);
+  CHECK(take(nullptr) == PLB_ERROR_INVALID_ARGUMENT);
+  CHECK(plbNewDevice("no device is called this") == nullptr);
+  CHECK(take(nullptr) == PLB_ERROR_NO_DEVICE);
+  PlbDevice r = plbNewDevice("reference");
+  CHECK(std::string(plbGetDeviceString(r, "kind")) == "reference");
+  CHECK(plbGetDeviceString(r, "colour") == nullptr);
+  CHECK(take(r) == PLB_ERROR_UNKNOWN_PARAMETER);
+  plbReleaseDevice(r);
+  PlbDevice c = plbNewDevice("opencl:platform=0,device=0");
+  REQUIRE(c);
+  CHECK(std::string(plbGetDeviceString(c, "kind")) == "opencl");
+  CHECK(plbGetDeviceInt(c, "compute_units") >= 1);
+  plbReleaseDevice(c);
+  CHECK(plbGetDeviceCount() >= 2);  // the reference and PoCL's CPU device
+  CHECK(std::string(plbGetDeviceConfig(0)) == "reference");
+  CHECK(plbGetDeviceConfig(-1) == nullptr);
+  take(nullptr);
+}
+
+TEST_CASE("the error callback sees every error", "[capi]") {
+  Fixture f;
+  struct Seen {
+    int calls = 0;
+    PlbError last = PLB_ERROR_NONE;
+  } seen;
+  plbSetDeviceErrorFunction(
+      f.dev,
+      [](void* user, PlbError code, const char* message) {
+        auto* s = static_cast<Seen*>(user);
+        s->calls++;
+        s->last = code;
+        CHECK(message != nullptr);
+      },
+      &seen);
+  PlbPencil p = plbNewPencil(f.dev);
+  plbSetPencilFloat(p, "c", 7.f);
+  plbSetPencilFloat(p, "zzz", 1.f);
+  CHECK(seen.calls == 2);
+  CHECK(seen.last == PLB_ERROR_UNKNOWN_PARAMETER);
+  plbSetDeviceErrorFunction(f.dev, nullptr, nullptr);
+  take(f.dev);
+  plbReleasePencil(p);
+}
+
+TEST_CASE("saving: formats, unknown extensions, unwritable paths", "[capi]") {
+  Fixture f;
+  PlbPaper p = committed_paper(f.dev);
+  CHECK(plbSavePaperImage(p, "sheet.bmpx") == PLB_ERROR_INVALID_ARGUMENT);
+  CHECK(plbSavePaperImage(p, "no_extension") == PLB_ERROR_INVALID_ARGUMENT);
+  CHECK(plbSavePaperImage(p, "/no/such/dir/out.png") == PLB_ERROR_IO);
+  CHECK(plbSavePaperImage(p, nullptr) == PLB_ERROR_INVALID_ARGUMENT);
+  take(f.dev);
+  plbReleasePaper(p);
+}
+
+TEST_CASE("the C++ wrapper throws the C error code", "[capi]") {
+  plumbago::Device dev("reference");
+  plumbago::Pencil pen(dev);
+  try {
+    pen.set("grade", "12B");
+    FAIL("no throw");
+  } catch (const plumbago::ApiError& e) {
+    CHECK(e.code() == plumbago::ErrorCode::OutOfRange);
+  }
+  plumbago::Paper paper(dev, 16, 16);
+  paper.set("texture", "smooth").commit();
+  plumbago::Batch b(dev);
+  b.add(pen.set("grade", "4B").commit(), 8, 8, 0.9f);
+  plumbago::Paper copy = paper;  // copies retain the same paper
+  copy.apply(b);
+  auto I = paper.read(plumbago::Field::Intensity);
+  CHECK(I[8 * 16 + 8] < 0.99f);
+}

@@ -1,0 +1,45 @@
+// Failure paths that need the internals: a kernel that does not build, and no OpenCL platform.
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+
+#include "errors.h"
+#include "opencl_device.h"
+#include "support.h"
+
+TEST_CASE("a failed program build returns its build log", "[errors]") {
+  auto dev = plbtest::opencl_device();
+  try {
+    dev->cl()->program("#define PLB_DAMAGE 0", "__kernel void broken(__global float* p) { p[0] = undeclared_name; }\n");
+    FAIL("the broken program built");
+  } catch (const plb::Error& e) {
+    CHECK(e.code() == PLB_ERROR_BUILD_FAILED);
+    CHECK(std::string(e.what()).find("Build log") != std::string::npos);
+    CHECK(std::string(e.what()).find("undeclared_name") != std::string::npos);
+  }
+}
+
+TEST_CASE("programs are built once per device and option set", "[errors]") {
+  auto dev = plbtest::opencl_device();
+  int before = dev->cl()->builds();
+  dev->cl()->program("#define PLB_DAMAGE 1");
+  int once = dev->cl()->builds();
+  dev->cl()->program("#define PLB_DAMAGE 1");
+  CHECK(dev->cl()->builds() == once);
+  CHECK(once - before <= 1);
+}
+
+// Run by ctest with OCL_ICD_VENDORS pointing at an empty folder: no platform at all.
+TEST_CASE("no OpenCL platform: opencl is an error, auto falls back", "[noplatform]") {
+  CHECK(plb::cl_enumerate().empty());
+  try {
+    plb::Device::open("opencl");
+    FAIL("opened opencl without a platform");
+  } catch (const plb::Error& e) {
+    CHECK(e.code() == PLB_ERROR_NO_DEVICE);
+    CHECK(std::string(e.what()).find("no OpenCL platform") != std::string::npos);
+  }
+  auto d = plb::Device::open("auto");
+  CHECK(d->is_reference());
+  CHECK(d->notice.find("host reference") != std::string::npos);
+}
