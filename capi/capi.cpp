@@ -75,6 +75,11 @@ extern "C" {
 PLB_API int plbGetVersion(void) { return PLB_VERSION; }
 PLB_API const char* plbGetVersionString(void) { return PLB_VERSION_STRING; }
 
+PLB_API const char* plbGetParameterMarkdown(void) {
+  static const std::string text = params_markdown();
+  return text.c_str();
+}
+
 // ---- devices -----------------------------------------------------------------------------
 
 PLB_API int plbGetDeviceCount(void) {
@@ -161,6 +166,7 @@ PLB_API int64_t plbGetDeviceInt(PlbDevice d, const char* name) {
   if (n == "global_memory_mb") return int64_t(x.global_mem >> 20);
   if (n == "max_allocation_mb") return int64_t(x.max_alloc >> 20);
   if (n == "program_builds") return x.cl() ? x.cl()->builds() : 0;
+  if (n == "last_build_us") return x.cl() ? int64_t(x.cl()->last_build_seconds() * 1e6) : 0;
   fail(PLB_ERROR_UNKNOWN_PARAMETER, "devices have no integer property '" + n + "'");
   PLB_CATCH(dev.get(), AS_MINUS1)
 }
@@ -268,6 +274,9 @@ PLB_API float plbGetPaperFloat(PlbPaper h, const char* name) {
   if (n == "width") return float(o->paper->width());
   if (n == "height") return float(o->paper->height());
   if (n == "memory_mb") return float(double(o->paper->bytes()) / (1024.0 * 1024.0));
+  if (n == "last_apply_dabs") return float(o->paper->last_apply().dabs);
+  if (n == "last_apply_grains") return float(o->paper->last_apply().grains);
+  if (n == "last_apply_seconds") return float(o->paper->last_apply().seconds);
   return float(o->paper->committed().get_number(n));
   PLB_CATCH(owner_of(o.get()), AS_NAN)
 }

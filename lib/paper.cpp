@@ -1,6 +1,7 @@
 #include "paper.h"
 
 #include <algorithm>
+#include <chrono>
 
 #include "errors.h"
 #include "paper_texture.h"
@@ -74,7 +75,17 @@ void Paper::apply(const DabBatch& batch) {
   for (size_t first = 0; first < batch.dabs.size(); first += kChunk)
     chunks.push_back(prepare_batch(batch, g, k.weight, first,
                                    std::min(batch.dabs.size(), first + kChunk)));
+  ApplyStats st;
+  for (const auto& c : chunks)
+    for (size_t d = 0; d < c.count; ++d) {
+      if (!c.area(d)) continue;
+      st.dabs += 1;
+      st.grains += double(c.box(d, 2) - c.box(d, 0) - 1) * double(c.box(d, 3) - c.box(d, 1) - 1);
+    }
+  auto t0 = std::chrono::steady_clock::now();
   for (const auto& c : chunks) state_->apply(c, k);
+  st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  last_ = st;
 }
 
 void Paper::read(PlbField field, float* out) {

@@ -47,6 +47,12 @@ class Paper {
   int height() const { return height_; }
   const Device& device() const { return *device_; }
   size_t bytes() const { return state_ ? state_->bytes() : 0; }
+  // Figures of the last apply(): dabs that touched the paper, grains examined (the grains of
+  // their grown boxes) and wall time in seconds.
+  struct ApplyStats {
+    double dabs = 0, grains = 0, seconds = 0;
+  };
+  const ApplyStats& last_apply() const { return last_; }
 
  private:
   PaperConstants constants() const;
@@ -55,6 +61,7 @@ class Paper {
   ParamSet committed_{"paper"};
   std::unique_ptr<PaperState> state_;
   std::vector<float> heights_;  // the undamaged heights, for clear()
+  ApplyStats last_;
 };
 
 }  // namespace plb

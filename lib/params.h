@@ -1,5 +1,5 @@
 // Parameters by name: one table (name, type, range, default, meaning) drives the setters'
-// validation, the getters and docs/parameters.md (`plumbago params --markdown`).
+// validation, the getters and docs/parameters.md (`plumbago params`).
 #pragma once
 #include <map>
 #include <string>

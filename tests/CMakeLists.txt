@@ -44,3 +44,29 @@ target_compile_options(test_c99 PRIVATE -std=c99 -pedantic -Wall -Wextra -Werror
 add_test(NAME test_c99 COMMAND test_c99)
 set_tests_properties(test_c99 PROPERTIES ENVIRONMENT
   "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/test_c99;PLUMBAGO_DEVICE=reference")
+
+# The parameter docs are generated from the table that validates the setters: they must match.
+add_executable(test_docs test_docs.cpp)
+target_link_libraries(test_docs PRIVATE plumbago Catch2::Catch2WithMain)
+target_compile_definitions(test_docs PRIVATE PLB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME test_docs COMMAND test_docs)
+
+# The command line: the swatch sheet is written, devices are listed, bad arguments exit 2.
+if(PLUMBAGO_BUILD_EXAMPLES)
+  set(PLB_CLI_ENV "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/cli;PLUMBAGO_DEVICE=")
+  add_test(NAME cli_swatch COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:plumbago_cli>
+           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cmake)
+  set_tests_properties(cli_swatch PROPERTIES ENVIRONMENT "${PLB_CLI_ENV}")
+  add_test(NAME example_c COMMAND plumbago_hello_c ${CMAKE_CURRENT_BINARY_DIR}/hello.png)
+  set_tests_properties(example_c PROPERTIES ENVIRONMENT "${PLB_CLI_ENV};PLUMBAGO_DEVICE=reference"
+                       PASS_REGULAR_EXPRESSION "wrote .*hello.png")
+endif()
+
+# The Python ctypes module and its pytest test (needs python3 with numpy and pytest).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  add_test(NAME python_ctypes COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+           ${PROJECT_SOURCE_DIR}/examples/python)
+  set_tests_properties(python_ctypes PROPERTIES ENVIRONMENT
+    "PLUMBAGO_LIBRARY=$<TARGET_FILE:plumbago>;POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/python;PLUMBAGO_DEVICE=")
+endif()

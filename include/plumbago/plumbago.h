@@ -67,6 +67,10 @@ PLB_API int plbGetVersion(void);
 /* Returns the library's version as "major.minor.patch". */
 PLB_API const char* plbGetVersionString(void);
 
+/* Returns the table of every object's parameters (name, type, range, default, meaning) as
+   Markdown, the text of docs/parameters.md. */
+PLB_API const char* plbGetParameterMarkdown(void);
+
 /* ---- devices ------------------------------------------------------------------------------ */
 
 /* Returns how many devices plbNewDevice can open ("reference" included). */
@@ -99,7 +103,8 @@ PLB_API void plbSetDeviceErrorFunction(PlbDevice device, PlbErrorFunction func, 
    "notice" (why auto chose what it chose; may be ""). NULL on error. */
 PLB_API const char* plbGetDeviceString(PlbDevice device, const char* name);
 /* Returns an integer device property: "compute_units", "global_memory_mb",
-   "max_allocation_mb", "program_builds" (OpenCL programs built so far). -1 on error. */
+   "max_allocation_mb", "program_builds" (OpenCL programs built so far), "last_build_us"
+   (wall time of the latest program build, microseconds). -1 on error. */
 PLB_API int64_t plbGetDeviceInt(PlbDevice device, const char* name);
 
 /* ---- pencils (3.2) ------------------------------------------------------------------------ */
@@ -138,7 +143,8 @@ PLB_API PlbError plbSetPaperInt(PlbPaper paper, const char* name, int value);
 PLB_API PlbError plbSetPaperFloat(PlbPaper paper, const char* name, float value);
 /* Sets a string parameter of the paper, e.g. "texture" = "rough", "height_image" = path. */
 PLB_API PlbError plbSetPaperString(PlbPaper paper, const char* name, const char* value);
-/* Returns a float (or integer, as float) parameter's committed value; NaN on error. */
+/* Returns a committed parameter, or a property: "width", "height", "memory_mb" (state held),
+   "last_apply_dabs", "last_apply_grains" (grains examined), "last_apply_seconds". NaN on error. */
 PLB_API float plbGetPaperFloat(PlbPaper paper, const char* name);
 /*
  * Validates the pending parameters and applies them. The first commit, and any commit that

@@ -1,0 +1,196 @@
+// plumbago: the command-line program. Subcommands: swatch, devices, params, bench.
+// Wrong arguments print the usage and exit with code 2.
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include "plumbago/plumbago.hpp"
+#include "swatch.h"
+
+namespace {
+
+struct Common {
+  std::string device;
+  unsigned seed = 1;
+  std::string output;
+};
+
+void add_common(CLI::App* app, Common& c, const std::string& default_output) {
+  c.output = default_output;
+  app->add_option("--device", c.device,
+                  "auto, reference, opencl, opencl:platform=N,device=M or part of a device name "
+                  "(default: $PLUMBAGO_DEVICE, else auto)");
+  app->add_option("--seed", c.seed, "seed of the paper and of every random choice")->capture_default_str();
+  app->add_option("-o,--output", c.output, "output file")->capture_default_str();
+}
+
+// Writes text to the output file, or stdout when it is empty or "-".
+void emit(const std::string& path, const std::string& text) {
+  if (path.empty() || path == "-") {
+    std::cout << text;
+    return;
+  }
+  std::ofstream f(path);
+  if (!f || !(f << text)) throw std::runtime_error("cannot write '" + path + "'");
+}
+
+plumbago::Device open_device(const std::string& config) {
+  plumbago::Device dev(config);
+  std::string notice = dev.string("notice");
+  if (!notice.empty()) std::fprintf(stderr, "plumbago: %s\n", notice.c_str());
+  return dev;
+}
+
+std::string devices_text() {
+  std::string out;
+  int n = plbGetDeviceCount();
+  for (int i = 0; i < n; ++i) {
+    out += plbGetDeviceConfig(i);
+    out += "\t";
+    out += plbGetDeviceDescription(i);
+    out += "\n";
+  }
+  if (n <= 1) out += "(no OpenCL device found: install an OpenCL driver such as pocl-opencl-icd)\n";
+  return out;
+}
+
+// A hatching sheet: `strokes` parallel strokes across a size x size paper, one dab per cell.
+void hatching(plumbago::Batch& b, const plumbago::Pencil& pen, int size, int strokes) {
+  std::vector<float> rec;
+  const float spacing = float(size - 16) / float(strokes);
+  for (int s = 0; s < strokes; ++s) {
+    float y = 8.f + spacing * (float(s) + 0.5f);
+    for (float x = 8.f; x < float(size - 8); x += 1.f) rec.insert(rec.end(), {x, y, 0.6f, 30.f, 0.f});
+  }
+  b.add(pen, rec.data(), rec.size() / 5);
+}
+
+int bench(const Common& c, int size, int strokes) {
+  struct Row {
+    std::string device;
+    double seconds, dabs, grains;
+    std::vector<float> I;
+  };
+  std::vector<Row> rows;
+  std::string devices[2] = {"reference", c.device.empty() ? "opencl" : c.device};
+  double build_first_ms = -1;
+  for (const auto& config : devices) {
+    plumbago::Device dev = open_device(config);
+    plumbago::Pencil pen(dev);
+    pen.set("grade", "2B").set("tip", "typical").commit();
+    plumbago::Batch b(dev);
+    hatching(b, pen, size, strokes);
+    // warm-up on a small paper builds the program, so the timed run measures drawing only
+    {
+      plumbago::Paper warm(dev, 64, 64);
+      warm.set("seed", int(c.seed)).commit();
+      plumbago::Batch wb(dev);
+      wb.add(pen, 32, 32, 0.5f);
+      auto t0 = std::chrono::steady_clock::now();
+      warm.apply(wb);
+      double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      if (dev.string("kind") == "opencl") build_first_ms = ms;
+    }
+    plumbago::Paper paper(dev, size, size);
+    paper.set("seed", int(c.seed)).set("texture", "semi-rough").commit();
+    paper.apply(b);
+    Row r;
+    r.device = dev.string("name");
+    r.seconds = plbGetPaperFloat(paper.get(), "last_apply_seconds");
+    r.dabs = plbGetPaperFloat(paper.get(), "last_apply_dabs");
+    r.grains = plbGetPaperFloat(paper.get(), "last_apply_grains");
+    r.I = paper.read(plumbago::Field::Intensity);
+    rows.push_back(std::move(r));
+  }
+  std::printf("hatching: %d strokes on %dx%d semi-rough paper, 2B typical point, pressure 0.6\n",
+              strokes, size, size);
+  std::printf("%-44s %10s %12s %12s %10s %12s\n", "device", "time s", "us/dab", "ns/grain",
+              "dabs/s", "grains/s");
+  for (const auto& r : rows)
+    std::printf("%-44s %10.3f %12.3f %12.3f %10.0f %12.4g\n", r.device.substr(0, 44).c_str(), r.seconds,
+                1e6 * r.seconds / r.dabs, 1e9 * r.seconds / r.grains, r.dabs / r.seconds, r.grains / r.seconds);
+  double mean = 0, mx = 0;
+  for (size_t i = 0; i < rows[0].I.size(); ++i) {
+    double d = std::fabs(double(rows[0].I[i]) - double(rows[1].I[i]));
+    mean += d;
+    mx = std::max(mx, d);
+  }
+  mean /= double(rows[0].I.size());
+  std::printf("speed-up of the device over the reference: %.2fx\n", rows[0].seconds / rows[1].seconds);
+  std::printf("intensity difference device vs reference: mean %.3g, max %.3g\n", mean, mx);
+  if (build_first_ms >= 0)
+    std::printf("first OpenCL dab of this process (program build, from PoCL's disk cache if warm): %.1f ms\n",
+                build_first_ms);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"plumbago: graphite pencil drawing on OpenCL devices (Sousa 1999)"};
+  app.require_subcommand(1);
+  Common c;
+
+  auto* swatch = app.add_subcommand("swatch", "render the swatch sheet of the thesis's experiments");
+  add_common(swatch, c, "swatch.png");
+  plbcli::SwatchOptions so;
+  swatch->add_option("--dpi", so.dpi, "paper resolution (cells per inch)")->capture_default_str()->check(CLI::Range(10.f, 4800.f));
+  swatch->add_option("--size", so.size, "side of one swatch in cells")->capture_default_str()->check(CLI::Range(8, 400));
+  swatch->add_flag("-q,--quiet", so.quiet, "no progress messages");
+
+  auto* devices = app.add_subcommand("devices", "list the devices --device can choose");
+  Common cd;
+  add_common(devices, cd, "-");
+
+  auto* params = app.add_subcommand("params", "print every parameter with its range and default");
+  Common cp;
+  add_common(params, cp, "-");
+
+  auto* bench_cmd = app.add_subcommand("bench", "time the same dab batch on the reference and a device");
+  Common cb;
+  add_common(bench_cmd, cb, "-");
+  int bench_size = 512, bench_strokes = 200;
+  bench_cmd->add_option("--size", bench_size, "paper side in cells")->capture_default_str()->check(CLI::Range(64, 8192));
+  bench_cmd->add_option("--strokes", bench_strokes, "hatching strokes")->capture_default_str()->check(CLI::Range(1, 100000));
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "plumbago: " << e.what() << "\n\n" << app.help();
+    return 2;
+  }
+
+  try {
+    if (*swatch) {
+      plumbago::Device dev = open_device(c.device);
+      so.output = c.output;
+      so.seed = c.seed;
+      auto t0 = std::chrono::steady_clock::now();
+      long dabs = plbcli::render_swatch_sheet(dev, so);
+      double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::fprintf(stderr, "swatch: wrote %s (%ld dabs, %.2f s on %s)\n", so.output.c_str(), dabs, s,
+                   dev.string("name").c_str());
+    } else if (*devices) {
+      emit(cd.output, devices_text());
+    } else if (*params) {
+      emit(cp.output, plbGetParameterMarkdown());
+    } else if (*bench_cmd) {
+      return bench(cb, bench_size, bench_strokes);
+    }
+  } catch (const plumbago::ApiError& e) {
+    std::fprintf(stderr, "plumbago: error %d: %s\n", int(e.code()), e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "plumbago: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

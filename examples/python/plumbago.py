@@ -1,0 +1,182 @@
+"""Plumbago from Python through ctypes: papers, pencils and dab batches over the C API.
+
+The shared library is found through $PLUMBAGO_LIBRARY, else libplumbago.so.0 on the loader's
+path. Errors raise PlumbagoError with the C error code and message.
+
+    import numpy as np, plumbago
+    dev = plumbago.Device("auto")
+    paper = plumbago.Paper(dev, 128, 64, texture="rough", dpi=150)
+    pencil = plumbago.Pencil(dev, grade="4B", tip="broad")
+    dabs = np.array([[x, 32, 0.7, 30, 0] for x in range(10, 118)], dtype=np.float32)
+    paper.apply(pencil, dabs)
+    image = paper.intensity()          # float32 array, shape (64, 128)
+"""
+
+import ctypes
+import os
+
+import numpy as np
+
+FIELDS = {"intensity": 0, "height": 1, "graphite": 2, "clay": 3, "wax": 4, "saturation": 5}
+
+
+class PlumbagoError(RuntimeError):
+    """A failed Plumbago call: .code is the PlbError value."""
+
+    def __init__(self, code, message):
+        super().__init__(f"plumbago error {code}: {message}")
+        self.code = code
+
+
+def _load():
+    path = os.environ.get("PLUMBAGO_LIBRARY") or "libplumbago.so.0"
+    lib = ctypes.CDLL(path)
+    vp, cp, f, i, sz = ctypes.c_void_p, ctypes.c_char_p, ctypes.c_float, ctypes.c_int, ctypes.c_size_t
+    sigs = {
+        "plbNewDevice": (vp, [cp]),
+        "plbReleaseDevice": (None, [vp]),
+        "plbGetDeviceError": (i, [vp, ctypes.POINTER(cp)]),
+        "plbGetDeviceString": (cp, [vp, cp]),
+        "plbNewPencil": (vp, [vp]),
+        "plbReleasePencil": (None, [vp]),
+        "plbSetPencilFloat": (i, [vp, cp, f]),
+        "plbSetPencilString": (i, [vp, cp, cp]),
+        "plbCommitPencil": (i, [vp]),
+        "plbNewPaper": (vp, [vp, i, i]),
+        "plbReleasePaper": (None, [vp]),
+        "plbSetPaperInt": (i, [vp, cp, i]),
+        "plbSetPaperFloat": (i, [vp, cp, f]),
+        "plbSetPaperString": (i, [vp, cp, cp]),
+        "plbCommitPaper": (i, [vp]),
+        "plbReadPaperField": (i, [vp, i, ctypes.POINTER(f), sz]),
+        "plbNewBatch": (vp, [vp]),
+        "plbReleaseBatch": (None, [vp]),
+        "plbBatchAddDabs": (i, [vp, vp, ctypes.POINTER(f), sz, sz]),
+        "plbClearBatch": (i, [vp]),
+        "plbApplyBatch": (i, [vp, vp]),
+        "plbGetVersionString": (cp, []),
+    }
+    for name, (res, args) in sigs.items():
+        fn = getattr(lib, name)
+        fn.restype = res
+        fn.argtypes = args
+    return lib
+
+
+_lib = _load()
+
+
+def version():
+    """Returns the library's version string."""
+    return _lib.plbGetVersionString().decode()
+
+
+def _raise(dev_handle):
+    msg = ctypes.c_char_p()
+    code = _lib.plbGetDeviceError(dev_handle, ctypes.byref(msg))
+    if code == 0 and dev_handle:
+        code = _lib.plbGetDeviceError(None, ctypes.byref(msg))
+    raise PlumbagoError(code, (msg.value or b"").decode())
+
+
+class Device:
+    """An OpenCL device or the host reference ("auto", "reference", "opencl", ...)."""
+
+    def __init__(self, config="auto"):
+        self._h = _lib.plbNewDevice(config.encode() if config else None)
+        if not self._h:
+            _raise(None)
+
+    def string(self, name):
+        s = _lib.plbGetDeviceString(self._h, name.encode())
+        if s is None:
+            _raise(self._h)
+        return s.decode()
+
+    def _check(self, code):
+        if code != 0:
+            _raise(self._h)
+
+    def __del__(self):
+        if getattr(self, "_h", None):
+            _lib.plbReleaseDevice(self._h)
+            self._h = None
+
+
+def _set(device, setters, handle, name, value):
+    f_int, f_float, f_str = setters
+    if isinstance(value, str):
+        device._check(f_str(handle, name.encode(), value.encode()))
+    elif isinstance(value, (int, np.integer)) and f_int is not None:
+        device._check(f_int(handle, name.encode(), int(value)))
+    else:
+        device._check(f_float(handle, name.encode(), float(value)))
+
+
+class Pencil:
+    """A pencil; keyword arguments are parameters (grade="2B", tip="broad", point_size=1.2)."""
+
+    def __init__(self, device, **params):
+        self.device = device
+        self._h = _lib.plbNewPencil(device._h)
+        if not self._h:
+            _raise(device._h)
+        self.set(**params)
+
+    def set(self, **params):
+        for k, v in params.items():
+            _set(self.device, (None, _lib.plbSetPencilFloat, _lib.plbSetPencilString), self._h, k, v)
+        self.device._check(_lib.plbCommitPencil(self._h))
+        return self
+
+    def __del__(self):
+        if getattr(self, "_h", None):
+            _lib.plbReleasePencil(self._h)
+            self._h = None
+
+
+class Paper:
+    """A paper of width x height cells; keyword arguments are parameters (texture, dpi, ...)."""
+
+    def __init__(self, device, width, height, **params):
+        self.device, self.width, self.height = device, int(width), int(height)
+        self._h = _lib.plbNewPaper(device._h, self.width, self.height)
+        if not self._h:
+            _raise(device._h)
+        self._batch = _lib.plbNewBatch(device._h)
+        self.set(**params)
+
+    def set(self, **params):
+        for k, v in params.items():
+            _set(self.device, (_lib.plbSetPaperInt, _lib.plbSetPaperFloat, _lib.plbSetPaperString), self._h, k, v)
+        self.device._check(_lib.plbCommitPaper(self._h))
+        return self
+
+    def apply(self, pencil, dabs):
+        """Applies dabs in order: an (n, 5) array of x, y, pressure, slant, rotation."""
+        a = np.ascontiguousarray(dabs, dtype=np.float32)
+        if a.ndim != 2 or a.shape[1] < 5:
+            raise ValueError("dabs must be an (n, 5) array: x, y, pressure, slant, rotation")
+        self.device._check(_lib.plbClearBatch(self._batch))
+        ptr = a.ctypes.data_as(ctypes.POINTER(ctypes.c_float))
+        self.device._check(_lib.plbBatchAddDabs(self._batch, pencil._h, ptr, a.shape[0], a.shape[1]))
+        self.device._check(_lib.plbApplyBatch(self._h, self._batch))
+
+    def field(self, name):
+        """Returns a field ("intensity", "height", "graphite", ...) as a (height, width) array."""
+        out = np.empty((self.height, self.width), dtype=np.float32)
+        ptr = out.ctypes.data_as(ctypes.POINTER(ctypes.c_float))
+        self.device._check(_lib.plbReadPaperField(self._h, FIELDS[name], ptr, out.size))
+        return out
+
+    def intensity(self):
+        """Returns the reflected intensity (eq. 3.19) as a (height, width) float32 array."""
+        return self.field("intensity")
+
+    def __del__(self):
+        if getattr(self, "_batch", None):
+            _lib.plbReleaseBatch(self._batch)
+            self._batch = None
+        if getattr(self, "_h", None):
+            _lib.plbReleasePaper(self._h)
+            self._h = None

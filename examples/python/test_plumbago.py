@@ -1,0 +1,58 @@
+"""pytest: the ctypes module draws through the C API and reports errors with their codes."""
+import os
+import sys
+
+import numpy as np
+import pytest
+
+sys.path.insert(0, os.path.dirname(__file__))
+import plumbago  # noqa: E402
+
+DEVICES = ["reference", "opencl"]
+
+
+@pytest.mark.parametrize("config", DEVICES)
+def test_stroke_darkens_only_where_drawn(config):
+    dev = plumbago.Device(config)
+    paper = plumbago.Paper(dev, 96, 48, texture="semi-rough", dpi=100, seed=3)
+    pencil = plumbago.Pencil(dev, grade="6B", tip="broad")
+    dabs = np.array([[x, 24.0, 0.8, 30.0, 0.0] for x in range(10, 86)], dtype=np.float32)
+    paper.apply(pencil, dabs)
+    i = paper.intensity()
+    assert i.shape == (48, 96)
+    assert np.isfinite(i).all() and (i >= 0).all() and (i <= 1).all()
+    assert i[20:28, 20:76].mean() < 0.9  # the stroke is visibly dark
+    assert (i[:4, :] == 1).all()  # far from the stroke nothing changed
+
+
+def test_reference_and_device_agree():
+    out = []
+    for config in DEVICES:
+        dev = plumbago.Device(config)
+        paper = plumbago.Paper(dev, 64, 64, texture="rough", seed=9)
+        pencil = plumbago.Pencil(dev, grade="2B")
+        rng = np.random.default_rng(5)
+        dabs = np.column_stack([rng.uniform(0, 64, 300), rng.uniform(0, 64, 300),
+                                rng.uniform(0, 1, 300), rng.uniform(0, 75, 300),
+                                rng.uniform(0, 360, 300)]).astype(np.float32)
+        paper.apply(pencil, dabs)
+        out.append(paper.intensity())
+    # float device against the double reference: see tests/test_device_vs_reference.cpp
+    assert np.abs(out[0] - out[1]).max() < 1e-3
+
+
+def test_errors_carry_codes():
+    dev = plumbago.Device("reference")
+    with pytest.raises(plumbago.PlumbagoError) as e:
+        plumbago.Pencil(dev, grade="11B")
+    assert e.value.code == 6  # PLB_ERROR_OUT_OF_RANGE
+    with pytest.raises(plumbago.PlumbagoError) as e:
+        plumbago.Paper(dev, 8, 8, no_such_parameter=1.0)
+    assert e.value.code == 4  # PLB_ERROR_UNKNOWN_PARAMETER
+    paper = plumbago.Paper(dev, 8, 8)
+    pencil = plumbago.Pencil(dev)
+    with pytest.raises(plumbago.PlumbagoError) as e:
+        paper.apply(pencil, np.array([[1, np.nan, 0.5, 0, 0]], dtype=np.float32))
+    assert e.value.code == 6
+    with pytest.raises(ValueError):
+        paper.apply(pencil, np.zeros((3, 2), dtype=np.float32))

@@ -1,0 +1,183 @@
+#include "swatch.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "font.h"
+
+namespace plbcli {
+
+namespace {
+constexpr const char* kGrades[] = {"9H", "8H", "7H", "6H", "5H", "4H", "3H", "2H", "H", "F",
+                                   "HB", "B",  "2B", "3B", "4B", "5B", "6B", "7B", "8B"};
+constexpr int kGradeCount = 19;
+
+// A white sheet that paper renderings are pasted into.
+struct Sheet {
+  int width, height;
+  std::vector<float> px;
+  Sheet(int w, int h) : width(w), height(h), px(size_t(w) * size_t(h), 1.f) {}
+  void paste(const std::vector<float>& img, int iw, int ih, int sx, int sy, int x, int y, int w, int h) {
+    for (int j = 0; j < h; ++j)
+      for (int i = 0; i < w; ++i) {
+        int dx = x + i, dy = y + j, ix = sx + i, iy = sy + j;
+        if (dx < 0 || dy < 0 || dx >= width || dy >= height || ix >= iw || iy >= ih) continue;
+        px[size_t(dy) * width + dx] = img[size_t(iy) * iw + ix];
+      }
+  }
+  void text(int x, int y, const std::string& s, int scale = 1) { draw_text(px, width, height, x, y, s, scale); }
+  void save(const std::string& path) const {
+    auto out = OIIO::ImageOutput::create(path);
+    if (!out) throw std::runtime_error("cannot write '" + path + "': " + OIIO::geterror());
+    std::string ext = path.substr(path.find_last_of('.') + 1);
+    OIIO::TypeDesc type = (ext == "exr") ? OIIO::TypeDesc::FLOAT
+                          : (ext == "tif" || ext == "tiff") ? OIIO::TypeDesc::UINT16
+                                                            : OIIO::TypeDesc::UINT8;
+    OIIO::ImageSpec spec(width, height, 1, type);
+    if (!out->open(path, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, px.data()) || !out->close())
+      throw std::runtime_error("cannot write '" + path + "': " + out->geterror());
+  }
+};
+
+plumbago::Pencil pencil(const plumbago::Device& dev, const char* grade, const char* tip, float size = 1.f) {
+  plumbago::Pencil p(dev);
+  p.set("grade", grade).set("tip", tip).set("point_size", size).commit();
+  return p;
+}
+
+plumbago::Paper paper(const plumbago::Device& dev, int w, int h, const char* texture, unsigned seed,
+                      float dpi, float weight) {
+  plumbago::Paper p(dev, w, h);
+  p.set("texture", texture).set("seed", int(seed & 0x7fffffff)).set("dpi", dpi).set("weight", weight).commit();
+  return p;
+}
+
+std::string pressure_label(float p) {
+  char b[16];
+  std::snprintf(b, sizeof b, "P.%d", int(std::lround(p * 10)));
+  return b;
+}
+}  // namespace
+
+void rub_square(plumbago::Batch& batch, const plumbago::Pencil& pen, float x0, float y0, float side,
+                float angle, float pressure, float spacing, float slant) {
+  const float a = angle * 3.14159265f / 180.f;
+  const float dx = std::cos(a), dy = std::sin(a), nx = -dy, ny = dx;
+  const float cx = x0 + side / 2, cy = y0 + side / 2, reach = side * 0.7072f;
+  std::vector<float> rec;
+  int line = 0;
+  for (float o = -reach; o <= reach; o += spacing, ++line) {
+    for (float t = -reach; t <= reach; t += 1.f) {
+      float tt = (line % 2) ? -t : t;  // back and forth
+      float x = cx + o * nx + tt * dx, y = cy + o * ny + tt * dy;
+      if (x < x0 + 1 || y < y0 + 1 || x > x0 + side - 1 || y > y0 + side - 1) continue;
+      rec.insert(rec.end(), {x, y, pressure, slant, angle});
+    }
+  }
+  if (!rec.empty()) batch.add(pen, rec.data(), rec.size() / 5);
+}
+
+long render_swatch_sheet(const plumbago::Device& dev, const SwatchOptions& opt) {
+  const int S = opt.size, gap = 8, label = 10, left = 84, top = 24;
+  const int cellw = S + gap, cellh = S + label + gap;
+  const float pressures[3] = {0.3f, 0.6f, 0.9f};
+  const char* pressure_names[3] = {"LIGHT", "MEDIUM", "FIRM"};
+  const char* presets[3] = {"smooth", "semi-rough", "rough"};
+  const int gridw = kGradeCount * cellw, gridh = 3 * cellh;
+  const int sheet_w = left + gridw + gap;
+  const int block_h = top + gridh;
+  const int extra_h = top + 2 * (2 * S + label + gap) + gap;
+  Sheet sheet(sheet_w, 3 * block_h + extra_h + top);
+  sheet.text(8, 6, "PLUMBAGO SWATCHES: GRADES 9H TO 8B AT LIGHT, MEDIUM, FIRM PRESSURE (TABLE 3.2, FIG. 3.23)", 1);
+  long dabs = 0;
+  auto progress = [&](const std::string& what, int i, int n) {
+    if (!opt.quiet) std::fprintf(stderr, "swatch: [%d/%d] %s\n", i, n, what.c_str());
+  };
+
+  // 1. every grade at three pressures on each paper preset
+  for (int pi = 0; pi < 3; ++pi) {
+    progress(std::string(presets[pi]) + " paper, 57 swatches", pi + 1, 5);
+    plumbago::Paper pap = paper(dev, gridw, 3 * cellh, presets[pi], opt.seed + unsigned(pi), opt.dpi, 0.3f);
+    plumbago::Batch batch(dev);
+    std::vector<plumbago::Pencil> pens;
+    for (int g = 0; g < kGradeCount; ++g) pens.push_back(pencil(dev, kGrades[g], "typical"));
+    for (int r = 0; r < 3; ++r)
+      for (int g = 0; g < kGradeCount; ++g)
+        rub_square(batch, pens[size_t(g)], float(g * cellw), float(r * cellh), float(S), 45.f,
+                   pressures[r], 2.f, 30.f);
+    pap.apply(batch);
+    dabs += long(batch.size());
+    auto I = pap.read(plumbago::Field::Intensity);
+    const int by = top + pi * block_h;
+    std::string title = presets[pi];
+    for (auto& ch : title) ch = char(std::toupper(static_cast<unsigned char>(ch)));
+    sheet.text(8, by - 12 + 4, title + " PAPER", 1);
+    for (int r = 0; r < 3; ++r) {
+      sheet.text(8, by + r * cellh + S / 2 - 8, pressure_names[r]);
+      sheet.text(8, by + r * cellh + S / 2 + 2, pressure_label(pressures[r]));
+      for (int g = 0; g < kGradeCount; ++g) {
+        int x = left + g * cellw, y = by + r * cellh;
+        sheet.paste(I, gridw, 3 * cellh, g * cellw, r * cellh, x, y, S, S);
+        sheet.text(x, y + S + 2, std::string(kGrades[g]) + " " + pressure_label(pressures[r]).substr(1));
+      }
+    }
+  }
+
+  const int ey = top + 3 * block_h;
+  const int big = 2 * S;
+  // 2. layering (fig. 3.25): soft then hard at a crossed angle, and hard then soft
+  {
+    progress("layering, soft over hard and hard over soft (fig. 3.25)", 4, 5);
+    const int w = 2 * (big + gap), h = big;
+    plumbago::Paper pap = paper(dev, w, h, "semi-rough", opt.seed + 11, opt.dpi, 0.3f);
+    plumbago::Batch batch(dev);
+    auto soft = pencil(dev, "6B", "broad"), hard = pencil(dev, "6H", "broad");
+    const float first = float(big) * 0.65f;
+    // left: 6B at 0 degrees over the left part, then 6H at 60 degrees over the right part
+    rub_square(batch, soft, 0, 0, first, 0.f, 0.35f, 2.f, 45.f);
+    rub_square(batch, hard, float(big) - first, float(big) - first, first, 60.f, 0.35f, 2.f, 55.f);
+    // right: 6H first, then 6B
+    const float ox = float(big + gap);
+    rub_square(batch, hard, ox, 0, first, 0.f, 0.35f, 2.f, 45.f);
+    rub_square(batch, soft, ox + float(big) - first, float(big) - first, first, 60.f, 0.35f, 2.f, 55.f);
+    pap.apply(batch);
+    dabs += long(batch.size());
+    auto I = pap.read(plumbago::Field::Intensity);
+    sheet.text(8, ey - 8, "LAYERS (FIG. 3.25), BROAD POINT, SLANT 45", 1);
+    sheet.paste(I, w, h, 0, 0, left, ey + 4, w, h);
+    sheet.text(left, ey + 4 + h + 2, "6B THEN 6H");
+    sheet.text(left + big + gap, ey + 4 + h + 2, "6H THEN 6B");
+  }
+  // 3. paper damage (fig. 3.27): 8H firm then HB light on rough paper, without and with damage
+  {
+    progress("paper damage, 8H firm then HB light (fig. 3.27)", 5, 5);
+    const int x0 = left + 2 * (big + gap) + 4 * gap;
+    sheet.text(x0, ey - 8, "DAMAGE (FIG. 3.27): 8H FIRM, THEN HB LIGHT; ROUGH PAPER", 1);
+    for (int damaged = 0; damaged < 2; ++damaged) {
+      const int w = 2 * (big + gap), h = big;
+      plumbago::Paper pap = paper(dev, w, h, "rough", opt.seed + 21, opt.dpi, damaged ? 0.5f : 0.f);
+      auto hard = pencil(dev, "8H", "broad"), soft = pencil(dev, "HB", "broad");
+      for (int col = 0; col < 2; ++col) {
+        const int passes = col ? 4 : 1;  // first applied, and after a while
+        plumbago::Batch batch(dev);
+        for (int k = 0; k < passes; ++k) rub_square(batch, hard, float(col * (big + gap)), 0, float(big), 0.f, 0.9f, 2.f, 30.f);
+        for (int k = 0; k < passes; ++k) rub_square(batch, soft, float(col * (big + gap)), 0, float(big), 90.f, 0.3f, 2.f, 30.f);
+        pap.apply(batch);
+        dabs += long(batch.size());
+      }
+      auto I = pap.read(plumbago::Field::Intensity);
+      const int y = ey + 4 + damaged * (big + label + gap);
+      sheet.paste(I, w, h, 0, 0, x0, y, w, h);
+      sheet.text(x0 + w + gap, y + h / 2 - 4, damaged ? "WEIGHT 0.5: DAMAGE" : "WEIGHT 0: NO DAMAGE");
+      sheet.text(x0, y + h + 2, "1 PASS");
+      sheet.text(x0 + big + gap, y + h + 2, "4 PASSES");
+    }
+  }
+  sheet.save(opt.output);
+  return dabs;
+}
+
+}  // namespace plbcli
