@@ -16,6 +16,7 @@ endfunction()
 
 plb_test(test_device_vs_reference test_device_vs_reference.cpp)
 plb_test(test_hard_cases test_hard_cases.cpp)
+plb_test(test_io test_io.cpp)
 add_executable(test_errors test_errors.cpp)
 target_link_libraries(test_errors PRIVATE plumbago_test_support Catch2::Catch2WithMain)
 target_compile_options(test_errors PRIVATE ${PLB_WARNINGS})
@@ -70,3 +71,12 @@ if(Python3_FOUND)
   set_tests_properties(python_ctypes PROPERTIES ENVIRONMENT
     "PLUMBAGO_LIBRARY=$<TARGET_FILE:plumbago>;POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/python;PLUMBAGO_DEVICE=")
 endif()
+
+# Install rules, the exported CMake package and the pkg-config file, used from outside.
+add_test(NAME install_consumer COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR}
+         -DSRC=${CMAKE_CURRENT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
+set_tests_properties(install_consumer PROPERTIES RUN_SERIAL ON)
+
+# Only plb* symbols leave the shared library.
+add_test(NAME exported_symbols COMMAND ${CMAKE_COMMAND} -DLIB=$<TARGET_FILE:plumbago>
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/symbols_test.cmake)

@@ -271,3 +271,33 @@ TEST_CASE("the C++ wrapper throws the C error code", "[capi]") {
   auto I = paper.read(plumbago::Field::Intensity);
   CHECK(I[8 * 16 + 8] < 0.99f);
 }
+
+TEST_CASE("8- and 16-bit read-back are the rounded float intensity", "[capi]") {
+  Fixture f;
+  PlbPaper p = committed_paper(f.dev);
+  PlbPencil pen = plbNewPencil(f.dev);
+  plbSetPencilString(pen, "grade", "8B");
+  plbSetPencilString(pen, "tip", "broad");
+  REQUIRE(plbCommitPencil(pen) == PLB_ERROR_NONE);
+  PlbBatch b = plbNewBatch(f.dev);
+  for (int i = 0; i < 5; ++i) plbBatchAddDab(b, pen, 8, 8, 1.f, 0, float(i * 30));
+  REQUIRE(plbApplyBatch(p, b) == PLB_ERROR_NONE);
+  std::vector<float> I(256);
+  std::vector<uint8_t> I8(256);
+  std::vector<uint16_t> I16(256);
+  REQUIRE(plbReadPaperField(p, PLB_FIELD_INTENSITY, I.data(), 256) == PLB_ERROR_NONE);
+  REQUIRE(plbReadPaperIntensity8(p, I8.data(), 256) == PLB_ERROR_NONE);
+  REQUIRE(plbReadPaperIntensity16(p, I16.data(), 256) == PLB_ERROR_NONE);
+  bool dark = false;
+  for (size_t i = 0; i < 256; ++i) {
+    CHECK(I8[i] == uint8_t(std::lround(I[i] * 255.f)));
+    CHECK(I16[i] == uint16_t(std::lround(I[i] * 65535.f)));
+    dark |= I8[i] < 230;
+  }
+  CHECK(dark);
+  CHECK(plbReadPaperIntensity8(p, I8.data(), 255) == PLB_ERROR_INVALID_ARGUMENT);
+  take(f.dev);
+  plbReleaseBatch(b);
+  plbReleasePencil(pen);
+  plbReleasePaper(p);
+}
