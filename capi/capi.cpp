@@ -277,6 +277,7 @@ PLB_API float plbGetPaperFloat(PlbPaper h, const char* name) {
   if (n == "last_apply_dabs") return float(o->paper->last_apply().dabs);
   if (n == "last_apply_grains") return float(o->paper->last_apply().grains);
   if (n == "last_apply_seconds") return float(o->paper->last_apply().seconds);
+  if (n == "last_apply_launches") return float(o->paper->last_apply().launches);
   return float(o->paper->committed().get_number(n));
   PLB_CATCH(owner_of(o.get()), AS_NAN)
 }

@@ -72,7 +72,7 @@ void hatching(plumbago::Batch& b, const plumbago::Pencil& pen, int size, int str
 int bench(const Common& c, int size, int strokes) {
   struct Row {
     std::string device;
-    double seconds, dabs, grains;
+    double seconds, dabs, grains, launches;
     std::vector<float> I;
   };
   std::vector<Row> rows;
@@ -103,16 +103,18 @@ int bench(const Common& c, int size, int strokes) {
     r.seconds = plbGetPaperFloat(paper.get(), "last_apply_seconds");
     r.dabs = plbGetPaperFloat(paper.get(), "last_apply_dabs");
     r.grains = plbGetPaperFloat(paper.get(), "last_apply_grains");
+    r.launches = plbGetPaperFloat(paper.get(), "last_apply_launches");
     r.I = paper.read(plumbago::Field::Intensity);
     rows.push_back(std::move(r));
   }
   std::printf("hatching: %d strokes on %dx%d semi-rough paper, 2B typical point, pressure 0.6\n",
               strokes, size, size);
-  std::printf("%-44s %10s %12s %12s %10s %12s\n", "device", "time s", "us/dab", "ns/grain",
-              "dabs/s", "grains/s");
+  std::printf("%-40s %9s %9s %9s %10s %11s %9s\n", "device", "time s", "us/dab", "ns/grain",
+              "dabs/s", "grains/s", "launches");
   for (const auto& r : rows)
-    std::printf("%-44s %10.3f %12.3f %12.3f %10.0f %12.4g\n", r.device.substr(0, 44).c_str(), r.seconds,
-                1e6 * r.seconds / r.dabs, 1e9 * r.seconds / r.grains, r.dabs / r.seconds, r.grains / r.seconds);
+    std::printf("%-40s %9.3f %9.3f %9.3f %10.0f %11.4g %9.0f\n", r.device.substr(0, 40).c_str(),
+                r.seconds, 1e6 * r.seconds / r.dabs, 1e9 * r.seconds / r.grains, r.dabs / r.seconds,
+                r.grains / r.seconds, r.launches);
   double mean = 0, mx = 0;
   for (size_t i = 0; i < rows[0].I.size(); ++i) {
     double d = std::fabs(double(rows[0].I[i]) - double(rows[1].I[i]));

@@ -49,6 +49,7 @@ cl_device_id device_id(const ClDeviceInfo& info) {
   return ds[size_t(info.device)];
 }
 constexpr int kLocalSize = 64;  // fixed: each new local size is another PoCL compile
+constexpr int kSegment = 32;    // dabs a lane runs in order before the next level may start
 }  // namespace
 
 void cl_check(cl_int err, const char* what) {
@@ -220,22 +221,22 @@ class ClPaper final : public PaperState {
   void apply(const PreparedBatch& b, const PaperConstants& k) override {
     if (!b.count) return;
     const bool cpu = (ctx_->info.type & CL_DEVICE_TYPE_CPU) != 0;
-    int max_lanes = ctx_->info.compute_units * (cpu ? 4 : 16);
-    // scratch: ps and E for each lane's largest box; keep it under 256 MiB
+    int max_lanes = ctx_->info.compute_units * (cpu ? 2 : 16);
+    // scratch: ps per cell and 12 values per grain for each lane's largest box, under 256 MiB
     const size_t area = size_t(std::max(b.max_area, 1));
     max_lanes = int(std::max<size_t>(1, std::min<size_t>(size_t(max_lanes),
-                                                         (size_t(256) << 20) / (8 * area))));
-    Lanes lanes = schedule_lanes(b, max_lanes);
-    if (!lanes.lanes()) return;
+                                                         (size_t(256) << 20) / (52 * area))));
+    Schedule sch = schedule_dabs(b, kSegment, max_lanes);
+    if (sch.launches.empty()) return;
     std::lock_guard<std::mutex> g(ctx_->lock());
     upload(di_, b.di);
     upload(df_, b.df);
     upload(vxy_, b.vxy);
     upload(vv_, b.vv);
-    upload(order_, lanes.order);
-    upload(start_, lanes.start);
-    upload(count_, lanes.count);
-    const size_t scratch = lanes.lanes() * 2 * area * sizeof(float);
+    upload(order_, sch.order);
+    upload(start_, sch.start);
+    upload(count_, sch.count);
+    const size_t scratch = sch.max_lanes() * 13 * area * sizeof(float);
     if (scratch_.bytes() < scratch) scratch_ = ClBuffer(*ctx_, scratch);
     const std::string defines = std::string("#define PLB_DAMAGE ") + (b.any_damage ? "1" : "0");
     cl_kernel kern = ctx_->kernel(defines, "plb_apply_dabs");
@@ -249,10 +250,16 @@ class ClPaper final : public PaperState {
     set_arg(kern, a++, cl_float(k.Fs));
     set_arg(kern, a++, cl_float(k.Fv));
     set_arg(kern, a++, cl_float(k.weight));
-    size_t local = kLocalSize, global = lanes.lanes() * size_t(kLocalSize);
-    cl_check(clEnqueueNDRangeKernel(ctx_->queue, kern, 1, nullptr, &global, &local, 0, nullptr,
-                                    nullptr),
-             "enqueue plb_apply_dabs");
+    const cl_uint lane_base_arg = a;
+    // Arguments are captured at enqueue, so one kernel object serves every level.
+    for (const auto& l : sch.launches) {
+      set_arg(kern, lane_base_arg, cl_int(l.first_lane));
+      size_t local = kLocalSize, global = size_t(l.lanes) * size_t(kLocalSize);
+      cl_check(clEnqueueNDRangeKernel(ctx_->queue, kern, 1, nullptr, &global, &local, 0, nullptr,
+                                      nullptr),
+               "enqueue plb_apply_dabs");
+    }
+    launches_ += sch.launches.size();
     cl_check(clFinish(ctx_->queue), "plb_apply_dabs");
   }
 
@@ -289,6 +296,8 @@ class ClPaper final : public PaperState {
              "read back");
   }
 
+  size_t launches() const override { return launches_; }
+
   size_t bytes() const override {
     size_t n = 0;
     for (auto* b : {&hgt_, &G_, &C_, &W_, &S_, &di_, &df_, &vxy_, &vv_, &order_, &start_,
@@ -312,6 +321,7 @@ class ClPaper final : public PaperState {
   int w_, h_;
   ClBuffer hgt_, G_, C_, W_, S_;
   ClBuffer di_, df_, vxy_, vv_, order_, start_, count_, scratch_;
+  size_t launches_ = 0;
 };
 
 }  // namespace

@@ -83,7 +83,9 @@ void Paper::apply(const DabBatch& batch) {
       st.grains += double(c.box(d, 2) - c.box(d, 0) - 1) * double(c.box(d, 3) - c.box(d, 1) - 1);
     }
   auto t0 = std::chrono::steady_clock::now();
+  const size_t launches0 = state_->launches();
   for (const auto& c : chunks) state_->apply(c, k);
+  st.launches = double(state_->launches() - launches0);
   st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   last_ = st;
 }

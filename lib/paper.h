@@ -48,9 +48,9 @@ class Paper {
   const Device& device() const { return *device_; }
   size_t bytes() const { return state_ ? state_->bytes() : 0; }
   // Figures of the last apply(): dabs that touched the paper, grains examined (the grains of
-  // their grown boxes) and wall time in seconds.
+  // their grown boxes), wall time in seconds and kernel launches.
   struct ApplyStats {
-    double dabs = 0, grains = 0, seconds = 0;
+    double dabs = 0, grains = 0, seconds = 0, launches = 0;
   };
   const ApplyStats& last_apply() const { return last_; }
 

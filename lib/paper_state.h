@@ -20,6 +20,8 @@ class PaperState {
   virtual void read(PlbField field, float* out, double Ft) = 0;
   // Returns the memory the state holds (bytes).
   virtual size_t bytes() const = 0;
+  // Returns the kernel launches made so far (0 on the host).
+  virtual size_t launches() const { return 0; }
 };
 
 // Returns a paper state on the host reference. Throws PLB_ERROR_OUT_OF_MEMORY when it cannot fit.

@@ -18,98 +18,107 @@ struct Box {
   }
 };
 
-struct UnionFind {
-  std::vector<int32_t> parent;
-  explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int32_t find(int32_t a) {
-    while (parent[a] != a) a = parent[a] = parent[parent[a]];
-    return a;
-  }
-  void unite(int32_t a, int32_t b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);  // the earliest dab is the root
-  }
+struct Segment {
+  std::vector<int32_t> dabs;
+  std::vector<Box> boxes;  // the dabs' boxes, for the exact overlap test
+  Box bound{0, 0, 0, 0};
+  int64_t area = 0;
+  int level = 0;
 };
 }  // namespace
 
-Lanes schedule_lanes(const PreparedBatch& b, int max_lanes) {
-  // Buckets of a coarse grid hold, per cluster, the union of its dabs' boxes inside the bucket.
-  // A new dab joins every cluster whose union box in a shared bucket meets its box. Testing
-  // union boxes rather than single dabs may merge clusters that do not quite touch: that costs
-  // concurrency, never correctness.
-  constexpr int kBucket = 16;
-  struct Entry {
-    int32_t root;
-    Box box;
-  };
-  std::unordered_map<int64_t, std::vector<Entry>> grid;
-  UnionFind uf(b.count);
-  std::vector<uint8_t> live(b.count, 0);
+size_t Schedule::max_lanes() const {
+  size_t m = 0;
+  for (const auto& l : launches) m = std::max(m, size_t(l.lanes));
+  return m;
+}
+
+Schedule schedule_dabs(const PreparedBatch& b, int seg_len, int max_lanes) {
+  seg_len = std::max(seg_len, 1);
+  max_lanes = std::max(max_lanes, 1);
+  // 1. segments of consecutive dabs that touch the paper
+  std::vector<Segment> segs;
   for (size_t d = 0; d < b.count; ++d) {
     if (!b.area(d)) continue;
-    live[d] = 1;
     Box box{b.box(d, 0), b.box(d, 1), b.box(d, 2), b.box(d, 3)};
-    int bx0 = box.x0 / kBucket, bx1 = (box.x1 - 1) / kBucket;
-    int by0 = box.y0 / kBucket, by1 = (box.y1 - 1) / kBucket;
-    for (int pass = 0; pass < 2; ++pass)
-      for (int by = by0; by <= by1; ++by)
-        for (int bx = bx0; bx <= bx1; ++bx) {
-          auto& entries = grid[(int64_t(by) << 32) | uint32_t(bx)];
+    // A segment ends when full, or where the path jumps (the dab does not meet the previous
+    // one): a new stroke then starts its own segment instead of waiting for the old stroke.
+    if (segs.empty() || int(segs.back().dabs.size()) >= seg_len || !segs.back().boxes.back().overlaps(box)) {
+      segs.emplace_back();
+      segs.back().bound = box;
+    }
+    Segment& s = segs.back();
+    s.dabs.push_back(int32_t(d));
+    s.boxes.push_back(box);
+    s.bound.grow(box);
+    s.area += b.area(d);
+  }
+  // 2. levels. A coarse grid remembers, per bucket, the boxes (clipped to the bucket) of the
+  // segments that drew there, with their levels; a new segment's level is one above the highest
+  // level among the entries that meet one of its dabs' boxes. An entry is dropped when a later
+  // entry of at least its level covers its box: whatever meets the old box meets the new one
+  // and gets a higher level from it. Union boxes can only add dependencies, never lose one.
+  constexpr int kBucket = 16;
+  struct Entry {
+    int level;
+    Box box;
+  };
+  auto covers = [](const Box& a, const Box& b) {
+    return a.x0 <= b.x0 && a.y0 <= b.y0 && a.x1 >= b.x1 && a.y1 >= b.y1;
+  };
+  std::unordered_map<int64_t, std::vector<Entry>> grid;
+  auto key = [](int bx, int by) { return (int64_t(by) << 32) | uint32_t(bx); };
+  int max_level = -1;
+  std::unordered_map<int64_t, Box> mine;  // this segment's boxes per bucket
+  for (auto& s : segs) {
+    int level = 0;
+    mine.clear();
+    for (const Box& box : s.boxes)
+      for (int by = box.y0 / kBucket; by <= (box.y1 - 1) / kBucket; ++by)
+        for (int bx = box.x0 / kBucket; bx <= (box.x1 - 1) / kBucket; ++bx) {
           Box clip{std::max(box.x0, bx * kBucket), std::max(box.y0, by * kBucket),
                    std::min(box.x1, (bx + 1) * kBucket), std::min(box.y1, (by + 1) * kBucket)};
-          if (pass == 0) {  // join the clusters this dab meets
-            for (auto& e : entries)
-              if (e.box.overlaps(clip)) uf.unite(e.root, int32_t(d));
-          } else {  // record the dab under its cluster, merging entries of merged clusters
-            int32_t me = uf.find(int32_t(d));
-            Box merged = clip;
-            std::vector<Entry> kept;
-            for (auto& e : entries) {
-              if (uf.find(e.root) == me) merged.grow(e.box);
-              else kept.push_back(e);
-            }
-            kept.push_back(Entry{me, merged});
-            entries.swap(kept);
-          }
+          auto m = mine.find(key(bx, by));
+          if (m == mine.end()) mine.emplace(key(bx, by), clip);
+          else m->second.grow(clip);
+          auto it = grid.find(key(bx, by));
+          if (it == grid.end()) continue;
+          for (const Entry& e : it->second)
+            if (e.level + 1 > level && e.box.overlaps(box)) level = e.level + 1;
         }
-  }
-  // Clusters in order of their first dab; their dabs in batch order.
-  std::unordered_map<int32_t, int32_t> cluster_of_root;
-  std::vector<std::vector<int32_t>> clusters;
-  std::vector<int64_t> cost;
-  for (size_t d = 0; d < b.count; ++d) {
-    if (!live[d]) continue;
-    int32_t r = uf.find(int32_t(d));
-    auto it = cluster_of_root.find(r);
-    if (it == cluster_of_root.end()) {
-      it = cluster_of_root.emplace(r, int32_t(clusters.size())).first;
-      clusters.emplace_back();
-      cost.push_back(0);
+    s.level = level;
+    max_level = std::max(max_level, level);
+    for (const auto& m : mine) {
+      auto& entries = grid[m.first];
+      entries.erase(std::remove_if(entries.begin(), entries.end(),
+                                   [&](const Entry& e) { return e.level <= level && covers(m.second, e.box); }),
+                    entries.end());
+      entries.push_back(Entry{level, m.second});
     }
-    clusters[size_t(it->second)].push_back(int32_t(d));
-    cost[size_t(it->second)] += b.area(d);
   }
-  // Pack clusters into lanes: largest first onto the least loaded lane (ties: lowest index).
-  // Deterministic, and the result does not depend on it: clusters share no cell.
-  size_t nlanes = std::min(clusters.size(), size_t(std::max(1, max_lanes)));
-  std::vector<size_t> by_cost(clusters.size());
-  std::iota(by_cost.begin(), by_cost.end(), size_t(0));
-  std::stable_sort(by_cost.begin(), by_cost.end(),
-                   [&](size_t a, size_t c) { return cost[a] > cost[c]; });
-  std::vector<std::vector<size_t>> lane_clusters(nlanes);
-  std::vector<int64_t> load(nlanes, 0);
-  for (size_t c : by_cost) {
-    size_t best = size_t(std::min_element(load.begin(), load.end()) - load.begin());
-    lane_clusters[best].push_back(c);
-    load[best] += cost[c];
-  }
-  Lanes out;
-  for (auto& lc : lane_clusters) {
-    std::sort(lc.begin(), lc.end());
-    out.start.push_back(int32_t(out.order.size()));
-    for (size_t c : lc) out.order.insert(out.order.end(), clusters[c].begin(), clusters[c].end());
-    out.count.push_back(int32_t(out.order.size()) - out.start.back());
+  // 3. one launch per level; its segments packed into lanes (largest first onto the least
+  // loaded lane). Segments of a level share no cell, so the packing changes only the time.
+  std::vector<std::vector<size_t>> by_level(size_t(max_level + 1));
+  for (size_t i = 0; i < segs.size(); ++i) by_level[size_t(segs[i].level)].push_back(i);
+  Schedule out;
+  for (auto& members : by_level) {
+    const size_t nl = std::min(members.size(), size_t(max_lanes));
+    std::stable_sort(members.begin(), members.end(),
+                     [&](size_t a, size_t c) { return segs[a].area > segs[c].area; });
+    std::vector<std::vector<size_t>> lanes(nl);
+    std::vector<int64_t> load(nl, 0);
+    for (size_t m : members) {
+      size_t best = size_t(std::min_element(load.begin(), load.end()) - load.begin());
+      lanes[best].push_back(m);
+      load[best] += segs[m].area;
+    }
+    out.launches.push_back({int32_t(out.start.size()), int32_t(nl)});
+    for (auto& lane : lanes) {
+      std::sort(lane.begin(), lane.end());
+      out.start.push_back(int32_t(out.order.size()));
+      for (size_t m : lane) out.order.insert(out.order.end(), segs[m].dabs.begin(), segs[m].dabs.end());
+      out.count.push_back(int32_t(out.order.size()) - out.start.back());
+    }
   }
   return out;
 }

@@ -144,7 +144,8 @@ PLB_API PlbError plbSetPaperFloat(PlbPaper paper, const char* name, float value)
 /* Sets a string parameter of the paper, e.g. "texture" = "rough", "height_image" = path. */
 PLB_API PlbError plbSetPaperString(PlbPaper paper, const char* name, const char* value);
 /* Returns a committed parameter, or a property: "width", "height", "memory_mb" (state held),
-   "last_apply_dabs", "last_apply_grains" (grains examined), "last_apply_seconds". NaN on error. */
+   "last_apply_dabs", "last_apply_grains" (grains examined), "last_apply_seconds",
+   "last_apply_launches" (kernel launches). NaN on error. */
 PLB_API float plbGetPaperFloat(PlbPaper paper, const char* name);
 /*
  * Validates the pending parameters and applies them. The first commit, and any commit that
