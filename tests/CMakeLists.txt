@@ -17,6 +17,7 @@ endfunction()
 plb_test(test_device_vs_reference test_device_vs_reference.cpp)
 plb_test(test_hard_cases test_hard_cases.cpp)
 plb_test(test_io test_io.cpp)
+plb_test(test_scheduler test_scheduler.cpp)
 add_executable(test_errors test_errors.cpp)
 target_link_libraries(test_errors PRIVATE plumbago_test_support Catch2::Catch2WithMain)
 target_compile_options(test_errors PRIVATE ${PLB_WARNINGS})
@@ -64,9 +65,10 @@ if(PLUMBAGO_BUILD_EXAMPLES)
 endif()
 
 # The Python ctypes module and its pytest test (needs python3 with numpy and pytest).
-find_package(Python3 COMPONENTS Interpreter)
-if(Python3_FOUND)
-  add_test(NAME python_ctypes COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+# The python3 first on PATH is the one .ci/install-deps gives numpy and pytest.
+find_program(PLB_PYTHON python3)
+if(PLB_PYTHON)
+  add_test(NAME python_ctypes COMMAND ${PLB_PYTHON} -m pytest -q -p no:cacheprovider
            ${PROJECT_SOURCE_DIR}/examples/python)
   set_tests_properties(python_ctypes PROPERTIES ENVIRONMENT
     "PLUMBAGO_LIBRARY=$<TARGET_FILE:plumbago>;POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/python;PLUMBAGO_DEVICE=")
