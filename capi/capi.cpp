@@ -88,23 +88,25 @@ PLB_API int plbGetDeviceCount(void) {
   PLB_CATCH(nullptr, AS_ZERO)
 }
 
-PLB_API const char* plbGetDeviceConfig(int index) {
-  PLB_TRY
+namespace {
+const char* device_entry(int index, bool config) {
   auto l = Device::list();
   if (index < 0 || index >= int(l.size()))
     fail(PLB_ERROR_OUT_OF_RANGE, "device index " + std::to_string(index) + " is out of range");
-  t_string = l[size_t(index)].config;
+  t_string = config ? l[size_t(index)].config : l[size_t(index)].description;
   return t_string.c_str();
+}
+}  // namespace
+
+PLB_API const char* plbGetDeviceConfig(int index) {
+  PLB_TRY
+  return device_entry(index, true);
   PLB_CATCH(nullptr, AS_NULL)
 }
 
 PLB_API const char* plbGetDeviceDescription(int index) {
   PLB_TRY
-  auto l = Device::list();
-  if (index < 0 || index >= int(l.size()))
-    fail(PLB_ERROR_OUT_OF_RANGE, "device index " + std::to_string(index) + " is out of range");
-  t_string = l[size_t(index)].description;
-  return t_string.c_str();
+  return device_entry(index, false);
   PLB_CATCH(nullptr, AS_NULL)
 }
 

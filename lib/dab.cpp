@@ -4,12 +4,7 @@
 #include <cmath>
 #include <string>
 
-#define PLB_REAL double
-#define PLB_LONG int64_t
-#define PLB_INLINE inline
-#define PLB_FMIN std::fmin
-#define PLB_FMAX std::fmax
-#include "../cl/plumbago_common.cl"
+#include "model_host.h"
 #include "errors.h"
 
 namespace plb {

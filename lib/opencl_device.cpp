@@ -11,21 +11,19 @@
 namespace plb {
 
 namespace {
-std::string cl_string(cl_device_id d, cl_device_info what) {
+// Reads a string property through one of OpenCL's two-call query functions.
+template <class Object, class Info, class Query>
+std::string info_string(Query query, Object o, Info what) {
   size_t n = 0;
-  if (clGetDeviceInfo(d, what, 0, nullptr, &n) != CL_SUCCESS || !n) return "";
+  if (query(o, what, 0, nullptr, &n) != CL_SUCCESS || !n) return "";
   std::string s(n, '\0');
-  clGetDeviceInfo(d, what, n, &s[0], nullptr);
+  query(o, what, n, &s[0], nullptr);
   while (!s.empty() && s.back() == '\0') s.pop_back();
   return s;
 }
+std::string cl_string(cl_device_id d, cl_device_info what) { return info_string(clGetDeviceInfo, d, what); }
 std::string platform_string(cl_platform_id p, cl_platform_info what) {
-  size_t n = 0;
-  if (clGetPlatformInfo(p, what, 0, nullptr, &n) != CL_SUCCESS || !n) return "";
-  std::string s(n, '\0');
-  clGetPlatformInfo(p, what, n, &s[0], nullptr);
-  while (!s.empty() && s.back() == '\0') s.pop_back();
-  return s;
+  return info_string(clGetPlatformInfo, p, what);
 }
 std::vector<cl_platform_id> platforms() {
   cl_uint n = 0;

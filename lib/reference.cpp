@@ -3,12 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#define PLB_REAL double
-#define PLB_LONG int64_t
-#define PLB_INLINE inline
-#define PLB_FMIN std::fmin
-#define PLB_FMAX std::fmax
-#include "../cl/plumbago_common.cl"
+#include "model_host.h"
 
 namespace plb {
 
