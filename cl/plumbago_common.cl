@@ -65,17 +65,28 @@ PLB_INLINE PLB_LONG plb_edge(PLB_LONG ax, PLB_LONG ay, PLB_LONG bx, PLB_LONG by,
 PLB_INLINE PLB_REAL plb_tip_pressure(PLB_LONG px, PLB_LONG py, PLB_LONG cx, PLB_LONG cy,
                                      PLB_REAL cval, PLB_VERTS_INT vx, PLB_VERTS_REAL vv,
                                      int n) {
+  /* X_i = cross(v_i - c, p - c): the point's side of the spoke from c to v_i. In triangle
+     (c, v_i, v_j) the weights of v_j and v_i are X_i and -X_j (over the area), so the spokes
+     alone rule most triangles out; the area and the polygon edge are only computed for the
+     candidates. Same integers as the three-edge test, so the same answer. */
+  if (n <= 0) return (PLB_REAL)0;
+  const PLB_LONG dpx = px - cx, dpy = py - cy;
+  const PLB_LONG X0 = (PLB_LONG)(vx[0] - cx) * dpy - (PLB_LONG)(vx[1] - cy) * dpx;
+  PLB_LONG Xi = X0;
   for (int i = 0; i < n; ++i) {
     int j = (i + 1 == n) ? 0 : i + 1;
+    PLB_LONG Xj = (j == 0) ? X0 : (PLB_LONG)(vx[2 * j] - cx) * dpy - (PLB_LONG)(vx[2 * j + 1] - cy) * dpx;
+    PLB_LONG e2 = Xi, e1 = -Xj; /* weights of v_j and v_i, times the area */
+    Xi = Xj;
+    int ccw_candidate = (e1 >= 0 && e2 >= 0), cw_candidate = (e1 <= 0 && e2 <= 0);
+    if (!ccw_candidate && !cw_candidate) continue;
     PLB_LONG ax = vx[2 * i], ay = vx[2 * i + 1];
     PLB_LONG bx = vx[2 * j], by = vx[2 * j + 1];
     PLB_LONG area = plb_edge(cx, cy, ax, ay, bx, by);
     if (area == 0) continue;
-    PLB_LONG e0 = plb_edge(ax, ay, bx, by, px, py); /* weight of c   */
-    PLB_LONG e1 = plb_edge(bx, by, cx, cy, px, py); /* weight of v_i */
-    PLB_LONG e2 = plb_edge(cx, cy, ax, ay, px, py); /* weight of v_j */
-    int inside = (area > 0) ? (e0 >= 0 && e1 >= 0 && e2 >= 0) : (e0 <= 0 && e1 <= 0 && e2 <= 0);
-    if (!inside) continue;
+    if ((area > 0) ? !ccw_candidate : !cw_candidate) continue;
+    PLB_LONG e0 = plb_edge(ax, ay, bx, by, px, py); /* weight of c */
+    if ((area > 0) ? (e0 < 0) : (e0 > 0)) continue;
     PLB_REAL inv = (PLB_REAL)1 / (PLB_REAL)area;
     PLB_REAL v = ((PLB_REAL)e0 * cval + (PLB_REAL)e1 * (PLB_REAL)vv[i] +
                   (PLB_REAL)e2 * (PLB_REAL)vv[j]) * inv;

@@ -2,6 +2,7 @@
 // Wrong arguments print the usage and exit with code 2.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -69,7 +70,7 @@ void hatching(plumbago::Batch& b, const plumbago::Pencil& pen, int size, int str
   b.add(pen, rec.data(), rec.size() / 5);
 }
 
-int bench(const Common& c, int size, int strokes) {
+int bench(const Common& c, int size, int strokes, int repeat) {
   struct Row {
     std::string device;
     double seconds, dabs, grains, launches;
@@ -95,20 +96,27 @@ int bench(const Common& c, int size, int strokes) {
       double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
       if (dev.string("kind") == "opencl") build_first_ms = ms;
     }
+    // the median of `repeat` runs on fresh papers
     plumbago::Paper paper(dev, size, size);
     paper.set("seed", int(c.seed)).set("texture", "semi-rough").commit();
-    paper.apply(b);
+    std::vector<double> times;
+    for (int k = 0; k < repeat; ++k) {
+      paper.clear();
+      paper.apply(b);
+      times.push_back(plbGetPaperFloat(paper.get(), "last_apply_seconds"));
+    }
+    std::sort(times.begin(), times.end());
     Row r;
     r.device = dev.string("name");
-    r.seconds = plbGetPaperFloat(paper.get(), "last_apply_seconds");
+    r.seconds = times[times.size() / 2];
     r.dabs = plbGetPaperFloat(paper.get(), "last_apply_dabs");
     r.grains = plbGetPaperFloat(paper.get(), "last_apply_grains");
     r.launches = plbGetPaperFloat(paper.get(), "last_apply_launches");
     r.I = paper.read(plumbago::Field::Intensity);
     rows.push_back(std::move(r));
   }
-  std::printf("hatching: %d strokes on %dx%d semi-rough paper, 2B typical point, pressure 0.6\n",
-              strokes, size, size);
+  std::printf("hatching: %d strokes on %dx%d semi-rough paper, 2B typical point, pressure 0.6; "
+              "median of %d runs\n", strokes, size, size, repeat);
   std::printf("%-40s %9s %9s %9s %10s %11s %9s\n", "device", "time s", "us/dab", "ns/grain",
               "dabs/s", "grains/s", "launches");
   for (const auto& r : rows)
@@ -155,9 +163,10 @@ int main(int argc, char** argv) {
   auto* bench_cmd = app.add_subcommand("bench", "time the same dab batch on the reference and a device");
   Common cb;
   add_common(bench_cmd, cb, "-");
-  int bench_size = 512, bench_strokes = 200;
+  int bench_size = 512, bench_strokes = 200, bench_repeat = 5;
   bench_cmd->add_option("--size", bench_size, "paper side in cells")->capture_default_str()->check(CLI::Range(64, 8192));
   bench_cmd->add_option("--strokes", bench_strokes, "hatching strokes")->capture_default_str()->check(CLI::Range(1, 100000));
+  bench_cmd->add_option("--repeat", bench_repeat, "runs per device (the median is shown)")->capture_default_str()->check(CLI::Range(1, 100));
 
   try {
     app.parse(argc, argv);
@@ -185,7 +194,7 @@ int main(int argc, char** argv) {
     } else if (*params) {
       emit(cp.output, plbGetParameterMarkdown());
     } else if (*bench_cmd) {
-      return bench(cb, bench_size, bench_strokes);
+      return bench(cb, bench_size, bench_strokes, bench_repeat);
     }
   } catch (const plumbago::ApiError& e) {
     std::fprintf(stderr, "plumbago: error %d: %s\n", int(e.code()), e.what());

@@ -6,6 +6,10 @@
 #define PLB_REAL double
 #define PLB_LONG int64_t
 #define PLB_INLINE inline
-#define PLB_FMIN std::fmin
-#define PLB_FMAX std::fmax
+// fmin/fmax without the library call: the model never sees NaN (inputs are validated), and
+// for numbers these agree with OpenCL's fmin/fmax.
+inline double plb_host_fmin(double a, double b) { return b < a ? b : a; }
+inline double plb_host_fmax(double a, double b) { return a < b ? b : a; }
+#define PLB_FMIN plb_host_fmin
+#define PLB_FMAX plb_host_fmax
 #include "../cl/plumbago_common.cl"
