@@ -320,6 +320,49 @@ PLB_API PlbError plbReadPaperField(PlbPaper h, PlbField field, float* dst, size_
   })
 }
 
+PLB_API PlbError plbSetPaperHeights(PlbPaper h, const float* heights, size_t count) {
+  PLB_PAPER_CALL("plbSetPaperHeights", {
+    if (!heights) fail(PLB_ERROR_INVALID_ARGUMENT, "heights is NULL");
+    check_count(*o->paper, heights, count);
+    o->paper->set_heights(std::vector<float>(heights, heights + count));
+  })
+}
+
+PLB_API int plbGetToolBufferSide(PlbPaper h, PlbPencil t) {
+  Ref<PlbPaperImpl> o(h, Tag::Paper, "plbGetToolBufferSide");
+  if (!o) return -1;
+  Ref<PlbPencilImpl> tool(t, Tag::Pencil, "plbGetToolBufferSide");
+  if (!tool) return -1;
+  PLB_TRY
+  std::lock_guard<std::mutex> g(o->mutex);
+  int side = 0;
+  o->paper->tool_buffer(tool->pencil.id(), &side);
+  return side;
+  PLB_CATCH(owner_of(o.get()), AS_MINUS1)
+}
+
+PLB_API PlbError plbReadToolBuffer(PlbPaper h, PlbPencil t, PlbField field, float* dst, size_t count) {
+  Ref<PlbPencilImpl> tool(t, Tag::Pencil, "plbReadToolBuffer");
+  if (!tool) return PLB_ERROR_INVALID_HANDLE;
+  PLB_PAPER_CALL("plbReadToolBuffer", {
+    int k = field == PLB_FIELD_GRAPHITE ? 0 : field == PLB_FIELD_CLAY ? 1 : field == PLB_FIELD_WAX ? 2 : -1;
+    if (k < 0) fail(PLB_ERROR_OUT_OF_RANGE, "a tool buffer holds graphite, clay and wax only");
+    if (!dst) fail(PLB_ERROR_INVALID_ARGUMENT, "the destination is NULL");
+    int side = 0;
+    auto buf = o->paper->tool_buffer(tool->pencil.id(), &side);
+    if (count != size_t(side) * size_t(side))
+      fail(PLB_ERROR_INVALID_ARGUMENT, "the destination holds " + std::to_string(count) +
+                                           " values; the buffer has " + std::to_string(side * side));
+    for (size_t i = 0; i < count; ++i) dst[i] = buf[3 * i + size_t(k)];
+  })
+}
+
+PLB_API PlbError plbClearToolBuffer(PlbPaper h, PlbPencil t) {
+  Ref<PlbPencilImpl> tool(t, Tag::Pencil, "plbClearToolBuffer");
+  if (!tool) return PLB_ERROR_INVALID_HANDLE;
+  PLB_PAPER_CALL("plbClearToolBuffer", o->paper->clear_tool_buffer(tool->pencil.id()))
+}
+
 PLB_API PlbError plbReadPaperIntensity8(PlbPaper h, uint8_t* dst, size_t count) {
   PLB_PAPER_CALL("plbReadPaperIntensity8", {
     check_count(*o->paper, dst, count);
@@ -371,7 +414,7 @@ PLB_API PlbError plbBatchAddDabs(PlbBatch hb, PlbPencil hp, const float* records
     fail(PLB_ERROR_INVALID_OPERATION, "the pencil and the batch belong to different devices");
   std::lock_guard<std::mutex> gp(p->mutex);
   std::lock_guard<std::mutex> gb(b->mutex);
-  b->batch.add(p->pencil.state(), p.get(), p->pencil.version(), records, count, stride);
+  b->batch.add(p->pencil.state(), p->pencil.version(), records, count, stride);
   return PLB_ERROR_NONE;
   PLB_CATCH(owner_of(b.get()), AS_CODE)
 }

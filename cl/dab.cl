@@ -13,8 +13,10 @@
  *   2. every cell sums its four grains, takes the deposit with saturation into G, C, W, S and
  *      is lowered by the largest damage (3.4.4, 3.4.5). Only this work-item touches this cell.
  * The barrier after phase 0 of the next dab also separates its phase 1 from this phase 2.
- * The prelude defines PLB_LOCAL (the fixed work-group size) and PLB_DAMAGE (0: heights are
- * read-only and damage is compiled out).
+ * A blender or eraser dab skips phase 1 and in phase 2 exchanges lead between each covered
+ * cell and that cell's own entry of the tool's buffer (4.3.4), so its cells stay independent.
+ * The prelude defines PLB_LOCAL (the fixed work-group size), PLB_DAMAGE (0: heights are
+ * read-only and damage is compiled out) and PLB_TOOLS (0: no blender or eraser code).
  */
 
 __kernel __attribute__((reqd_work_group_size(PLB_LOCAL, 1, 1)))
@@ -26,7 +28,7 @@ void plb_apply_dabs(__global float* restrict hgt, __global float* restrict G,
                     __global const int* restrict lane_start, __global const int* restrict lane_count,
                     __global const int* restrict order, __global float* restrict scratch,
                     const int scratch_stride, const float Fs, const float Fv, const float wgt,
-                    const int lane_base) {
+                    __global float* restrict tools, const int lane_base) {
   const int lane = lane_base + get_group_id(0);
   const int lid = get_local_id(0);
   /* per work-group: ps (one per cell), then 12 per grain: L[4], B[4], E[4] */
@@ -45,8 +47,10 @@ void plb_apply_dabs(__global float* restrict hgt, __global float* restrict G,
     const int trips = (area + PLB_LOCAL - 1) / PLB_LOCAL;
     /* grains with all four corners in the box: origins [bx0, bx0+bw-1) x [by0, by0+bh-1);
        no other grain can be touched (the box is the tip's cells grown by one) */
+    const int kind = di[PLB_DI_KIND];
     const int gw = bw - 1, gh = bh - 1;
-    const int garea = (gw > 0 && gh > 0) ? gw * gh : 0;
+    /* blenders and erasers have no grain phase: they work cell by cell (4.3.4) */
+    const int garea = (gw > 0 && gh > 0 && kind == 0) ? gw * gh : 0;
     const int gtrips = (garea + PLB_LOCAL - 1) / PLB_LOCAL;
     const int nv = di[PLB_DI_NVERTS];
     __global const int* vx = vert_xy + 2 * (size_t)di[PLB_DI_VFIRST];
@@ -104,6 +108,30 @@ void plb_apply_dabs(__global float* restrict hgt, __global float* restrict G,
     /* phase 2: cells take the deposit (3.4.4) and the damage (3.4.5) */
     for (int t = 0; t < trips; ++t) {
       int idx = t * PLB_LOCAL + lid;
+#if PLB_TOOLS
+      if (idx < area && kind != 0) {
+        float ps = sps[idx];
+        int x = bx0 + idx % bw, y = by0 + idx / bw;
+        int e = (ps > 0.0f) ? plb_tool_entry(x - di[PLB_DI_BASEX], y - di[PLB_DI_BASEY],
+                                             di[PLB_DI_SHA], di[PLB_DI_SHB], di[PLB_DI_FLIP],
+                                             di[PLB_DI_BUFR])
+                            : -1;
+        if (e >= 0) {
+          size_t c = (size_t)y * width + x;
+          __global float* bp = tools + di[PLB_DI_BUF] + 3 * (size_t)e;
+          float paper[3] = {G[c], C[c], W[c]};
+          float buf[3] = {bp[0], bp[1], bp[2]};
+          plb_tool_transfer(ps, df[PLB_DF_LIFT], df[PLB_DF_DEPOSIT], df[PLB_DF_T], kind == 3,
+                            paper, buf);
+          G[c] = paper[0];
+          C[c] = paper[1];
+          W[c] = paper[2];
+          bp[0] = buf[0];
+          bp[1] = buf[1];
+          bp[2] = buf[2];
+        }
+      } else
+#endif
       if (idx < area) {
         int lx = idx % bw, ly = idx / bw;
         float Lsum = 0.0f, Bsum = 0.0f, Emax = 0.0f;

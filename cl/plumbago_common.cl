@@ -21,7 +21,12 @@
  * arithmetic, identical on every device and in the reference. */
 #define PLB_FIXED_ONE 256
 
-/* Per-dab record: 8 integers and 8 reals (see lib/dab.h). */
+/* Blender buffers and paper lead below this (lpu) are flushed to zero, so a buffer that decays
+   over millions of dabs never reaches subnormal floats (which are slow on many CPUs); the lead
+   dropped is below the float resolution of any cell that holds visible lead. */
+#define PLB_FLUSH 1e-30
+
+/* Per-dab record: 16 integers and 12 reals (see lib/dab.h). */
 #define PLB_DI_BX0 0
 #define PLB_DI_BY0 1
 #define PLB_DI_BX1 2
@@ -30,6 +35,14 @@
 #define PLB_DI_NVERTS 5
 #define PLB_DI_CX 6
 #define PLB_DI_CY 7
+#define PLB_DI_KIND 8    /* 0 pencil, 1 tortillon, 2 stump, 3 eraser */
+#define PLB_DI_BUF 9     /* first float of the tool's buffer */
+#define PLB_DI_BUFR 10   /* buffer half-size R: entries (u, v) in [-R, R]^2 */
+#define PLB_DI_BASEX 11  /* the cell holding the tool's centre: local (0, 0) */
+#define PLB_DI_BASEY 12
+#define PLB_DI_SHA 13    /* rotation as three shears, 16.16 fixed point */
+#define PLB_DI_SHB 14
+#define PLB_DI_FLIP 15   /* 1: a half turn before the shears */
 #define PLB_DF_CVAL 0
 #define PLB_DF_P 1
 #define PLB_DF_GP 2
@@ -38,8 +51,11 @@
 #define PLB_DF_BA 5
 #define PLB_DF_DA 6
 #define PLB_DF_MSAT 7
-#define PLB_DAB_INTS 8
-#define PLB_DAB_REALS 8
+#define PLB_DF_LIFT 8
+#define PLB_DF_DEPOSIT 9
+#define PLB_DF_T 10
+#define PLB_DAB_INTS 16
+#define PLB_DAB_REALS 12
 
 /* Twice the signed area of (a, b, p), exact in 64-bit integers (fixed-point inputs). */
 PLB_INLINE PLB_LONG plb_edge(PLB_LONG ax, PLB_LONG ay, PLB_LONG bx, PLB_LONG by,
@@ -141,6 +157,57 @@ PLB_INLINE void plb_cell_deposit(PLB_REAL L, PLB_REAL B, PLB_REAL msat, PLB_REAL
   *G += gp * dep;
   *C += cp * dep;
   *W += wp * dep;
+}
+
+/* round(a * y / 2^16), exact in integers (floor division, so negative values round alike). */
+PLB_INLINE int plb_shear(int a, int y) {
+  PLB_LONG v = (PLB_LONG)a * (PLB_LONG)y + 32768;
+  return (int)((v >= 0) ? (v / 65536) : -((-v + 65535) / 65536));
+}
+
+/*
+ * The blender buffer entry of paper offset (dx, dy) from the tool's base cell (4.3.2): the
+ * buffer is in tool-local coordinates, so lead turns with the tool. The rotation is three
+ * shears (x, y, x), each a bijection of the integer grid, so every paper cell of a dab has its
+ * own entry and no two cells share one. Returns the entry index, or -1 outside the buffer.
+ */
+PLB_INLINE int plb_tool_entry(int dx, int dy, int sha, int shb, int flip, int R) {
+  if (flip) {
+    dx = -dx;
+    dy = -dy;
+  }
+  int x1 = dx - plb_shear(sha, dy);
+  int v = dy - plb_shear(shb, x1);
+  int u = x1 - plb_shear(sha, v);
+  if (u < -R || u > R || v < -R || v > R) return -1;
+  return (v + R) * (2 * R + 1) + (u + R);
+}
+
+PLB_INLINE PLB_REAL plb_flush(PLB_REAL v) { return (v < (PLB_REAL)PLB_FLUSH) ? (PLB_REAL)0 : v; }
+
+/*
+ * A blender or eraser over one cell with pressure ps (4.3.4). paper[3] and buf[3] are G, C, W
+ * of the cell and of its buffer entry. Lead moves in the same proportion for all three.
+ * Paper to tool: lmr = lm ps plr_lift (eqs. 4.2-4.4); then, for blenders, tool to paper:
+ * lmr = lm_b ps plr_deposit, of which lmr t moves (eqs. 4.5-4.7). Both directions move an amount
+ * from one side to the other, so paper + buffer is conserved; neither can go negative.
+ */
+PLB_INLINE void plb_tool_transfer(PLB_REAL ps, PLB_REAL lift, PLB_REAL deposit, PLB_REAL t,
+                                  int erase, PLB_REAL* paper, PLB_REAL* buf) {
+  PLB_REAL f = PLB_FMIN(ps * lift, (PLB_REAL)1);
+  PLB_REAL g = PLB_FMIN(ps * deposit, (PLB_REAL)1) * t;
+  for (int k = 0; k < 3; ++k) {
+    PLB_REAL lmr = paper[k] * f;
+    paper[k] -= lmr;
+    buf[k] += lmr;
+    if (!erase) {
+      PLB_REAL back = buf[k] * g;
+      buf[k] -= back;
+      paper[k] += back;
+    }
+    paper[k] = plb_flush(paper[k]);
+    buf[k] = plb_flush(buf[k]);
+  }
 }
 
 /* eqs. 3.18-3.19 */

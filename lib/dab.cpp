@@ -9,8 +9,8 @@
 
 namespace plb {
 
-void DabBatch::add(const PencilState& pencil, const void* key, uint64_t version,
-                   const float* records, size_t count, size_t stride) {
+void DabBatch::add(const PencilState& pencil, uint64_t version, const float* records,
+                   size_t count, size_t stride) {
   if (count && !records) fail(PLB_ERROR_INVALID_ARGUMENT, "dab records are NULL");
   if (stride < 5) fail(PLB_ERROR_INVALID_ARGUMENT, "dab record stride must be at least 5 floats");
   for (size_t i = 0; i < count; ++i) {
@@ -27,15 +27,15 @@ void DabBatch::add(const PencilState& pencil, const void* key, uint64_t version,
                                        " is outside [0, 75] degrees");
   }
   int32_t idx = -1;
-  for (size_t k = 0; k < pencil_keys.size(); ++k)
-    if (pencil_keys[k] == key && pencil_versions[k] == version) idx = int32_t(k);
+  for (size_t k = 0; k < pencils.size(); ++k)
+    if (pencils[k].id == pencil.id && pencil_versions[k] == version) idx = int32_t(k);
   if (idx < 0) {
     idx = int32_t(pencils.size());
     pencils.push_back(pencil);
-    pencil_keys.push_back(key);
     pencil_versions.push_back(version);
   }
-  dabs.reserve(dabs.size() + count);
+  if (dabs.capacity() < dabs.size() + count)  // grow geometrically: one dab at a time is common
+    dabs.reserve(std::max(dabs.size() + count, 2 * dabs.capacity()));
   for (size_t i = 0; i < count; ++i) {
     const float* r = records + i * stride;
     dabs.push_back(RawDab{r[0], r[1], r[2], r[3], r[4], idx});
@@ -45,16 +45,54 @@ void DabBatch::add(const PencilState& pencil, const void* key, uint64_t version,
 void DabBatch::clear() {
   dabs.clear();
   pencils.clear();
-  pencil_keys.clear();
   pencil_versions.clear();
 }
 
+bool DabBatch::has_tools() const {
+  for (const auto& p : pencils)
+    if (p.is_tool()) return true;
+  return false;
+}
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+// The buffer half-size of a tool: its polygon's reach at full pressure, plus room for the
+// shears' rounding (up to about 1.5 cells).
+int tool_radius(const PencilState& pen, double dpi) {
+  double r = 0;
+  for (size_t i = 0; i < pen.polygon.size() / 2; ++i)
+    r = std::max(r, std::hypot(pen.polygon[2 * i], pen.polygon[2 * i + 1]));
+  return int(std::ceil(r * tip_scale_cells(pen, dpi, 1.0))) + 3;
+}
+
+// Rotation by beta as (half turn?, shear a, shear b) in 16.16 fixed point (Paeth's three shears:
+// x -= tan(beta/2) y, y += sin(beta) x, x -= tan(beta/2) y), with beta brought into [-90, 90].
+void tool_rotation(double beta_deg, int32_t& flip, int32_t& a, int32_t& b) {
+  double beta = std::remainder(beta_deg, 360.0);  // (-180, 180]
+  flip = 0;
+  if (beta > 90) {
+    beta -= 180;
+    flip = 1;
+  } else if (beta < -90) {
+    beta += 180;
+    flip = 1;
+  }
+  const double r = beta * kPi / 180.0;
+  a = int32_t(std::llround(-std::tan(r / 2) * 65536.0));
+  b = int32_t(std::llround(std::sin(r) * 65536.0));
+}
+}  // namespace
+
 PreparedBatch prepare_batch(const DabBatch& batch, const PaperGeometry& paper, double weight,
-                            size_t first, size_t last) {
+                            size_t first, size_t last, const ToolSlotFn& slots) {
   PreparedBatch out;
   out.count = last - first;
   out.di.assign(out.count * PLB_DAB_INTS, 0);
   out.df.assign(out.count * PLB_DAB_REALS, 0.f);
+  out.resource.assign(out.count, -1);
+  out.virtual_x0 = paper.width + 64;
+  std::vector<uint64_t> resource_ids;
   for (size_t n = 0; n < out.count; ++n) {
     const RawDab& d = batch.dabs[first + n];
     const PencilState& pen = batch.pencils[d.pencil];
@@ -67,7 +105,12 @@ PreparedBatch prepare_batch(const DabBatch& batch, const PaperGeometry& paper, d
     df[PLB_DF_BA] = float(pen.bite);
     df[PLB_DF_DA] = float(pen.damage);
     df[PLB_DF_MSAT] = float(std::pow(paper.M, double(d.pressure)));  // M^p, eq. 3.13
+    di[PLB_DI_KIND] = int32_t(pen.tool);
+    df[PLB_DF_LIFT] = float(pen.plr_lift);
+    df[PLB_DF_DEPOSIT] = float(pen.plr_deposit);
+    df[PLB_DF_T] = float(pen.t);
     if (d.pressure <= 0.f) continue;  // pressure 0: no cell has ps > 0, nothing changes
+    if (pen.zero_area) continue;  // a tip of zero area touches nothing (no slivers from rounding)
     PlacedTip tip = place_tip(pen, paper.dpi, d.x, d.y, d.pressure, d.slant, d.rotation);
     const size_t nv = tip.value.size();
     // Far off the paper the fixed-point vertices could overflow: such dabs change nothing.
@@ -117,7 +160,21 @@ PreparedBatch prepare_batch(const DabBatch& batch, const PaperGeometry& paper, d
       out.vv.push_back(float(tip.value[i]));
     }
     out.max_area = std::max(out.max_area, out.area(n));
-    if (pen.damage > 0 && weight > 0) out.any_damage = true;
+    if (pen.is_tool()) {
+      if (!slots) fail(PLB_ERROR_INVALID_OPERATION, "blender dabs need a paper's tool buffers");
+      ToolSlot slot = slots(pen.id, tool_radius(pen, paper.dpi));
+      di[PLB_DI_BUF] = slot.offset;
+      di[PLB_DI_BUFR] = slot.R;
+      di[PLB_DI_BASEX] = int32_t(std::floor(d.x));
+      di[PLB_DI_BASEY] = int32_t(std::floor(d.y));
+      tool_rotation(d.rotation, di[PLB_DI_FLIP], di[PLB_DI_SHA], di[PLB_DI_SHB]);
+      auto it = std::find(resource_ids.begin(), resource_ids.end(), pen.id);
+      out.resource[n] = int32_t(it - resource_ids.begin());
+      if (it == resource_ids.end()) resource_ids.push_back(pen.id);
+      out.any_tool = true;
+    } else if (pen.damage > 0 && weight > 0) {
+      out.any_damage = true;
+    }
   }
   if (out.vv.empty()) {  // keep device buffers non-empty
     out.vxy.assign(2, 0);

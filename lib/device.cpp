@@ -58,7 +58,17 @@ class ReferenceState final : public PaperState {
     if (!src) fail(PLB_ERROR_OUT_OF_RANGE, "unknown paper field");
     for (size_t i = 0; i < n; ++i) out[i] = float((*src)[i]);
   }
-  size_t bytes() const override { return ref_.h.size() * (5 * sizeof(double) + 1); }
+  size_t bytes() const override {
+    return ref_.h.size() * (5 * sizeof(double) + 3) + ref_.tools.size() * sizeof(double);
+  }
+  ToolSlot tool_slot(uint64_t id, int R) override { return ref_.tool_slot(id, R); }
+  bool read_tool_buffer(uint64_t id, int* R, std::vector<float>& out) override {
+    const double* b = ref_.tool_buffer(id, R);
+    if (!b) return false;
+    out.assign(b, b + tool_buffer_floats(*R));
+    return true;
+  }
+  void clear_tool_buffer(uint64_t id) override { ref_.clear_tool_buffer(id); }
   ReferencePaper ref_;
 };
 }  // namespace

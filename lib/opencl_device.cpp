@@ -236,7 +236,10 @@ class ClPaper final : public PaperState {
     upload(count_, sch.count);
     const size_t scratch = sch.max_lanes() * 13 * area * sizeof(float);
     if (scratch_.bytes() < scratch) scratch_ = ClBuffer(*ctx_, scratch);
-    const std::string defines = std::string("#define PLB_DAMAGE ") + (b.any_damage ? "1" : "0");
+    // Only the effects the batch uses are compiled: damage, and blenders/erasers.
+    const std::string defines = std::string("#define PLB_DAMAGE ") + (b.any_damage ? "1" : "0") +
+                                "\n#define PLB_TOOLS " + (b.any_tool ? "1" : "0");
+    if (!tools_.get()) tools_ = ClBuffer(*ctx_, 4);
     cl_kernel kern = ctx_->kernel(defines, "plb_apply_dabs");
     cl_uint a = 0;
     for (auto* buf : {&hgt_, &G_, &C_, &W_, &S_}) set_arg(kern, a++, *buf);
@@ -248,6 +251,7 @@ class ClPaper final : public PaperState {
     set_arg(kern, a++, cl_float(k.Fs));
     set_arg(kern, a++, cl_float(k.Fv));
     set_arg(kern, a++, cl_float(k.weight));
+    set_arg(kern, a++, tools_);
     const cl_uint lane_base_arg = a;
     // Arguments are captured at enqueue, so one kernel object serves every level.
     for (const auto& l : sch.launches) {
@@ -274,7 +278,7 @@ class ClPaper final : public PaperState {
       case PLB_FIELD_SATURATION: src = &S_; break;
       case PLB_FIELD_INTENSITY: {
         tmp = ClBuffer(*ctx_, bytes);
-        cl_kernel kern = ctx_->kernel("#define PLB_DAMAGE 0", "plb_intensity_field");
+        cl_kernel kern = ctx_->kernel("#define PLB_DAMAGE 0\n#define PLB_TOOLS 0", "plb_intensity_field");
         set_arg(kern, 0, G_);
         set_arg(kern, 1, tmp);
         set_arg(kern, 2, cl_int(cells));
@@ -296,10 +300,65 @@ class ClPaper final : public PaperState {
 
   size_t launches() const override { return launches_; }
 
+  ToolSlot tool_slot(uint64_t id, int R) override {
+    auto it = slots_.find(id);
+    if (it != slots_.end() && it->second.R == R) return it->second;
+    std::vector<float> data(tool_buffer_floats(R), 0.f);
+    if (it != slots_.end()) {  // a resized footprint keeps what overlaps
+      std::vector<float> old;
+      int oldR = 0;
+      read_tool_buffer(id, &oldR, old);
+      data = relayout_tool_buffer(old.data(), oldR, R);
+    }
+    std::lock_guard<std::mutex> g(ctx_->lock());
+    const size_t offset = tool_floats_, need = (offset + data.size()) * sizeof(float);
+    if (tools_.bytes() < need) {  // grow, keeping every buffer
+      ClBuffer bigger(*ctx_, need * 2);
+      if (offset)
+        cl_check(clEnqueueCopyBuffer(ctx_->queue, tools_.get(), bigger.get(), 0, 0,
+                                     offset * sizeof(float), 0, nullptr, nullptr),
+                 "grow tool buffers");
+      tools_ = std::move(bigger);
+    }
+    cl_check(clEnqueueWriteBuffer(ctx_->queue, tools_.get(), CL_TRUE, offset * sizeof(float),
+                                  data.size() * sizeof(float), data.data(), 0, nullptr, nullptr),
+             "upload tool buffer");
+    tool_floats_ += data.size();
+    if (tool_floats_ > size_t(INT32_MAX)) fail(PLB_ERROR_OUT_OF_MEMORY, "too many tool buffers");
+    ToolSlot slot{int32_t(offset), R};
+    slots_[id] = slot;
+    return slot;
+  }
+
+  bool read_tool_buffer(uint64_t id, int* R, std::vector<float>& out) override {
+    auto it = slots_.find(id);
+    if (it == slots_.end()) return false;
+    *R = it->second.R;
+    out.resize(tool_buffer_floats(*R));
+    std::lock_guard<std::mutex> g(ctx_->lock());
+    cl_check(clEnqueueReadBuffer(ctx_->queue, tools_.get(), CL_TRUE,
+                                 size_t(it->second.offset) * sizeof(float), out.size() * sizeof(float),
+                                 out.data(), 0, nullptr, nullptr),
+             "read tool buffer");
+    return true;
+  }
+
+  void clear_tool_buffer(uint64_t id) override {
+    auto it = slots_.find(id);
+    if (it == slots_.end()) return;
+    std::lock_guard<std::mutex> g(ctx_->lock());
+    const float zero = 0.f;
+    cl_check(clEnqueueFillBuffer(ctx_->queue, tools_.get(), &zero, sizeof(float),
+                                 size_t(it->second.offset) * sizeof(float),
+                                 tool_buffer_floats(it->second.R) * sizeof(float), 0, nullptr, nullptr),
+             "clear tool buffer");
+    cl_check(clFinish(ctx_->queue), "clear tool buffer");
+  }
+
   size_t bytes() const override {
     size_t n = 0;
     for (auto* b : {&hgt_, &G_, &C_, &W_, &S_, &di_, &df_, &vxy_, &vv_, &order_, &start_,
-                    &count_, &scratch_})
+                    &count_, &scratch_, &tools_})
       n += b->bytes();
     return n;
   }
@@ -320,6 +379,9 @@ class ClPaper final : public PaperState {
   ClBuffer hgt_, G_, C_, W_, S_;
   ClBuffer di_, df_, vxy_, vv_, order_, start_, count_, scratch_;
   size_t launches_ = 0;
+  ClBuffer tools_;  // every blender and eraser buffer of this paper, allocated on first use
+  size_t tool_floats_ = 0;
+  std::map<uint64_t, ToolSlot> slots_;
 };
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "paper.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 
 #include "errors.h"
@@ -8,10 +9,18 @@
 
 namespace plb {
 
-Pencil::Pencil() { commit(); }
+namespace {
+uint64_t next_tool_id() {
+  static std::atomic<uint64_t> next{1};
+  return next.fetch_add(1);
+}
+}  // namespace
+
+Pencil::Pencil() : id_(next_tool_id()) { commit(); }
 
 void Pencil::commit() {
   PencilState s = make_pencil_state(pending);  // throws before anything changes
+  s.id = id_;
   state_ = std::move(s);
   committed_ = pending;
   ++version_;
@@ -74,7 +83,8 @@ void Paper::apply(const DabBatch& batch) {
   std::vector<PreparedBatch> chunks;
   for (size_t first = 0; first < batch.dabs.size(); first += kChunk)
     chunks.push_back(prepare_batch(batch, g, k.weight, first,
-                                   std::min(batch.dabs.size(), first + kChunk)));
+                                   std::min(batch.dabs.size(), first + kChunk),
+                                   [this](uint64_t id, int R) { return state_->tool_slot(id, R); }));
   ApplyStats st;
   for (const auto& c : chunks)
     for (size_t d = 0; d < c.count; ++d) {
@@ -93,6 +103,37 @@ void Paper::apply(const DabBatch& batch) {
 void Paper::read(PlbField field, float* out) {
   if (!state_) fail(PLB_ERROR_INVALID_OPERATION, "the paper is not committed yet");
   state_->read(field, out, committed_.get_float("Fs") + committed_.get_float("Fv"));
+}
+
+}  // namespace plb
+
+namespace plb {
+
+std::vector<float> Paper::tool_buffer(uint64_t id, int* side) {
+  if (!state_) fail(PLB_ERROR_INVALID_OPERATION, "the paper is not committed yet");
+  std::vector<float> out;
+  int R = 0;
+  if (!state_->read_tool_buffer(id, &R, out)) {
+    *side = 0;
+    return {};
+  }
+  *side = 2 * R + 1;
+  return out;
+}
+
+void Paper::set_heights(std::vector<float> h) {
+  if (!state_) fail(PLB_ERROR_INVALID_OPERATION, "the paper is not committed yet");
+  if (h.size() != size_t(width_) * size_t(height_))
+    fail(PLB_ERROR_INVALID_ARGUMENT, "heights must hold width*height values");
+  for (float v : h)
+    if (!(v >= 0.f && v <= 1.f)) fail(PLB_ERROR_OUT_OF_RANGE, "heights must be in [0, 1]");
+  state_->reset(h);
+  heights_ = std::move(h);
+}
+
+void Paper::clear_tool_buffer(uint64_t id) {
+  if (!state_) fail(PLB_ERROR_INVALID_OPERATION, "the paper is not committed yet");
+  state_->clear_tool_buffer(id);
 }
 
 }  // namespace plb

@@ -21,8 +21,10 @@ class Pencil {
   const PencilState& state() const { return state_; }
   const ParamSet& committed() const { return committed_; }
   uint64_t version() const { return version_; }
+  uint64_t id() const { return id_; }
 
  private:
+  uint64_t id_;
   ParamSet committed_{"pencil"};
   PencilState state_;
   uint64_t version_ = 0;
@@ -41,6 +43,12 @@ class Paper {
   void apply(const DabBatch& batch);
   // Copies a field; out holds width*height floats.
   void read(PlbField field, float* out);
+  // Returns a blender's or eraser's buffer on this paper (3 floats G, C, W per entry, side x
+  // side entries), empty with side 0 if the tool has not touched this paper.
+  std::vector<float> tool_buffer(uint64_t id, int* side);
+  void clear_tool_buffer(uint64_t id);
+  // Replaces the heights (validated, in [0,1]) and clears the lead.
+  void set_heights(std::vector<float> heights);
   const ParamSet& committed() const { return committed_; }
   bool is_committed() const { return state_ != nullptr; }
   int width() const { return width_; }

@@ -22,6 +22,12 @@ class PaperState {
   virtual size_t bytes() const = 0;
   // Returns the kernel launches made so far (0 on the host).
   virtual size_t launches() const { return 0; }
+  // Returns the slot of a blender's or eraser's buffer, making or resizing it (ToolSlotFn).
+  virtual ToolSlot tool_slot(uint64_t id, int R) = 0;
+  // Copies a tool's buffer (3 floats per entry: G, C, W); returns false if it has none.
+  virtual bool read_tool_buffer(uint64_t id, int* R, std::vector<float>& out) = 0;
+  // Empties a tool's buffer.
+  virtual void clear_tool_buffer(uint64_t id) = 0;
 };
 
 // Returns a paper state on the host reference. Throws PLB_ERROR_OUT_OF_MEMORY when it cannot fit.

@@ -27,13 +27,28 @@ const std::vector<ParamSpec>& param_table() {
       {"pencil", "grade", ParamType::String, 0, 0, 0, "HB", kGradeChoices, 0, 0,
        "Degree of hardness P_d, 9H (hardest) to 8B (softest); sets G_p, C_p, W_p (table 3.2) "
        "and the lead thickness (2 mm at 9H to 4 mm at 8B)."},
-      {"pencil", "tip", ParamType::String, 0, 0, 0, "typical", "typical|broad|chisel|custom", 0,
-       0, "Canonical point (fig. 3.3), or custom to use tip_polygon."},
+      {"pencil", "tool", ParamType::String, 0, 0, 0, "pencil", "pencil|tortillon|stump|eraser", 0,
+       0, "What the tool is: a pencil (3.2), a tortillon or stump blender, or a kneaded eraser "
+       "(4.2)."},
+      {"pencil", "tip", ParamType::String, 0, 0, 0, "typical",
+       "typical|broad|chisel|tortillon|stump|kneaded|custom", 0, 0,
+       "Canonical point (figs. 3.3, 4.2), or custom to use tip_polygon. Unset, a blender or "
+       "eraser takes its own shape (tortillon, stump, kneaded)."},
       {"pencil", "tip_polygon", ParamType::Floats, -4, 0, 4, "", nullptr, 0, 128,
        "Custom tip polygon x0,y0,x1,y1,... (3 to 64 vertices) in lead diameters, star-shaped "
        "about the coefficient point; setting it selects tip=custom."},
       {"pencil", "point_size", ParamType::Float, 0, 1, 8, "", nullptr, 0, 0,
        "Scale s of the tip polygon (1 = the canonical size at the grade's lead thickness)."},
+      {"pencil", "width_mm", ParamType::Float, 0, 0, 50, "", nullptr, 0, 0,
+       "Width of a blender or eraser in mm (0 = its default: tortillon 4, stump 10, eraser 12); "
+       "pencils take the lead thickness of their grade."},
+      {"pencil", "plr_lift", ParamType::Float, 0, 0.7, 1, "", nullptr, 0, 0,
+       "Blender and eraser: fraction of the paper's lead lifted into the tool, plr of eq. 4.2."},
+      {"pencil", "plr_deposit", ParamType::Float, 0, 0.5, 1, "", nullptr, 0, 0,
+       "Blender: fraction of the buffer's lead offered back to the paper, plr of eq. 4.5."},
+      {"pencil", "t", ParamType::Float, 0, 0.2, 1, "", nullptr, 0, 0,
+       "Blender: share of the offered lead that reaches the paper (eqs. 4.6, 4.7); unset, "
+       "0.2 for a tortillon and 0.5 for a stump."},
       {"pencil", "c", ParamType::Float, 0, 1, 1, "", nullptr, 0, 0,
        "Main pressure distribution coefficient c (3.2.2)."},
       {"pencil", "c_location", ParamType::Floats, -4, 0, 4, "", nullptr, 0, 2,
@@ -149,6 +164,7 @@ void ParamSet::set_int(const std::string& name, long long value) {
   }
   check_number(p, double(value), object_);
   values_[name].number = double(value);
+  values_[name].set = true;
 }
 
 void ParamSet::set_float(const std::string& name, double value) {
@@ -157,6 +173,7 @@ void ParamSet::set_float(const std::string& name, double value) {
   if (p.type == ParamType::Int && value != std::floor(value))
     fail(PLB_ERROR_WRONG_TYPE, object_ + " parameter '" + name + "' takes an integer");
   values_[name].number = value;
+  values_[name].set = true;
 }
 
 void ParamSet::set_string(const std::string& name, const std::string& value) {
@@ -169,6 +186,7 @@ void ParamSet::set_string(const std::string& name, const std::string& value) {
                                        "' is not one of " + p.choices);
   }
   values_[name].text = value;
+  values_[name].set = true;
 }
 
 void ParamSet::set_floats(const std::string& name, const std::vector<float>& values) {
@@ -179,6 +197,7 @@ void ParamSet::set_floats(const std::string& name, const std::vector<float>& val
                                          std::to_string(values.size()));
   for (float v : values) check_number(p, v, object_);
   values_[name].list = values;
+  values_[name].set = true;
 }
 
 long long ParamSet::get_int(const std::string& name) const {
@@ -197,6 +216,10 @@ const std::string& ParamSet::get_string(const std::string& name) const {
 const std::vector<float>& ParamSet::get_floats(const std::string& name) const {
   spec(name, ParamType::Floats);
   return values_.at(name).list;
+}
+bool ParamSet::is_set(const std::string& name) const {
+  auto it = values_.find(name);
+  return it != values_.end() && it->second.set;
 }
 bool ParamSet::operator==(const ParamSet& o) const {
   return object_ == o.object_ && values_ == o.values_;

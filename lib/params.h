@@ -43,6 +43,8 @@ class ParamSet {
   double get_number(const std::string& name) const;
   const std::string& get_string(const std::string& name) const;
   const std::vector<float>& get_floats(const std::string& name) const;
+  // Returns whether the parameter was set explicitly (some defaults depend on others).
+  bool is_set(const std::string& name) const;
   bool operator==(const ParamSet& o) const;
 
  private:
@@ -50,8 +52,9 @@ class ParamSet {
     double number = 0;
     std::string text;
     std::vector<float> list;
+    bool set = false;
     bool operator==(const Value& o) const {
-      return number == o.number && text == o.text && list == o.list;
+      return number == o.number && text == o.text && list == o.list && set == o.set;
     }
   };
   const ParamSpec& spec(const std::string& name, ParamType want) const;

@@ -30,6 +30,30 @@ void ReferencePaper::reset(const std::vector<float>& heights) {
   near_saturation.assign(n, 0);
 }
 
+ToolSlot ReferencePaper::tool_slot(uint64_t id, int R) {
+  auto it = slots.find(id);
+  if (it != slots.end() && it->second.R == R) return it->second;
+  ToolSlot slot{int32_t(tools.size()), R};
+  std::vector<double> data(tool_buffer_floats(R), 0.0);
+  if (it != slots.end()) data = relayout_tool_buffer(&tools[size_t(it->second.offset)], it->second.R, R);
+  tools.insert(tools.end(), data.begin(), data.end());
+  slots[id] = slot;
+  return slot;
+}
+
+const double* ReferencePaper::tool_buffer(uint64_t id, int* R) const {
+  auto it = slots.find(id);
+  if (it == slots.end()) return nullptr;
+  if (R) *R = it->second.R;
+  return &tools[size_t(it->second.offset)];
+}
+
+void ReferencePaper::clear_tool_buffer(uint64_t id) {
+  auto it = slots.find(id);
+  if (it == slots.end()) return;
+  std::fill_n(tools.begin() + it->second.offset, tool_buffer_floats(it->second.R), 0.0);
+}
+
 void ReferencePaper::apply(const PreparedBatch& b, const PaperConstants& k) {
   std::vector<double> ps, L, B, E;
   for (size_t d = 0; d < b.count; ++d) {
@@ -55,6 +79,27 @@ void ReferencePaper::apply(const PreparedBatch& b, const PaperConstants& k) {
                                                   double(df[PLB_DF_CVAL]), vx, vv,
                                                   di[PLB_DI_NVERTS]);
       }
+    if (di[PLB_DI_KIND] != 0) {  // a blender or eraser: cell by cell with its buffer (4.3.4)
+      const int R = di[PLB_DI_BUFR];
+      for (int j = 0; j < bh; ++j)
+        for (int i = 0; i < bw; ++i) {
+          double p = ps[size_t(j) * bw + i];
+          if (!(p > 0)) continue;
+          int x = bx0 + i, y = by0 + j;
+          int e = plb_tool_entry(x - di[PLB_DI_BASEX], y - di[PLB_DI_BASEY], di[PLB_DI_SHA],
+                                 di[PLB_DI_SHB], di[PLB_DI_FLIP], R);
+          if (e < 0) continue;
+          size_t c = size_t(y) * width + size_t(x);
+          double* buf = &tools[size_t(di[PLB_DI_BUF]) + 3 * size_t(e)];
+          double paper[3] = {G[c], C[c], W[c]};
+          plb_tool_transfer(p, double(df[PLB_DF_LIFT]), double(df[PLB_DF_DEPOSIT]),
+                            double(df[PLB_DF_T]), di[PLB_DI_KIND] == 3, paper, buf);
+          G[c] = paper[0];
+          C[c] = paper[1];
+          W[c] = paper[2];
+        }
+      continue;
+    }
     // 3.4.3-3.4.5 per touched grain, scattered to its four corners
     for (int gy = by0 - 1; gy < by0 + bh; ++gy)
       for (int gx = bx0 - 1; gx < bx0 + bw; ++gx) {

@@ -3,6 +3,7 @@
 // ground truth of the device tests.
 #pragma once
 #include <cstdint>
+#include <map>
 #include <vector>
 
 #include "dab.h"
@@ -18,8 +19,13 @@ class ReferencePaper {
   ReferencePaper(int width, int height);
   // Applies dabs [0, batch.count) in order.
   void apply(const PreparedBatch& batch, const PaperConstants& k);
-  // Sets heights and clears lead, saturation and the ambiguity marks.
+  // Sets heights and clears lead, saturation and the ambiguity marks (tool buffers stay).
   void reset(const std::vector<float>& heights);
+  // The slot of a tool's buffer (made or resized on demand), see ToolSlotFn.
+  ToolSlot tool_slot(uint64_t id, int R);
+  // Returns a tool's buffer, 3 values (G, C, W) per entry, or nullptr if it has none.
+  const double* tool_buffer(uint64_t id, int* R) const;
+  void clear_tool_buffer(uint64_t id);
 
   int width, height;
   std::vector<double> h, G, C, W, S;
@@ -30,6 +36,8 @@ class ReferencePaper {
   // "close" widens from 1e-4 to 5% relative, the most one flip (one factor M^p) moves it.
   std::vector<uint8_t> near_flat;
   std::vector<uint16_t> near_saturation;
+  std::vector<double> tools;             // every tool buffer, one after another
+  std::map<uint64_t, ToolSlot> slots;
 };
 
 }  // namespace plb

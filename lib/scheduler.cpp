@@ -21,6 +21,7 @@ struct Box {
 struct Segment {
   std::vector<int32_t> dabs;
   std::vector<Box> boxes;  // the dabs' boxes, for the exact overlap test
+  std::vector<int32_t> resources;  // tool buffers its dabs use
   Box bound{0, 0, 0, 0};
   int64_t area = 0;
   int level = 0;
@@ -52,7 +53,17 @@ Schedule schedule_dabs(const PreparedBatch& b, int seg_len, int max_lanes) {
     s.boxes.push_back(box);
     s.bound.grow(box);
     s.area += b.area(d);
+    const int32_t r = b.resource.empty() ? -1 : b.resource[d];
+    if (r >= 0 && std::find(s.resources.begin(), s.resources.end(), r) == s.resources.end())
+      s.resources.push_back(r);
   }
+  // A tool buffer is shared by all dabs of its tool, wherever they are: it stands in the level
+  // computation as a box of its own outside the paper, so its dabs keep their order too.
+  for (auto& s : segs)
+    for (int32_t r : s.resources) {
+      int x = b.virtual_x0 + 32 * r;
+      s.boxes.push_back(Box{x, 0, x + 1, 1});
+    }
   // 2. levels. A coarse grid remembers, per bucket, the boxes (clipped to the bucket) of the
   // segments that drew there, with their levels; a new segment's level is one above the highest
   // level among the entries that meet one of its dabs' boxes. An entry is dropped when a later

@@ -1,5 +1,6 @@
 #include "tip.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "errors.h"
@@ -50,14 +51,34 @@ std::vector<double> canonical_tip(const std::string& name) {
   if (name == "broad") return ellipse(12, 0.45, 0.26);
   if (name == "chisel") return {-0.5, -0.03, -0.44, -0.07, 0.44, -0.07, 0.5, -0.03,
                                 0.5, 0.03,   0.44,  0.07,  -0.44, 0.07, -0.5, 0.03};
+  // Blenders and the eraser are in units of their width (fig. 4.2): a tortillon's tapered tip
+  // touches with a small pointed oval, a stump with a round end, a kneaded eraser with a
+  // flattened, irregular blob.
+  if (name == "tortillon") return {0.5, 0.0, 0.3, 0.16, 0.0, 0.24, -0.3, 0.2, -0.46, 0.0,
+                                   -0.3, -0.2, 0.0, -0.24, 0.3, -0.16};
+  if (name == "stump") return ellipse(12, 0.5, 0.5);
+  if (name == "kneaded") return {0.5, 0.05, 0.38, 0.32, 0.1, 0.46, -0.2, 0.42, -0.45, 0.25,
+                                 -0.5, -0.05, -0.35, -0.35, -0.05, -0.45, 0.25, -0.4, 0.45, -0.22};
   fail(PLB_ERROR_OUT_OF_RANGE, "unknown tip shape '" + name + "'");
 }
 
+namespace {
+ToolKind tool_kind(const std::string& t) {
+  if (t == "tortillon") return ToolKind::Tortillon;
+  if (t == "stump") return ToolKind::Stump;
+  if (t == "eraser") return ToolKind::Eraser;
+  return ToolKind::Pencil;
+}
+}  // namespace
+
 PencilState make_pencil_state(const ParamSet& params) {
   PencilState s;
+  s.tool = tool_kind(params.get_string("tool"));
   s.grade = grade_index(params.get_string("grade"));
   if (s.grade < 0) fail(PLB_ERROR_OUT_OF_RANGE, "unknown grade " + params.get_string("grade"));
-  const std::string tip = params.get_string("tip");
+  std::string tip = params.get_string("tip");
+  if (!params.is_set("tip") && s.is_tool())
+    tip = s.tool == ToolKind::Tortillon ? "tortillon" : s.tool == ToolKind::Stump ? "stump" : "kneaded";
   if (tip == "custom") {
     const auto& poly = params.get_floats("tip_polygon");
     if (poly.size() < 6 || poly.size() % 2)
@@ -71,6 +92,9 @@ PencilState make_pencil_state(const ParamSet& params) {
   // The main coefficient sits at the centroid unless placed; a polygon of zero area has no
   // centroid, so the vertex mean stands in (such a tip deposits nothing anyway).
   double area = signed_area(s.polygon);
+  double extent = 0;
+  for (double v : s.polygon) extent = std::max(extent, std::fabs(v));
+  s.zero_area = std::fabs(area) <= 1e-12 * std::max(extent * extent, 1e-30);
   double mx = 0, my = 0;
   for (size_t i = 0; i < nv; ++i) {
     mx += s.polygon[2 * i] / double(nv);
@@ -119,13 +143,24 @@ PencilState make_pencil_state(const ParamSet& params) {
   s.bite = bt.empty() ? default_bite_adjustment(s.grade) : bt[s.grade];
   s.damage = dt.empty() ? default_damage_adjustment(s.grade) : dt[s.grade];
   s.thickness_mm = lead_thickness_mm(s.grade);
+  const double default_width = s.tool == ToolKind::Tortillon ? 4.0 : s.tool == ToolKind::Stump ? 10.0 : 12.0;
+  s.width_mm = params.get_float("width_mm") > 0 ? params.get_float("width_mm") : default_width;
+  s.plr_lift = params.get_float("plr_lift");
+  s.plr_deposit = params.get_float("plr_deposit");
+  s.t = params.is_set("t") ? params.get_float("t") : (s.tool == ToolKind::Stump ? 0.5 : 0.2);
   return s;
+}
+
+double tip_scale_cells(const PencilState& pencil, double dpi, double pressure) {
+  if (pencil.is_tool())
+    return pencil.point_size * pencil.width_mm * dpi / 25.4 * tool_pressure_scale(pressure);
+  return pencil.point_size * pencil.thickness_mm * dpi / 25.4;
 }
 
 PlacedTip place_tip(const PencilState& pencil, double dpi, double x, double y, double pressure,
                     double slant_deg, double rotation_deg) {
-  const double scale = pencil.point_size * pencil.thickness_mm * dpi / 25.4;
-  const double stretch = 1.0 / std::cos(slant_deg * kPi / 180.0);  // fig. 3.11
+  const double scale = tip_scale_cells(pencil, dpi, pressure);
+  const double stretch = pencil.is_tool() ? 1.0 : 1.0 / std::cos(slant_deg * kPi / 180.0);  // fig. 3.11
   const double cb = std::cos(rotation_deg * kPi / 180.0), sb = std::sin(rotation_deg * kPi / 180.0);
   auto place = [&](double u, double v, double& ox, double& oy) {
     double lx = u * scale * stretch, ly = v * scale;

@@ -42,7 +42,9 @@ plb::PencilState pencil_state(const std::string& grade, const std::string& tip, 
 void add_dab(plb::DabBatch& b, const plb::PencilState& p, int key, float x, float y, float pr,
              float slant, float rot) {
   const float r[5] = {x, y, pr, slant, rot};
-  b.add(p, reinterpret_cast<const void*>(intptr_t(key + 1)), 1, r, 1, 5);
+  plb::PencilState s = p;
+  if (!s.id) s.id = uint64_t(key) + 1000;  // tests name their tools by key
+  b.add(s, 1, r, 1, 5);
 }
 
 plb::DabBatch random_batch(Rng& rng, int width, int height, int dabs) {

@@ -205,7 +205,7 @@ TEST_CASE("NaN or infinite pressure or position is an error and adds nothing", "
   for (auto& r : bad) {
     const float recs[10] = {1, 1, 0.5f, 0, 0, r[0], r[1], r[2], r[3], r[4]};  // a good one first
     try {
-      b.add(pen, nullptr, 1, recs, 2, 5);
+      b.add(pen, 1, recs, 2, 5);
       FAIL("accepted a bad dab");
     } catch (const plb::Error& e) {
       CHECK(e.code() == PLB_ERROR_OUT_OF_RANGE);

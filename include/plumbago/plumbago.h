@@ -160,6 +160,18 @@ PLB_API PlbError plbClearPaper(PlbPaper paper);
  * PLB_FIELD_INTENSITY is eq. 3.19; the others are the raw state.
  */
 PLB_API PlbError plbReadPaperField(PlbPaper paper, PlbField field, float* dst, size_t count);
+/* Replaces the heights with values in [0,1] (count = width*height, row-major) and clears the
+   lead; plbClearPaper returns to these heights. NaN or out-of-range heights are rejected. */
+PLB_API PlbError plbSetPaperHeights(PlbPaper paper, const float* heights, size_t count);
+/* Returns the side (entries) of the square buffer a blender or eraser keeps on this paper
+   (4.3.2), 0 if the tool has not touched the paper yet, -1 on error. */
+PLB_API int plbGetToolBufferSide(PlbPaper paper, PlbPencil tool);
+/* Copies one component (PLB_FIELD_GRAPHITE, _CLAY or _WAX) of a tool's buffer into dst
+   (count = side*side, tool-local rows; the tool's centre is the middle entry). */
+PLB_API PlbError plbReadToolBuffer(PlbPaper paper, PlbPencil tool, PlbField field, float* dst,
+                                   size_t count);
+/* Empties a tool's buffer on this paper (its lead is discarded). */
+PLB_API PlbError plbClearToolBuffer(PlbPaper paper, PlbPencil tool);
 /* Copies the intensity quantised to 8 bits (0 = black) into dst (count = width*height). */
 PLB_API PlbError plbReadPaperIntensity8(PlbPaper paper, uint8_t* dst, size_t count);
 /* Copies the intensity quantised to 16 bits into dst (count = width*height). */
