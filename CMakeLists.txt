@@ -63,7 +63,7 @@ add_custom_command(
 set(PLB_LIB_SOURCES
   lib/errors.cpp lib/params.cpp lib/grades.cpp lib/tip.cpp lib/paper_texture.cpp
   lib/dab.cpp lib/reference.cpp lib/scheduler.cpp lib/opencl_device.cpp lib/device.cpp
-  lib/paper.cpp lib/image_io.cpp
+  lib/paper.cpp lib/image_io.cpp lib/image_pipeline.cpp
   capi/capi.cpp capi/handles.cpp
   ${PLB_CL_EMBEDDED})
 add_library(plumbago_objects OBJECT ${PLB_LIB_SOURCES})

@@ -7,6 +7,7 @@
 #include "errors.h"
 #include "handles.h"
 #include "image_io.h"
+#include "image_pipeline.h"
 #include "opencl_device.h"
 #include "params.h"
 
@@ -78,6 +79,23 @@ PLB_API const char* plbGetVersionString(void) { return PLB_VERSION_STRING; }
 PLB_API const char* plbGetParameterMarkdown(void) {
   static const std::string text = params_markdown();
   return text.c_str();
+}
+
+PLB_API PlbError plbReadImageLuminance(const char* path, int* width, int* height, float* dst,
+                                       size_t count) {
+  PLB_TRY
+  if (!path || !width || !height) fail(PLB_ERROR_INVALID_ARGUMENT, "path, width and height must not be NULL");
+  GreyImage img = read_luminance(path);
+  *width = img.width;
+  *height = img.height;
+  if (dst) {
+    if (count != img.pixels.size())
+      fail(PLB_ERROR_INVALID_ARGUMENT, "the destination holds " + std::to_string(count) +
+                                           " values; the image has " + std::to_string(img.pixels.size()));
+    std::copy(img.pixels.begin(), img.pixels.end(), dst);
+  }
+  return PLB_ERROR_NONE;
+  PLB_CATCH(nullptr, AS_CODE)
 }
 
 // ---- devices -----------------------------------------------------------------------------
@@ -448,6 +466,108 @@ PLB_API PlbError plbApplyBatch(PlbPaper h, PlbBatch hb) {
       fail(PLB_ERROR_INVALID_OPERATION, "the batch and the paper belong to different devices");
     std::lock_guard<std::mutex> gb(b->mutex);
     o->paper->apply(b->batch);
+  })
+}
+
+// ---- image-based rendering ---------------------------------------------------------------
+
+PLB_API void plbDefaultSmudgeOptions(PlbSmudgeOptions* o) {
+  if (!o) {
+    record_error(nullptr, PLB_ERROR_INVALID_ARGUMENT, "plbDefaultSmudgeOptions: options is NULL");
+    return;
+  }
+  SmudgeOptions d;
+  o->size = sizeof(PlbSmudgeOptions);
+  o->spacing = float(d.spacing);
+  o->length = float(d.length);
+  o->blendPressure = float(d.blend_pressure);
+  o->highlight = float(d.highlight);
+  o->erasePressure = float(d.erase_pressure);
+  o->seed = d.seed;
+}
+
+namespace {
+std::vector<float> intensity_of(const Paper& p, const float* intensity, size_t count) {
+  check_count(p, intensity, count);
+  std::vector<float> img(intensity, intensity + count);
+  for (float v : img)
+    if (!(v >= 0.f && v <= 1.f)) fail(PLB_ERROR_OUT_OF_RANGE, "intensities must be in [0, 1]");
+  return img;
+}
+void require_tool(const PlbPencilImpl& t, bool want_tool, const char* what) {
+  const auto& s = t.pencil.state();
+  bool ok = want_tool ? (s.tool == ToolKind::Tortillon || s.tool == ToolKind::Stump) : !s.is_tool();
+  if (!ok) fail(PLB_ERROR_INVALID_ARGUMENT, std::string(what));
+}
+}  // namespace
+
+PLB_API PlbError plbDrawImageTone(PlbPaper h, PlbPencil hp, const float* intensity, size_t count,
+                                  float extra) {
+  Ref<PlbPencilImpl> pen(hp, Tag::Pencil, "plbDrawImageTone");
+  if (!pen) return PLB_ERROR_INVALID_HANDLE;
+  PLB_PAPER_CALL("plbDrawImageTone", {
+    if (!o->paper->is_committed()) fail(PLB_ERROR_INVALID_OPERATION, "the paper is not committed yet");
+    if (!std::isfinite(extra) || extra < 0.f || extra > 10.f)
+      fail(PLB_ERROR_OUT_OF_RANGE, "extra pressure must be in [0, 10]");
+    std::lock_guard<std::mutex> gp(pen->mutex);
+    require_tool(*pen.get(), false, "the first stage needs a pencil, not a blender or eraser");
+    auto img = intensity_of(*o->paper, intensity, count);
+    DabBatch batch;
+    auto one = one_cell_pencil(pen->pencil.state(), o->paper->committed().get_float("dpi"));
+    image_tone_dabs(batch, one, img, o->paper->width(), o->paper->height(), extra, pen->pencil.version());
+    o->paper->apply(batch);
+  })
+}
+
+PLB_API PlbError plbSmudgeImage(PlbPaper h, PlbPencil hb, PlbPencil he, const float* intensity,
+                                size_t count, const PlbSmudgeOptions* options) {
+  Ref<PlbPencilImpl> blender(hb, Tag::Pencil, "plbSmudgeImage");
+  if (!blender) return PLB_ERROR_INVALID_HANDLE;
+  std::unique_ptr<Ref<PlbPencilImpl>> eraser;
+  if (he) {
+    eraser = std::make_unique<Ref<PlbPencilImpl>>(he, Tag::Pencil, "plbSmudgeImage");
+    if (!*eraser) return PLB_ERROR_INVALID_HANDLE;
+  }
+  PLB_PAPER_CALL("plbSmudgeImage", {
+    if (!o->paper->is_committed()) fail(PLB_ERROR_INVALID_OPERATION, "the paper is not committed yet");
+    SmudgeOptions opt;
+    if (options) {
+      if (options->size < sizeof(PlbSmudgeOptions))
+        fail(PLB_ERROR_INVALID_ARGUMENT, "PlbSmudgeOptions.size is too small: start from plbDefaultSmudgeOptions");
+      opt.spacing = options->spacing;
+      opt.length = options->length;
+      opt.blend_pressure = options->blendPressure;
+      opt.highlight = options->highlight;
+      opt.erase_pressure = options->erasePressure;
+      opt.seed = options->seed;
+    }
+    std::lock_guard<std::mutex> gb(blender->mutex);
+    require_tool(*blender.get(), true, "plbSmudgeImage: the blender must be a tortillon or a stump");
+    PencilState er;
+    if (eraser) {
+      std::lock_guard<std::mutex> ge((*eraser)->mutex);
+      er = (*eraser)->pencil.state();
+      if (er.tool != ToolKind::Eraser) fail(PLB_ERROR_INVALID_ARGUMENT, "plbSmudgeImage: the eraser must be an eraser");
+    }
+    auto img = intensity_of(*o->paper, intensity, count);
+    DabBatch batch;
+    image_smudge_dabs(batch, blender->pencil.state(), eraser ? &er : nullptr, img, o->paper->width(),
+                      o->paper->height(), opt, blender->pencil.version());
+    o->paper->apply(batch);
+  })
+}
+
+PLB_API PlbError plbRubPaper(PlbPaper h, PlbPencil hp, float pressure) {
+  Ref<PlbPencilImpl> pen(hp, Tag::Pencil, "plbRubPaper");
+  if (!pen) return PLB_ERROR_INVALID_HANDLE;
+  PLB_PAPER_CALL("plbRubPaper", {
+    if (!o->paper->is_committed()) fail(PLB_ERROR_INVALID_OPERATION, "the paper is not committed yet");
+    if (!(pressure >= 0.f && pressure <= 1.f)) fail(PLB_ERROR_OUT_OF_RANGE, "pressure must be in [0, 1]");
+    std::lock_guard<std::mutex> gp(pen->mutex);
+    DabBatch batch;
+    rubbing_dabs(batch, pen->pencil.state(), o->paper->width(), o->paper->height(), pressure,
+                 pen->pencil.version());
+    o->paper->apply(batch);
   })
 }
 

@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "plumbago/plumbago.hpp"
+#include "image_cmd.h"
 #include "swatch.h"
 
 namespace {
@@ -168,6 +169,44 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--strokes", bench_strokes, "hatching strokes")->capture_default_str()->check(CLI::Range(1, 100000));
   bench_cmd->add_option("--repeat", bench_repeat, "runs per device (the median is shown)")->capture_default_str()->check(CLI::Range(1, 100));
 
+  auto* image = app.add_subcommand("image", "render an image in pencil: tone, then smudging and lifting (4.4.2)");
+  Common ci;
+  add_common(image, ci, "pencil.png");
+  plbcli::ImageOptions io;
+  image->add_option("input", io.input, "reference image (any format OpenImageIO reads)");
+  image->add_option("--grade", io.grade, "pencil grade of the first stage")->capture_default_str();
+  image->add_option("--pressure", io.pressure, "extra pressure pa (p = (1 - i) pa)")->capture_default_str()->check(CLI::Range(0.f, 10.f));
+  image->add_option("--dpi", io.dpi, "paper resolution")->capture_default_str()->check(CLI::Range(10.f, 4800.f));
+  image->add_option("--tooth", io.tooth, "share of the paper's tooth in the heights, h = (1 - a) i + a tooth (0: h = i)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.f, 1.f));
+  image->add_option("--passes", io.passes, "passes of the one-cell pencil in the first stage")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100));
+  image->add_option("--texture", io.texture, "paper preset that gives the tooth")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"smooth", "semi-rough", "rough"}));
+  image->add_option("--blender", io.blender, "tortillon or stump")->capture_default_str()->check(CLI::IsMember({"tortillon", "stump"}));
+  image->add_option("--blender-width", io.blend_width_mm, "blender width in mm")->capture_default_str()->check(CLI::Range(0.1f, 50.f));
+  image->add_option("--eraser-width", io.erase_width_mm, "eraser width in mm")->capture_default_str()->check(CLI::Range(0.1f, 50.f));
+  image->add_flag("!--no-smudge", io.smudge, "skip the second stage");
+  image->add_flag("!--no-erase", io.erase, "smudge, but do not lift highlights");
+  image->add_option("--first-stage", io.first_stage, "also write the first stage to this file");
+  image->add_option("--paper-from", io.paper_from, "height image for the paper (frottage, fig. 3.28)");
+  image->add_option("--strokes", io.strokes, "JSON file of scripted tool strokes (docs/strokes.md)");
+  image->add_option("--max-megapixels", io.max_megapixels, "refuse larger images")->capture_default_str()->check(CLI::Range(0.001, 1024.0));
+  image->add_flag("-q,--quiet", io.quiet, "no progress messages");
+
+  auto* testimage = app.add_subcommand("testimage", "write a test image: a hatched or shaded sphere, or a ramp");
+  Common ct;
+  add_common(testimage, ct, "sphere.png");
+  std::string test_kind = "sphere";
+  int test_size = 256;
+  testimage->add_option("kind", test_kind, "sphere (lit and shaded), hatched-sphere (pen-and-ink style) or ramp")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"sphere", "hatched-sphere", "ramp"}));
+  testimage->add_option("--size", test_size, "side in pixels")->capture_default_str()->check(CLI::Range(2, 8192));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -193,6 +232,13 @@ int main(int argc, char** argv) {
       emit(cd.output, devices_text());
     } else if (*params) {
       emit(cp.output, plbGetParameterMarkdown());
+    } else if (*image) {
+      plumbago::Device dev = open_device(ci.device);
+      io.output = ci.output;
+      io.seed = ci.seed;
+      plbcli::run_image(dev, io);
+    } else if (*testimage) {
+      plbcli::write_test_image(test_kind, test_size, ct.output);
     } else if (*bench_cmd) {
       return bench(cb, bench_size, bench_strokes, bench_repeat);
     }

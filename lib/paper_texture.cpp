@@ -27,7 +27,7 @@ uint32_t hash4(uint32_t seed, uint32_t a, uint32_t b, uint32_t c) {
 
 namespace {
 struct Preset {
-  double lo, hi;          // height range after normalisation (mean +- 3 sigma)
+  double lo, hi;          // height range after normalisation (a soft limit around mean +- 3 sigma)
   double octave[7];       // weights of noise at periods 1 (white, per cell), 2, 4, ..., 64 cells
   double fibre_density;   // fibres per cell
   double fibre_height;    // ridge height, relative to the noise's unit amplitude
@@ -105,7 +105,9 @@ std::vector<float> procedural_heights(const std::string& name, int width, int he
   const double sigma = std::sqrt(var);
   std::vector<float> h(n);
   for (size_t i = 0; i < n; ++i) {
-    double t = sigma > 0 ? std::clamp(0.5 + (f[i] - mean) / (6 * sigma), 0.0, 1.0) : 0.5;
+    // a soft limit, not a clamp: clamped extremes would be plateaus of exactly equal heights,
+    // i.e. flat grains, which take the jump to F_s (docs/model.md, step 2)
+    double t = sigma > 0 ? 0.5 + 0.5 * std::tanh((f[i] - mean) / (2 * sigma)) : 0.5;
     h[i] = float(std::clamp(pr.lo + (pr.hi - pr.lo) * t, 0.0, 1.0));
   }
   return h;

@@ -67,6 +67,14 @@ PLB_API int plbGetVersion(void);
 /* Returns the library's version as "major.minor.patch". */
 PLB_API const char* plbGetVersionString(void);
 
+/*
+ * Reads an image file's luminance (Rec. 709 weights for colour) through OpenImageIO. Call with
+ * dst NULL to get *width and *height, then with count = width*height values. Missing, empty,
+ * truncated or oversized (over 2^28 pixels) files are PLB_ERROR_IO; errors go to the NULL device.
+ */
+PLB_API PlbError plbReadImageLuminance(const char* path, int* width, int* height, float* dst,
+                                       size_t count);
+
 /* Returns the table of every object's parameters (name, type, range, default, meaning) as
    Markdown, the text of docs/parameters.md. */
 PLB_API const char* plbGetParameterMarkdown(void);
@@ -206,6 +214,41 @@ PLB_API size_t plbGetBatchSize(PlbBatch batch);
 PLB_API PlbError plbClearBatch(PlbBatch batch);
 /* Applies the batch's dabs to the paper in order (the batch is kept and can be reapplied). */
 PLB_API PlbError plbApplyBatch(PlbPaper paper, PlbBatch batch);
+
+/* ---- image-based rendering (3.5.3, 4.4.2) ------------------------------------------------ */
+
+/* Options of the automatic smudging stage. Set size to sizeof(PlbSmudgeOptions) and start from
+   plbDefaultSmudgeOptions(), so that later versions can add fields. */
+typedef struct PlbSmudgeOptions {
+  size_t size;          /* sizeof(PlbSmudgeOptions) */
+  float spacing;        /* cells between blender stroke seeds (default 6) */
+  float length;         /* cells of one blender stroke along the isophote (default 24) */
+  float blendPressure;  /* blender pressure = intensity * this (default 0.4; 4.4.2: p = i) */
+  float highlight;      /* the eraser works where the intensity is at least this (0.9) */
+  float erasePressure;  /* eraser pressure = intensity * this (default 0.6) */
+  uint32_t seed;        /* jitter of the stroke seeds (default 1) */
+} PlbSmudgeOptions;
+
+/* Fills options with the defaults (and its size field). */
+PLB_API void plbDefaultSmudgeOptions(PlbSmudgeOptions* options);
+/*
+ * First stage: draws an image's tone with a one-cell point of the pencil (its grade, c and c_i):
+ * at each cell p = (1 - i) * extraPressure, scan line by scan line. intensity holds
+ * width*height values in [0,1] (row 0 at the top). Set the paper's heights first
+ * (plbSetPaperHeights with the same image gives the thesis's h = i).
+ */
+PLB_API PlbError plbDrawImageTone(PlbPaper paper, PlbPencil pencil, const float* intensity,
+                                  size_t count, float extraPressure);
+/*
+ * Second stage: blender strokes along the isophotes of the image (pressure i * blendPressure),
+ * then, if eraser is not NULL, eraser strokes where the image is lightest. blender must be a
+ * tortillon or stump and eraser an eraser. options may be NULL for the defaults.
+ */
+PLB_API PlbError plbSmudgeImage(PlbPaper paper, PlbPencil blender, PlbPencil eraser,
+                                const float* intensity, size_t count,
+                                const PlbSmudgeOptions* options);
+/* Rubs the pencil over the whole paper at one pressure (frottage, fig. 3.28). */
+PLB_API PlbError plbRubPaper(PlbPaper paper, PlbPencil pencil, float pressure);
 
 #ifdef __cplusplus
 }

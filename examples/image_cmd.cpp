@@ -1,0 +1,255 @@
+#include "image_cmd.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+#include <vector>
+
+namespace plbcli {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+struct Grey {
+  int w = 0, h = 0;
+  std::vector<float> px;
+};
+
+Grey read_grey(const std::string& path, double max_mp) {
+  Grey g;
+  if (plbReadImageLuminance(path.c_str(), &g.w, &g.h, nullptr, 0) != PLB_ERROR_NONE) {
+    const char* msg = nullptr;
+    PlbError e = plbGetDeviceError(nullptr, &msg);
+    throw plumbago::ApiError(plumbago::ErrorCode(e), msg ? msg : "");
+  }
+  if (double(g.w) * double(g.h) > max_mp * 1e6)
+    throw std::runtime_error("'" + path + "' is " + std::to_string(g.w) + "x" + std::to_string(g.h) +
+                             ", more than --max-megapixels " + std::to_string(max_mp));
+  if (g.w < 2 || g.h < 2)
+    throw std::runtime_error("'" + path + "' is " + std::to_string(g.w) + "x" + std::to_string(g.h) +
+                             ": pencil rendering needs at least 2x2 pixels");
+  g.px.resize(size_t(g.w) * size_t(g.h));
+  if (plbReadImageLuminance(path.c_str(), &g.w, &g.h, g.px.data(), g.px.size()) != PLB_ERROR_NONE) {
+    const char* msg = nullptr;
+    PlbError e = plbGetDeviceError(nullptr, &msg);
+    throw plumbago::ApiError(plumbago::ErrorCode(e), msg ? msg : "");
+  }
+  for (float& v : g.px) v = std::fmin(std::fmax(v, 0.f), 1.f);
+  return g;
+}
+
+void check(PlbError e, const plumbago::Device& dev) {
+  if (e == PLB_ERROR_NONE) return;
+  const char* msg = nullptr;
+  PlbError code = plbGetDeviceError(dev.get(), &msg);
+  if (code == PLB_ERROR_NONE) code = plbGetDeviceError(nullptr, &msg);
+  throw plumbago::ApiError(plumbago::ErrorCode(code == PLB_ERROR_NONE ? e : code), msg ? msg : "");
+}
+
+plumbago::Pencil tool(const plumbago::Device& dev, const std::string& kind, float width_mm) {
+  plumbago::Pencil t(dev);
+  t.set("tool", kind);
+  if (width_mm > 0) t.set("width_mm", width_mm);
+  t.set("c", 1.f).set("ci", 1.f).commit();  // 4.4.2: c and c_i are 1
+  return t;
+}
+}  // namespace
+
+void run_image(const plumbago::Device& dev, const ImageOptions& opt) {
+  if (opt.input.empty() && opt.paper_from.empty())
+    throw std::runtime_error("give a reference image, or --paper-from for a rubbing");
+  Grey ref, heights;
+  if (!opt.input.empty()) ref = read_grey(opt.input, opt.max_megapixels);
+  if (!opt.paper_from.empty()) heights = read_grey(opt.paper_from, opt.max_megapixels);
+  const int w = ref.w ? ref.w : heights.w, h = ref.w ? ref.h : heights.h;
+  plumbago::Paper paper(dev, w, h);
+  paper.set("dpi", opt.dpi).set("seed", int(opt.seed & 0x7fffffff)).set("weight", 0.f);
+  if (!opt.paper_from.empty()) paper.set("texture", "image").set("height_image", opt.paper_from);
+  else paper.set("texture", opt.tooth > 0 ? opt.texture : std::string("flat"));
+  paper.commit();
+  plumbago::Pencil pencil(dev);
+  pencil.set("grade", opt.grade).commit();
+  auto say = [&](const char* what, double s) {
+    if (!opt.quiet) std::fprintf(stderr, "image: %s %.3f s (%dx%d, %s)\n", what, s, w, h, dev.string("name").c_str());
+  };
+  if (ref.w) {
+    if (opt.paper_from.empty()) {
+      // 3.5.3: h = i, mixed with the paper's own tooth (docs/model.md, "Image-based rendering")
+      std::vector<float> hgt = paper.read(plumbago::Field::Height);
+      for (size_t i = 0; i < hgt.size(); ++i) hgt[i] = (1 - opt.tooth) * ref.px[i] + opt.tooth * hgt[i];
+      check(plbSetPaperHeights(paper.get(), hgt.data(), hgt.size()), dev);
+    }
+    auto t0 = Clock::now();
+    for (int pass = 0; pass < opt.passes; ++pass)
+      check(plbDrawImageTone(paper.get(), pencil.get(), ref.px.data(), ref.px.size(), opt.pressure), dev);
+    say("first stage (tone, one-cell pencil)", since(t0));
+    if (!opt.first_stage.empty()) paper.save(opt.first_stage);
+    if (opt.smudge) {
+      auto blender = tool(dev, opt.blender, opt.blend_width_mm);
+      auto eraser = tool(dev, "eraser", opt.erase_width_mm);
+      PlbSmudgeOptions so;
+      plbDefaultSmudgeOptions(&so);
+      so.seed = opt.seed;
+      auto t1 = Clock::now();
+      check(plbSmudgeImage(paper.get(), blender.get(), opt.erase ? eraser.get() : nullptr, ref.px.data(),
+                           ref.px.size(), &so),
+            dev);
+      say("second stage (smudge and lift)", since(t1));
+    }
+  } else {
+    auto t0 = Clock::now();
+    check(plbRubPaper(paper.get(), pencil.get(), std::fmin(opt.pressure, 1.f) * 0.6f), dev);
+    say("rubbing (frottage)", since(t0));
+  }
+  if (!opt.strokes.empty()) {
+    auto t2 = Clock::now();
+    long n = apply_stroke_file(dev, paper, opt.strokes);
+    if (!opt.quiet) std::fprintf(stderr, "image: %ld scripted dabs %.3f s\n", n, since(t2));
+  }
+  paper.save(opt.output);
+  if (!opt.quiet) std::fprintf(stderr, "image: wrote %s\n", opt.output.c_str());
+}
+
+long apply_stroke_file(const plumbago::Device& dev, plumbago::Paper& paper, const std::string& path) {
+  using nlohmann::json;
+  std::ifstream f(path);
+  if (!f) throw std::runtime_error("cannot read stroke file '" + path + "'");
+  json doc;
+  try {
+    doc = json::parse(f);
+  } catch (const json::parse_error& e) {
+    throw std::runtime_error("'" + path + "' is not valid JSON: " + e.what());
+  }
+  auto bad = [&](const std::string& where, const std::string& what) {
+    return std::runtime_error(path + ": " + where + ": " + what);
+  };
+  if (!doc.is_object() || !doc.contains("strokes") || !doc["strokes"].is_array())
+    throw bad("top level", "expected an object with a \"strokes\" array");
+  long total = 0;
+  const auto& strokes = doc["strokes"];
+  for (size_t si = 0; si < strokes.size(); ++si) {
+    const std::string where = "strokes[" + std::to_string(si) + "]";
+    const auto& s = strokes[si];
+    if (!s.is_object()) throw bad(where, "expected an object");
+    std::string kind = s.value("tool", std::string("pencil"));
+    if (kind != "pencil" && kind != "tortillon" && kind != "stump" && kind != "eraser")
+      throw bad(where + ".tool", "'" + kind + "' is not pencil, tortillon, stump or eraser");
+    if (!s.contains("points") || !s["points"].is_array() || s["points"].empty())
+      throw bad(where + ".points", "expected a non-empty array of [x, y]");
+    std::vector<double> xs, ys, ps;
+    for (size_t k = 0; k < s["points"].size(); ++k) {
+      const auto& p = s["points"][k];
+      if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
+        throw bad(where + ".points[" + std::to_string(k) + "]", "expected [x, y] numbers");
+      xs.push_back(p[0].get<double>());
+      ys.push_back(p[1].get<double>());
+    }
+    if (s.contains("pressures")) {
+      const auto& pr = s["pressures"];
+      if (!pr.is_array() || pr.size() != xs.size())
+        throw bad(where + ".pressures", "expected one number per point");
+      for (size_t k = 0; k < pr.size(); ++k) {
+        if (!pr[k].is_number() || pr[k].get<double>() < 0 || pr[k].get<double>() > 1)
+          throw bad(where + ".pressures[" + std::to_string(k) + "]", "expected a number in [0, 1]");
+        ps.push_back(pr[k].get<double>());
+      }
+    } else {
+      const double p = s.value("pressure", 0.5);
+      if (!(p >= 0 && p <= 1)) throw bad(where + ".pressure", "expected a number in [0, 1]");
+      ps.assign(xs.size(), p);
+    }
+    plumbago::Pencil t(dev);
+    try {
+      t.set("tool", kind);
+      if (s.contains("grade")) t.set("grade", s["grade"].get<std::string>());
+      if (s.contains("tip")) t.set("tip", s["tip"].get<std::string>());
+      if (s.contains("width_mm")) t.set("width_mm", s["width_mm"].get<double>());
+      if (s.contains("t")) t.set("t", s["t"].get<double>());
+      t.commit();
+    } catch (const plumbago::ApiError& e) {
+      throw bad(where, e.what());
+    } catch (const nlohmann::json::exception& e) {
+      throw bad(where, e.what());
+    }
+    const bool fixed_rot = s.contains("rotation");
+    const double rot = fixed_rot ? s["rotation"].get<double>() : 0;
+    std::vector<float> rec;
+    auto add = [&](double x, double y, double p, double dx, double dy) {
+      double r = fixed_rot ? rot : std::atan2(dy, dx) * 180 / 3.14159265358979;
+      rec.insert(rec.end(), {float(x), float(y), float(p), 0.f, float(r)});
+    };
+    if (xs.size() == 1) add(xs[0], ys[0], ps[0], 1, 0);
+    for (size_t k = 0; k + 1 < xs.size(); ++k) {  // one dab per cell along each segment
+      double dx = xs[k + 1] - xs[k], dy = ys[k + 1] - ys[k], len = std::hypot(dx, dy);
+      int n = std::max(1, int(std::ceil(len)));
+      for (int i = 0; i < n; ++i) {
+        double u = double(i) / n;
+        add(xs[k] + u * dx, ys[k] + u * dy, ps[k] + u * (ps[k + 1] - ps[k]), dx, dy);
+      }
+      if (k + 2 == xs.size()) add(xs[k + 1], ys[k + 1], ps[k + 1], dx, dy);
+    }
+    plumbago::Batch b(dev);
+    try {
+      b.add(t, rec.data(), rec.size() / 5);
+    } catch (const plumbago::ApiError& e) {
+      throw bad(where, e.what());
+    }
+    paper.apply(b);
+    total += long(rec.size() / 5);
+  }
+  return total;
+}
+
+void write_test_image(const std::string& kind, int size, const std::string& path) {
+  std::vector<float> img(size_t(size) * size_t(size));
+  const double c = size / 2.0, r = size * 0.32;
+  const double lx = -0.45, ly = -0.55, lz = 0.70;  // light from the upper left, towards the viewer
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x) {
+      double v;
+      if (kind == "ramp") {  // black to white, left to right
+        v = double(x) / (size - 1);
+      } else {
+        double dx = (x + 0.5 - c) / r, dy = (y + 0.5 - c) / r, d2 = dx * dx + dy * dy;
+        if (d2 <= 1) {
+          double nz = std::sqrt(1 - d2), lambert = std::fmax(0.0, dx * lx + dy * ly + nz * lz);
+          double hx = lx, hy = ly, hz = lz + 1, hn = std::sqrt(hx * hx + hy * hy + hz * hz);
+          double spec = std::pow(std::fmax(0.0, (dx * hx + dy * hy + nz * hz) / hn), 40);
+          v = std::fmin(1.0, 0.12 + 0.78 * lambert + 0.35 * spec);
+        } else {
+          // the ground, with the sphere's shadow cast down and to the right
+          double sx = (x + 0.5 - c - 0.55 * r) / (1.1 * r), sy = (y + 0.5 - c - 0.95 * r) / (0.45 * r);
+          double s = sx * sx + sy * sy;
+          v = s < 1 ? 0.45 + 0.35 * s : 0.93 - 0.1 * double(y) / size;
+        }
+      }
+      if (kind == "hatched-sphere") {
+        // pen-and-ink style, like the thesis's references (fig. 4.15): hatching lines whose
+        // width follows the darkness, cross-hatched in the shadows
+        const double period = std::max(3.0, size / 48.0);
+        auto ink = [&](double q, double dark) {
+          double f = q / period - std::floor(q / period);
+          return f < dark;
+        };
+        const double dark = 1 - v;
+        bool on = dark > 0.2 && (ink(x + y, 0.9 * (dark - 0.2) / 0.8) ||
+                                 (dark > 0.55 && ink(x - y + 4 * size, 0.9 * (dark - 0.55) / 0.45)));
+        v = on ? 0.08 : 0.96;
+      }
+      img[size_t(y) * size + x] = float(v);
+    }
+  auto out = OIIO::ImageOutput::create(path);
+  if (!out) throw std::runtime_error("cannot write '" + path + "': " + OIIO::geterror());
+  OIIO::ImageSpec spec(size, size, 1, OIIO::TypeDesc::UINT8);
+  if (!out->open(path, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, img.data()) || !out->close())
+    throw std::runtime_error("cannot write '" + path + "': " + out->geterror());
+}
+
+}  // namespace plbcli

@@ -1,0 +1,37 @@
+// `plumbago image` (image-based rendering, 3.5.3 and 4.4.2) and `plumbago testimage`.
+#pragma once
+#include <string>
+
+#include "plumbago/plumbago.hpp"
+
+namespace plbcli {
+
+struct ImageOptions {
+  std::string input;        // reference image (may be empty with paper_from)
+  std::string output = "pencil.png";
+  std::string first_stage;  // also write the first stage here
+  std::string paper_from;   // frottage: heights from this image
+  std::string strokes;      // scripted tool strokes (JSON)
+  std::string grade = "2B", blender = "stump";
+  float pressure = 1.0f;    // the user's extra pressure pa
+  float tooth = 0.5f;       // share of the paper's own tooth in the heights (0: h = i exactly)
+  int passes = 3;           // first-stage passes of the one-cell pencil
+  std::string texture = "semi-rough";  // the tooth's preset
+  float dpi = 150.f;
+  float blend_width_mm = 2.f, erase_width_mm = 3.f;
+  bool smudge = true, erase = true, quiet = false;
+  double max_megapixels = 64;
+  unsigned seed = 1;
+};
+
+// Runs the pipeline and writes the output. Throws on failure.
+void run_image(const plumbago::Device& dev, const ImageOptions& opt);
+
+// Writes a test image of `size` pixels: "sphere" (a lit sphere and its shadow),
+// "hatched-sphere" (the same in pen-and-ink hatching) or "ramp" (black to white, left to right).
+void write_test_image(const std::string& kind, int size, const std::string& path);
+
+// Applies the strokes of a JSON stroke file to the paper (errors name the element).
+long apply_stroke_file(const plumbago::Device& dev, plumbago::Paper& paper, const std::string& path);
+
+}  // namespace plbcli
