@@ -302,12 +302,12 @@ PLB_API float plbGetPaperFloat(PlbPaper h, const char* name) {
   PLB_CATCH(owner_of(o.get()), AS_NAN)
 }
 
-#define PLB_PAPER_CALL(Fn, Body)                     \
+#define PLB_PAPER_CALL(Fn, ...)                    \
   Ref<PlbPaperImpl> o(h, Tag::Paper, Fn);            \
   if (!o) return PLB_ERROR_INVALID_HANDLE;           \
   PLB_TRY                                            \
   std::lock_guard<std::mutex> g(o->mutex);           \
-  Body;                                              \
+  __VA_ARGS__;                                       \
   return PLB_ERROR_NONE;                             \
   PLB_CATCH(owner_of(o.get()), AS_CODE)
 
@@ -541,9 +541,15 @@ PLB_API PlbError plbSmudgeImage(PlbPaper h, PlbPencil hb, PlbPencil he, const fl
       opt.erase_pressure = options->erasePressure;
       opt.seed = options->seed;
     }
-    std::lock_guard<std::mutex> gb(blender->mutex);
-    require_tool(*blender.get(), true, "plbSmudgeImage: the blender must be a tortillon or a stump");
-    PencilState er;
+    // copy each tool's state under its own lock, one at a time (they may be the same handle)
+    PencilState bl, er;
+    uint64_t version = 0;
+    {
+      std::lock_guard<std::mutex> gb(blender->mutex);
+      require_tool(*blender.get(), true, "plbSmudgeImage: the blender must be a tortillon or a stump");
+      bl = blender->pencil.state();
+      version = blender->pencil.version();
+    }
     if (eraser) {
       std::lock_guard<std::mutex> ge((*eraser)->mutex);
       er = (*eraser)->pencil.state();
@@ -551,8 +557,8 @@ PLB_API PlbError plbSmudgeImage(PlbPaper h, PlbPencil hb, PlbPencil he, const fl
     }
     auto img = intensity_of(*o->paper, intensity, count);
     DabBatch batch;
-    image_smudge_dabs(batch, blender->pencil.state(), eraser ? &er : nullptr, img, o->paper->width(),
-                      o->paper->height(), opt, blender->pencil.version());
+    image_smudge_dabs(batch, bl, eraser ? &er : nullptr, img, o->paper->width(), o->paper->height(),
+                      opt, version);
     o->paper->apply(batch);
   })
 }

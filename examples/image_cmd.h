@@ -13,8 +13,8 @@ struct ImageOptions {
   std::string paper_from;   // frottage: heights from this image
   std::string strokes;      // scripted tool strokes (JSON)
   std::string grade = "2B", blender = "stump";
-  float pressure = 1.0f;    // the user's extra pressure pa
-  float tooth = 0.5f;       // share of the paper's own tooth in the heights (0: h = i exactly)
+  float pressure = 0.7f;    // the user's extra pressure pa
+  float tooth = 0.7f;       // share of the paper's own tooth in the heights (0: h = i exactly)
   int passes = 3;           // first-stage passes of the one-cell pencil
   std::string texture = "semi-rough";  // the tooth's preset
   float dpi = 150.f;

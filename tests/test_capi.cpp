@@ -1,7 +1,9 @@
 // C API misuse and error discipline, through the shared library's public header only.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -300,4 +302,137 @@ TEST_CASE("8- and 16-bit read-back are the rounded float intensity", "[capi]") {
   plbReleaseBatch(b);
   plbReleasePencil(pen);
   plbReleasePaper(p);
+}
+
+namespace {
+// The first stage on a paper whose heights are (1 - a) i + a tooth, as `plumbago image` does.
+std::vector<float> tone_of(PlbDevice dev, const std::vector<float>& img, int w, int h, float a, int passes,
+                           float pa = 0.7f) {
+  PlbPaper p = plbNewPaper(dev, w, h);
+  plbSetPaperString(p, "texture", a > 0 ? "semi-rough" : "flat");
+  REQUIRE(plbCommitPaper(p) == PLB_ERROR_NONE);
+  std::vector<float> hgt(img.size());
+  REQUIRE(plbReadPaperField(p, PLB_FIELD_HEIGHT, hgt.data(), hgt.size()) == PLB_ERROR_NONE);
+  for (size_t i = 0; i < hgt.size(); ++i) hgt[i] = (1 - a) * img[i] + a * hgt[i];
+  REQUIRE(plbSetPaperHeights(p, hgt.data(), hgt.size()) == PLB_ERROR_NONE);
+  PlbPencil pen = plbNewPencil(dev);
+  plbSetPencilString(pen, "grade", "2B");
+  plbCommitPencil(pen);
+  for (int k = 0; k < passes; ++k)
+    REQUIRE(plbDrawImageTone(p, pen, img.data(), img.size(), pa) == PLB_ERROR_NONE);
+  std::vector<float> I(img.size());
+  plbReadPaperField(p, PLB_FIELD_INTENSITY, I.data(), I.size());
+  plbReleasePencil(pen);
+  plbReleasePaper(p);
+  return I;
+}
+}  // namespace
+
+TEST_CASE("image pipeline: a constant grey gives a uniform tone", "[image]") {
+  Fixture f;
+  const int w = 64, h = 64;
+  std::vector<float> grey(size_t(w) * h, 0.4f);
+  // h = i exactly (the thesis's reading): flat paper, every interior cell takes the same lead
+  auto I0 = tone_of(f.dev, grey, w, h, 0.f, 1);
+  for (int y = 2; y < h - 2; ++y)
+    for (int x = 2; x < w - 2; ++x) REQUIRE(I0[size_t(y) * w + x] == Approx(I0[size_t(2) * w + 2]).margin(1e-6));
+  CHECK(I0[size_t(32) * w + 32] < 1.f);
+  // with the paper's tooth: uniform in the mean; 16x16 block means agree within 0.02 (the tooth's
+  // own variation averages down over 256 cells)
+  auto I = tone_of(f.dev, grey, w, h, 0.7f, 3);
+  std::vector<double> blocks;
+  for (int by = 0; by < 4; ++by)
+    for (int bx = 0; bx < 4; ++bx) {
+      double m = 0;
+      for (int y = by * 16; y < by * 16 + 16; ++y)
+        for (int x = bx * 16; x < bx * 16 + 16; ++x) m += I[size_t(y) * w + x];
+      blocks.push_back(m / 256);
+    }
+  const double lo = *std::min_element(blocks.begin(), blocks.end());
+  const double hi = *std::max_element(blocks.begin(), blocks.end());
+  CHECK(hi - lo < 0.02);
+  CHECK(lo < 0.97);  // and it is a visible tone
+}
+
+TEST_CASE("image pipeline: a black-to-white ramp gives a monotone tone", "[image]") {
+  Fixture f;
+  const int w = 128, h = 32;
+  std::vector<float> ramp(size_t(w) * h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) ramp[size_t(y) * w + x] = float(x) / float(w - 1);
+  // the defaults of `plumbago image`: tooth 0.7, extra pressure 0.7 (docs/model.md explains why
+  // full pressure flattens the darkest tones)
+  auto I = tone_of(f.dev, ramp, w, h, 0.7f, 3);
+  // mean intensity of 16-column bins rises from the black end to the white end
+  std::vector<double> bins;
+  for (int b = 0; b < 8; ++b) {
+    double m = 0;
+    for (int y = 0; y < h; ++y)
+      for (int x = b * 16; x < b * 16 + 16; ++x) m += I[size_t(y) * w + x];
+    bins.push_back(m / (16.0 * h));
+  }
+  for (size_t b = 1; b < bins.size(); ++b) CHECK(bins[b] >= bins[b - 1]);
+  CHECK(bins.back() - bins.front() > 0.1);  // a real ramp, not a flat tone
+}
+
+TEST_CASE("image pipeline: 1x1, truncated and empty images are clear errors", "[image]") {
+  Fixture f;
+  PlbPaper one = plbNewPaper(f.dev, 1, 1);
+  plbCommitPaper(one);
+  PlbPencil pen = plbNewPencil(f.dev);
+  const float px = 0.5f;
+  CHECK(plbDrawImageTone(one, pen, &px, 1, 1.f) == PLB_ERROR_INVALID_ARGUMENT);
+  const char* msg = nullptr;
+  CHECK(plbGetDeviceError(f.dev, &msg) == PLB_ERROR_INVALID_ARGUMENT);
+  CHECK(std::string(msg).find("2x2") != std::string::npos);
+  const float bad = 1.5f;
+  PlbPaper two = plbNewPaper(f.dev, 2, 2);
+  plbCommitPaper(two);
+  const float img[4] = {0.1f, 0.2f, bad, 0.4f};
+  CHECK(plbDrawImageTone(two, pen, img, 4, 1.f) == PLB_ERROR_OUT_OF_RANGE);
+  CHECK(plbDrawImageTone(two, pen, img, 3, 1.f) == PLB_ERROR_INVALID_ARGUMENT);
+  PlbPencil stump = plbNewPencil(f.dev);
+  plbSetPencilString(stump, "tool", "stump");
+  plbCommitPencil(stump);
+  CHECK(plbDrawImageTone(two, stump, img, 4, 1.f) == PLB_ERROR_INVALID_ARGUMENT);  // not a pencil
+  const float ok[4] = {0.1f, 0.2f, 0.3f, 0.4f};
+  CHECK(plbSmudgeImage(two, pen, nullptr, ok, 4, nullptr) == PLB_ERROR_INVALID_ARGUMENT);  // not a blender
+  CHECK(plbSmudgeImage(two, stump, stump, ok, 4, nullptr) == PLB_ERROR_INVALID_ARGUMENT);  // not an eraser
+  PlbSmudgeOptions so;
+  plbDefaultSmudgeOptions(&so);
+  so.spacing = 0;
+  CHECK(plbSmudgeImage(two, stump, nullptr, ok, 4, &so) == PLB_ERROR_OUT_OF_RANGE);
+  so.size = 4;
+  CHECK(plbSmudgeImage(two, stump, nullptr, ok, 4, &so) == PLB_ERROR_INVALID_ARGUMENT);
+  CHECK(plbSmudgeImage(two, stump, nullptr, ok, 4, nullptr) == PLB_ERROR_NONE);
+  take(f.dev);
+  // files: missing, zero bytes, truncated
+  const std::string dir = "plb_capi_images";
+  std::system(("mkdir -p " + dir).c_str());
+  { std::FILE* z = std::fopen((dir + "/zero.png").c_str(), "wb"); std::fclose(z); }
+  PlbPaper src = committed_paper(f.dev, 40, 30);
+  REQUIRE(plbSavePaperImage(src, (dir + "/good.png").c_str()) == PLB_ERROR_NONE);
+  std::FILE* g = std::fopen((dir + "/good.png").c_str(), "rb");
+  std::vector<char> bytes(1 << 16);
+  size_t n = std::fread(bytes.data(), 1, bytes.size(), g);
+  std::fclose(g);
+  std::FILE* t = std::fopen((dir + "/cut.png").c_str(), "wb");
+  std::fwrite(bytes.data(), 1, n / 2, t);
+  std::fclose(t);
+  int w = 0, h = 0;
+  for (const char* name : {"/missing.png", "/zero.png", "/cut.png"}) {
+    INFO(name);
+    std::vector<float> buf(1200);
+    PlbError e = plbReadImageLuminance((dir + name).c_str(), &w, &h, buf.data(), buf.size());
+    CHECK(e == PLB_ERROR_IO);
+    CHECK(plbGetDeviceError(nullptr, nullptr) == PLB_ERROR_IO);
+  }
+  CHECK(plbReadImageLuminance((dir + "/good.png").c_str(), &w, &h, nullptr, 0) == PLB_ERROR_NONE);
+  CHECK(w == 40);
+  CHECK(h == 30);
+  plbReleasePaper(src);
+  plbReleasePaper(one);
+  plbReleasePaper(two);
+  plbReleasePencil(pen);
+  plbReleasePencil(stump);
 }
