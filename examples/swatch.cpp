@@ -89,7 +89,7 @@ long render_swatch_sheet(const plumbago::Device& dev, const SwatchOptions& opt) 
   const int gridw = kGradeCount * cellw, gridh = 3 * cellh;
   const int sheet_w = left + gridw + gap;
   const int block_h = top + gridh;
-  const int extra_h = top + 2 * (2 * S + label + gap) + gap;
+  const int extra_h = top + 2 * (2 * S + label + gap) + gap + top + 2 * S + label + gap;
   Sheet sheet(sheet_w, 3 * block_h + extra_h + top);
   sheet.text(8, 6, "PLUMBAGO SWATCHES: GRADES 9H TO 8B AT LIGHT, MEDIUM, FIRM PRESSURE (TABLE 3.2, FIG. 3.23)", 1);
   long dabs = 0;
@@ -99,7 +99,7 @@ long render_swatch_sheet(const plumbago::Device& dev, const SwatchOptions& opt) 
 
   // 1. every grade at three pressures on each paper preset
   for (int pi = 0; pi < 3; ++pi) {
-    progress(std::string(presets[pi]) + " paper, 57 swatches", pi + 1, 5);
+    progress(std::string(presets[pi]) + " paper, 57 swatches", pi + 1, 6);
     plumbago::Paper pap = paper(dev, gridw, 3 * cellh, presets[pi], opt.seed + unsigned(pi), opt.dpi, 0.3f);
     plumbago::Batch batch(dev);
     std::vector<plumbago::Pencil> pens;
@@ -130,7 +130,7 @@ long render_swatch_sheet(const plumbago::Device& dev, const SwatchOptions& opt) 
   const int big = 2 * S;
   // 2. layering (fig. 3.25): soft then hard at a crossed angle, and hard then soft
   {
-    progress("layering, soft over hard and hard over soft (fig. 3.25)", 4, 5);
+    progress("layering, soft over hard and hard over soft (fig. 3.25)", 4, 6);
     const int w = 2 * (big + gap), h = big;
     plumbago::Paper pap = paper(dev, w, h, "semi-rough", opt.seed + 11, opt.dpi, 0.3f);
     plumbago::Batch batch(dev);
@@ -153,7 +153,7 @@ long render_swatch_sheet(const plumbago::Device& dev, const SwatchOptions& opt) 
   }
   // 3. paper damage (fig. 3.27): 8H firm then HB light on rough paper, without and with damage
   {
-    progress("paper damage, 8H firm then HB light (fig. 3.27)", 5, 5);
+    progress("paper damage, 8H firm then HB light (fig. 3.27)", 5, 6);
     const int x0 = left + 2 * (big + gap) + 4 * gap;
     sheet.text(x0, ey - 8, "DAMAGE (FIG. 3.27): 8H FIRM, THEN HB LIGHT; ROUGH PAPER", 1);
     for (int damaged = 0; damaged < 2; ++damaged) {
@@ -175,6 +175,67 @@ long render_swatch_sheet(const plumbago::Device& dev, const SwatchOptions& opt) 
       sheet.text(x0, y + h + 2, "1 PASS");
       sheet.text(x0 + big + gap, y + h + 2, "4 PASSES");
     }
+  }
+  // 4. blenders and the kneaded eraser (figs. 4.11, 4.13) on semi-rough paper
+  {
+    progress("blending and erasing (figs. 4.11, 4.13)", 6, 6);
+    const int by = ey + 4 + 2 * (big + label + gap) + top;
+    sheet.text(8, by - 12, "BLENDERS AND ERASER (FIGS. 4.11, 4.13), SEMI-ROUGH PAPER", 1);
+    const int w = 4 * (big + gap), h = big;
+    plumbago::Paper pap = paper(dev, w, h, "semi-rough", opt.seed + 31, opt.dpi, 0.f);
+    auto soft = pencil(dev, "6B", "broad");
+    auto tool = [&](const char* kind, float width_mm) {
+      plumbago::Pencil t(dev);
+      t.set("tool", kind).set("width_mm", width_mm).commit();
+      return t;
+    };
+    // (b) vertical strokes for the stump swatch, instead of an even tone
+    plumbago::Batch strokes(dev);
+    for (float x = 4; x < float(big) - 4; x += 8) {
+      std::vector<float> rec;
+      for (float y = 2; y < float(big) - 2; y += 1) rec.insert(rec.end(), {float(big + gap) + x, y, 0.5f, 20.f, 90.f});
+      strokes.add(soft, rec.data(), rec.size() / 5);
+    }
+    plumbago::Batch first(dev);
+    rub_square(first, soft, 0, 0, float(big), 0.f, 0.2f, 4.f, 30.f);                       // tone for the tortillon
+    rub_square(first, soft, float(2 * (big + gap)), 0, float(big), 0.f, 0.2f, 4.f, 30.f);  // tone for the eraser
+    rub_square(first, soft, float(3 * (big + gap)), 0, float(big), 0.f, 0.2f, 4.f, 30.f);  // untouched tone
+    pap.apply(first);
+    pap.apply(strokes);
+    dabs += long(first.size() + strokes.size());
+    // (a) a tortillon in circles over the right half of the tone, medium to low pressure
+    auto tort = tool("tortillon", 3.f);
+    plumbago::Batch circles(dev);
+    {
+      std::vector<float> rec;
+      const float cx = float(big) * 0.7f, cy = float(big) * 0.5f;
+      for (int i = 0; i < 2400; ++i) {
+        float a = float(i) * 0.12f, r = 4.f + float(i % 400) * 0.035f;
+        rec.insert(rec.end(), {cx + r * std::cos(a), cy + r * std::sin(a), 0.35f, 0.f, a * 57.3f});
+      }
+      circles.add(tort, rec.data(), rec.size() / 5);
+    }
+    pap.apply(circles);
+    // (b) a stump rubbed horizontally across the lower half of the vertical strokes
+    auto stump = tool("stump", 5.f);
+    plumbago::Batch across(dev);
+    for (float y = float(big) * 0.5f; y < float(big) - 4; y += 3) {
+      std::vector<float> rec;
+      for (float x = 2; x < float(big) - 2; x += 1) rec.insert(rec.end(), {float(big + gap) + x, y, 0.5f, 0.f, 0.f});
+      across.add(stump, rec.data(), rec.size() / 5);
+    }
+    pap.apply(across);
+    // (c) the kneaded eraser lifting a band of the tone
+    auto eraser = tool("eraser", 4.f);
+    plumbago::Batch lift(dev);
+    for (int pass = 0; pass < 3; ++pass)
+      for (float x = 6; x < float(big) - 6; x += 1) lift.add(eraser, float(2 * (big + gap)) + x, float(big) * 0.5f, 0.8f, 0.f, 0.f);
+    pap.apply(lift);
+    dabs += long(circles.size() + across.size() + lift.size());
+    auto I = pap.read(plumbago::Field::Intensity);
+    sheet.paste(I, w, h, 0, 0, left, by, w, h);
+    const char* labels[4] = {"TORTILLON", "STUMP ACROSS", "ERASER", "6B ALONE"};
+    for (int i = 0; i < 4; ++i) sheet.text(left + i * (big + gap), by + h + 2, labels[i]);
   }
   sheet.save(opt.output);
   return dabs;

@@ -23,8 +23,8 @@ void image_tone_dabs(DabBatch& batch, const PencilState& one_cell, const std::ve
 struct SmudgeOptions {
   double spacing = 6;         // cells between stroke seeds
   double length = 24;         // cells of a blender stroke (along the isophote, both ways)
-  double blend_pressure = 0.4;  // blender pressure = i * this (4.4.2: p = i)
-  double highlight = 0.9;     // the eraser works where the reference is at least this light
+  double blend_pressure = 0.3;  // blender pressure = i * this (4.4.2: p = i)
+  double highlight = 0.95;    // the eraser works where the reference is at least this light
   double erase_pressure = 0.6;  // eraser pressure = i * this
   uint32_t seed = 1;
 };

@@ -223,8 +223,8 @@ typedef struct PlbSmudgeOptions {
   size_t size;          /* sizeof(PlbSmudgeOptions) */
   float spacing;        /* cells between blender stroke seeds (default 6) */
   float length;         /* cells of one blender stroke along the isophote (default 24) */
-  float blendPressure;  /* blender pressure = intensity * this (default 0.4; 4.4.2: p = i) */
-  float highlight;      /* the eraser works where the intensity is at least this (0.9) */
+  float blendPressure;  /* blender pressure = intensity * this (default 0.3; 4.4.2: p = i) */
+  float highlight;      /* the eraser works where the intensity is at least this (0.95) */
   float erasePressure;  /* eraser pressure = intensity * this (default 0.6) */
   uint32_t seed;        /* jitter of the stroke seeds (default 1) */
 } PlbSmudgeOptions;
