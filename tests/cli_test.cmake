@@ -38,3 +38,37 @@ run(2 swatch --size 0)
 run(2 swatch --seed minus-one)
 run(1 swatch -o ${WORK}/sheet.unknown --size 16 --quiet)
 run(1 swatch --device "no such device" -o ${WORK}/x.png)
+
+# image-based rendering
+run(0 testimage sphere -o ${WORK}/sphere.png --size 64)
+run(0 testimage ramp -o ${WORK}/ramp.exr --size 32)
+run(0 image ${WORK}/sphere.png -o ${WORK}/sphere_pencil.png --first-stage ${WORK}/stage1.tif -q)
+foreach(f sphere_pencil.png stage1.tif)
+  if(NOT EXISTS ${WORK}/${f})
+    message(FATAL_ERROR "image did not write ${f}")
+  endif()
+endforeach()
+run(0 image --paper-from ${WORK}/sphere.png -o ${WORK}/rubbing.png -q)
+file(WRITE ${WORK}/strokes.json [=[{"strokes": [
+  {"tool": "stump", "width_mm": 2, "points": [[4, 4], [40, 30], [60, 10]], "pressures": [0.2, 0.8, 0.4]},
+  {"tool": "eraser", "points": [[10, 50], [50, 50]], "pressure": 0.9},
+  {"tool": "pencil", "grade": "4B", "points": [[5, 60]]}
+]}]=])
+run(0 image ${WORK}/sphere.png --no-smudge --strokes ${WORK}/strokes.json -o ${WORK}/scripted.png -q)
+file(WRITE ${WORK}/bad1.json [=[{"strokes": [{"tool": "stump", "points": [[1, 2], [3]]}]}]=])
+run(1 image ${WORK}/sphere.png --no-smudge --strokes ${WORK}/bad1.json -o ${WORK}/x.png -q)
+if(NOT last_err MATCHES "strokes\\[0\\]\\.points\\[1\\]")
+  message(FATAL_ERROR "a bad stroke file must name the element:\n${last_err}")
+endif()
+file(WRITE ${WORK}/bad2.json [=[{"strokes": [{"tool": "brush", "points": [[1, 2]]}]}]=])
+run(1 image ${WORK}/sphere.png --no-smudge --strokes ${WORK}/bad2.json -o ${WORK}/x.png -q)
+file(WRITE ${WORK}/bad3.json "{\"strokes\": [")
+run(1 image ${WORK}/sphere.png --no-smudge --strokes ${WORK}/bad3.json -o ${WORK}/x.png -q)
+# bad images (the C API tests cover 1x1 and truncated files): zero bytes, missing, too large
+file(WRITE ${WORK}/empty.png "")
+run(1 image ${WORK}/empty.png -o ${WORK}/x.png -q)
+run(1 image ${WORK}/missing.png -o ${WORK}/x.png -q)
+run(1 image ${WORK}/sphere.png --max-megapixels 0.001 -o ${WORK}/x.png -q)
+run(2 image ${WORK}/sphere.png --blender brush)
+run(2 image ${WORK}/sphere.png --tooth 2)
+run(2 testimage --size 1)
