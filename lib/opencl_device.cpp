@@ -46,7 +46,12 @@ cl_device_id device_id(const ClDeviceInfo& info) {
   if (info.device >= int(ds.size())) fail(PLB_ERROR_NO_DEVICE, "OpenCL device vanished");
   return ds[size_t(info.device)];
 }
-constexpr int kLocalSize = 64;  // fixed: each new local size is another PoCL compile
+// Work-group sizes are fixed per program (each new local size is another PoCL compile): 64 for
+// ordinary tips, 8 for batches whose every dab covers at most 64 cells (one-cell pencils of the
+// image pipeline), where 56 of 64 work-items would idle.
+constexpr int kLocalSize = 64;
+constexpr int kSmallLocalSize = 8;
+constexpr int kSmallDabArea = 64;
 constexpr int kSegment = 32;    // dabs a lane runs in order before the next level may start
 }  // namespace
 
@@ -112,8 +117,7 @@ cl_program ClContext::program(const std::string& defines, const std::string& ext
   if (it != programs_.end()) return it->second;
   std::string src =
       "#define PLB_REAL float\n#define PLB_LONG long\n#define PLB_INLINE static inline\n"
-      "#define PLB_FMIN fmin\n#define PLB_FMAX fmax\n#define PLB_LOCAL " +
-      std::to_string(kLocalSize) + "\n" + defines + "\n";
+      "#define PLB_FMIN fmin\n#define PLB_FMAX fmax\n" + defines + "\n";
   for (const auto& s : cl_sources()) src += std::string("// ---- ") + s.name + "\n" + s.text + "\n";
   src += extra_source;
   const char* text = src.c_str();
@@ -237,8 +241,10 @@ class ClPaper final : public PaperState {
     const size_t scratch = sch.max_lanes() * 13 * area * sizeof(float);
     if (scratch_.bytes() < scratch) scratch_ = ClBuffer(*ctx_, scratch);
     // Only the effects the batch uses are compiled: damage, and blenders/erasers.
+    const int local_size = b.max_area <= kSmallDabArea ? kSmallLocalSize : kLocalSize;
     const std::string defines = std::string("#define PLB_DAMAGE ") + (b.any_damage ? "1" : "0") +
-                                "\n#define PLB_TOOLS " + (b.any_tool ? "1" : "0");
+                                "\n#define PLB_TOOLS " + (b.any_tool ? "1" : "0") +
+                                "\n#define PLB_LOCAL " + std::to_string(local_size);
     if (!tools_.get()) tools_ = ClBuffer(*ctx_, 4);
     cl_kernel kern = ctx_->kernel(defines, "plb_apply_dabs");
     cl_uint a = 0;
@@ -256,7 +262,7 @@ class ClPaper final : public PaperState {
     // Arguments are captured at enqueue, so one kernel object serves every level.
     for (const auto& l : sch.launches) {
       set_arg(kern, lane_base_arg, cl_int(l.first_lane));
-      size_t local = kLocalSize, global = size_t(l.lanes) * size_t(kLocalSize);
+      size_t local = size_t(local_size), global = size_t(l.lanes) * size_t(local_size);
       cl_check(clEnqueueNDRangeKernel(ctx_->queue, kern, 1, nullptr, &global, &local, 0, nullptr,
                                       nullptr),
                "enqueue plb_apply_dabs");
@@ -278,7 +284,8 @@ class ClPaper final : public PaperState {
       case PLB_FIELD_SATURATION: src = &S_; break;
       case PLB_FIELD_INTENSITY: {
         tmp = ClBuffer(*ctx_, bytes);
-        cl_kernel kern = ctx_->kernel("#define PLB_DAMAGE 0\n#define PLB_TOOLS 0", "plb_intensity_field");
+        cl_kernel kern = ctx_->kernel("#define PLB_DAMAGE 0\n#define PLB_TOOLS 0\n#define PLB_LOCAL 64",
+                                      "plb_intensity_field");
         set_arg(kern, 0, G_);
         set_arg(kern, 1, tmp);
         set_arg(kern, 2, cl_int(cells));
