@@ -127,7 +127,8 @@ cl_program ClContext::program(const std::string& defines, const std::string& ext
   cl_check(err, "clCreateProgramWithSource");
   cl_device_id dev = device_id(info);
   auto t0 = std::chrono::steady_clock::now();
-  err = clBuildProgram(prog, 1, &dev, "-cl-std=CL1.2", nullptr, nullptr);
+  // Subnormals are flushed: they only arise in decaying tool buffers, where they are slow.
+  err = clBuildProgram(prog, 1, &dev, "-cl-std=CL1.2 -cl-denorms-are-zero", nullptr, nullptr);
   last_build_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (err != CL_SUCCESS) {
     size_t n = 0;
