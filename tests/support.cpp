@@ -95,6 +95,18 @@ plb::DabBatch random_batch(Rng& rng, int width, int height, int dabs) {
   return b;
 }
 
+std::unique_ptr<plb::ReferencePaper> run_reference(const PaperSpec& spec, const plb::DabBatch& batch) {
+  auto ref = std::make_unique<plb::ReferencePaper>(spec.width, spec.height);
+  ref->reset(plb::procedural_heights(spec.texture, spec.width, spec.height, uint32_t(spec.seed)));
+  plb::PaperGeometry g{spec.width, spec.height, spec.dpi, spec.M};
+  plb::PaperConstants k{spec.Fs, spec.Fv, spec.weight};
+  plb::ReferencePaper* r = ref.get();
+  ref->apply(plb::prepare_batch(batch, g, spec.weight, 0, batch.dabs.size(),
+                                [r](uint64_t id, int R) { return r->tool_slot(id, R); }),
+             k);
+  return ref;
+}
+
 std::vector<float> field(plb::Paper& p, PlbField f) {
   std::vector<float> v(size_t(p.width()) * size_t(p.height()));
   p.read(f, v.data());

@@ -57,6 +57,10 @@ void add_dab(plb::DabBatch& b, const plb::PencilState& p, int key, float x, floa
 // sometimes all dabs piled near one spot.
 plb::DabBatch random_batch(Rng& rng, int width, int height, int dabs);
 
+// Runs the batch on a host reference paper made like make_paper(spec) would make it, and returns
+// it (its threshold marks and tool buffers included).
+std::unique_ptr<plb::ReferencePaper> run_reference(const PaperSpec& spec, const plb::DabBatch& batch);
+
 // Reads a field into a vector.
 std::vector<float> field(plb::Paper& p, PlbField f);
 

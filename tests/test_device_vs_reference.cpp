@@ -47,11 +47,8 @@ void compare_case(uint64_t seed, Stats& st) {
   auto dev = make_paper(opencl_device(), spec);
   dev->apply(batch);
 
-  plb::ReferencePaper ref(spec.width, spec.height);
-  ref.reset(plb::procedural_heights(spec.texture, spec.width, spec.height, uint32_t(spec.seed)));
-  plb::PaperGeometry g{spec.width, spec.height, spec.dpi, spec.M};
-  plb::PaperConstants k{spec.Fs, spec.Fv, spec.weight};
-  ref.apply(plb::prepare_batch(batch, g, spec.weight, 0, batch.dabs.size()), k);
+  auto refp = run_reference(spec, batch);
+  const plb::ReferencePaper& ref = *refp;
 
   auto h = field(*dev, PLB_FIELD_HEIGHT);
   auto G = field(*dev, PLB_FIELD_GRAPHITE);

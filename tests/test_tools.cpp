@@ -54,6 +54,18 @@ void tone(plb::DabBatch& b, int x0, int y0, int side, float pressure = 0.9f) {
     for (int x = x0; x < x0 + side; ++x) add_dab(b, pen, 900, float(x), float(y), pressure, 30, 0);
 }
 
+// A paper of side cells without damage, with a 6B tone over the square (x0, x0, side).
+std::unique_ptr<plb::Paper> toned_paper(const std::shared_ptr<plb::Device>& dev, int cells, int x0, int side) {
+  PaperSpec s;
+  s.width = s.height = cells;
+  s.weight = 0.0;
+  auto paper = make_paper(dev, s);
+  plb::DabBatch t;
+  tone(t, x0, x0, side);
+  paper->apply(t);
+  return paper;
+}
+
 // Circles of a tool around (cx, cy), one dab per cell of arc.
 void circles(plb::DabBatch& b, const plb::PencilState& tool, float cx, float cy, float r, int dabs,
              float pressure) {
@@ -106,13 +118,8 @@ TEST_CASE("blenders and erasers: device matches the reference on 120 random batc
 
     auto dev = make_paper(opencl_device(), spec);
     dev->apply(batch);
-    plb::ReferencePaper ref(spec.width, spec.height);
-    ref.reset(plb::procedural_heights(spec.texture, spec.width, spec.height, uint32_t(spec.seed)));
-    plb::PaperGeometry g{spec.width, spec.height, spec.dpi, spec.M};
-    plb::PaperConstants k{spec.Fs, spec.Fv, spec.weight};
-    ref.apply(plb::prepare_batch(batch, g, spec.weight, 0, batch.dabs.size(),
-                                 [&](uint64_t id, int R) { return ref.tool_slot(id, R); }),
-              k);
+    auto refp = run_reference(spec, batch);
+    plb::ReferencePaper& ref = *refp;
     auto check = [&](float d, double r, bool loose) {
       REQUIRE(std::isfinite(d));
       REQUIRE(d >= 0.f);
@@ -151,13 +158,7 @@ TEST_CASE("blenders and erasers: device matches the reference on 120 random batc
 TEST_CASE("100,000 blender dabs conserve paper plus buffer lead", "[tools][conservation]") {
   for (auto dev : {reference_device(), opencl_device()}) {
     INFO(dev->kind);
-    PaperSpec s;
-    s.width = s.height = 96;
-    s.weight = 0.0;
-    auto paper = make_paper(dev, s);
-    plb::DabBatch t;
-    tone(t, 20, 20, 56);
-    paper->apply(t);
+    auto paper = toned_paper(dev, 96, 20, 56);
     const double start = total_lead(*paper);
     REQUIRE(start > 0);
     auto tort = tool_state("tortillon", 3, -1, 0.7, 0.5, 7001);
@@ -272,13 +273,7 @@ TEST_CASE("transfer hard cases: t and plr at 0 and 1, empty paper, zero-area too
 TEST_CASE("a buffer decaying over 10^6 dabs stays finite, non-negative and never subnormal", "[tools][hard]") {
   for (auto dev : {reference_device(), opencl_device()}) {
     INFO(dev->kind);
-    PaperSpec s;
-    s.width = s.height = 64;
-    s.weight = 0;
-    auto paper = make_paper(dev, s);
-    plb::DabBatch t;
-    tone(t, 4, 4, 12);
-    paper->apply(t);
+    auto paper = toned_paper(dev, 64, 4, 12);
     // load a small stump on the tone, then rub it 10^6 times over a clean strip and lift what it
     // leaves with an eraser, so the buffer keeps giving lead away
     auto stump = tool_state("stump", 0.8, 0.9, 0.7, 1.0, 7201);

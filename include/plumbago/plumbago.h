@@ -161,7 +161,7 @@ PLB_API float plbGetPaperFloat(PlbPaper paper, const char* name);
  * other parameters apply to the dabs that follow.
  */
 PLB_API PlbError plbCommitPaper(PlbPaper paper);
-/* Clears all lead and restores the paper's undamaged heights. */
+/* Clears all lead and restores the paper's undamaged heights (tool buffers keep theirs). */
 PLB_API PlbError plbClearPaper(PlbPaper paper);
 /*
  * Copies a field into dst (count must be width*height, row-major, row 0 at the top).
