@@ -272,6 +272,17 @@ TEST_CASE("the C++ wrapper throws the C error code", "[capi]") {
   copy.apply(b);
   auto I = paper.read(plumbago::Field::Intensity);
   CHECK(I[8 * 16 + 8] < 0.99f);
+  plumbago::Pencil stump(dev);
+  stump.set("tool", "stump").set("width_mm", 2.f).commit();
+  plumbago::Batch sb(dev);
+  for (int i = 0; i < 20; ++i) sb.add(stump, 6.f + float(i) * 0.2f, 8, 0.8f);
+  paper.apply(sb);
+  int side = 0;
+  auto buf = paper.tool_buffer(stump, plumbago::Field::Graphite, &side);
+  CHECK(side > 0);
+  double carried = 0;
+  for (float v : buf) carried += v;
+  CHECK(carried > 0);
 }
 
 TEST_CASE("8- and 16-bit read-back are the rounded float intensity", "[capi]") {

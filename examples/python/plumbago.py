@@ -55,6 +55,11 @@ def _load():
         "plbClearBatch": (i, [vp]),
         "plbApplyBatch": (i, [vp, vp]),
         "plbGetVersionString": (cp, []),
+        "plbSetPaperHeights": (i, [vp, ctypes.POINTER(f), sz]),
+        "plbGetToolBufferSide": (i, [vp, vp]),
+        "plbReadToolBuffer": (i, [vp, vp, i, ctypes.POINTER(f), sz]),
+        "plbDrawImageTone": (i, [vp, vp, ctypes.POINTER(f), sz, f]),
+        "plbSmudgeImage": (i, [vp, vp, vp, ctypes.POINTER(f), sz, vp]),
     }
     for name, (res, args) in sigs.items():
         fn = getattr(lib, name)
@@ -172,6 +177,39 @@ class Paper:
     def intensity(self):
         """Returns the reflected intensity (eq. 3.19) as a (height, width) float32 array."""
         return self.field("intensity")
+
+    def _image(self, a, what):
+        a = np.ascontiguousarray(a, dtype=np.float32)
+        if a.shape != (self.height, self.width):
+            raise ValueError(f"{what} must have shape ({self.height}, {self.width})")
+        return a, a.ctypes.data_as(ctypes.POINTER(ctypes.c_float))
+
+    def set_heights(self, heights):
+        """Replaces the heights with a (height, width) array in [0, 1] and clears the lead."""
+        a, ptr = self._image(heights, "heights")
+        self.device._check(_lib.plbSetPaperHeights(self._h, ptr, a.size))
+
+    def tool_buffer(self, tool, component="graphite"):
+        """Returns a blender's or eraser's buffer on this paper (side x side), or None."""
+        side = _lib.plbGetToolBufferSide(self._h, tool._h)
+        if side < 0:
+            _raise(self.device._h)
+        if side == 0:
+            return None
+        out = np.empty((side, side), dtype=np.float32)
+        ptr = out.ctypes.data_as(ctypes.POINTER(ctypes.c_float))
+        self.device._check(_lib.plbReadToolBuffer(self._h, tool._h, FIELDS[component], ptr, out.size))
+        return out
+
+    def draw_image_tone(self, pencil, intensity, extra_pressure=0.7):
+        """First stage of image-based rendering: a one-cell pencil, p = (1 - i) * extra_pressure."""
+        a, ptr = self._image(intensity, "intensity")
+        self.device._check(_lib.plbDrawImageTone(self._h, pencil._h, ptr, a.size, float(extra_pressure)))
+
+    def smudge_image(self, blender, eraser, intensity):
+        """Second stage: blender strokes along the isophotes, eraser in the highlights (or None)."""
+        a, ptr = self._image(intensity, "intensity")
+        self.device._check(_lib.plbSmudgeImage(self._h, blender._h, eraser._h if eraser else None, ptr, a.size, None))
 
     def __del__(self):
         if getattr(self, "_batch", None):

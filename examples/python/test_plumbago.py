@@ -56,3 +56,44 @@ def test_errors_carry_codes():
     assert e.value.code == 6
     with pytest.raises(ValueError):
         paper.apply(pencil, np.zeros((3, 2), dtype=np.float32))
+
+
+@pytest.mark.parametrize("config", DEVICES)
+def test_blender_conserves_and_eraser_lifts(config):
+    dev = plumbago.Device(config)
+    paper = plumbago.Paper(dev, 64, 64, texture="semi-rough", weight=0.0)
+    pencil = plumbago.Pencil(dev, grade="6B", tip="broad")
+    tone = np.array([[x, y, 0.8, 30, 0] for y in range(16, 48, 2) for x in range(16, 48)], dtype=np.float32)
+    paper.apply(pencil, tone)
+
+    def lead():
+        return sum(float(paper.field(k).astype(np.float64).sum()) for k in ("graphite", "clay", "wax"))
+
+    start = lead()
+    stump = plumbago.Pencil(dev, tool="stump", width_mm=4.0)
+    path = np.array([[32 + 12 * np.cos(a), 32 + 12 * np.sin(a), 0.5, 0, np.degrees(a)]
+                     for a in np.linspace(0, 12 * np.pi, 2000)], dtype=np.float32)
+    paper.apply(stump, path)
+    buf = sum(float(paper.tool_buffer(stump, k).astype(np.float64).sum()) for k in ("graphite", "clay", "wax"))
+    assert buf > 0
+    assert abs(lead() + buf - start) / start < 1e-4  # float sums, see tests/test_tools.cpp
+    eraser = plumbago.Pencil(dev, tool="eraser", width_mm=5.0)
+    before = paper.field("graphite")
+    paper.apply(eraser, np.array([[x, 32, 0.9, 0, 0] for x in range(20, 44)], dtype=np.float32))
+    after = paper.field("graphite")
+    assert (after <= before).all() and after.sum() < before.sum()
+
+
+def test_image_stages():
+    dev = plumbago.Device("opencl")
+    y, x = np.mgrid[0:48, 0:64]
+    img = (x / 63.0).astype(np.float32)
+    paper = plumbago.Paper(dev, 64, 48, texture="semi-rough")
+    paper.set_heights(0.3 * img + 0.7 * paper.field("height"))
+    paper.draw_image_tone(plumbago.Pencil(dev, grade="4B"), img)
+    first = paper.intensity()
+    assert first[:, :16].mean() < first[:, -16:].mean()  # darker where the image is dark
+    paper.smudge_image(plumbago.Pencil(dev, tool="tortillon"), plumbago.Pencil(dev, tool="eraser"), img)
+    assert np.isfinite(paper.intensity()).all()
+    with pytest.raises(ValueError):
+        paper.draw_image_tone(plumbago.Pencil(dev), np.zeros((3, 3)))

@@ -187,6 +187,29 @@ class Paper : public detail::Handle<PlbPaper, plbRetainPaper, plbReleasePaper> {
   }
   // Writes the intensity to .png, .tif/.tiff or .exr.
   void save(const std::string& path) const { detail::check(plbSavePaperImage(h_, path.c_str()), dev_.get()); }
+  // Replaces the heights (width*height values in [0,1]) and clears the lead.
+  Paper& set_heights(const std::vector<float>& h) {
+    return done(plbSetPaperHeights(h_, h.data(), h.size()));
+  }
+  // Returns one component of a blender's or eraser's buffer (side*side values; empty if none).
+  std::vector<float> tool_buffer(const Pencil& tool, Field f = Field::Graphite, int* side = nullptr) const {
+    int s = plbGetToolBufferSide(h_, tool.get());
+    if (s < 0) detail::throw_pending(dev_.get());
+    if (side) *side = s;
+    std::vector<float> v(size_t(s) * size_t(s));
+    if (s) detail::check(plbReadToolBuffer(h_, tool.get(), PlbField(f), v.data(), v.size()), dev_.get());
+    return v;
+  }
+  // First stage of image-based rendering (see plbDrawImageTone).
+  Paper& draw_image_tone(const Pencil& pencil, const std::vector<float>& intensity, float extra_pressure = 0.7f) {
+    return done(plbDrawImageTone(h_, pencil.get(), intensity.data(), intensity.size(), extra_pressure));
+  }
+  // Second stage (see plbSmudgeImage); eraser may be null.
+  Paper& smudge_image(const Pencil& blender, const Pencil* eraser, const std::vector<float>& intensity,
+                      const PlbSmudgeOptions* options = nullptr) {
+    return done(plbSmudgeImage(h_, blender.get(), eraser ? eraser->get() : nullptr, intensity.data(),
+                               intensity.size(), options));
+  }
   int width() const { return w_; }
   int height() const { return h_cells_; }
 
