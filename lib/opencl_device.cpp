@@ -117,7 +117,7 @@ cl_program ClContext::program(const std::string& defines, const std::string& ext
   if (it != programs_.end()) return it->second;
   std::string src =
       "#define PLB_REAL float\n#define PLB_LONG long\n#define PLB_INLINE static inline\n"
-      "#define PLB_FMIN fmin\n#define PLB_FMAX fmax\n" + defines + "\n";
+      "#define PLB_FMIN min\n#define PLB_FMAX max\n" + defines + "\n";
   for (const auto& s : cl_sources()) src += std::string("// ---- ") + s.name + "\n" + s.text + "\n";
   src += extra_source;
   const char* text = src.c_str();
