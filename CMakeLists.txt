@@ -63,7 +63,7 @@ add_custom_command(
 set(PLB_LIB_SOURCES
   lib/errors.cpp lib/params.cpp lib/grades.cpp lib/tip.cpp lib/paper_texture.cpp
   lib/dab.cpp lib/reference.cpp lib/scheduler.cpp lib/opencl_device.cpp lib/device.cpp
-  lib/paper.cpp lib/image_io.cpp lib/image_pipeline.cpp
+  lib/paper.cpp lib/image_io.cpp lib/image_pipeline.cpp lib/stroke.cpp lib/markmaking.cpp lib/stroke_json.cpp
   capi/capi.cpp capi/handles.cpp
   ${PLB_CL_EMBEDDED})
 add_library(plumbago_objects OBJECT ${PLB_LIB_SOURCES})
@@ -76,7 +76,8 @@ target_compile_definitions(plumbago_objects PUBLIC CL_TARGET_OPENCL_VERSION=120
 target_compile_options(plumbago_objects PRIVATE ${PLB_WARNINGS})
 set_target_properties(plumbago_objects PROPERTIES CXX_VISIBILITY_PRESET hidden
                       VISIBILITY_INLINES_HIDDEN ON)
-target_link_libraries(plumbago_objects PUBLIC OpenCL::OpenCL OpenImageIO::OpenImageIO Threads::Threads)
+target_link_libraries(plumbago_objects PUBLIC OpenCL::OpenCL OpenImageIO::OpenImageIO Threads::Threads
+                      nlohmann_json::nlohmann_json)
 
 
 add_library(plumbago SHARED $<TARGET_OBJECTS:plumbago_objects>)

@@ -10,6 +10,7 @@
 #include "image_pipeline.h"
 #include "opencl_device.h"
 #include "params.h"
+#include "stroke_json.h"
 
 using namespace plb;
 
@@ -441,6 +442,38 @@ PLB_API PlbError plbBatchAddDab(PlbBatch hb, PlbPencil hp, float x, float y, flo
                                 float slant, float rotation) {
   const float r[5] = {x, y, pressure, slant, rotation};
   return plbBatchAddDabs(hb, hp, r, 1, 5);
+}
+
+PLB_API PlbError plbBatchAddStrokeJSON(PlbBatch hb, PlbPencil hp, const char* json) {
+  Ref<PlbBatchImpl> b(hb, Tag::Batch, "plbBatchAddStrokeJSON");
+  if (!b) return PLB_ERROR_INVALID_HANDLE;
+  Ref<PlbPencilImpl> p(hp, Tag::Pencil, "plbBatchAddStrokeJSON");
+  if (!p) return PLB_ERROR_INVALID_HANDLE;
+  PLB_TRY
+  if (!json) fail(PLB_ERROR_INVALID_ARGUMENT, "the JSON text is NULL");
+  if (b->owner != p->owner && b->owner->device != p->owner->device)
+    fail(PLB_ERROR_INVALID_OPERATION, "the pencil and the batch belong to different devices");
+  DrawItem item = parse_draw_item(std::string(json));
+  PencilState pen;
+  uint64_t version = 0;
+  {
+    std::lock_guard<std::mutex> gp(p->mutex);
+    pen = p->pencil.state();
+    version = p->pencil.version();
+  }
+  DabBatch added;  // expand first, so a failure adds nothing
+  add_draw_item(added, item, pen, version);
+  std::lock_guard<std::mutex> gb(b->mutex);
+  for (size_t i = 0; i < added.dabs.size(); i += 4096) {
+    std::vector<float> rec;
+    for (size_t k = i; k < std::min(added.dabs.size(), i + 4096); ++k) {
+      const RawDab& d = added.dabs[k];
+      rec.insert(rec.end(), {d.x, d.y, d.pressure, d.slant, d.rotation, d.size, d.coefficients});
+    }
+    b->batch.add(pen, version, rec.data(), rec.size() / 7, 7);
+  }
+  return PLB_ERROR_NONE;
+  PLB_CATCH(owner_of(b.get()), AS_CODE)
 }
 
 PLB_API size_t plbGetBatchSize(PlbBatch hb) {

@@ -127,82 +127,39 @@ long apply_stroke_file(const plumbago::Device& dev, plumbago::Paper& paper, cons
   } catch (const json::parse_error& e) {
     throw std::runtime_error("'" + path + "' is not valid JSON: " + e.what());
   }
-  auto bad = [&](const std::string& where, const std::string& what) {
-    return std::runtime_error(path + ": " + where + ": " + what);
-  };
-  if (!doc.is_object() || !doc.contains("strokes") || !doc["strokes"].is_array())
-    throw bad("top level", "expected an object with a \"strokes\" array");
+  if (!doc.is_object() || !doc.contains("items") || !doc["items"].is_array())
+    throw std::runtime_error(path + ": expected an object with an \"items\" array (docs/strokes.md)");
   long total = 0;
-  const auto& strokes = doc["strokes"];
-  for (size_t si = 0; si < strokes.size(); ++si) {
-    const std::string where = "strokes[" + std::to_string(si) + "]";
-    const auto& s = strokes[si];
-    if (!s.is_object()) throw bad(where, "expected an object");
-    std::string kind = s.value("tool", std::string("pencil"));
-    if (kind != "pencil" && kind != "tortillon" && kind != "stump" && kind != "eraser")
-      throw bad(where + ".tool", "'" + kind + "' is not pencil, tortillon, stump or eraser");
-    if (!s.contains("points") || !s["points"].is_array() || s["points"].empty())
-      throw bad(where + ".points", "expected a non-empty array of [x, y]");
-    std::vector<double> xs, ys, ps;
-    for (size_t k = 0; k < s["points"].size(); ++k) {
-      const auto& p = s["points"][k];
-      if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
-        throw bad(where + ".points[" + std::to_string(k) + "]", "expected [x, y] numbers");
-      xs.push_back(p[0].get<double>());
-      ys.push_back(p[1].get<double>());
-    }
-    if (s.contains("pressures")) {
-      const auto& pr = s["pressures"];
-      if (!pr.is_array() || pr.size() != xs.size())
-        throw bad(where + ".pressures", "expected one number per point");
-      for (size_t k = 0; k < pr.size(); ++k) {
-        if (!pr[k].is_number() || pr[k].get<double>() < 0 || pr[k].get<double>() > 1)
-          throw bad(where + ".pressures[" + std::to_string(k) + "]", "expected a number in [0, 1]");
-        ps.push_back(pr[k].get<double>());
-      }
-    } else {
-      const double p = s.value("pressure", 0.5);
-      if (!(p >= 0 && p <= 1)) throw bad(where + ".pressure", "expected a number in [0, 1]");
-      ps.assign(xs.size(), p);
-    }
-    plumbago::Pencil t(dev);
-    try {
-      t.set("tool", kind);
-      if (s.contains("grade")) t.set("grade", s["grade"].get<std::string>());
-      if (s.contains("tip")) t.set("tip", s["tip"].get<std::string>());
-      if (s.contains("width_mm")) t.set("width_mm", s["width_mm"].get<double>());
-      if (s.contains("t")) t.set("t", s["t"].get<double>());
-      t.commit();
-    } catch (const plumbago::ApiError& e) {
-      throw bad(where, e.what());
-    } catch (const nlohmann::json::exception& e) {
-      throw bad(where, e.what());
-    }
-    const bool fixed_rot = s.contains("rotation");
-    const double rot = fixed_rot ? s["rotation"].get<double>() : 0;
-    std::vector<float> rec;
-    auto add = [&](double x, double y, double p, double dx, double dy) {
-      double r = fixed_rot ? rot : std::atan2(dy, dx) * 180 / 3.14159265358979;
-      rec.insert(rec.end(), {float(x), float(y), float(p), 0.f, float(r)});
-    };
-    if (xs.size() == 1) add(xs[0], ys[0], ps[0], 1, 0);
-    for (size_t k = 0; k + 1 < xs.size(); ++k) {  // one dab per cell along each segment
-      double dx = xs[k + 1] - xs[k], dy = ys[k + 1] - ys[k], len = std::hypot(dx, dy);
-      int n = std::max(1, int(std::ceil(len)));
-      for (int i = 0; i < n; ++i) {
-        double u = double(i) / n;
-        add(xs[k] + u * dx, ys[k] + u * dy, ps[k] + u * (ps[k + 1] - ps[k]), dx, dy);
-      }
-      if (k + 2 == xs.size()) add(xs[k + 1], ys[k + 1], ps[k + 1], dx, dy);
-    }
+  const auto& items = doc["items"];
+  for (size_t i = 0; i < items.size(); ++i) {
+    const std::string where = "items[" + std::to_string(i) + "]";
+    const auto& it = items[i];
+    // the item's pencil, blender or eraser
+    plumbago::Pencil pen(dev);
     plumbago::Batch b(dev);
     try {
-      b.add(t, rec.data(), rec.size() / 5);
+      if (!it.is_object()) throw std::runtime_error("expected an object");
+      for (const char* k : {"tool", "grade", "tip"})
+        if (it.contains(k)) pen.set(k, it[k].get<std::string>());
+      for (const char* k : {"point_size", "width_mm", "t"})
+        if (it.contains(k)) pen.set(k, it[k].get<double>());
+      pen.commit();
+      const std::string text = it.dump();
+      if (plbBatchAddStrokeJSON(b.get(), pen.get(), text.c_str()) != PLB_ERROR_NONE) {
+        const char* msg = nullptr;
+        plbGetDeviceError(dev.get(), &msg);
+        std::string m = msg ? msg : "";
+        if (m.rfind("item", 0) == 0) m = m.substr(4);  // "item.points[1]: ..." -> ".points[1]: ..."
+        else m = ": " + m;
+        throw std::runtime_error(path + ": " + where + m);
+      }
     } catch (const plumbago::ApiError& e) {
-      throw bad(where, e.what());
+      throw std::runtime_error(path + ": " + where + ": " + e.what());
+    } catch (const json::exception& e) {
+      throw std::runtime_error(path + ": " + where + ": " + e.what());
     }
     paper.apply(b);
-    total += long(rec.size() / 5);
+    total += long(b.size());
   }
   return total;
 }

@@ -31,7 +31,8 @@ void run_image(const plumbago::Device& dev, const ImageOptions& opt);
 // "hatched-sphere" (the same in pen-and-ink hatching) or "ramp" (black to white, left to right).
 void write_test_image(const std::string& kind, int size, const std::string& path);
 
-// Applies the strokes of a JSON stroke file to the paper (errors name the element).
+// Applies the strokes and marks of a JSON stroke file (docs/strokes.md) to the paper, item by
+// item; errors name the file and the element.
 long apply_stroke_file(const plumbago::Device& dev, plumbago::Paper& paper, const std::string& path);
 
 }  // namespace plbcli

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "plumbago/plumbago.hpp"
 #include "image_cmd.h"
@@ -197,6 +198,18 @@ int main(int argc, char** argv) {
   image->add_option("--max-megapixels", io.max_megapixels, "refuse larger images")->capture_default_str()->check(CLI::Range(0.001, 1024.0));
   image->add_flag("-q,--quiet", io.quiet, "no progress messages");
 
+  auto* draw = app.add_subcommand("draw", "replay a stroke file (strokes and marks, docs/strokes.md)");
+  Common cdr;
+  add_common(draw, cdr, "drawing.png");
+  std::string draw_file, draw_texture = "semi-rough";
+  int draw_w = 512, draw_h = 512;
+  float draw_dpi = 150;
+  draw->add_option("file", draw_file, "the stroke file (JSON)")->required();
+  draw->add_option("--width", draw_w, "paper width in cells (the file's \"paper\" overrides)")->capture_default_str()->check(CLI::Range(1, 1 << 20));
+  draw->add_option("--height", draw_h, "paper height in cells")->capture_default_str()->check(CLI::Range(1, 1 << 20));
+  draw->add_option("--dpi", draw_dpi, "paper resolution")->capture_default_str()->check(CLI::Range(10.f, 4800.f));
+  draw->add_option("--texture", draw_texture, "paper texture")->capture_default_str()->check(CLI::IsMember({"flat", "smooth", "semi-rough", "rough"}));
+
   auto* testimage = app.add_subcommand("testimage", "write a test image: a hatched or shaded sphere, or a ramp");
   Common ct;
   add_common(testimage, ct, "sphere.png");
@@ -237,6 +250,35 @@ int main(int argc, char** argv) {
       io.output = ci.output;
       io.seed = ci.seed;
       plbcli::run_image(dev, io);
+    } else if (*draw) {
+      plumbago::Device dev = open_device(cdr.device);
+      // the file's "paper" object, if any, sets the paper; options are the defaults
+      std::ifstream f(draw_file);
+      if (!f) throw std::runtime_error("cannot read stroke file '" + draw_file + "'");
+      nlohmann::json doc;
+      try {
+        doc = nlohmann::json::parse(f);
+      } catch (const nlohmann::json::parse_error& e) {
+        throw std::runtime_error("'" + draw_file + "' is not valid JSON: " + e.what());
+      }
+      if (doc.is_object() && doc.contains("paper")) {
+        const auto& p = doc["paper"];
+        try {
+          draw_w = p.value("width", draw_w);
+          draw_h = p.value("height", draw_h);
+          draw_dpi = p.value("dpi", draw_dpi);
+          draw_texture = p.value("texture", draw_texture);
+        } catch (const nlohmann::json::exception& e) {
+          throw std::runtime_error(draw_file + ": paper: " + e.what());
+        }
+      }
+      plumbago::Paper paper(dev, draw_w, draw_h);
+      paper.set("texture", draw_texture).set("dpi", draw_dpi).set("seed", int(cdr.seed & 0x7fffffff)).commit();
+      auto t0 = std::chrono::steady_clock::now();
+      long n = plbcli::apply_stroke_file(dev, paper, draw_file);
+      double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      paper.save(cdr.output);
+      std::fprintf(stderr, "draw: wrote %s (%ld dabs, %.3f s)\n", cdr.output.c_str(), n, s);
     } else if (*testimage) {
       plbcli::write_test_image(test_kind, test_size, ct.output);
     } else if (*bench_cmd) {

@@ -25,6 +25,10 @@ void DabBatch::add(const PencilState& pencil, uint64_t version, const float* rec
     if (r[3] < 0.f || r[3] > float(kMaxSlantDeg))
       fail(PLB_ERROR_OUT_OF_RANGE, "dab " + std::to_string(i) + " slant " + std::to_string(r[3]) +
                                        " is outside [0, 75] degrees");
+    if (stride >= 6 && !(r[5] >= 0.f && r[5] <= 8.f))
+      fail(PLB_ERROR_OUT_OF_RANGE, "dab " + std::to_string(i) + " point size scale is outside [0, 8]");
+    if (stride >= 7 && !(r[6] >= 0.f && r[6] <= 4.f))
+      fail(PLB_ERROR_OUT_OF_RANGE, "dab " + std::to_string(i) + " coefficient scale is outside [0, 4]");
   }
   int32_t idx = -1;
   for (size_t k = 0; k < pencils.size(); ++k)
@@ -38,7 +42,8 @@ void DabBatch::add(const PencilState& pencil, uint64_t version, const float* rec
     dabs.reserve(std::max(dabs.size() + count, 2 * dabs.capacity()));
   for (size_t i = 0; i < count; ++i) {
     const float* r = records + i * stride;
-    dabs.push_back(RawDab{r[0], r[1], r[2], r[3], r[4], idx});
+    dabs.push_back(RawDab{r[0], r[1], r[2], r[3], r[4], stride >= 6 ? r[5] : 1.f,
+                          stride >= 7 ? r[6] : 1.f, idx});
   }
 }
 
@@ -111,7 +116,8 @@ PreparedBatch prepare_batch(const DabBatch& batch, const PaperGeometry& paper, d
     df[PLB_DF_T] = float(pen.t);
     if (d.pressure <= 0.f) continue;  // pressure 0: no cell has ps > 0, nothing changes
     if (pen.zero_area) continue;  // a tip of zero area touches nothing (no slivers from rounding)
-    PlacedTip tip = place_tip(pen, paper.dpi, d.x, d.y, d.pressure, d.slant, d.rotation);
+    PlacedTip tip = place_tip(pen, paper.dpi, d.x, d.y, d.pressure, d.slant, d.rotation, d.size,
+                              d.coefficients);
     const size_t nv = tip.value.size();
     // Far off the paper the fixed-point vertices could overflow: such dabs change nothing.
     double lim = 4.0 * double(std::max(paper.width, paper.height)) + 1e5;

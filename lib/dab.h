@@ -14,7 +14,8 @@ namespace plb {
 
 struct RawDab {
   float x, y, pressure, slant, rotation;
-  int32_t pencil;  // index into DabBatch::pencils
+  float size = 1, coefficients = 1;  // the stroke's point size and c, c_i scales (5.1)
+  int32_t pencil = 0;                // index into DabBatch::pencils
 };
 
 struct DabBatch {
@@ -22,7 +23,9 @@ struct DabBatch {
   std::vector<PencilState> pencils;
   std::vector<uint64_t> pencil_versions;  // with PencilState::id, which entry a dab shares
   // Validates and appends dabs (all or none); throws PLB_ERROR_OUT_OF_RANGE on NaN, infinite
-  // or out-of-range values. pencil.id and version identify the committed state.
+  // or out-of-range values. pencil.id and version identify the committed state. A record is
+  // x, y, pressure, slant, rotation, then optionally (stride >= 6, 7) a point size scale in
+  // [0, 8] and a pressure distribution coefficient scale in [0, 4].
   void add(const PencilState& pencil, uint64_t version, const float* records, size_t count,
            size_t stride);
   void clear();

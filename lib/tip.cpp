@@ -158,8 +158,8 @@ double tip_scale_cells(const PencilState& pencil, double dpi, double pressure) {
 }
 
 PlacedTip place_tip(const PencilState& pencil, double dpi, double x, double y, double pressure,
-                    double slant_deg, double rotation_deg) {
-  const double scale = tip_scale_cells(pencil, dpi, pressure);
+                    double slant_deg, double rotation_deg, double size, double coefficients) {
+  const double scale = tip_scale_cells(pencil, dpi, pressure) * size;
   const double stretch = pencil.is_tool() ? 1.0 : 1.0 / std::cos(slant_deg * kPi / 180.0);  // fig. 3.11
   const double cb = std::cos(rotation_deg * kPi / 180.0), sb = std::sin(rotation_deg * kPi / 180.0);
   auto place = [&](double u, double v, double& ox, double& oy) {
@@ -173,10 +173,10 @@ PlacedTip place_tip(const PencilState& pencil, double dpi, double x, double y, d
   t.value.resize(nv);
   for (size_t i = 0; i < nv; ++i) {
     place(pencil.polygon[2 * i], pencil.polygon[2 * i + 1], t.xy[2 * i], t.xy[2 * i + 1]);
-    t.value[i] = pressure * pencil.ci[i];  // eq. 3.1
+    t.value[i] = pressure * std::min(1.0, pencil.ci[i] * coefficients);  // eq. 3.1
   }
   place(pencil.cx, pencil.cy, t.cx, t.cy);
-  t.cvalue = pressure * pencil.c;
+  t.cvalue = pressure * std::min(1.0, pencil.c * coefficients);
   return t;
 }
 

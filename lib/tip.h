@@ -46,8 +46,10 @@ struct PlacedTip {
 // Evaluates the tip for one dab (3.4.1, eq. 3.1): scale by the point size and lead thickness
 // at the paper's dpi, stretch along the lean by 1/cos(slant), rotate by rotation, move to (x, y).
 // Blenders and erasers (4.3.1) ignore the slant and scale with the pressure instead.
+// size scales the polygon and coefficients scales c and the c_i (each capped at 1), so a
+// stroke's character function can vary them along the stroke (5.1).
 PlacedTip place_tip(const PencilState& pencil, double dpi, double x, double y, double pressure,
-                    double slant_deg, double rotation_deg);
+                    double slant_deg, double rotation_deg, double size = 1, double coefficients = 1);
 // Returns the tip's scale in cells at this pressure (the polygon is in these units).
 double tip_scale_cells(const PencilState& pencil, double dpi, double pressure);
 // A blender's or eraser's footprint scales with pressure: 0.5 + 0.5 p of its width (4.3.1).

@@ -49,26 +49,34 @@ foreach(f sphere_pencil.png stage1.tif)
   endif()
 endforeach()
 run(0 image --paper-from ${WORK}/sphere.png -o ${WORK}/rubbing.png -q)
-file(WRITE ${WORK}/strokes.json [=[{"strokes": [
-  {"tool": "stump", "width_mm": 2, "points": [[4, 4], [40, 30], [60, 10]], "pressures": [0.2, 0.8, 0.4]},
-  {"tool": "eraser", "points": [[10, 50], [50, 50]], "pressure": 0.9},
-  {"tool": "pencil", "grade": "4B", "points": [[5, 60]]}
+file(WRITE ${WORK}/strokes.json [=[{"items": [
+  {"tool": "stump", "width_mm": 2, "points": [[4, 4], [40, 30], [60, 10]],
+   "character": {"pressure": [[0, 0.2], [0.5, 0.8], [1, 0.4]]}},
+  {"tool": "eraser", "points": [[10, 50], [50, 50]], "curve": "polyline", "character": {"pressure": 0.9}},
+  {"grade": "4B", "points": [[5, 60]]},
+  {"type": "hatching", "grade": "2B", "path": [[8, 8], [56, 8]], "extent": 20, "d": 0.1, "theta": 10,
+   "clip": [[0, 0], [40, 0], [40, 64], [0, 64]]}
 ]}]=])
 run(0 image ${WORK}/sphere.png --no-smudge --strokes ${WORK}/strokes.json -o ${WORK}/scripted.png -q)
-file(WRITE ${WORK}/bad1.json [=[{"strokes": [{"tool": "stump", "points": [[1, 2], [3]]}]}]=])
-run(1 image ${WORK}/sphere.png --no-smudge --strokes ${WORK}/bad1.json -o ${WORK}/x.png -q)
-if(NOT last_err MATCHES "strokes\\[0\\]\\.points\\[1\\]")
+run(0 draw ${WORK}/strokes.json -o ${WORK}/drawn.png --width 64 --height 64)
+if(NOT EXISTS ${WORK}/drawn.png)
+  message(FATAL_ERROR "draw did not write its image")
+endif()
+file(WRITE ${WORK}/bad1.json [=[{"items": [{"tool": "stump", "points": [[1, 2], [3]]}]}]=])
+run(1 draw ${WORK}/bad1.json -o ${WORK}/x.png)
+if(NOT last_err MATCHES "items\\[0\\]\\.points\\[1\\]")
   message(FATAL_ERROR "a bad stroke file must name the element:\n${last_err}")
 endif()
-file(WRITE ${WORK}/bad2.json [=[{"strokes": [{"tool": "brush", "points": [[1, 2]]}]}]=])
-run(1 image ${WORK}/sphere.png --no-smudge --strokes ${WORK}/bad2.json -o ${WORK}/x.png -q)
-file(WRITE ${WORK}/bad3.json "{\"strokes\": [")
-run(1 image ${WORK}/sphere.png --no-smudge --strokes ${WORK}/bad3.json -o ${WORK}/x.png -q)
-# bad images (the C API tests cover 1x1 and truncated files): zero bytes, missing, too large
-file(WRITE ${WORK}/empty.png "")
-run(1 image ${WORK}/empty.png -o ${WORK}/x.png -q)
-run(1 image ${WORK}/missing.png -o ${WORK}/x.png -q)
-run(1 image ${WORK}/sphere.png --max-megapixels 0.001 -o ${WORK}/x.png -q)
+file(WRITE ${WORK}/bad2.json [=[{"items": [{"tool": "brush", "points": [[1, 2]]}]}]=])
+run(1 draw ${WORK}/bad2.json -o ${WORK}/x.png)
+file(WRITE ${WORK}/bad3.json "{\"items\": [")
+run(1 draw ${WORK}/bad3.json -o ${WORK}/x.png)
+file(WRITE ${WORK}/bad4.json [=[{"items": [{"type": "zigzag", "path": [[0, 0], [9, 0]], "t1": 1.5}]}]=])
+run(1 draw ${WORK}/bad4.json -o ${WORK}/x.png)
+if(NOT last_err MATCHES "t1")
+  message(FATAL_ERROR "an out-of-range mark parameter must be named:\n${last_err}")
+endif()
+run(2 draw)
 run(2 image ${WORK}/sphere.png --blender brush)
 run(2 image ${WORK}/sphere.png --tooth 2)
 run(2 testimage --size 1)

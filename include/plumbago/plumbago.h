@@ -204,10 +204,20 @@ PLB_API PlbError plbBatchAddDab(PlbBatch batch, PlbPencil pencil, float x, float
                                 float pressure, float slant, float rotation);
 /*
  * Appends count dabs of the pencil from an array of records of `stride` floats (stride >= 5),
- * each starting x, y, pressure, slant, rotation. If any record is invalid nothing is added.
+ * each starting x, y, pressure, slant, rotation, then optionally a point size scale in [0, 8]
+ * (stride >= 6) and a pressure distribution coefficient scale in [0, 4] (stride >= 7). If any
+ * record is invalid nothing is added.
  */
 PLB_API PlbError plbBatchAddDabs(PlbBatch batch, PlbPencil pencil, const float* records,
                                  size_t count, size_t stride);
+/*
+ * Appends a stroke (5.1) or a mark (5.2: hatching, zigzag, feathering) of the pencil, described
+ * in JSON as docs/strokes.md says: the path, the character function C(t) and, for marks, the
+ * mark-making parameters and an optional clip polygon. The stroke is expanded into dabs here,
+ * deterministically from its seed. Malformed JSON or values are PLB_ERROR_INVALID_ARGUMENT or
+ * PLB_ERROR_OUT_OF_RANGE with the element named, and add nothing.
+ */
+PLB_API PlbError plbBatchAddStrokeJSON(PlbBatch batch, PlbPencil pencil, const char* json);
 /* Returns the number of dabs in the batch (0 on error). */
 PLB_API size_t plbGetBatchSize(PlbBatch batch);
 /* Removes all dabs from the batch. */
