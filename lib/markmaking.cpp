@@ -1,7 +1,9 @@
 #include "markmaking.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <thread>
 
 #include "errors.h"
 #include "paper_texture.h"
@@ -113,23 +115,41 @@ bool inside_clip(const MarkSpec& m, double x, double y) {
 size_t expand_mark(const MarkSpec& m, const std::function<void(const float*, size_t)>& emit, size_t chunk) {
   if (!m.clip_mask.empty() && m.clip_mask.size() != size_t(m.mask_width) * size_t(m.mask_height))
     fail(PLB_ERROR_INVALID_ARGUMENT, "the clip mask must hold mask_width x mask_height cells");
+  const auto strokes = mark_strokes(m);
+  // Strokes expand in parallel, a block at a time, and are emitted in order: each stroke's
+  // randoms come from its own seed, so the dabs do not depend on the threads.
+  const size_t threads = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
+  constexpr size_t kBlock = 256;
   size_t total = 0;
-  std::vector<float> kept;
-  uint32_t k = 0;
-  for (const auto& pts : mark_strokes(m)) {
-    StrokeSpec s;
-    s.points = pts;
-    s.path = PathKind::Polyline;
-    s.spacing = m.spacing;
-    s.character = m.character;
-    s.seed = hash4(m.seed, k++, 7, 603);  // each stroke its own randoms a, b, c
-    expand_stroke(s, [&](const float* r, size_t n) {
-      kept.clear();
-      for (size_t i = 0; i < n; ++i)
-        if (inside_clip(m, r[7 * i], r[7 * i + 1])) kept.insert(kept.end(), r + 7 * i, r + 7 * i + 7);
-      if (!kept.empty()) emit(kept.data(), kept.size() / 7);
-      total += kept.size() / 7;
-    }, chunk);
+  std::vector<std::vector<float>> out(kBlock);
+  for (size_t first = 0; first < strokes.size(); first += kBlock) {
+    const size_t n = std::min(kBlock, strokes.size() - first);
+    std::atomic<size_t> next{0};
+    auto work = [&]() {
+      for (size_t i; (i = next.fetch_add(1)) < n;) {
+        StrokeSpec s;
+        s.points = strokes[first + i];
+        s.path = PathKind::Polyline;
+        s.spacing = m.spacing;
+        s.character = m.character;
+        s.seed = hash4(m.seed, uint32_t(first + i), 7, 603);  // each stroke its own a, b, c
+        out[i].clear();
+        expand_stroke(s, [&](const float* r, size_t k) {
+          for (size_t j = 0; j < k; ++j)
+            if (inside_clip(m, r[7 * j], r[7 * j + 1])) out[i].insert(out[i].end(), r + 7 * j, r + 7 * j + 7);
+        }, chunk);
+      }
+    };
+    std::vector<std::thread> pool;
+    for (size_t t = 1; t < std::min(threads, n); ++t) pool.emplace_back(work);
+    work();
+    for (auto& t : pool) t.join();
+    for (size_t i = 0; i < n; ++i)
+      for (size_t j = 0; j < out[i].size(); j += chunk * 7) {
+        size_t k = std::min(out[i].size() - j, chunk * 7) / 7;
+        emit(out[i].data() + j, k);
+        total += k;
+      }
   }
   return total;
 }

@@ -283,6 +283,31 @@ TEST_CASE("clipped marks leave no lead outside the region dilated by the tip", "
   CHECK(inside_lead > 500);  // and the region itself is shaded
 }
 
+TEST_CASE("a cell mask clips a mark like a polygon does", "[marks]") {
+  plb::MarkSpec m;
+  m.path = {{0, 20}, {64, 20}};
+  m.extent = 40;
+  m.d = 0.05;
+  m.mask_width = 64;
+  m.mask_height = 40;
+  m.clip_mask.assign(64 * 40, 0);
+  for (int y = 10; y < 30; ++y)
+    for (int x = 16; x < 48; ++x) m.clip_mask[size_t(y) * 64 + x] = 1;
+  size_t n = 0;
+  plb::expand_mark(m, [&](const float* r, size_t k) {
+    for (size_t i = 0; i < k; ++i) {
+      REQUIRE(r[7 * i] >= 16.f);
+      REQUIRE(r[7 * i] < 48.f);
+      REQUIRE(r[7 * i + 1] >= 10.f);
+      REQUIRE(r[7 * i + 1] < 30.f);
+    }
+    n += k;
+  });
+  CHECK(n >= 10 * 20);  // about ten strokes cross the mask's 32 columns, 20 dabs each
+  m.clip_mask.pop_back();  // a mask of the wrong size is an error
+  CHECK_THROWS_AS(plb::expand_mark(m, [](const float*, size_t) {}), plb::Error);
+}
+
 TEST_CASE("stroke batches: device matches reference, the same seed gives the same bytes", "[strokes]") {
   plb::DrawItem it = plb::parse_draw_item(std::string(R"({"type": "feathering", "path": [[4, 30], [60, 10], [90, 40]],
       "extent": 30, "d": 0.05, "noise": 0.4, "seed": 9,
