@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 #include <vector>
 
 #include "font.h"
@@ -89,7 +90,8 @@ long render_swatch_sheet(const plumbago::Device& dev, const SwatchOptions& opt) 
   const int gridw = kGradeCount * cellw, gridh = 3 * cellh;
   const int sheet_w = left + gridw + gap;
   const int block_h = top + gridh;
-  const int extra_h = top + 2 * (2 * S + label + gap) + gap + top + 2 * S + label + gap;
+  const int extra_h = top + 2 * (2 * S + label + gap) + gap + top + 2 * S + label + gap +
+                      2 * (top + 2 * S + label + gap);
   Sheet sheet(sheet_w, 3 * block_h + extra_h + top);
   sheet.text(8, 6, "PLUMBAGO SWATCHES: GRADES 9H TO 8B AT LIGHT, MEDIUM, FIRM PRESSURE (TABLE 3.2, FIG. 3.23)", 1);
   long dabs = 0;
@@ -99,7 +101,7 @@ long render_swatch_sheet(const plumbago::Device& dev, const SwatchOptions& opt) 
 
   // 1. every grade at three pressures on each paper preset
   for (int pi = 0; pi < 3; ++pi) {
-    progress(std::string(presets[pi]) + " paper, 57 swatches", pi + 1, 6);
+    progress(std::string(presets[pi]) + " paper, 57 swatches", pi + 1, 7);
     plumbago::Paper pap = paper(dev, gridw, 3 * cellh, presets[pi], opt.seed + unsigned(pi), opt.dpi, 0.3f);
     plumbago::Batch batch(dev);
     std::vector<plumbago::Pencil> pens;
@@ -130,7 +132,7 @@ long render_swatch_sheet(const plumbago::Device& dev, const SwatchOptions& opt) 
   const int big = 2 * S;
   // 2. layering (fig. 3.25): soft then hard at a crossed angle, and hard then soft
   {
-    progress("layering, soft over hard and hard over soft (fig. 3.25)", 4, 6);
+    progress("layering, soft over hard and hard over soft (fig. 3.25)", 4, 7);
     const int w = 2 * (big + gap), h = big;
     plumbago::Paper pap = paper(dev, w, h, "semi-rough", opt.seed + 11, opt.dpi, 0.3f);
     plumbago::Batch batch(dev);
@@ -153,7 +155,7 @@ long render_swatch_sheet(const plumbago::Device& dev, const SwatchOptions& opt) 
   }
   // 3. paper damage (fig. 3.27): 8H firm then HB light on rough paper, without and with damage
   {
-    progress("paper damage, 8H firm then HB light (fig. 3.27)", 5, 6);
+    progress("paper damage, 8H firm then HB light (fig. 3.27)", 5, 7);
     const int x0 = left + 2 * (big + gap) + 4 * gap;
     sheet.text(x0, ey - 8, "DAMAGE (FIG. 3.27): 8H FIRM, THEN HB LIGHT; ROUGH PAPER", 1);
     for (int damaged = 0; damaged < 2; ++damaged) {
@@ -178,7 +180,7 @@ long render_swatch_sheet(const plumbago::Device& dev, const SwatchOptions& opt) 
   }
   // 4. blenders and the kneaded eraser (figs. 4.11, 4.13) on semi-rough paper
   {
-    progress("blending and erasing (figs. 4.11, 4.13)", 6, 6);
+    progress("blending and erasing (figs. 4.11, 4.13)", 6, 7);
     const int by = ey + 4 + 2 * (big + label + gap) + top;
     sheet.text(8, by - 12, "BLENDERS AND ERASER (FIGS. 4.11, 4.13), SEMI-ROUGH PAPER", 1);
     const int w = 4 * (big + gap), h = big;
@@ -236,6 +238,73 @@ long render_swatch_sheet(const plumbago::Device& dev, const SwatchOptions& opt) 
     sheet.paste(I, w, h, 0, 0, left, by, w, h);
     const char* labels[4] = {"TORTILLON", "STUMP ACROSS", "ERASER", "6B ALONE"};
     for (int i = 0; i < 4; ++i) sheet.text(left + i * (big + gap), by + h + 2, labels[i]);
+  }
+  // 5. the stroke primitive (fig. 5.1): each character parameter varied along a stroke, and
+  // 6. mark-making (fig. 5.6): hatching, zigzag and feathering in one and two layers
+  {
+    progress("strokes and mark-making (figs. 5.1, 5.6)", 7, 7);
+    const int by = ey + 4 + 2 * (big + label + gap) + top + big + label + gap + top;
+    const int w = sheet_w - left - gap, h = 2 * big + label + gap + top;
+    plumbago::Paper pap = paper(dev, w, h, "rough", opt.seed + 41, opt.dpi, 0.f);
+    auto add = [&](const char* grade, const char* tip, const std::string& json) {
+      plumbago::Pencil p(dev);
+      p.set("grade", grade).set("tip", tip).commit();
+      plumbago::Batch b(dev);
+      if (plbBatchAddStrokeJSON(b.get(), p.get(), json.c_str()) != PLB_ERROR_NONE) {
+        const char* msg = nullptr;
+        plbGetDeviceError(dev.get(), &msg);
+        throw std::runtime_error(std::string("swatch stroke: ") + (msg ? msg : ""));
+      }
+      pap.apply(b);
+      dabs += long(b.size());
+    };
+    struct Row {
+      const char* label;
+      const char* tip;
+      const char* character;
+    } rows[] = {
+        {"PRESSURE", "typical", R"("pressure": [[0, 0.1], [1, 1]], "finger": 0)"},
+        {"POINT SIZE", "typical", R"("point": [[0, 0.4], [1, 2.2]], "finger": 0)"},
+        {"COEFFICIENTS", "broad", R"("coefficients": [[0, 0.2], [1, 1]], "finger": 0)"},
+        {"WAVINESS", "typical", R"("waviness": [[0, 0], [1, 6]], "waviness_wavelength": 30, "finger": 0)"},
+        {"FINGER DISTANCE", "typical", R"("waviness": 2, "finger": [[0, 0], [1, 1]])"},
+        {"SLANT", "broad", R"("slant": [[0, 0], [1, 70]], "finger": 0)"},
+        {"ROTATION", "chisel", R"("rotation": [[0, 0], [1, 180]], "finger": 0)"},
+    };
+    const int n = int(sizeof(rows) / sizeof(rows[0]));
+    const double colw = double(w) / n;
+    for (int i = 0; i < n; ++i) {
+      const double x0 = colw * i + 6, x1 = colw * (i + 1) - 6, y = big * 0.5;
+      char pts[160];
+      std::snprintf(pts, sizeof pts, "[[%.1f, %.1f], [%.1f, %.1f], [%.1f, %.1f]]", x0, y + 6, (x0 + x1) / 2,
+                    y - 8, x1, y + 4);
+      add("4B", rows[i].tip, std::string(R"({"points": )") + pts + R"(, "seed": )" + std::to_string(i + 1) +
+                                R"(, "character": {)" + rows[i].character + "}}");
+    }
+    // marks: hatching, zigzag, feathering; one layer, then a second at another angle
+    const char* kinds[3] = {"hatching", "zigzag", "feathering"};
+    const double mw = double(w) / 6;
+    const int my = big + label + gap;
+    for (int k = 0; k < 3; ++k)
+      for (int layers = 1; layers <= 2; ++layers) {
+        const double x0 = mw * (2 * k + layers - 1) + 6, x1 = x0 + mw - 12, yc = my + big * 0.5;
+        for (int L = 0; L < layers; ++L) {
+          char json[400];
+          std::snprintf(json, sizeof json,
+                        R"({"type": "%s", "path": [[%.1f, %.1f], [%.1f, %.1f]], "extent": %d, "d": 0.04,
+                            "theta": %d, "noise": 0.2, "seed": %d, "clip": [[%.1f, %.1f], [%.1f, %.1f], [%.1f, %.1f], [%.1f, %.1f]],
+                            "character": {"pressure": 0.5, "slant": 45}})",
+                        kinds[k], x0, yc, x1, yc, big, L == 0 ? 0 : (k == 0 ? 10 : 45), 10 * k + L,
+                        x0, yc - big / 2.0, x1, yc - big / 2.0, x1, yc + big / 2.0, x0, yc + big / 2.0);
+          add("2B", "typical", json);
+        }
+      }
+    auto I = pap.read(plumbago::Field::Intensity);
+    sheet.text(8, by - 12, "STROKES (FIG. 5.1): ONE CHARACTER PARAMETER VARIED ALONG EACH; MARKS (FIG. 5.6)", 1);
+    sheet.paste(I, w, h, 0, 0, left, by, w, h);
+    for (int i = 0; i < n; ++i) sheet.text(left + int(colw * i) + 6, by + big + 2, rows[i].label);
+    const char* mlabels[6] = {"HATCHING", "2 LAYERS +10", "ZIGZAG", "2 LAYERS +45", "FEATHERING", "2 LAYERS +45"};
+    for (int i = 0; i < 6; ++i) sheet.text(left + int(mw * i) + 6, by + my + big + 2, mlabels[i]);
   }
   sheet.save(opt.output);
   return dabs;
