@@ -461,16 +461,15 @@ PLB_API PlbError plbBatchAddStrokeJSON(PlbBatch hb, PlbPencil hp, const char* js
     pen = p->pencil.state();
     version = p->pencil.version();
   }
-  DabBatch added;  // expand first, so a failure adds nothing
-  add_draw_item(added, item, pen, version);
+  // Expanded straight into the batch, chunk by chunk (no copy of the whole stroke); a failure
+  // takes back what this call added.
   std::lock_guard<std::mutex> gb(b->mutex);
-  for (size_t i = 0; i < added.dabs.size(); i += 4096) {
-    std::vector<float> rec;
-    for (size_t k = i; k < std::min(added.dabs.size(), i + 4096); ++k) {
-      const RawDab& d = added.dabs[k];
-      rec.insert(rec.end(), {d.x, d.y, d.pressure, d.slant, d.rotation, d.size, d.coefficients});
-    }
-    b->batch.add(pen, version, rec.data(), rec.size() / 7, 7);
+  const size_t before = b->batch.dabs.size();
+  try {
+    add_draw_item(b->batch, item, pen, version);
+  } catch (...) {
+    b->batch.dabs.resize(before);
+    throw;
   }
   return PLB_ERROR_NONE;
   PLB_CATCH(owner_of(b.get()), AS_CODE)
