@@ -31,9 +31,22 @@ struct PathSampler {
   }
 };
 
+// A mark parameter for stroke k: white noise (independent per stroke) and turbulence (|value
+// noise| over four octaves of the stroke index, so neighbouring strokes vary together).
 double jitter(const MarkSpec& m, double v, uint32_t k, uint32_t which) {
-  if (m.noise <= 0) return v;
-  return v * (1 + m.noise * (2 * unit_hash(m.seed, k, which, 601) - 1));
+  double f = 1;
+  if (m.noise > 0) f += m.noise * (2 * unit_hash(m.seed, k, which, 601) - 1);
+  if (m.turbulence > 0) {
+    double t = 0, amp = 0.5;
+    for (int o = 0; o < 4; ++o, amp *= 0.5) {
+      const double u = double(k) / double(16 >> o), fl = std::floor(u), s = (u - fl) * (u - fl) * (3 - 2 * (u - fl));
+      const double a = unit_hash(m.seed, uint32_t(fl), which * 8 + uint32_t(o), 607);
+      const double b = unit_hash(m.seed, uint32_t(fl) + 1, which * 8 + uint32_t(o), 607);
+      t += amp * std::fabs(2 * (a + (b - a) * s) - 1);
+    }
+    f += m.turbulence * (t - 0.3);
+  }
+  return v * f;
 }
 }  // namespace
 
@@ -41,8 +54,9 @@ std::vector<std::vector<Vec2>> mark_strokes(const MarkSpec& m) {
   for (double v : {m.l, m.d, m.t1, m.t2, m.a, m.b, m.c})
     if (!std::isfinite(v) || v < 0 || v > 1)
       fail(PLB_ERROR_OUT_OF_RANGE, "mark parameters l, d, t1, t2, a, b, c must be in [0, 1]");
-  if (!std::isfinite(m.theta) || !std::isfinite(m.extent) || m.extent < 0 || !(m.noise >= 0 && m.noise <= 1))
-    fail(PLB_ERROR_OUT_OF_RANGE, "mark theta and extent must be finite, noise in [0, 1]");
+  if (!std::isfinite(m.theta) || !std::isfinite(m.extent) || m.extent < 0 || !(m.noise >= 0 && m.noise <= 1) ||
+      !(m.turbulence >= 0 && m.turbulence <= 1))
+    fail(PLB_ERROR_OUT_OF_RANGE, "mark theta and extent must be finite, noise and turbulence in [0, 1]");
   if (m.d < 1e-4) fail(PLB_ERROR_OUT_OF_RANGE, "mark spacing d must be at least 1e-4");
   if (m.path.size() < 2) fail(PLB_ERROR_INVALID_ARGUMENT, "a mark's path needs at least 2 points");
   PathSampler path(m.path);

@@ -21,6 +21,7 @@ struct MarkSpec {
   double t1 = 0.9, t2 = 0.1;           // zigzag: turning points along the strokes
   double a = 0.2, b = 0.6, c = 0.25;   // feathering: turning points a, b; break c
   double noise = 0;                    // relative noise on l, theta, d, t1, t2, a, b, c
+  double turbulence = 0;               // relative turbulence on the same, varying smoothly
   double spacing = 1;                  // cells between dabs along each stroke
   Character character;
   uint32_t seed = 1;

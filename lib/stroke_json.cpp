@@ -145,6 +145,7 @@ DrawItem parse_draw_item(const json& j, const std::string& where) {
     else if (k == "b") m.b = number(*it, w, 0, 1);
     else if (k == "c") m.c = number(*it, w, 0, 1);
     else if (k == "noise") m.noise = number(*it, w, 0, 1);
+    else if (k == "turbulence") m.turbulence = number(*it, w, 0, 1);
     else if (k == "spacing") m.spacing = number(*it, w, 0.05, 1e4);
     else if (k == "seed") m.seed = uint32_t(number(*it, w, 0, 4294967295.0));
     else if (k == "character") m.character = character(*it, w);

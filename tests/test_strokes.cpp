@@ -310,7 +310,7 @@ TEST_CASE("a cell mask clips a mark like a polygon does", "[marks]") {
 
 TEST_CASE("stroke batches: device matches reference, the same seed gives the same bytes", "[strokes]") {
   plb::DrawItem it = plb::parse_draw_item(std::string(R"({"type": "feathering", "path": [[4, 30], [60, 10], [90, 40]],
-      "extent": 30, "d": 0.05, "noise": 0.4, "seed": 9,
+      "extent": 30, "d": 0.05, "noise": 0.4, "turbulence": 0.5, "seed": 9,
       "character": {"pressure": {"wave": 4, "value": 0.6, "amplitude": 0.3, "wavelength": 0.3, "noise": 0.1},
                     "waviness": {"value": 1.5, "turbulence": 0.5}, "slant": [[0, 10], [1, 50]]}})"));
   auto pen = pencil_state("HB", "broad", 1.0);
