@@ -138,7 +138,8 @@ int bench(const Common& c, int size, int strokes, int repeat) {
     std::printf("first OpenCL dab of this process (program build, from PoCL's disk cache if warm): %.1f ms\n",
                 build_first_ms);
   // mark-making: 10,000 hatching strokes, 100 marks of 100 strokes on a 10x10 grid of regions
-  std::printf("\nmark-making: 10,000 hatching strokes (100 marks of 100) on 1000x1000 semi-rough paper\n");
+  std::printf("\nmark-making: 10,000 hatching strokes (100 marks of 100, each clipped to its 100x100 region) "
+              "on 1000x1000 semi-rough paper\n");
   for (const auto& config : devices) {
     plumbago::Device dev = open_device(config);
     plumbago::Pencil pen(dev);
@@ -147,11 +148,15 @@ int bench(const Common& c, int size, int strokes, int repeat) {
     auto t0 = std::chrono::steady_clock::now();
     for (int my = 0; my < 10; ++my)
       for (int mx = 0; mx < 10; ++mx) {
-        char json[300];
+        // each mark shades its own 100x100 region, clipped to it (10 cells in from each side)
+        char json[400];
+        const int x0 = mx * 100, y0 = my * 100;
         std::snprintf(json, sizeof json,
                       R"({"type": "hatching", "path": [[%d, %d], [%d, %d]], "extent": 90, "d": 0.01,
-                          "theta": 30, "noise": 0.2, "seed": %d, "character": {"pressure": 0.6, "slant": 45}})",
-                      mx * 100 + 5, my * 100 + 50, mx * 100 + 95, my * 100 + 50, my * 10 + mx + 1);
+                          "theta": 30, "noise": 0.2, "seed": %d, "character": {"pressure": 0.6, "slant": 45},
+                          "clip": [[%d, %d], [%d, %d], [%d, %d], [%d, %d]]})",
+                      x0 + 5, y0 + 50, x0 + 95, y0 + 50, my * 10 + mx + 1, x0 + 10, y0 + 10, x0 + 90, y0 + 10,
+                      x0 + 90, y0 + 90, x0 + 10, y0 + 90);
         if (plbBatchAddStrokeJSON(b.get(), pen.get(), json) != PLB_ERROR_NONE) throw std::runtime_error("bench mark");
       }
     double expand_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -159,9 +164,9 @@ int bench(const Common& c, int size, int strokes, int repeat) {
     paper.set("seed", int(c.seed)).set("texture", "semi-rough").commit();
     paper.apply(b);
     double draw_s = plbGetPaperFloat(paper.get(), "last_apply_seconds");
-    std::printf("%-40s expansion %zu dabs %.3f s (%.3g dabs/s), drawing %.3f s (%.3g dabs/s)\n",
+    std::printf("%-40s expansion %zu dabs %.3f s (%.3g dabs/s), drawing %.3f s (%.3g dabs/s, %.0f launches)\n",
                 dev.string("name").substr(0, 40).c_str(), b.size(), expand_s, double(b.size()) / expand_s,
-                draw_s, double(b.size()) / draw_s);
+                draw_s, double(b.size()) / draw_s, plbGetPaperFloat(paper.get(), "last_apply_launches"));
   }
   return 0;
 }

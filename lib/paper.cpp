@@ -78,7 +78,7 @@ void Paper::apply(const DabBatch& batch) {
   g.dpi = committed_.get_float("dpi");
   g.M = committed_.get_float("M");
   const PaperConstants k = constants();
-  constexpr size_t kChunk = size_t(1) << 16;
+  constexpr size_t kChunk = size_t(1) << 18;  // dabs prepared and scheduled together
   // Prepare every chunk before changing the paper, so an invalid dab leaves it unchanged.
   std::vector<PreparedBatch> chunks;
   for (size_t first = 0; first < batch.dabs.size(); first += kChunk)
