@@ -56,6 +56,7 @@ def _load():
         "plbApplyBatch": (i, [vp, vp]),
         "plbGetVersionString": (cp, []),
         "plbSetPaperHeights": (i, [vp, ctypes.POINTER(f), sz]),
+        "plbBatchAddStrokeJSON": (i, [vp, vp, cp]),
         "plbGetToolBufferSide": (i, [vp, vp]),
         "plbReadToolBuffer": (i, [vp, vp, i, ctypes.POINTER(f), sz]),
         "plbDrawImageTone": (i, [vp, vp, ctypes.POINTER(f), sz, f]),
@@ -165,6 +166,14 @@ class Paper:
         self.device._check(_lib.plbClearBatch(self._batch))
         ptr = a.ctypes.data_as(ctypes.POINTER(ctypes.c_float))
         self.device._check(_lib.plbBatchAddDabs(self._batch, pencil._h, ptr, a.shape[0], a.shape[1]))
+        self.device._check(_lib.plbApplyBatch(self._h, self._batch))
+
+    def draw(self, pencil, item):
+        """Draws a stroke or mark given as a dict or JSON text (docs/strokes.md)."""
+        import json
+        text = item if isinstance(item, str) else json.dumps(item)
+        self.device._check(_lib.plbClearBatch(self._batch))
+        self.device._check(_lib.plbBatchAddStrokeJSON(self._batch, pencil._h, text.encode()))
         self.device._check(_lib.plbApplyBatch(self._h, self._batch))
 
     def field(self, name):

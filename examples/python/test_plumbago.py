@@ -97,3 +97,15 @@ def test_image_stages():
     assert np.isfinite(paper.intensity()).all()
     with pytest.raises(ValueError):
         paper.draw_image_tone(plumbago.Pencil(dev), np.zeros((3, 3)))
+
+
+def test_strokes_and_marks_from_python():
+    dev = plumbago.Device("opencl")
+    paper = plumbago.Paper(dev, 96, 64)
+    pen = plumbago.Pencil(dev, grade="2B")
+    paper.draw(pen, {"type": "hatching", "path": [[8, 32], [88, 32]], "extent": 40, "d": 0.1})
+    i = paper.intensity()
+    assert i[20:44, 10:86].mean() < 0.97
+    with pytest.raises(plumbago.PlumbagoError) as e:
+        paper.draw(pen, {"type": "zigzag", "path": [[0, 0], [9, 0]], "t1": 3})
+    assert e.value.code == 6 and "t1" in str(e.value)

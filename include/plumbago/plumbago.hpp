@@ -149,6 +149,11 @@ class Batch : public detail::Handle<PlbBatch, plbRetainBatch, plbReleaseBatch> {
     detail::check(plbBatchAddDabs(h_, p.get(), records, count, stride), dev_.get());
     return *this;
   }
+  // Appends a stroke or mark described in JSON (docs/strokes.md).
+  Batch& add_json(const Pencil& p, const std::string& json) {
+    detail::check(plbBatchAddStrokeJSON(h_, p.get(), json.c_str()), dev_.get());
+    return *this;
+  }
   size_t size() const { return plbGetBatchSize(h_); }
   void clear() { detail::check(plbClearBatch(h_), dev_.get()); }
 
