@@ -70,7 +70,8 @@ std::vector<std::vector<Vec2>> mark_strokes(const MarkSpec& m) {
   };
   std::vector<Line> lines;
   uint32_t k = 0;
-  for (double s = 0.5 * m.d * L; s <= L; s += jitter(m, m.d, k, 1) * L, ++k) {
+  // noise may shrink a step, never below a tenth of d (so the loop always advances)
+  for (double s = 0.5 * m.d * L; s <= L; s += std::max(jitter(m, m.d, k, 1), 0.1 * m.d) * L, ++k) {
     Vec2 pos, dir;
     path.at(s, pos, dir);
     const double th = (jitter(m, 1.0, k, 2) - 1) * 45 + m.theta;  // noise turns up to 45 deg x noise

@@ -340,6 +340,20 @@ TEST_CASE("stroke batches: device matches reference, the same seed gives the sam
   CHECK(field(*d3, PLB_FIELD_GRAPHITE) != G1);
 }
 
+TEST_CASE("marks with the most noise still end", "[marks]") {
+  plb::MarkSpec m;
+  m.path = {{0, 0}, {200, 0}};
+  m.d = 0.01;
+  m.noise = 1;
+  m.turbulence = 1;
+  for (auto kind : {plb::MarkSpec::Kind::Hatching, plb::MarkSpec::Kind::Zigzag, plb::MarkSpec::Kind::Feathering}) {
+    m.kind = kind;
+    auto strokes = plb::mark_strokes(m);
+    CHECK(!strokes.empty());
+    CHECK(strokes.size() <= 1000);  // every step is at least d / 10
+  }
+}
+
 TEST_CASE("bad stroke JSON names the element", "[strokes]") {
   auto code_and_message = [](const std::string& text) {
     try {
