@@ -145,7 +145,7 @@ void plb_apply_dabs(__global float* restrict hgt, __global float* restrict G,
           __global const float* g = sg + (size_t)(oy * gw + ox) * 12;
           Lsum += g[k];
           Bsum += g[4 + k];
-          Emax = fmax(Emax, g[8 + k]);
+          Emax = max(Emax, g[8 + k]);
         }
         if (Lsum > 0.0f || Bsum > 0.0f) {
           size_t c = (size_t)(by0 + ly) * width + (bx0 + lx);
