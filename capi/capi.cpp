@@ -99,6 +99,15 @@ PLB_API PlbError plbReadImageLuminance(const char* path, int* width, int* height
   PLB_CATCH(nullptr, AS_CODE)
 }
 
+PLB_API PlbError plbWriteGreyImage(const char* path, int width, int height, const float* values) {
+  PLB_TRY
+  if (!path || !*path || !values) fail(PLB_ERROR_INVALID_ARGUMENT, "path and values must not be NULL");
+  if (width < 1 || height < 1) fail(PLB_ERROR_INVALID_ARGUMENT, "the image needs at least 1x1 pixels");
+  write_grey(path, width, height, std::vector<float>(values, values + size_t(width) * size_t(height)));
+  return PLB_ERROR_NONE;
+  PLB_CATCH(nullptr, AS_CODE)
+}
+
 // ---- devices -----------------------------------------------------------------------------
 
 PLB_API int plbGetDeviceCount(void) {

@@ -30,7 +30,6 @@ struct PlbDeviceImpl : plb::Object {
   std::mutex callback_mutex;
   PlbErrorFunction callback = nullptr;
   void* callback_user = nullptr;
-  std::string string_result;  // storage for plbGetDeviceString
 };
 
 // Each object keeps its device handle alive (released with the object).

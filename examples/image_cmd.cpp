@@ -1,6 +1,5 @@
 #include "image_cmd.h"
-
-#include <OpenImageIO/imageio.h>
+#include "swatch.h"
 
 #include <nlohmann/json.hpp>
 
@@ -202,11 +201,7 @@ void write_test_image(const std::string& kind, int size, const std::string& path
       }
       img[size_t(y) * size + x] = float(v);
     }
-  auto out = OIIO::ImageOutput::create(path);
-  if (!out) throw std::runtime_error("cannot write '" + path + "': " + OIIO::geterror());
-  OIIO::ImageSpec spec(size, size, 1, OIIO::TypeDesc::UINT8);
-  if (!out->open(path, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, img.data()) || !out->close())
-    throw std::runtime_error("cannot write '" + path + "': " + out->geterror());
+  save_grey(path, size, size, img);
 }
 
 }  // namespace plbcli

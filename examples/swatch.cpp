@@ -1,7 +1,5 @@
 #include "swatch.h"
 
-#include <OpenImageIO/imageio.h>
-
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -30,17 +28,7 @@ struct Sheet {
       }
   }
   void text(int x, int y, const std::string& s, int scale = 1) { draw_text(px, width, height, x, y, s, scale); }
-  void save(const std::string& path) const {
-    auto out = OIIO::ImageOutput::create(path);
-    if (!out) throw std::runtime_error("cannot write '" + path + "': " + OIIO::geterror());
-    std::string ext = path.substr(path.find_last_of('.') + 1);
-    OIIO::TypeDesc type = (ext == "exr") ? OIIO::TypeDesc::FLOAT
-                          : (ext == "tif" || ext == "tiff") ? OIIO::TypeDesc::UINT16
-                                                            : OIIO::TypeDesc::UINT8;
-    OIIO::ImageSpec spec(width, height, 1, type);
-    if (!out->open(path, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, px.data()) || !out->close())
-      throw std::runtime_error("cannot write '" + path + "': " + out->geterror());
-  }
+  void save(const std::string& path) const { save_grey(path, width, height, px); }
 };
 
 plumbago::Pencil pencil(const plumbago::Device& dev, const char* grade, const char* tip, float size = 1.f) {
@@ -62,6 +50,14 @@ std::string pressure_label(float p) {
   return b;
 }
 }  // namespace
+
+void save_grey(const std::string& path, int width, int height, const std::vector<float>& px) {
+  if (plbWriteGreyImage(path.c_str(), width, height, px.data()) != PLB_ERROR_NONE) {
+    const char* msg = nullptr;
+    PlbError e = plbGetDeviceError(nullptr, &msg);
+    throw plumbago::ApiError(plumbago::ErrorCode(e), msg ? msg : "");
+  }
+}
 
 void rub_square(plumbago::Batch& batch, const plumbago::Pencil& pen, float x0, float y0, float side,
                 float angle, float pressure, float spacing, float slant) {

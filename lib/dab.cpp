@@ -98,6 +98,8 @@ PreparedBatch prepare_batch(const DabBatch& batch, const PaperGeometry& paper, d
   out.resource.assign(out.count, -1);
   out.virtual_x0 = paper.width + 64;
   std::vector<uint64_t> resource_ids;
+  std::vector<int64_t> fx;                                // one dab's fixed-point vertices
+  std::vector<int> radius(batch.pencils.size(), -1);      // tool buffer half-size, per pencil
   for (size_t n = 0; n < out.count; ++n) {
     const RawDab& d = batch.dabs[first + n];
     const PencilState& pen = batch.pencils[d.pencil];
@@ -125,7 +127,7 @@ PreparedBatch prepare_batch(const DabBatch& batch, const PaperGeometry& paper, d
     for (size_t i = 0; i < 2 * nv; ++i) far |= !(std::fabs(tip.xy[i]) < lim);
     if (far) continue;
     auto fix = [](double v) { return int64_t(std::llround(v * PLB_FIXED_ONE)); };
-    std::vector<int64_t> fx(2 * nv);
+    fx.resize(2 * nv);
     int64_t x0 = fix(tip.xy[0]), x1 = x0, y0 = fix(tip.xy[1]), y1 = y0;
     for (size_t i = 0; i < nv; ++i) {
       fx[2 * i] = fix(tip.xy[2 * i]);
@@ -168,7 +170,9 @@ PreparedBatch prepare_batch(const DabBatch& batch, const PaperGeometry& paper, d
     out.max_area = std::max(out.max_area, out.area(n));
     if (pen.is_tool()) {
       if (!slots) fail(PLB_ERROR_INVALID_OPERATION, "blender dabs need a paper's tool buffers");
-      ToolSlot slot = slots(pen.id, tool_radius(pen, paper.dpi));
+      int& R = radius[size_t(d.pencil)];
+      if (R < 0) R = tool_radius(pen, paper.dpi);
+      ToolSlot slot = slots(pen.id, R);
       di[PLB_DI_BUF] = slot.offset;
       di[PLB_DI_BUFR] = slot.R;
       di[PLB_DI_BASEX] = int32_t(std::floor(d.x));

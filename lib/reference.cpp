@@ -56,6 +56,7 @@ void ReferencePaper::clear_tool_buffer(uint64_t id) {
 
 void ReferencePaper::apply(const PreparedBatch& b, const PaperConstants& k) {
   std::vector<double> ps, L, B, E;
+  std::vector<uint8_t> touched_cell;
   for (size_t d = 0; d < b.count; ++d) {
     const int area = b.area(d);
     if (!area) continue;
@@ -67,7 +68,7 @@ void ReferencePaper::apply(const PreparedBatch& b, const PaperConstants& k) {
     L.assign(size_t(area), 0);
     B.assign(size_t(area), 0);
     E.assign(size_t(area), 0);
-    std::vector<uint8_t> touched_cell(size_t(area), 0);
+    touched_cell.assign(size_t(area), 0);
     const int32_t* vx = &b.vxy[2 * size_t(di[PLB_DI_VFIRST])];
     const float* vv = &b.vv[size_t(di[PLB_DI_VFIRST])];
     // 3.4.2: pressure at every cell centre of the box

@@ -251,6 +251,16 @@ TEST_CASE("saving: formats, unknown extensions, unwritable paths", "[capi]") {
   CHECK(plbSavePaperImage(p, "no_extension") == PLB_ERROR_INVALID_ARGUMENT);
   CHECK(plbSavePaperImage(p, "/no/such/dir/out.png") == PLB_ERROR_IO);
   CHECK(plbSavePaperImage(p, nullptr) == PLB_ERROR_INVALID_ARGUMENT);
+  const float px[4] = {0.f, 0.25f, 0.5f, 1.f};
+  CHECK(plbWriteGreyImage("grey.tif", 2, 2, px) == PLB_ERROR_NONE);
+  CHECK(plbWriteGreyImage("grey.xyz", 2, 2, px) == PLB_ERROR_INVALID_ARGUMENT);
+  CHECK(plbWriteGreyImage("/no/such/dir/grey.png", 2, 2, px) == PLB_ERROR_IO);
+  CHECK(plbWriteGreyImage("grey.png", 0, 2, px) == PLB_ERROR_INVALID_ARGUMENT);
+  CHECK(plbWriteGreyImage("grey.png", 2, 2, nullptr) == PLB_ERROR_INVALID_ARGUMENT);
+  int w = 0, h = 0;
+  CHECK(plbReadImageLuminance("grey.tif", &w, &h, nullptr, 0) == PLB_ERROR_NONE);
+  CHECK(w == 2);
+  take(nullptr);
   take(f.dev);
   plbReleasePaper(p);
 }

@@ -183,12 +183,7 @@ TEST_CASE("100,000 blender dabs conserve paper plus buffer lead", "[tools][conse
 TEST_CASE("the eraser only lifts: lifted plus paper equals the start", "[tools][conservation]") {
   for (auto dev : {reference_device(), opencl_device()}) {
     INFO(dev->kind);
-    PaperSpec s;
-    s.width = s.height = 64;
-    auto paper = make_paper(dev, s);
-    plb::DabBatch t;
-    tone(t, 8, 8, 48);
-    paper->apply(t);
+    auto paper = toned_paper(dev, 64, 8, 48);
     const double start = total_lead(*paper);
     const auto before = field(*paper, PLB_FIELD_GRAPHITE);
     auto eraser = tool_state("eraser", 6, -1, 0.7, 0.5, 7002);
@@ -304,13 +299,7 @@ TEST_CASE("a buffer decaying over 10^6 dabs stays finite, non-negative and never
 }
 
 TEST_CASE("a resized blender keeps what overlaps", "[tools]") {
-  auto dev = reference_device();
-  PaperSpec s;
-  s.width = s.height = 64;
-  auto paper = make_paper(dev, s);
-  plb::DabBatch t;
-  tone(t, 8, 8, 48);
-  paper->apply(t);
+  auto paper = toned_paper(reference_device(), 64, 8, 48);
   auto big = tool_state("stump", 6, -1, 0.7, 0.5, 7301);
   plb::DabBatch b;
   for (int i = 0; i < 50; ++i) add_dab(b, big, 7301, 32.f, 32.f, 1.f);

@@ -75,6 +75,13 @@ PLB_API const char* plbGetVersionString(void);
 PLB_API PlbError plbReadImageLuminance(const char* path, int* width, int* height, float* dst,
                                        size_t count);
 
+/*
+ * Writes width*height grey values in [0,1] (row-major, row 0 at the top) to an image file:
+ * .png (8-bit), .tif/.tiff (16-bit) or .exr (float), as plbSavePaperImage does. Unknown
+ * extensions are PLB_ERROR_INVALID_ARGUMENT, unwritable paths PLB_ERROR_IO (NULL device).
+ */
+PLB_API PlbError plbWriteGreyImage(const char* path, int width, int height, const float* values);
+
 /* Returns the table of every object's parameters (name, type, range, default, meaning) as
    Markdown, the text of docs/parameters.md. */
 PLB_API const char* plbGetParameterMarkdown(void);
