@@ -49,7 +49,8 @@ configure_file(cmake/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/plumbago/p
 # ---- kernels: real .cl files turned into C++ strings at build time --------------------------
 set(PLB_CL_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cl/plumbago_common.cl
                    ${CMAKE_CURRENT_SOURCE_DIR}/cl/dab.cl
-                   ${CMAKE_CURRENT_SOURCE_DIR}/cl/readback.cl)
+                   ${CMAKE_CURRENT_SOURCE_DIR}/cl/readback.cl
+                   ${CMAKE_CURRENT_SOURCE_DIR}/cl/raster.cl)
 string(REPLACE ";" "|" PLB_CL_SOURCES_ARG "${PLB_CL_SOURCES}")
 set(PLB_CL_EMBEDDED ${CMAKE_CURRENT_BINARY_DIR}/generated/cl_sources.cpp)
 add_custom_command(
@@ -64,6 +65,8 @@ set(PLB_LIB_SOURCES
   lib/errors.cpp lib/params.cpp lib/grades.cpp lib/tip.cpp lib/paper_texture.cpp
   lib/dab.cpp lib/reference.cpp lib/scheduler.cpp lib/opencl_device.cpp lib/device.cpp
   lib/paper.cpp lib/image_io.cpp lib/image_pipeline.cpp lib/stroke.cpp lib/markmaking.cpp lib/stroke_json.cpp
+  lib/json_util.cpp lib/mesh.cpp lib/view.cpp lib/visibility.cpp lib/render3d.cpp lib/scene_json.cpp
+  lib/demo_models.cpp
   capi/capi.cpp capi/handles.cpp
   ${PLB_CL_EMBEDDED})
 add_library(plumbago_objects OBJECT ${PLB_LIB_SOURCES})
@@ -77,11 +80,13 @@ target_compile_options(plumbago_objects PRIVATE ${PLB_WARNINGS})
 set_target_properties(plumbago_objects PROPERTIES CXX_VISIBILITY_PRESET hidden
                       VISIBILITY_INLINES_HIDDEN ON)
 target_link_libraries(plumbago_objects PUBLIC OpenCL::OpenCL OpenImageIO::OpenImageIO Threads::Threads
+                      tinyobjloader::tinyobjloader
                       nlohmann_json::nlohmann_json)
 
 
 add_library(plumbago SHARED $<TARGET_OBJECTS:plumbago_objects>)
-target_link_libraries(plumbago PRIVATE OpenCL::OpenCL OpenImageIO::OpenImageIO Threads::Threads)
+target_link_libraries(plumbago PRIVATE OpenCL::OpenCL OpenImageIO::OpenImageIO Threads::Threads
+                      tinyobjloader::tinyobjloader)
 target_include_directories(plumbago PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>

@@ -1,7 +1,10 @@
 // The C API: every entry point checks its handles and arguments, runs inside one try/catch,
 // and turns exceptions into PlbError codes, so nothing but an error code crosses the boundary.
 #include <cmath>
+#include <cctype>
+#include <cstdio>
 #include <cstring>
+#include <sstream>
 #include <vector>
 
 #include "errors.h"
@@ -11,6 +14,9 @@
 #include "opencl_device.h"
 #include "params.h"
 #include "stroke_json.h"
+#include "demo_models.h"
+#include "render3d.h"
+#include "scene_json.h"
 
 using namespace plb;
 
@@ -616,6 +622,164 @@ PLB_API PlbError plbRubPaper(PlbPaper h, PlbPencil hp, float pressure) {
                  pen->pencil.version());
     o->paper->apply(batch);
   })
+}
+
+}  // extern "C"
+
+// ---- 3D models -----------------------------------------------------------------------------
+
+namespace {
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  if (s.size() < tail.size()) return false;
+  std::string end = s.substr(s.size() - tail.size());
+  for (char& c : end) c = char(std::tolower((unsigned char)c));
+  return end == tail;
+}
+
+SceneSpec scene_from_path(const char* path) {
+  if (!path || !*path) fail(PLB_ERROR_INVALID_ARGUMENT, "the scene path is NULL or empty");
+  const std::string p(path);
+  return ends_with(p, ".obj") ? default_scene(p) : load_scene_file(p);
+}
+
+void apply_render_options(SceneSpec& scene, const PlbRenderOptions* opt) {
+  if (!opt) return;
+  if (opt->size < sizeof(PlbRenderOptions))
+    fail(PLB_ERROR_INVALID_ARGUMENT, "PlbRenderOptions.size is too small: start from plbDefaultRenderOptions");
+  if (opt->paperSize != 0) {
+    if (opt->paperSize < 16 || opt->paperSize > 16384) fail(PLB_ERROR_OUT_OF_RANGE, "paperSize must be 0 or in [16, 16384]");
+    scene.size = opt->paperSize;
+  }
+  if (opt->dpi != 0) scene.paper.set_float("dpi", opt->dpi);
+  if (opt->seed >= 0) {
+    if (opt->seed > 4294967295LL) fail(PLB_ERROR_OUT_OF_RANGE, "seed must be below 2^32");
+    scene.seed = uint32_t(opt->seed);
+  }
+}
+
+thread_local std::string t_notices, t_chart_table;
+
+PlbError render_into(Ref<PlbDeviceImpl>& dev, SceneSpec scene, const PlbRenderOptions* opt, PlbPaper* out,
+                     PlbRenderReport* report) {
+  if (!out) fail(PLB_ERROR_INVALID_ARGUMENT, "outPaper must not be NULL");
+  *out = nullptr;
+  if (report && report->size < sizeof(PlbRenderReport))
+    fail(PLB_ERROR_INVALID_ARGUMENT, "PlbRenderReport.size must be sizeof(PlbRenderReport)");
+  apply_render_options(scene, opt);
+  RenderCallbacks cb;
+  if (opt && opt->progress) {
+    PlbProgressFunction f = opt->progress;
+    void* user = opt->progressUserPtr;
+    cb.progress = [f, user](const std::string& stage, double frac) { return f(user, stage.c_str(), frac) != 0; };
+  }
+  if (opt && opt->framesDir && *opt->framesDir) {
+    const std::string dir = opt->framesDir;
+    cb.frame = [dir](int step, int repeat, const std::string&, Paper& paper) {
+      char name[64];
+      std::snprintf(name, sizeof name, "/step%02d_%02d.png", step + 1, repeat + 1);
+      write_grey(dir + name, paper.width(), paper.height(), read_intensity(paper));
+    };
+  }
+  RenderReport rep;
+  std::unique_ptr<Paper> paper = render_scene(dev->device, scene, cb, &rep);
+  auto impl = std::make_unique<PlbPaperImpl>();
+  impl->paper = std::move(paper);
+  impl->owner = dev.get();
+  dev->refs.fetch_add(1);
+  register_object(impl.get());
+  *out = impl.release();
+  if (report) {
+    const size_t size = report->size;
+    *report = PlbRenderReport{};
+    report->size = size;
+    report->width = rep.width, report->height = rep.height;
+    report->faces = rep.faces, report->triangles = rep.triangles, report->edges = rep.edges;
+    report->visibleFaces = rep.visible_faces, report->regions = rep.regions, report->visibleRegions = rep.visible_regions;
+    report->visibleEdges = rep.visible_edges, report->segments = rep.segments, report->areas = rep.areas;
+    report->outlineDabs = rep.outline_dabs, report->shadingDabs = rep.shading_dabs;
+    report->visibilitySeconds = rep.visibility_seconds, report->chartSeconds = rep.chart_seconds;
+    report->outlineSeconds = rep.outline_seconds, report->shadingSeconds = rep.shading_seconds;
+    report->totalSeconds = rep.total_seconds;
+    t_notices.clear();
+    for (const auto& n : rep.notices) t_notices += n + "\n";
+    report->notices = t_notices.c_str();
+  }
+  return PLB_ERROR_NONE;
+}
+
+}  // namespace
+
+extern "C" {
+
+PLB_API void plbDefaultRenderOptions(PlbRenderOptions* o) {
+  if (!o) return;
+  *o = PlbRenderOptions{};
+  o->size = sizeof(PlbRenderOptions);
+  o->seed = -1;
+}
+
+PLB_API PlbError plbRenderScene(PlbDevice d, const char* path, const PlbRenderOptions* options, PlbPaper* outPaper,
+                                PlbRenderReport* report) {
+  Ref<PlbDeviceImpl> dev(d, Tag::Device, "plbRenderScene");
+  if (!dev) return PLB_ERROR_INVALID_HANDLE;
+  PLB_TRY
+  return render_into(dev, scene_from_path(path), options, outPaper, report);
+  PLB_CATCH(dev.get(), AS_CODE)
+}
+
+PLB_API PlbError plbRenderSceneJSON(PlbDevice d, const char* json, const char* baseDir, const PlbRenderOptions* options,
+                                    PlbPaper* outPaper, PlbRenderReport* report) {
+  Ref<PlbDeviceImpl> dev(d, Tag::Device, "plbRenderSceneJSON");
+  if (!dev) return PLB_ERROR_INVALID_HANDLE;
+  PLB_TRY
+  if (!json) fail(PLB_ERROR_INVALID_ARGUMENT, "the scene JSON is NULL");
+  return render_into(dev, parse_scene(json, baseDir ? baseDir : ""), options, outPaper, report);
+  PLB_CATCH(dev.get(), AS_CODE)
+}
+
+PLB_API PlbError plbMakeToneChart(PlbDevice d, const char* scenePath, int step, const char* imagePath,
+                                  const char** outTable) {
+  Ref<PlbDeviceImpl> dev(d, Tag::Device, "plbMakeToneChart");
+  if (!dev) return PLB_ERROR_INVALID_HANDLE;
+  PLB_TRY
+  SceneSpec scene = scene_from_path(scenePath);
+  if (step < 0 || size_t(step) >= scene.steps.size())
+    fail(PLB_ERROR_OUT_OF_RANGE, "the scene has no step " + std::to_string(step));
+  StepSpec st = scene.steps[size_t(step)];
+  if (st.shading.method == "none") fail(PLB_ERROR_INVALID_OPERATION, "step " + std::to_string(step) + " does no shading");
+  ParamSet paper = scene.paper;
+  Paper probe(dev->device, 16, 16);  // validates the paper's parameters
+  probe.pending = paper;
+  probe.commit();
+  auto chart = tone_chart(dev->device, probe.committed(), st.shading);
+  if (imagePath && *imagePath)
+    write_grey(imagePath, chart->swatch * int(chart->entries.size()), chart->swatch, chart->image);
+  std::ostringstream o;
+  o.setf(std::ios::fixed);
+  o.precision(3);
+  o << "# entry vmin vmax av grade pressure passes\n";
+  for (size_t i = 0; i < chart->entries.size(); ++i) {
+    const ToneEntry& e = chart->entries[i];
+    o << i << ' ' << e.vmin << ' ' << e.vmax << ' ' << e.av << ' ' << (e.grade.empty() ? "paper" : e.grade) << ' '
+      << e.pressure << ' ' << e.passes << "\n";
+  }
+  t_chart_table = o.str();
+  if (outTable) *outTable = t_chart_table.c_str();
+  return PLB_ERROR_NONE;
+  PLB_CATCH(dev.get(), AS_CODE)
+}
+
+PLB_API PlbError plbWriteDemoModels(const char* dir) {
+  PLB_TRY
+  if (!dir || !*dir) fail(PLB_ERROR_INVALID_ARGUMENT, "the folder is NULL or empty");
+  for (const auto& name : demo_model_names()) {
+    const PolyModel m = demo_model(name);
+    write_obj(std::string(dir) + "/" + name + ".obj", m.positions, m.polygons,
+              "Plumbago demo model '" + name + "', written by `plumbago models`");
+  }
+  return PLB_ERROR_NONE;
+  PLB_CATCH(nullptr, AS_CODE)
 }
 
 }  // extern "C"

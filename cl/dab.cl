@@ -1,3 +1,4 @@
+#ifndef PLB_RASTER /* the visibility program (cl/raster.cl) leaves the dab kernels out */
 /*
  * Ordered dab batches on the paper (3.4). The host (lib/scheduler.cpp) splits a batch into
  * levels of lanes: a lane is a list of dabs that run in order; the lanes of one launch never
@@ -168,3 +169,5 @@ void plb_apply_dabs(__global float* restrict hgt, __global float* restrict G,
        anything reads what this phase wrote */
   }
 }
+
+#endif

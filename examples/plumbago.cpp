@@ -1,4 +1,5 @@
-// plumbago: the command-line program. Subcommands: swatch, devices, params, bench.
+// plumbago: the command-line program. Subcommands: render, chart, models, swatch, image, draw,
+// testimage, devices, params, bench.
 // Wrong arguments print the usage and exit with code 2.
 #include <CLI/CLI.hpp>
 
@@ -12,6 +13,7 @@
 
 #include "plumbago/plumbago.hpp"
 #include "image_cmd.h"
+#include "render_cmd.h"
 #include "swatch.h"
 
 namespace {
@@ -178,6 +180,31 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   Common c;
 
+  auto* render = app.add_subcommand("render", "draw a 3D model in pencil: a scene file (JSON) or an OBJ model");
+  Common cr;
+  add_common(render, cr, "drawing.png");
+  plbcli::RenderOptions ro;
+  render->add_option("input", ro.input, "scene file (.json, docs/scenes.md) or model (.obj)")->required();
+  render->add_option("--frames", ro.frames, "folder that gets one image per drawing step");
+  render->add_option("--size", ro.size, "longest side of the paper in cells (default: the scene's, else 1024)")->check(CLI::Range(16, 16384));
+  render->add_option("--dpi", ro.dpi, "paper resolution in cells per inch (default: the scene's, else 150)")->check(CLI::Range(10.f, 4800.f));
+  render->add_option("--report", ro.report, "also write the render report (counts, times) as JSON");
+  render->add_flag("-q,--quiet", ro.quiet, "no progress bar or summary");
+  bool render_seed_set = false;
+  render->callback([&]() { render_seed_set = render->count("--seed") > 0; });
+
+  auto* chart = app.add_subcommand("chart", "print a scene step's tone value chart and draw it (fig. 6.8)");
+  Common cc;
+  add_common(chart, cc, "chart.png");
+  std::string chart_scene;
+  int chart_step = 0;
+  chart->add_option("scene", chart_scene, "scene file (.json) or model (.obj, the default scene)")->required();
+  chart->add_option("--step", chart_step, "the step (0-based) whose shading the chart serves")->capture_default_str()->check(CLI::Range(0, 1000));
+
+  auto* models = app.add_subcommand("models", "write the demo models (cube, parallelepipeds, church, desk, chair) as OBJ");
+  std::string models_dir = ".";
+  models->add_option("-o,--output", models_dir, "folder")->capture_default_str();
+
   auto* swatch = app.add_subcommand("swatch", "render the swatch sheet of the thesis's experiments");
   add_common(swatch, c, "swatch.png");
   plbcli::SwatchOptions so;
@@ -263,7 +290,18 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (*swatch) {
+    if (*render) {
+      plumbago::Device dev = open_device(cr.device);
+      ro.output = cr.output;
+      if (render_seed_set) ro.seed = cr.seed;
+      plbcli::run_render(dev, ro);
+    } else if (*chart) {
+      plumbago::Device dev = open_device(cc.device);
+      plbcli::run_chart(dev, chart_scene, chart_step, cc.output);
+    } else if (*models) {
+      plumbago::detail::check(plbWriteDemoModels(models_dir.c_str()), nullptr);
+      std::fprintf(stderr, "models: wrote the demo models into %s\n", models_dir.c_str());
+    } else if (*swatch) {
       plumbago::Device dev = open_device(c.device);
       so.output = c.output;
       so.seed = c.seed;

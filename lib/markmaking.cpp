@@ -110,7 +110,7 @@ std::vector<std::vector<Vec2>> mark_strokes(const MarkSpec& m) {
 
 bool inside_clip(const MarkSpec& m, double x, double y) {
   if (!m.clip_mask.empty()) {
-    int ix = int(std::floor(x)), iy = int(std::floor(y));
+    int ix = int(std::floor(x)) - m.mask_x0, iy = int(std::floor(y)) - m.mask_y0;
     if (ix < 0 || iy < 0 || ix >= m.mask_width || iy >= m.mask_height) return false;
     if (!m.clip_mask[size_t(iy) * m.mask_width + ix]) return false;
   }

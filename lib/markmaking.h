@@ -29,6 +29,7 @@ struct MarkSpec {
   std::vector<double> clip_polygon;
   std::vector<uint8_t> clip_mask;
   int mask_width = 0, mask_height = 0;
+  int mask_x0 = 0, mask_y0 = 0;  // the paper cell of the mask's first entry
 };
 
 // The strokes of a mark as paths (2 or more points each), before the character function.

@@ -181,14 +181,6 @@ ClBuffer& ClBuffer::operator=(ClBuffer&& o) noexcept {
 
 namespace {
 
-void set_arg(cl_kernel k, cl_uint i, const ClBuffer& b) {
-  cl_mem m = b.get();
-  cl_check(clSetKernelArg(k, i, sizeof(cl_mem), &m), "clSetKernelArg");
-}
-template <class T>
-void set_arg(cl_kernel k, cl_uint i, const T& v) {
-  cl_check(clSetKernelArg(k, i, sizeof(T), &v), "clSetKernelArg");
-}
 
 class ClPaper final : public PaperState {
  public:

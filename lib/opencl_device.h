@@ -74,6 +74,16 @@ class ClBuffer {
   size_t bytes_ = 0;
 };
 
+// Sets kernel argument i to a buffer or a plain value (throws on failure).
+inline void set_arg(cl_kernel k, cl_uint i, const ClBuffer& b) {
+  cl_mem m = b.get();
+  cl_check(clSetKernelArg(k, i, sizeof(cl_mem), &m), "clSetKernelArg");
+}
+template <class T>
+void set_arg(cl_kernel k, cl_uint i, const T& v) {
+  cl_check(clSetKernelArg(k, i, sizeof(T), &v), "clSetKernelArg");
+}
+
 // Returns a paper state held in buffers of this context.
 std::unique_ptr<PaperState> new_cl_paper(const std::shared_ptr<ClContext>& ctx, int width,
                                          int height);

@@ -4,23 +4,15 @@
 #include <nlohmann/json.hpp>
 
 #include "errors.h"
+#include "json_util.h"
 
 namespace plb {
 
 namespace {
 using nlohmann::json;
 
-[[noreturn]] void bad(const std::string& where, const std::string& what) {
-  fail(PLB_ERROR_INVALID_ARGUMENT, where + ": " + what);
-}
-
-double number(const json& j, const std::string& where, double lo, double hi) {
-  if (!j.is_number()) bad(where, "expected a number");
-  double v = j.get<double>();
-  if (!std::isfinite(v) || v < lo || v > hi)
-    fail(PLB_ERROR_OUT_OF_RANGE, where + ": " + std::to_string(v) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  return v;
-}
+[[noreturn]] void bad(const std::string& where, const std::string& what) { json_bad(where, what); }
+double number(const json& j, const std::string& where, double lo, double hi) { return json_number(j, where, lo, hi); }
 
 std::vector<Vec2> points(const json& j, const std::string& where) {
   if (!j.is_array()) bad(where, "expected an array of [x, y]");

@@ -267,6 +267,62 @@ PLB_API PlbError plbSmudgeImage(PlbPaper paper, PlbPencil blender, PlbPencil era
 /* Rubs the pencil over the whole paper at one pressure (frottage, fig. 3.28). */
 PLB_API PlbError plbRubPaper(PlbPaper paper, PlbPencil pencil, float pressure);
 
+/* ---- 3D models in pencil (chapter 6, docs/scenes.md) ------------------------------------- */
+
+/* Progress of a long operation: the stage ("visibility", "step 2 (mass shading)", ...) and the
+   fraction of the whole work done, in [0, 1]. Return nonzero to go on, 0 to cancel (the call
+   then fails with PLB_ERROR_CANCELLED). Called on the caller's thread. */
+typedef int (*PlbProgressFunction)(void* userPtr, const char* stage, double fraction);
+
+/* Options of plbRenderScene. Set size to sizeof(PlbRenderOptions) and start from
+   plbDefaultRenderOptions(), so that later versions can add fields. */
+typedef struct PlbRenderOptions {
+  size_t size;                  /* sizeof(PlbRenderOptions) */
+  int paperSize;                /* longest side of the paper in cells; 0 = the scene's */
+  float dpi;                    /* paper resolution; 0 = the scene's */
+  int64_t seed;                 /* < 0 = the scene's seed */
+  const char* framesDir;        /* NULL, or a folder that gets one PNG per step and repeat */
+  PlbProgressFunction progress; /* NULL = no progress reports */
+  void* progressUserPtr;
+} PlbRenderOptions;
+
+/* What a render found and did, and the time of each stage. */
+typedef struct PlbRenderReport {
+  size_t size;  /* sizeof(PlbRenderReport) */
+  int width, height;
+  uint64_t faces, triangles, edges;   /* the model: original polygons, triangles, edges */
+  uint64_t visibleFaces, regions, visibleRegions, visibleEdges, segments, areas;
+  uint64_t outlineDabs, shadingDabs;
+  double visibilitySeconds, chartSeconds, outlineSeconds, shadingSeconds, totalSeconds;
+  const char* notices;  /* what was ignored or repaired in the model, one per line; valid until
+                           the next render on this thread */
+} PlbRenderReport;
+
+/* Fills options with the defaults (and its size field). */
+PLB_API void plbDefaultRenderOptions(PlbRenderOptions* options);
+/*
+ * Renders a scene into a new paper of the device: `path` is a scene file (JSON, docs/scenes.md)
+ * or an OBJ model, drawn with the default scene (automatic camera and light, a sketchy
+ * outline, mass shading and accents). On success *outPaper is a new paper (release it) and
+ * report, if not NULL (with its size set), is filled. options may be NULL.
+ */
+PLB_API PlbError plbRenderScene(PlbDevice device, const char* path, const PlbRenderOptions* options,
+                                PlbPaper* outPaper, PlbRenderReport* report);
+/* As plbRenderScene, from scene JSON text; relative model paths are taken from baseDir. */
+PLB_API PlbError plbRenderSceneJSON(PlbDevice device, const char* json, const char* baseDir,
+                                    const PlbRenderOptions* options, PlbPaper* outPaper,
+                                    PlbRenderReport* report);
+/*
+ * Builds the tone value chart of step `step` (0-based) of a scene (fig. 6.8) and writes its
+ * swatches side by side to imagePath (NULL: no image). *outTable (if not NULL) receives the
+ * chart as text, one entry per line (vmin vmax av grade pressure passes), valid until the next
+ * call on this thread.
+ */
+PLB_API PlbError plbMakeToneChart(PlbDevice device, const char* scenePath, int step,
+                                  const char* imagePath, const char** outTable);
+/* Writes the demo models (cube, parallelepipeds, church, desk, chair) as OBJ files into dir. */
+PLB_API PlbError plbWriteDemoModels(const char* dir);
+
 #ifdef __cplusplus
 }
 #endif

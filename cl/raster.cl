@@ -1,0 +1,137 @@
+/*
+ * Visibility of a 3D model on the device (6.1.1): a depth and face-id buffer at the paper's
+ * resolution, the visibility of sample points along the model's edges, and the shadow mask
+ * from a shadow map. lib/visibility.cpp has the host reference of each kernel and describes
+ * the data. Compiled only into the program whose prelude defines PLB_RASTER.
+ */
+#ifdef PLB_RASTER
+
+#define PLB_TILE 16
+#define PLB_FAR 3.0e38f
+
+/* Twice the signed area of (a, b, p): the barycentric weight of the third vertex. */
+static inline float plb_edge_fn(float ax, float ay, float bx, float by, float px, float py) {
+  return (bx - ax) * (py - ay) - (by - ay) * (px - ax);
+}
+
+/* One work-item per cell: the nearest triangle of the cell's tile list covering the cell
+   centre; ties in depth go to the smaller face id, so the result does not depend on order.
+   tri: 9 floats per triangle (x, y, z per vertex; z = 1/depth in perspective, depth else). */
+__kernel void plb_raster(__global const float* restrict tri, __global const int* restrict tri_face,
+                         __global const int* restrict tile_start, __global const int* restrict tile_tris,
+                         const int width, const int height, const int tiles_x, const int perspective,
+                         __global float* restrict depth, __global int* restrict face) {
+  const int x = get_global_id(0), y = get_global_id(1);
+  if (x >= width || y >= height) return;
+  const int t = (y / PLB_TILE) * tiles_x + x / PLB_TILE;
+  const float px = x + 0.5f, py = y + 0.5f;
+  float best = PLB_FAR;
+  int best_face = -1;
+  for (int k = tile_start[t]; k < tile_start[t + 1]; ++k) {
+    const int i = tile_tris[k];
+    __global const float* v = tri + 9 * i;
+    const float w0 = plb_edge_fn(v[3], v[4], v[6], v[7], px, py);
+    const float w1 = plb_edge_fn(v[6], v[7], v[0], v[1], px, py);
+    const float w2 = plb_edge_fn(v[0], v[1], v[3], v[4], px, py);
+    const float area = w0 + w1 + w2;
+    if (area == 0.0f) continue;
+    const float l0 = w0 / area, l1 = w1 / area, l2 = w2 / area;
+    if (l0 < 0.0f || l1 < 0.0f || l2 < 0.0f) continue;
+    const float z = l0 * v[2] + l1 * v[5] + l2 * v[8];
+    const float d = perspective ? 1.0f / z : z;
+    const int f = tri_face[i];
+    if (d < best || (d == best && f < best_face)) {
+      best = d;
+      best_face = f;
+    }
+  }
+  depth[y * width + x] = best;
+  face[y * width + x] = best_face;
+}
+
+/* One work-item per edge sample (x, y, depth): visible when a cell of its 3x3 neighbourhood
+   shows one of the edge's own faces (edge_faces: two per edge, -1 for none), or else when the
+   surfaces there are no nearer than the sample by more than tol plus their depth spread (which
+   absorbs the slope of faces near the edge). Empty cells are not counted; a sample with only
+   empty cells around it is visible. */
+__kernel void plb_edge_visible(__global const float* restrict s, __global const int* restrict sample_edge,
+                               __global const int* restrict edge_faces, const int count,
+                               __global const float* restrict depth, __global const int* restrict face,
+                               const int width, const int height, const float tol,
+                               __global uchar* restrict out) {
+  const int i = get_global_id(0);
+  if (i >= count) return;
+  const float x = s[3 * i], y = s[3 * i + 1], d = s[3 * i + 2];
+  const int ix = (int)floor(x), iy = (int)floor(y);
+  if (!(x >= 0.0f && y >= 0.0f && ix < width && iy < height)) {
+    out[i] = 0;
+    return;
+  }
+  const int e = sample_edge[i];
+  const int f0 = edge_faces[2 * e], f1 = edge_faces[2 * e + 1];
+  float lo = PLB_FAR, hi = -PLB_FAR;
+  int surfaces = 0, own = 0;
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      const int cx = ix + dx, cy = iy + dy;
+      if (cx < 0 || cy < 0 || cx >= width || cy >= height) continue;
+      const int c = cy * width + cx;
+      const float v = depth[c];
+      const int f = face[c];
+      if (f >= 0 && (f == f0 || f == f1)) own = 1;
+      if (v < PLB_FAR) {
+        lo = min(lo, v);
+        hi = max(hi, v);
+        ++surfaces;
+      }
+    }
+  out[i] = (uchar)(own || surfaces == 0 || d <= hi + tol + (hi - lo));
+}
+
+/* One work-item per cell: 0 lit, 1 in a cast shadow (the shadow map holds a nearer surface),
+   2 facing away from the light, 3 empty paper. p: the camera (eye, right, up, forward, window
+   u0 u1 v0 v1), the light's view (the same 16 numbers), the direction towards the light, and
+   the shadow bias (absolute, per shadow-map cell). */
+__kernel void plb_shadow(__global const float* restrict depth, __global const int* restrict face,
+                         const int width, const int height, const int perspective,
+                         __constant float* p, __global const float* restrict smap, const int side,
+                         __global const float* restrict normals, __global uchar* restrict out) {
+  const int x = get_global_id(0), y = get_global_id(1);
+  if (x >= width || y >= height) return;
+  const int c = y * width + x;
+  const int f = face[c];
+  if (f < 0) {
+    out[c] = 3;
+    return;
+  }
+  const float d = depth[c];
+  const float3 eye = (float3)(p[0], p[1], p[2]), rt = (float3)(p[3], p[4], p[5]);
+  const float3 up = (float3)(p[6], p[7], p[8]), fw = (float3)(p[9], p[10], p[11]);
+  const float u = p[12] + (x + 0.5f) / width * (p[13] - p[12]);
+  const float v = p[15] - (y + 0.5f) / height * (p[15] - p[14]);
+  const float3 P = perspective ? eye + (fw + rt * u + up * v) * d : eye + fw * d + rt * u + up * v;
+  const float3 L = (float3)(p[32], p[33], p[34]);
+  float3 n = (float3)(normals[3 * f], normals[3 * f + 1], normals[3 * f + 2]);
+  const float3 to_viewer = perspective ? eye - P : -fw;
+  if (dot(n, to_viewer) < 0.0f) n = -n;
+  const float nl = dot(n, L);
+  if (nl <= 0.0f) {
+    out[c] = 2;
+    return;
+  }
+  const float3 leye = (float3)(p[16], p[17], p[18]), lr = (float3)(p[19], p[20], p[21]);
+  const float3 lu = (float3)(p[22], p[23], p[24]), lf = (float3)(p[25], p[26], p[27]);
+  const float3 r = P - leye;
+  const float sx = (dot(r, lr) - p[28]) / (p[29] - p[28]) * side;
+  const float sy = (p[31] - dot(r, lu)) / (p[31] - p[30]) * side;
+  const int ix = (int)floor(sx), iy = (int)floor(sy);
+  uchar res = 0;
+  if (ix >= 0 && iy >= 0 && ix < side && iy < side) {
+    const float slope = sqrt(max(1.0f - nl * nl, 0.0f)) / max(nl, 0.1f);
+    const float bias = p[35] + p[36] * (1.5f + 1.5f * slope);
+    if (dot(r, lf) > smap[iy * side + ix] + bias) res = 1;
+  }
+  out[c] = res;
+}
+
+#endif

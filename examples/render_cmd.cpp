@@ -1,0 +1,115 @@
+#include "render_cmd.h"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+namespace plbcli {
+
+namespace {
+
+struct Bar {
+  bool tty = false, quiet = false;
+  std::string last;
+  int last_pct = -1;
+};
+
+// Draws "[#####     ]  42% stage" on a terminal; elsewhere one line per new stage.
+int progress(void* user, const char* stage, double f) {
+  Bar& b = *static_cast<Bar*>(user);
+  if (b.quiet) return 1;
+  const int pct = int(f * 100 + 0.5);
+  if (b.tty) {
+    if (pct == b.last_pct && b.last == stage) return 1;
+    const int fill = pct * 30 / 100;
+    std::fprintf(stderr, "\r[%.*s%*s] %3d%% %-40.40s", fill, "##############################", 30 - fill, "", pct, stage);
+    std::fflush(stderr);
+  } else if (b.last != stage) {
+    std::fprintf(stderr, "render: %3d%% %s\n", pct, stage);
+  }
+  b.last = stage;
+  b.last_pct = pct;
+  return 1;
+}
+
+}  // namespace
+
+void run_render(const plumbago::Device& dev, const RenderOptions& o) {
+  if (!o.frames.empty()) {
+    struct stat st;
+    if (stat(o.frames.c_str(), &st) != 0 && mkdir(o.frames.c_str(), 0777) != 0)
+      throw std::runtime_error("cannot create the frames folder '" + o.frames + "'");
+  }
+  Bar bar;
+  bar.tty = isatty(2);
+  bar.quiet = o.quiet;
+  PlbRenderOptions opt;
+  plbDefaultRenderOptions(&opt);
+  opt.paperSize = o.size;
+  opt.dpi = o.dpi;
+  opt.seed = o.seed;
+  opt.framesDir = o.frames.empty() ? nullptr : o.frames.c_str();
+  opt.progress = progress;
+  opt.progressUserPtr = &bar;
+  PlbRenderReport rep{};
+  rep.size = sizeof rep;
+  PlbPaper raw = nullptr;
+  const PlbError e = plbRenderScene(dev.get(), o.input.c_str(), &opt, &raw, &rep);
+  if (bar.tty && !o.quiet) std::fprintf(stderr, "\n");
+  plumbago::detail::check(e, dev.get());
+  // own the paper from here (released by the wrapper)
+  struct Own {
+    PlbPaper p;
+    ~Own() { plbReleasePaper(p); }
+  } own{raw};
+  plumbago::detail::check(plbSavePaperImage(raw, o.output.c_str()), dev.get());
+  if (rep.notices && *rep.notices && !o.quiet) std::fprintf(stderr, "render: note: %s", rep.notices);
+  if (!o.quiet)
+    std::fprintf(stderr,
+                 "render: wrote %s (%dx%d): %llu faces, %llu edges; visible %llu faces in %llu regions, %llu edges; "
+                 "%llu outline + %llu shading dabs; visibility %.2f s, charts %.2f s, outline %.2f s, shading %.2f s, "
+                 "total %.2f s on %s\n",
+                 o.output.c_str(), rep.width, rep.height, (unsigned long long)rep.faces, (unsigned long long)rep.edges,
+                 (unsigned long long)rep.visibleFaces, (unsigned long long)rep.visibleRegions,
+                 (unsigned long long)rep.visibleEdges, (unsigned long long)rep.outlineDabs,
+                 (unsigned long long)rep.shadingDabs, rep.visibilitySeconds, rep.chartSeconds, rep.outlineSeconds,
+                 rep.shadingSeconds, rep.totalSeconds, dev.string("name").c_str());
+  if (!o.report.empty()) {
+    nlohmann::json j = {{"scene", o.input},
+                        {"device", dev.string("name")},
+                        {"width", rep.width},
+                        {"height", rep.height},
+                        {"faces", rep.faces},
+                        {"triangles", rep.triangles},
+                        {"edges", rep.edges},
+                        {"visible_faces", rep.visibleFaces},
+                        {"regions", rep.regions},
+                        {"visible_regions", rep.visibleRegions},
+                        {"visible_edges", rep.visibleEdges},
+                        {"segments", rep.segments},
+                        {"areas", rep.areas},
+                        {"outline_dabs", rep.outlineDabs},
+                        {"shading_dabs", rep.shadingDabs},
+                        {"seconds",
+                         {{"visibility", rep.visibilitySeconds},
+                          {"chart", rep.chartSeconds},
+                          {"outline", rep.outlineSeconds},
+                          {"shading", rep.shadingSeconds},
+                          {"total", rep.totalSeconds}}}};
+    std::ofstream f(o.report);
+    if (!f || !(f << j.dump(2) << "\n")) throw std::runtime_error("cannot write '" + o.report + "'");
+  }
+}
+
+void run_chart(const plumbago::Device& dev, const std::string& scene, int step, const std::string& image) {
+  const char* table = nullptr;
+  plumbago::detail::check(plbMakeToneChart(dev.get(), scene.c_str(), step, image.empty() ? nullptr : image.c_str(), &table),
+                          dev.get());
+  std::fputs(table, stdout);
+  if (!image.empty()) std::fprintf(stderr, "chart: wrote %s\n", image.c_str());
+}
+
+}  // namespace plbcli

@@ -1,0 +1,25 @@
+// `plumbago render` (3D models in pencil, chapter 6), `plumbago chart` and `plumbago models`.
+#pragma once
+#include <string>
+
+#include "plumbago/plumbago.hpp"
+
+namespace plbcli {
+
+struct RenderOptions {
+  std::string input;          // scene (.json) or model (.obj)
+  std::string output = "drawing.png";
+  std::string frames;         // folder for one frame per step, or empty
+  std::string report;         // JSON file for the render report, or empty
+  int size = 0;               // longest paper side in cells; 0 = the scene's
+  float dpi = 0;              // 0 = the scene's
+  long long seed = -1;        // < 0 = the scene's
+  bool quiet = false;
+};
+
+// Renders and writes the image; prints a progress bar on stderr and a summary line.
+void run_render(const plumbago::Device& dev, const RenderOptions& o);
+// Prints a scene step's tone value chart and writes its image (fig. 6.8).
+void run_chart(const plumbago::Device& dev, const std::string& scene, int step, const std::string& image);
+
+}  // namespace plbcli

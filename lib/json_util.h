@@ -1,0 +1,19 @@
+// Helpers of the JSON readers (strokes, scenes): errors that name the element, checked numbers,
+// and parameters set by name through the parameter table.
+#pragma once
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "params.h"
+
+namespace plb {
+
+// Throws PLB_ERROR_INVALID_ARGUMENT "where: what".
+[[noreturn]] void json_bad(const std::string& where, const std::string& what);
+// Returns a number in [lo, hi] (PLB_ERROR_OUT_OF_RANGE outside, NaN and infinities included).
+double json_number(const nlohmann::json& j, const std::string& where, double lo, double hi);
+// Sets each member of an object as a parameter of the set (numbers, strings, arrays of numbers);
+// errors name the member.
+void json_params(ParamSet& set, const nlohmann::json& j, const std::string& where);
+
+}  // namespace plb
