@@ -773,11 +773,7 @@ PLB_API PlbError plbMakeToneChart(PlbDevice d, const char* scenePath, int step, 
 PLB_API PlbError plbWriteDemoModels(const char* dir) {
   PLB_TRY
   if (!dir || !*dir) fail(PLB_ERROR_INVALID_ARGUMENT, "the folder is NULL or empty");
-  for (const auto& name : demo_model_names()) {
-    const PolyModel m = demo_model(name);
-    write_obj(std::string(dir) + "/" + name + ".obj", m.positions, m.polygons,
-              "Plumbago demo model '" + name + "', written by `plumbago models`");
-  }
+  for (const auto& name : demo_model_names()) write_demo_model(std::string(dir) + "/" + name + ".obj", name);
   return PLB_ERROR_NONE;
   PLB_CATCH(nullptr, AS_CODE)
 }

@@ -132,4 +132,9 @@ Mesh to_mesh(const PolyModel& pm) {
 
 Mesh demo_mesh(const std::string& name) { return to_mesh(demo_model(name)); }
 
+void write_demo_model(const std::string& path, const std::string& name) {
+  const PolyModel m = demo_model(name);
+  write_obj(path, m.positions, m.polygons, "Plumbago demo model '" + name + "', written by `plumbago models`");
+}
+
 }  // namespace plb

@@ -31,5 +31,7 @@ PolyModel demo_model(const std::string& name);
 // Returns the model as a Mesh (finished), without a file.
 Mesh demo_mesh(const std::string& name);
 Mesh to_mesh(const PolyModel& m);
+// Writes a demo model as an OBJ file (what `plumbago models` writes).
+void write_demo_model(const std::string& path, const std::string& name);
 
 }  // namespace plb

@@ -10,6 +10,7 @@
 #include <unordered_map>
 
 #include "errors.h"
+#include "grades.h"
 #include "paper_texture.h"
 #include "stroke_json.h"
 
@@ -333,8 +334,8 @@ SceneAnalysis analyse_scene(const Device& device, const Mesh& mesh, const View& 
     if (dp < 0) p = p + (q - p) * (dp / (dp - dq));
     if (dq < 0) q = q + (p - q) * (dq / (dq - dp));
     double x0, y0, d0, x1, y1, d1;
-    view.project(p, x0, y0, d0);
-    view.project(q, x1, y1, d1);
+    view.project_clipped(p, x0, y0, d0);
+    view.project_clipped(q, x1, y1, d1);
     // only the part near the paper matters; very long projections are capped
     const double len = std::min(std::hypot(x1 - x0, y1 - y0), 4.0 * (view.width + view.height));
     const size_t n = size_t(std::max(3.0, std::ceil(len) + 1));
@@ -342,7 +343,7 @@ SceneAnalysis analyse_scene(const Device& device, const Mesh& mesh, const View& 
     in.sample_edge.insert(in.sample_edge.end(), n, int32_t(e));
     for (size_t i = 0; i < n; ++i) {
       double x, y, d;
-      view.project(p + (q - p) * (double(i) / double(n - 1)), x, y, d);
+      view.project_clipped(p + (q - p) * (double(i) / double(n - 1)), x, y, d);
       in.samples.insert(in.samples.end(), {float(x), float(y), float(d)});
     }
   }
@@ -444,7 +445,7 @@ SceneAnalysis analyse_scene(const Device& device, const Mesh& mesh, const View& 
     const Vec3 n = front_normal(mesh, f, view);
     ar.target = ar.shadow ? light.ambient : a.face_tone[size_t(q.face)];
     // shading direction: the projected normal (6.3.2 a); faces seen head-on take a diagonal
-    double x0, y0, d0, x1, y1, d1;
+    double x0 = 0, y0 = 0, d0 = 0, x1 = 0, y1 = 0, d1 = 0;
     const bool ok = view.project(c3, x0, y0, d0) && view.project(c3 + n * (0.05 * view.depth_scale), x1, y1, d1);
     const double dx = x1 - x0, dy = y1 - y0, l = std::hypot(dx, dy);
     const double scale = 0.05 * view.depth_scale * double(view.width) / std::max(view.u1 - view.u0, 1e-30) /
@@ -646,6 +647,7 @@ std::shared_ptr<const ToneChart> tone_chart(const std::shared_ptr<Device>& devic
   area.direction = {std::cos(40 * kPi / 180), std::sin(40 * kPi / 180)};
   std::map<std::string, std::shared_ptr<Pencil>> pencils;
   std::vector<float> I(size_t(S) * size_t(S));
+  float darkest_cell = 1;
   const auto measure = [&](ToneEntry& e) {
     sw.read(PLB_FIELD_INTENSITY, I.data());
     std::vector<float> v;
@@ -656,53 +658,73 @@ std::shared_ptr<const ToneChart> tone_chart(const std::shared_ptr<Device>& devic
         sum += v.back();
       }
     std::sort(v.begin(), v.end());
+    darkest_cell = v.front();
     e.av = sum / double(v.size());
     e.vmin = v[v.size() / 20];
     e.vmax = v[v.size() - 1 - v.size() / 20];
   };
-  // Lays passes one at a time on a clean swatch until its tone is at most `target` and darker
-  // than `lighter` by a margin, or `cap` passes are down (6.3.1: darker values take more passes).
-  const int cap = 2 * cs.max_passes;
-  const auto level = [&](const std::string& grade, double p, double target, double lighter, int most) {
+  // Candidates: series of passes laid one at a time on a clean swatch, each pass measured
+  // (6.3.1: darker values take more passes). A pass that leaves black specks in the deep
+  // valleys of the tooth (the model's deposit has no cap per cell, so they saturate long
+  // before the rest) ends its series: a light tone with black specks is no value of a chart.
+  const int cap = cs.max_passes;
+  std::vector<ToneEntry> candidates;
+  const auto series = [&](const std::string& grade, double p) {
     ToneEntry e;
     e.grade = grade;
     e.pressure = p;
     auto& pen = pencils[grade];
     if (!pen) pen = make_pencil(shading.pencil, grade);
     sw.clear();
-    for (int np = 1; np <= most; ++np) {
+    for (int np = 1; np <= cap; ++np) {
       e.passes = np;
       DabBatch b;
       shade_area_dabs(b, area, shading, e, *pen, 1.0, r, 0x51a7c4u, np - 1);
       sw.apply(b);
       measure(e);
-      if (e.av <= target && e.av < lighter - 0.01) break;
+      if (e.av > 0.7 && darkest_cell < 0.05) break;
+      candidates.push_back(e);
     }
-    return e;
   };
   const bool single = cs.approach == "single";
-  const size_t G = cs.grades.size();
-  // the darkest value this pencil (or the softest grade) reaches: full pressure, max passes
-  const ToneEntry darkest = level(single ? shading.pencil.get_string("grade") : cs.grades[0],
-                                  single ? 1.0 : cs.pressure, -1, 2, cs.max_passes);
   ToneEntry white;
   sw.clear();
   measure(white);
   white.passes = 0;
   const int n = cs.size - 1;  // simulated entries; the last one is the white of the paper
   const double top = std::min(0.92, white.av - 0.02);
-  std::vector<ToneEntry> entries(static_cast<size_t>(n));
+  if (single) {
+    // one pencil; the pressure of a value is p = 1 - av (6.3.1 a), for values spread over the
+    // range, and full pressure for the darkest
+    for (int k = 0; k < n; ++k) series(shading.pencil.get_string("grade"), std::clamp(1 - (0.1 + (top - 0.1) * k / std::max(n - 1, 1)), 0.05, 1.0));
+    series(shading.pencil.get_string("grade"), 1.0);
+  } else {
+    // grades from the softest to the hardest (whatever order the scene lists), one pressure
+    std::vector<std::string> grades = cs.grades;
+    std::stable_sort(grades.begin(), grades.end(),
+                     [](const std::string& x, const std::string& y) { return grade_index(x) > grade_index(y); });
+    grades.erase(std::unique(grades.begin(), grades.end()), grades.end());
+    for (const auto& g : grades) series(g, cs.pressure);
+  }
+  if (candidates.empty()) fail(PLB_ERROR_INVALID_OPERATION, "the chart's pencils leave no tone on this paper");
+  double dark = 1;
+  for (const auto& c : candidates) dark = std::min(dark, c.av);
+  // values evenly spread from the darkest to `top`, each the candidate nearest to its target
+  // among those darker than the value before: the chart is monotone by what was measured
+  std::vector<ToneEntry> entries;
   double lighter = white.av;
-  for (int k = n - 1; k >= 0; --k) {  // from light to dark
-    const double u = n > 1 ? double(k) / double(n - 1) : 0;  // 0 darkest .. 1 lightest
-    const double target = darkest.av + (top - darkest.av) * u;
-    if (k == 0 && single) {
-      entries[0] = darkest;
-      if (darkest.av < lighter - 0.005) break;
-    }
-    if (single) entries[size_t(k)] = level(darkest.grade, std::clamp(1 - target, 0.05, 1.0), target, lighter, cap);
-    else entries[size_t(k)] = level(cs.grades[size_t(std::lround((1 - u) * double(G - 1)))], cs.pressure, target, lighter, cap);
-    lighter = entries[size_t(k)].av;
+  for (int k = n - 1; k >= 0; --k) {
+    const double target = dark + (std::max(top, dark) - dark) * (n > 1 ? double(k) / double(n - 1) : 0);
+    // distance to the target; with one pencil, also to the rule p = 1 - av; then fewer passes
+    const auto cost = [&](const ToneEntry& c) {
+      return std::fabs(c.av - target) + (single ? 0.1 * std::fabs(c.pressure - (1 - c.av)) : 0) + 1e-4 * c.passes;
+    };
+    const ToneEntry* best = nullptr;
+    for (const auto& c : candidates)
+      if (c.av < lighter - 0.003 && (!best || cost(c) < cost(*best))) best = &c;
+    if (!best) break;  // the pencils reach no darker value: a shorter chart
+    entries.insert(entries.begin(), *best);
+    lighter = best->av;
   }
   chart->entries = entries;
   chart->entries.push_back(white);

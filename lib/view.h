@@ -1,6 +1,7 @@
 // Camera and light of a 3D scene (6.1.1): perspective or orthographic, explicit or framed
 // automatically around the model; a directional light with ambient.
 #pragma once
+#include <algorithm>
 #include <string>
 
 #include "mesh.h"
@@ -53,6 +54,15 @@ struct View {
     }
     to_cells(u, v, x, y);
     return d >= near_depth;
+  }
+  // As project, for a point known to be at or beyond the near plane (clipped vertices that
+  // rounding put a hair in front of it are projected at the near plane).
+  void project_clipped(Vec3 p, double& x, double& y, double& d) const {
+    const Vec3 r = p - eye;
+    d = std::max(dot(r, forward), near_depth);
+    double u = dot(r, right), v = dot(r, up);
+    if (perspective) u /= d, v /= d;
+    to_cells(u, v, x, y);
   }
   // The world point seen at cell position (x, y) at depth d.
   Vec3 unproject(double x, double y, double d) const {

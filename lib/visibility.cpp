@@ -129,8 +129,7 @@ ScreenTriangles project_triangles(const Mesh& mesh, const View& view) {
     std::vector<float> q;
     for (const Vec3& w : poly) {
       double x, y, d;
-      view.project(w, x, y, d);
-      d = std::max(d, view.near_depth);
+      view.project_clipped(w, x, y, d);
       q.insert(q.end(), {float(x), float(y), float(view.perspective ? 1 / d : d)});
     }
     for (size_t k = 1; k + 1 < poly.size(); ++k) {
