@@ -60,7 +60,7 @@ add_test(NAME test_docs COMMAND test_docs)
 # The command line: the swatch sheet is written, devices are listed, bad arguments exit 2.
 if(PLUMBAGO_BUILD_EXAMPLES)
   set(PLB_CLI_ENV "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/cli;PLUMBAGO_DEVICE=")
-  add_test(NAME cli_swatch COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:plumbago_cli>
+  add_test(NAME cli_swatch COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:plumbago_cli> -DSRC=${PROJECT_SOURCE_DIR}
            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cmake)
   set_tests_properties(cli_swatch PROPERTIES ENVIRONMENT "${PLB_CLI_ENV}")
   add_test(NAME example_c COMMAND plumbago_hello_c ${CMAKE_CURRENT_BINARY_DIR}/hello.png)

@@ -457,3 +457,95 @@ TEST_CASE("image pipeline: 1x1, truncated and empty images are clear errors", "[
   plbReleasePencil(pen);
   plbReleasePencil(stump);
 }
+
+namespace {
+int g_calls = 0;
+double g_last = -1;
+int count_progress(void* user, const char* stage, double f) {
+  ++g_calls;
+  if (!stage || f < g_last) return 0;  // stages named, fractions never going back
+  g_last = f;
+  return user ? (f < *static_cast<double*>(user)) : 1;
+}
+}  // namespace
+
+TEST_CASE("3D scenes through the C API: render, report, progress, cancel, errors", "[capi][render]") {
+  Fixture fx;
+  REQUIRE(plbWriteDemoModels(".") == PLB_ERROR_NONE);
+  PlbRenderOptions opt;
+  plbDefaultRenderOptions(&opt);
+  CHECK(opt.size == sizeof(PlbRenderOptions));
+  CHECK(opt.seed < 0);
+  opt.paperSize = 96;
+  opt.progress = count_progress;
+  PlbRenderReport rep{};
+  rep.size = sizeof rep;
+  PlbPaper paper = nullptr;
+  g_calls = 0;
+  g_last = -1;
+  REQUIRE(plbRenderScene(fx.dev, "cube.obj", &opt, &paper, &rep) == PLB_ERROR_NONE);
+  REQUIRE(paper);
+  CHECK(g_calls > 3);
+  CHECK(g_last == 1.0);
+  CHECK(std::max(rep.width, rep.height) == 96);  // the longest side
+  CHECK(rep.faces == 6);
+  CHECK(rep.visibleFaces == 3);
+  CHECK(rep.visibleEdges == 9);
+  CHECK(rep.outlineDabs > 0);
+  CHECK(rep.shadingDabs > 0);
+  CHECK(rep.totalSeconds >= rep.visibilitySeconds);
+  CHECK(plbGetPaperFloat(paper, "width") == float(rep.width));
+  std::vector<uint8_t> px(size_t(rep.width) * size_t(rep.height));
+  CHECK(plbReadPaperIntensity8(paper, px.data(), px.size()) == PLB_ERROR_NONE);
+  CHECK(*std::min_element(px.begin(), px.end()) < 200);  // something was drawn
+  plbReleasePaper(paper);
+
+  // cancelling from the callback
+  double stop_at = 0.3;
+  opt.progressUserPtr = &stop_at;
+  g_last = -1;
+  paper = reinterpret_cast<PlbPaper>(0x1);
+  CHECK(plbRenderScene(fx.dev, "cube.obj", &opt, &paper, nullptr) == PLB_ERROR_CANCELLED);
+  CHECK(paper == nullptr);
+  const char* msg = nullptr;
+  CHECK(plbGetDeviceError(fx.dev, &msg) == PLB_ERROR_CANCELLED);
+  CHECK(std::string(msg).find("cancel") != std::string::npos);
+
+  // bad input
+  CHECK(plbRenderScene(nullptr, "cube.obj", nullptr, &paper, nullptr) == PLB_ERROR_INVALID_HANDLE);
+  CHECK(plbRenderScene(fx.dev, nullptr, nullptr, &paper, nullptr) == PLB_ERROR_INVALID_ARGUMENT);
+  CHECK(plbRenderScene(fx.dev, "cube.obj", nullptr, nullptr, nullptr) == PLB_ERROR_INVALID_ARGUMENT);
+  CHECK(plbRenderScene(fx.dev, "missing.obj", nullptr, &paper, nullptr) == PLB_ERROR_IO);
+  CHECK(plbRenderScene(fx.dev, "missing.json", nullptr, &paper, nullptr) == PLB_ERROR_IO);
+  PlbRenderOptions small;
+  plbDefaultRenderOptions(&small);
+  small.size = 4;
+  CHECK(plbRenderScene(fx.dev, "cube.obj", &small, &paper, nullptr) == PLB_ERROR_INVALID_ARGUMENT);
+  plbDefaultRenderOptions(&small);
+  small.paperSize = 3;
+  CHECK(plbRenderScene(fx.dev, "cube.obj", &small, &paper, nullptr) == PLB_ERROR_OUT_OF_RANGE);
+  PlbRenderReport bad{};
+  CHECK(plbRenderScene(fx.dev, "cube.obj", nullptr, &paper, &bad) == PLB_ERROR_INVALID_ARGUMENT);
+  take(fx.dev);  // the first error of a thread is kept until it is read
+  CHECK(plbRenderSceneJSON(fx.dev, "{\"model\": \"cube.obj\", \"camera\": {\"fov\": 500}}", ".", nullptr, &paper,
+                           nullptr) == PLB_ERROR_OUT_OF_RANGE);
+  CHECK(plbGetDeviceError(fx.dev, &msg) == PLB_ERROR_OUT_OF_RANGE);
+  CHECK(std::string(msg).find("camera.fov") != std::string::npos);
+  CHECK(plbRenderSceneJSON(fx.dev, nullptr, ".", nullptr, &paper, nullptr) == PLB_ERROR_INVALID_ARGUMENT);
+  // from JSON text, with a step of one outline only
+  opt.progress = nullptr;
+  REQUIRE(plbRenderSceneJSON(fx.dev, R"({"model": "cube.obj", "steps": [{"outline": "uniform"}]})", ".", &opt, &paper,
+                             &rep) == PLB_ERROR_NONE);
+  CHECK(rep.shadingDabs == 0);
+  CHECK(rep.outlineDabs > 0);
+  plbReleasePaper(paper);
+  // the tone chart
+  const char* table = nullptr;
+  CHECK(plbMakeToneChart(fx.dev, "cube.obj", 1, "chart.png", &table) == PLB_ERROR_NONE);
+  REQUIRE(table);
+  CHECK(std::string(table).find("paper") != std::string::npos);
+  CHECK(plbMakeToneChart(fx.dev, "cube.obj", 0, nullptr, &table) == PLB_ERROR_INVALID_OPERATION);
+  CHECK(plbMakeToneChart(fx.dev, "cube.obj", 9, nullptr, &table) == PLB_ERROR_OUT_OF_RANGE);
+  CHECK(plbWriteDemoModels(nullptr) == PLB_ERROR_INVALID_ARGUMENT);
+  CHECK(plbWriteDemoModels("no/such/folder") == PLB_ERROR_IO);
+}
