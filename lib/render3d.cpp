@@ -512,8 +512,8 @@ size_t outline_dabs(DabBatch& batch, const std::vector<VisibleSegment>& segments
           ch.pressure.wavelength = 0.5;
         } else {  // p(t) = 1 - e(t), scaled by the step
           ch.pressure.kind = Curve::Kind::Linear;
-          ch.pressure.knots = {{0.0, std::clamp((1 - s.ea) * p / 0.8 + 0.1, 0.05, 1.0)},
-                               {1.0, std::clamp((1 - s.eb) * p / 0.8 + 0.1, 0.05, 1.0)}};
+          ch.pressure.knots = {{0.0, std::clamp((1 - s.ea) * p / 0.8, 0.05, 1.0)},
+                               {1.0, std::clamp((1 - s.eb) * p / 0.8, 0.05, 1.0)}};
         }
         ch.coefficients = Curve::constant(0.85);
         ch.waviness = Curve::constant(0.4);
