@@ -10,6 +10,7 @@ path. Errors raise PlumbagoError with the C error code and message.
     dabs = np.array([[x, 32, 0.7, 30, 0] for x in range(10, 118)], dtype=np.float32)
     paper.apply(pencil, dabs)
     image = paper.intensity()          # float32 array, shape (64, 128)
+    drawing, report = plumbago.render(dev, "examples/scenes/church.json", size=512)
 """
 
 import ctypes
@@ -26,6 +27,27 @@ class PlumbagoError(RuntimeError):
     def __init__(self, code, message):
         super().__init__(f"plumbago error {code}: {message}")
         self.code = code
+
+
+PROGRESS = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_char_p, ctypes.c_double)
+
+
+class RenderOptions(ctypes.Structure):
+    """PlbRenderOptions."""
+
+    _fields_ = [("size", ctypes.c_size_t), ("paperSize", ctypes.c_int), ("dpi", ctypes.c_float),
+                ("seed", ctypes.c_int64), ("framesDir", ctypes.c_char_p), ("progress", PROGRESS),
+                ("progressUserPtr", ctypes.c_void_p)]
+
+
+class RenderReport(ctypes.Structure):
+    """PlbRenderReport."""
+
+    _fields_ = [("size", ctypes.c_size_t), ("width", ctypes.c_int), ("height", ctypes.c_int)] + [
+        (n, ctypes.c_uint64) for n in ("faces", "triangles", "edges", "visibleFaces", "regions", "visibleRegions",
+                                       "visibleEdges", "segments", "areas", "outlineDabs", "shadingDabs")] + [
+        (n, ctypes.c_double) for n in ("visibilitySeconds", "chartSeconds", "outlineSeconds", "shadingSeconds",
+                                       "totalSeconds")] + [("notices", ctypes.c_char_p)]
 
 
 def _load():
@@ -61,6 +83,9 @@ def _load():
         "plbReadToolBuffer": (i, [vp, vp, i, ctypes.POINTER(f), sz]),
         "plbDrawImageTone": (i, [vp, vp, ctypes.POINTER(f), sz, f]),
         "plbSmudgeImage": (i, [vp, vp, vp, ctypes.POINTER(f), sz, vp]),
+        "plbDefaultRenderOptions": (None, [ctypes.POINTER(RenderOptions)]),
+        "plbRenderScene": (i, [vp, cp, ctypes.POINTER(RenderOptions), ctypes.POINTER(vp), ctypes.POINTER(RenderReport)]),
+        "plbGetPaperFloat": (f, [vp, cp]),
     }
     for name, (res, args) in sigs.items():
         fn = getattr(lib, name)
@@ -227,3 +252,27 @@ class Paper:
         if getattr(self, "_h", None):
             _lib.plbReleasePaper(self._h)
             self._h = None
+
+
+def render(device, path, size=0, dpi=0.0, seed=-1, frames=None, progress=None):
+    """Renders a scene file (.json) or an OBJ model; returns (Paper, report dict).
+
+    progress(stage, fraction) may return False to cancel (PlumbagoError with code 13)."""
+    opt = RenderOptions()
+    _lib.plbDefaultRenderOptions(ctypes.byref(opt))
+    opt.paperSize, opt.dpi, opt.seed = int(size), float(dpi), int(seed)
+    opt.framesDir = frames.encode() if frames else None
+    if progress is not None:
+        cb = PROGRESS(lambda _u, stage, f: 1 if progress(stage.decode(), f) is not False else 0)
+        opt.progress = cb
+    rep = RenderReport()
+    rep.size = ctypes.sizeof(RenderReport)
+    h = ctypes.c_void_p()
+    device._check(_lib.plbRenderScene(device._h, path.encode(), ctypes.byref(opt), ctypes.byref(h), ctypes.byref(rep)))
+    paper = Paper.__new__(Paper)
+    paper.device, paper._h = device, h.value
+    paper.width, paper.height = rep.width, rep.height
+    paper._batch = _lib.plbNewBatch(device._h)
+    report = {name: getattr(rep, name) for name, _ in RenderReport._fields_ if name not in ("size", "notices")}
+    report["notices"] = (rep.notices or b"").decode()
+    return paper, report

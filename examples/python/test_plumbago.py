@@ -109,3 +109,24 @@ def test_strokes_and_marks_from_python():
     with pytest.raises(plumbago.PlumbagoError) as e:
         paper.draw(pen, {"type": "zigzag", "path": [[0, 0], [9, 0]], "t1": 3})
     assert e.value.code == 6 and "t1" in str(e.value)
+
+
+def test_render_a_model_with_progress_and_cancel(tmp_path):
+    dev = plumbago.Device("opencl")
+    obj = tmp_path / "box.obj"
+    obj.write_text("v -1 -1 -1\nv 1 -1 -1\nv 1 1 -1\nv -1 1 -1\nv -1 -1 1\nv 1 -1 1\nv 1 1 1\nv -1 1 1\n"
+                   "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 4 8 7 3\nf 1 5 8 4\nf 2 3 7 6\n")
+    seen = []
+    paper, report = plumbago.render(dev, str(obj), size=80, progress=lambda stage, f: seen.append(f))
+    assert max(report["width"], report["height"]) == 80
+    assert report["faces"] == 6 and report["visibleFaces"] == 3
+    i = paper.intensity()
+    assert i.shape == (report["height"], report["width"])
+    assert i.min() < 0.8 and (i >= 0).all() and (i <= 1).all()
+    assert seen == sorted(seen) and seen[-1] == 1.0
+    with pytest.raises(plumbago.PlumbagoError) as e:
+        plumbago.render(dev, str(obj), size=80, progress=lambda stage, f: f < 0.2)
+    assert e.value.code == 13
+    with pytest.raises(plumbago.PlumbagoError) as e:
+        plumbago.render(dev, str(tmp_path / "missing.obj"))
+    assert e.value.code == 11
