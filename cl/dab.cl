@@ -170,4 +170,188 @@ void plb_apply_dabs(__global float* restrict hgt, __global float* restrict G,
   }
 }
 
+#if PLB_GROUP > 1
+/*
+ * The batched:K approximation (docs/accuracy.md). A lane is a list of groups (segments of at
+ * most K = PLB_GROUP consecutive dabs, segment_first marking where each starts). All dabs of a
+ * group read the paper as it was before the group, so their phases run together: phase 0 the
+ * pressures of every dab's box, phase 1 every dab's grains, phase 2 every cell of the group's
+ * union box gathers, in dab order, what each dab covering it gives. The gather is ordered, so
+ * the bytes do not depend on the schedule; three barriers a group instead of two a dab. With
+ * K = 1 the arithmetic is that of plb_apply_dabs, operation for operation.
+ * Blenders and erasers are never batched (the host runs batches with tools exactly).
+ * Scratch per work-group: ps for K boxes, then 12 floats per grain for K boxes.
+ */
+__kernel __attribute__((reqd_work_group_size(PLB_LOCAL, 1, 1)))
+void plb_apply_groups(__global float* restrict hgt, __global float* restrict G,
+                      __global float* restrict C, __global float* restrict W,
+                      __global float* restrict S, const int width, const int height,
+                      __global const int* restrict dab_i, __global const float* restrict dab_f,
+                      __global const int* restrict vert_xy, __global const float* restrict vert_v,
+                      __global const int* restrict lane_start, __global const int* restrict lane_count,
+                      __global const int* restrict order, __global const int* restrict segment_first,
+                      __global float* restrict scratch, const int scratch_stride, const float Fs,
+                      const float Fv, const float wgt, const int lane_base) {
+  const int lane = lane_base + get_group_id(0);
+  const int lid = get_local_id(0);
+  __global float* sps = scratch + (size_t)get_group_id(0) * 13 * (size_t)PLB_GROUP * (size_t)scratch_stride;
+  __global float* sg = sps + (size_t)PLB_GROUP * scratch_stride;
+  __local int pre[PLB_GROUP + 1];   /* prefix sums of the boxes' cells */
+  __local int gpre[PLB_GROUP + 1];  /* prefix sums of the boxes' grains */
+  __local int dabs[PLB_GROUP];
+  const int first = lane_start[lane];
+  const int count = lane_count[lane];
+  int n0 = 0;
+  while (n0 < count) {
+    /* the group: from n0 to the next segment start */
+    int n = 1;
+    while (n0 + n < count && n < PLB_GROUP && !segment_first[first + n0 + n]) ++n;
+    if (lid == 0) {
+      pre[0] = 0;
+      gpre[0] = 0;
+      for (int j = 0; j < n; ++j) {
+        const int d = order[first + n0 + j];
+        __global const int* di = dab_i + (size_t)d * PLB_DAB_INTS;
+        const int bw = di[PLB_DI_BX1] - di[PLB_DI_BX0], bh = di[PLB_DI_BY1] - di[PLB_DI_BY0];
+        const int area = (bw > 0 && bh > 0) ? bw * bh : 0;
+        const int garea = (bw > 1 && bh > 1) ? (bw - 1) * (bh - 1) : 0;
+        dabs[j] = d;
+        pre[j + 1] = pre[j] + area;
+        gpre[j + 1] = gpre[j] + garea;
+      }
+    }
+    barrier(CLK_LOCAL_MEM_FENCE | CLK_GLOBAL_MEM_FENCE);
+    const int total = pre[n], gtotal = gpre[n];
+
+    /* phase 0: every dab's pressures (3.4.2) */
+    for (int t = 0; t < (total + PLB_LOCAL - 1) / PLB_LOCAL; ++t) {
+      const int idx = t * PLB_LOCAL + lid;
+      if (idx < total) {
+        int j = 0;
+        while (idx >= pre[j + 1]) ++j;
+        __global const int* di = dab_i + (size_t)dabs[j] * PLB_DAB_INTS;
+        const int bx0 = di[PLB_DI_BX0], by0 = di[PLB_DI_BY0], bw = di[PLB_DI_BX1] - bx0;
+        const int k = idx - pre[j];
+        const int x = bx0 + k % bw, y = by0 + k / bw;
+        const long px = (long)x * PLB_FIXED_ONE + PLB_FIXED_ONE / 2;
+        const long py = (long)y * PLB_FIXED_ONE + PLB_FIXED_ONE / 2;
+        sps[j * scratch_stride + k] =
+            plb_tip_pressure(px, py, di[PLB_DI_CX], di[PLB_DI_CY], dab_f[(size_t)dabs[j] * PLB_DAB_REALS + PLB_DF_CVAL],
+                             vert_xy + 2 * (size_t)di[PLB_DI_VFIRST], vert_v + di[PLB_DI_VFIRST],
+                             di[PLB_DI_NVERTS]);
+      }
+    }
+    barrier(CLK_GLOBAL_MEM_FENCE);
+
+    /* phase 1: every dab's grains, from the heights before the group */
+    for (int t = 0; t < (gtotal + PLB_LOCAL - 1) / PLB_LOCAL; ++t) {
+      const int gidx = t * PLB_LOCAL + lid;
+      if (gidx < gtotal) {
+        int j = 0;
+        while (gidx >= gpre[j + 1]) ++j;
+        __global const int* di = dab_i + (size_t)dabs[j] * PLB_DAB_INTS;
+        __global const float* df = dab_f + (size_t)dabs[j] * PLB_DAB_REALS;
+        const int bx0 = di[PLB_DI_BX0], by0 = di[PLB_DI_BY0], bw = di[PLB_DI_BX1] - bx0;
+        const int gw = bw - 1;
+        const int gi = gidx - gpre[j];
+        const int lx = gi % gw, ly = gi / gw;
+        __global const float* ps = sps + j * scratch_stride;
+        float pp[4], hh[4];
+        pp[0] = ps[ly * bw + lx];
+        pp[1] = ps[(ly + 1) * bw + lx];
+        pp[2] = ps[(ly + 1) * bw + lx + 1];
+        pp[3] = ps[ly * bw + lx + 1];
+        __global float* out = sg + ((size_t)j * scratch_stride + (size_t)gi) * 12;
+        if (pp[0] > 0.0f || pp[1] > 0.0f || pp[2] > 0.0f || pp[3] > 0.0f) {
+          const size_t r0 = (size_t)(by0 + ly) * width + (bx0 + lx), r1 = r0 + width;
+          hh[0] = hgt[r0];
+          hh[1] = hgt[r1];
+          hh[2] = hgt[r1 + 1];
+          hh[3] = hgt[r0 + 1];
+          float L4[4], B4[4], E4[4];
+          plb_grain(hh, pp, Fs, Fv, df[PLB_DF_BA], df[PLB_DF_DA], wgt, L4, B4, E4);
+          for (int k = 0; k < 4; ++k) {
+            out[k] = L4[k];
+            out[4 + k] = B4[k];
+            out[8 + k] = E4[k];
+          }
+        } else {
+          for (int k = 0; k < 12; ++k) out[k] = 0.0f;
+        }
+      }
+    }
+    barrier(CLK_GLOBAL_MEM_FENCE);
+
+    /* phase 2: each cell of the union box, in dab order (3.4.4, 3.4.5) */
+    int ux0 = 1 << 30, uy0 = 1 << 30, ux1 = -(1 << 30), uy1 = -(1 << 30);
+    for (int j = 0; j < n; ++j) {
+      __global const int* di = dab_i + (size_t)dabs[j] * PLB_DAB_INTS;
+      if (pre[j + 1] == pre[j]) continue;
+      ux0 = min(ux0, di[PLB_DI_BX0]);
+      uy0 = min(uy0, di[PLB_DI_BY0]);
+      ux1 = max(ux1, di[PLB_DI_BX1]);
+      uy1 = max(uy1, di[PLB_DI_BY1]);
+    }
+    const int uw = ux1 - ux0, uh = uy1 - uy0;
+    const int uarea = (uw > 0 && uh > 0) ? uw * uh : 0;
+    for (int t = 0; t < (uarea + PLB_LOCAL - 1) / PLB_LOCAL; ++t) {
+      const int idx = t * PLB_LOCAL + lid;
+      if (idx >= uarea) continue;
+      const int x = ux0 + idx % uw, y = uy0 + idx / uw;
+      const size_t c = (size_t)y * width + x;
+      float gg = 0.0f, cl = 0.0f, wx = 0.0f, s = 0.0f, T0 = 0.0f;
+      int loaded = 0;
+      float Emax = 0.0f;
+      for (int j = 0; j < n; ++j) {
+        __global const int* di = dab_i + (size_t)dabs[j] * PLB_DAB_INTS;
+        const int bx0 = di[PLB_DI_BX0], by0 = di[PLB_DI_BY0];
+        const int bw = di[PLB_DI_BX1] - bx0, bh = di[PLB_DI_BY1] - by0;
+        const int lx = x - bx0, ly = y - by0;
+        if (lx < 0 || ly < 0 || lx >= bw || ly >= bh) continue;
+        const int gw = bw - 1, gh = bh - 1;
+        float Lsum = 0.0f, Bsum = 0.0f;
+        for (int q = 0; q < 4; ++q) {
+          const int ox = lx - ((q < 2) ? 1 : 0);
+          const int oy = ly - ((q == 0 || q == 2) ? 1 : 0);
+          if (ox < 0 || oy < 0 || ox >= gw || oy >= gh) continue;
+          const int k = (q == 0) ? 2 : (q == 1) ? 3 : (q == 2) ? 1 : 0;
+          __global const float* g = sg + ((size_t)j * scratch_stride + (size_t)(oy * gw + ox)) * 12;
+          Lsum += g[k];
+          Bsum += g[4 + k];
+          Emax = max(Emax, g[8 + k]);
+        }
+        if (Lsum > 0.0f || Bsum > 0.0f) {
+          if (!loaded) {
+            gg = G[c];
+            cl = C[c];
+            wx = W[c];
+            s = S[c];
+            T0 = gg + cl + wx; /* the lead before the group decides the saturation */
+            loaded = 1;
+          }
+          __global const float* df = dab_f + (size_t)dabs[j] * PLB_DAB_REALS;
+          /* plb_cell_deposit with T fixed at the group's start */
+          if (T0 >= Lsum && Lsum > 0.0f) s = max(s * df[PLB_DF_MSAT], (float)PLB_SAT_FLOOR);
+          const float dep = Bsum * s;
+          gg += df[PLB_DF_GP] * dep;
+          cl += df[PLB_DF_CP] * dep;
+          wx += df[PLB_DF_WP] * dep;
+        }
+      }
+      if (loaded) {
+        G[c] = gg;
+        C[c] = cl;
+        W[c] = wx;
+        S[c] = s;
+      }
+#if PLB_DAMAGE
+      if (Emax > 0.0f) hgt[c] = clamp(hgt[c] - Emax, 0.0f, 1.0f);
+#endif
+    }
+    barrier(CLK_GLOBAL_MEM_FENCE);
+    n0 += n;
+  }
+}
+#endif
+
 #endif

@@ -219,9 +219,11 @@ class ClPaper final : public PaperState {
     int max_lanes = ctx_->info.compute_units * (cpu ? 2 : 16);
     // scratch: ps per cell and 12 values per grain for each lane's largest box, under 256 MiB
     const size_t area = size_t(std::max(b.max_area, 1));
+    // batched:K groups dabs K at a time (never blenders or erasers: those batches run exactly)
+    const int group = b.any_tool ? 1 : std::max(k.group, 1);
     max_lanes = int(std::max<size_t>(1, std::min<size_t>(size_t(max_lanes),
-                                                         (size_t(256) << 20) / (52 * area))));
-    Schedule sch = schedule_dabs(b, kSegment, max_lanes);
+                                                         (size_t(256) << 20) / (52 * area * size_t(group)))));
+    Schedule sch = schedule_dabs(b, group > 1 ? group : kSegment, max_lanes);
     if (sch.launches.empty()) return;
     std::lock_guard<std::mutex> g(ctx_->lock());
     upload(di_, b.di);
@@ -231,7 +233,7 @@ class ClPaper final : public PaperState {
     upload(order_, sch.order);
     upload(start_, sch.start);
     upload(count_, sch.count);
-    const size_t scratch = sch.max_lanes() * 13 * area * sizeof(float);
+    const size_t scratch = sch.max_lanes() * 13 * area * size_t(group) * sizeof(float);
     if (scratch_.bytes() < scratch) scratch_ = ClBuffer(*ctx_, scratch);
     // Only the effects the batch uses are compiled: damage, and blenders/erasers.
     const int local_size = b.max_area <= kSmallDabArea ? kSmallLocalSize : kLocalSize;
@@ -239,6 +241,31 @@ class ClPaper final : public PaperState {
                                 "\n#define PLB_TOOLS " + (b.any_tool ? "1" : "0") +
                                 "\n#define PLB_LOCAL " + std::to_string(local_size);
     if (!tools_.get()) tools_ = ClBuffer(*ctx_, 4);
+    if (group > 1) {
+      upload(first_, sch.segment_first);
+      const std::string gdefines = defines + "\n#define PLB_GROUP " + std::to_string(group);
+      cl_kernel kern = ctx_->kernel(gdefines, "plb_apply_groups");
+      cl_uint a = 0;
+      for (auto* buf : {&hgt_, &G_, &C_, &W_, &S_}) set_arg(kern, a++, *buf);
+      set_arg(kern, a++, cl_int(w_));
+      set_arg(kern, a++, cl_int(h_));
+      for (auto* buf : {&di_, &df_, &vxy_, &vv_, &start_, &count_, &order_, &first_, &scratch_})
+        set_arg(kern, a++, *buf);
+      set_arg(kern, a++, cl_int(area));
+      set_arg(kern, a++, cl_float(k.Fs));
+      set_arg(kern, a++, cl_float(k.Fv));
+      set_arg(kern, a++, cl_float(k.weight));
+      const cl_uint lane_base_arg = a;
+      for (const auto& l : sch.launches) {
+        set_arg(kern, lane_base_arg, cl_int(l.first_lane));
+        size_t local = size_t(local_size), global = size_t(l.lanes) * size_t(local_size);
+        cl_check(clEnqueueNDRangeKernel(ctx_->queue, kern, 1, nullptr, &global, &local, 0, nullptr, nullptr),
+                 "enqueue plb_apply_groups");
+      }
+      launches_ += sch.launches.size();
+      cl_check(clFinish(ctx_->queue), "plb_apply_groups");
+      return;
+    }
     cl_kernel kern = ctx_->kernel(defines, "plb_apply_dabs");
     cl_uint a = 0;
     for (auto* buf : {&hgt_, &G_, &C_, &W_, &S_}) set_arg(kern, a++, *buf);
@@ -358,7 +385,7 @@ class ClPaper final : public PaperState {
   size_t bytes() const override {
     size_t n = 0;
     for (auto* b : {&hgt_, &G_, &C_, &W_, &S_, &di_, &df_, &vxy_, &vv_, &order_, &start_,
-                    &count_, &scratch_, &tools_})
+                    &count_, &first_, &scratch_, &tools_})
       n += b->bytes();
     return n;
   }
@@ -377,7 +404,7 @@ class ClPaper final : public PaperState {
   std::shared_ptr<ClContext> ctx_;
   int w_, h_;
   ClBuffer hgt_, G_, C_, W_, S_;
-  ClBuffer di_, df_, vxy_, vv_, order_, start_, count_, scratch_;
+  ClBuffer di_, df_, vxy_, vv_, order_, start_, count_, first_, scratch_;
   size_t launches_ = 0;
   ClBuffer tools_;  // every blender and eraser buffer of this paper, allocated on first use
   size_t tool_floats_ = 0;

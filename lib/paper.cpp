@@ -34,7 +34,20 @@ Paper::Paper(std::shared_ptr<Device> device, int width, int height)
                                      std::to_string(kMaxPaperSide) + " cells per side");
 }
 
+int accuracy_group(const std::string& mode) {
+  if (mode == "exact") return 1;
+  if (mode.rfind("batched:", 0) == 0) {
+    const std::string k = mode.substr(8);
+    if (!k.empty() && k.size() <= 2 && k.find_first_not_of("0123456789") == std::string::npos) {
+      const int v = std::stoi(k);
+      if (v >= 1 && v <= 64) return v;
+    }
+  }
+  fail(PLB_ERROR_OUT_OF_RANGE, "accuracy '" + mode + "' is not exact or batched:K with K in 1..64");
+}
+
 void Paper::commit() {
+  accuracy_group(pending.get_string("accuracy"));  // validated before anything changes
   const bool remake = !state_ || pending.get_string("texture") != committed_.get_string("texture") ||
                       pending.get_int("seed") != committed_.get_int("seed") ||
                       pending.get_string("height_image") != committed_.get_string("height_image");
@@ -67,6 +80,7 @@ PaperConstants Paper::constants() const {
   k.Fs = committed_.get_float("Fs");
   k.Fv = committed_.get_float("Fv");
   k.weight = committed_.get_float("weight");
+  k.group = accuracy_group(committed_.get_string("accuracy"));
   return k;
 }
 

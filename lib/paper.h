@@ -30,6 +30,10 @@ class Pencil {
   uint64_t version_ = 0;
 };
 
+// Returns the group size of an accuracy mode ("exact" = 1, "batched:K" = K); throws
+// PLB_ERROR_OUT_OF_RANGE for anything else.
+int accuracy_group(const std::string& mode);
+
 // Largest paper side accepted (cells); fixed-point tip vertices stay far from overflow.
 constexpr int kMaxPaperSide = 1 << 20;
 

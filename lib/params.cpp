@@ -74,6 +74,10 @@ const std::vector<ParamSpec>& param_table() {
        "F_v, lead (lpu) that fills a grain's volume (eq. 3.4)."},
       {"paper", "M", ParamType::Float, 0.9, 0.98, 1, "", nullptr, 0, 0,
        "Saturation base M of eq. 3.13 (the thesis uses 0.97 to 0.99)."},
+      {"paper", "accuracy", ParamType::String, 0, 0, 0, "exact", nullptr, 0, 0,
+       "exact: dabs in order (only dabs whose grown boxes do not meet run together); batched:K "
+       "(K = 1..64): groups of K consecutive dabs read the paper as it was before the group and "
+       "their deposits are gathered in order (docs/accuracy.md). The host reference is always exact."},
       {"paper", "texture", ParamType::String, 0, 0, 0, "semi-rough",
        "flat|smooth|semi-rough|rough|image", 0, 0,
        "Height field: flat, a procedural preset, or image (height = luminance of "

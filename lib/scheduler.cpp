@@ -127,7 +127,11 @@ Schedule schedule_dabs(const PreparedBatch& b, int seg_len, int max_lanes) {
     for (auto& lane : lanes) {
       std::sort(lane.begin(), lane.end());
       out.start.push_back(int32_t(out.order.size()));
-      for (size_t m : lane) out.order.insert(out.order.end(), segs[m].dabs.begin(), segs[m].dabs.end());
+      for (size_t m : lane) {
+        out.order.insert(out.order.end(), segs[m].dabs.begin(), segs[m].dabs.end());
+        out.segment_first.push_back(1);
+        out.segment_first.insert(out.segment_first.end(), segs[m].dabs.size() - 1, 0);
+      }
       out.count.push_back(int32_t(out.order.size()) - out.start.back());
     }
   }

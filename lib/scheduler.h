@@ -18,6 +18,7 @@ namespace plb {
 struct Schedule {
   std::vector<int32_t> order;         // dab indices, lane after lane, batch order in a lane
   std::vector<int32_t> start, count;  // per lane: its range in order
+  std::vector<int32_t> segment_first;  // per order entry: 1 where a segment starts
   struct Launch {
     int32_t first_lane, lanes;
   };
