@@ -174,9 +174,12 @@ void plb_apply_dabs(__global float* restrict hgt, __global float* restrict G,
 /*
  * The batched:K approximation (docs/accuracy.md). A lane is a list of groups (segments of at
  * most K = PLB_GROUP consecutive dabs, segment_first marking where each starts). All dabs of a
- * group read the paper as it was before the group, so their phases run together: phase 0 the
+ * group read the paper's heights as they were before the group (the damage of a dab reaches
+ * the grains of the next group, not of its own), so their phases run together: phase 0 the
  * pressures of every dab's box, phase 1 every dab's grains, phase 2 every cell of the group's
- * union box gathers, in dab order, what each dab covering it gives. The gather is ordered, so
+ * union box gathers, in dab order, what each dab covering it gives; the lead and saturation of
+ * a cell follow every deposit in order, as in plb_apply_dabs. Damage of one group combines as
+ * the largest lowering of any of its dabs. The gather is ordered, so
  * the bytes do not depend on the schedule; three barriers a group instead of two a dab. With
  * K = 1 the arithmetic is that of plb_apply_dabs, operation for operation.
  * Blenders and erasers are never batched (the host runs batches with tools exactly).
@@ -299,7 +302,7 @@ void plb_apply_groups(__global float* restrict hgt, __global float* restrict G,
       if (idx >= uarea) continue;
       const int x = ux0 + idx % uw, y = uy0 + idx / uw;
       const size_t c = (size_t)y * width + x;
-      float gg = 0.0f, cl = 0.0f, wx = 0.0f, s = 0.0f, T0 = 0.0f;
+      float gg = 0.0f, cl = 0.0f, wx = 0.0f, s = 0.0f;
       int loaded = 0;
       float Emax = 0.0f;
       for (int j = 0; j < n; ++j) {
@@ -326,16 +329,12 @@ void plb_apply_groups(__global float* restrict hgt, __global float* restrict G,
             cl = C[c];
             wx = W[c];
             s = S[c];
-            T0 = gg + cl + wx; /* the lead before the group decides the saturation */
             loaded = 1;
           }
           __global const float* df = dab_f + (size_t)dabs[j] * PLB_DAB_REALS;
-          /* plb_cell_deposit with T fixed at the group's start */
-          if (T0 >= Lsum && Lsum > 0.0f) s = max(s * df[PLB_DF_MSAT], (float)PLB_SAT_FLOOR);
-          const float dep = Bsum * s;
-          gg += df[PLB_DF_GP] * dep;
-          cl += df[PLB_DF_CP] * dep;
-          wx += df[PLB_DF_WP] * dep;
+          /* the cell's own lead is gathered in dab order, so saturation sees every earlier
+             deposit of the group, exactly as plb_cell_deposit does */
+          plb_cell_deposit(Lsum, Bsum, df[PLB_DF_MSAT], df[PLB_DF_GP], df[PLB_DF_CP], df[PLB_DF_WP], &gg, &cl, &wx, &s);
         }
       }
       if (loaded) {

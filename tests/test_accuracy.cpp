@@ -83,6 +83,25 @@ TEST_CASE("batched:K is an approximation whose error does not shrink as K grows"
   }
 }
 
+TEST_CASE("on paper that takes no damage, batched:K gathers to exactly the exact result", "[accuracy]") {
+  // The grains of a group read the heights from before the group; without damage they never
+  // change, and the ordered gather adds every cell's deposits in batch order: the same floats.
+  const plb::DabBatch b = hatching(96);
+  auto go = [&](const std::string& mode) {
+    auto p = make_paper(opencl_device(), {96, 96, "rough", 2, 100, 0.0, 500, 2000, 0.98});
+    p->pending.set_string("accuracy", mode);
+    p->commit();
+    p->apply(b);
+    return field(*p, PLB_FIELD_GRAPHITE);
+  };
+  const auto exact = go("exact");
+  for (const char* mode : {"batched:3", "batched:32", "batched:64"}) {
+    INFO(mode);
+    const auto r = go(mode);
+    CHECK(std::memcmp(r.data(), exact.data(), r.size() * 4) == 0);
+  }
+}
+
 TEST_CASE("accuracy modes are validated", "[accuracy]") {
   auto p = make_paper(opencl_device(), {16, 16, "flat", 1, 100, 0.3, 500, 2000, 0.98});
   for (const char* bad : {"batched", "batched:0", "batched:65", "batched:x", "fast", "batched:-1"}) {
