@@ -301,6 +301,23 @@ PLB_API PlbPaper plbNewPaper(PlbDevice d, int width, int height) {
 PLB_API void plbRetainPaper(PlbPaper p) { retain_handle(p, Tag::Paper, "plbRetainPaper"); }
 PLB_API void plbReleasePaper(PlbPaper p) { release_handle(p, Tag::Paper, "plbReleasePaper"); }
 
+PLB_API const char* plbGetPaperString(PlbPaper h, const char* name) {
+  Ref<PlbPaperImpl> o(h, Tag::Paper, "plbGetPaperString");
+  if (!o) return nullptr;
+  PLB_TRY
+  static thread_local std::string out;
+  const std::string n = checked_name(name);
+  std::lock_guard<std::mutex> g(o->mutex);
+  if (n == "effects") {
+    if (!o->paper->is_committed()) fail(PLB_ERROR_INVALID_OPERATION, "the paper is not committed yet");
+    out = o->paper->effects();
+  } else {
+    out = o->paper->committed().get_string(n);
+  }
+  return out.c_str();
+  PLB_CATCH(owner_of(o.get()), AS_NULL)
+}
+
 PLB_API float plbGetPaperFloat(PlbPaper h, const char* name) {
   Ref<PlbPaperImpl> o(h, Tag::Paper, "plbGetPaperFloat");
   if (!o) return NAN;

@@ -1,4 +1,26 @@
 #ifndef PLB_RASTER /* the visibility program (cl/raster.cl) leaves the dab kernels out */
+
+/* Effects the prelude may switch off (lib/opencl_device.cpp): PLB_CONST_H 1 reads every
+   height as PLB_HCONST (flat paper that takes no damage holds no heights buffer);
+   PLB_SATURATION 0 reads S as 1 and never writes it (M = 1: S cannot change). */
+#ifndef PLB_CONST_H
+#define PLB_CONST_H 0
+#endif
+#ifndef PLB_SATURATION
+#define PLB_SATURATION 1
+#endif
+#if PLB_CONST_H
+#define PLB_HREAD(i) ((float)PLB_HCONST)
+#else
+#define PLB_HREAD(i) hgt[i]
+#endif
+#if PLB_SATURATION
+#define PLB_SREAD(i) S[i]
+#define PLB_SWRITE(i, v) (S[i] = (v))
+#else
+#define PLB_SREAD(i) 1.0f
+#define PLB_SWRITE(i, v) ((void)0)
+#endif
 /*
  * Ordered dab batches on the paper (3.4). The host (lib/scheduler.cpp) splits a batch into
  * levels of lanes: a lane is a list of dabs that run in order; the lanes of one launch never
@@ -88,10 +110,10 @@ void plb_apply_dabs(__global float* restrict hgt, __global float* restrict G,
         __global float* out = sg + (size_t)gi * 12;
         if (pp[0] > 0.0f || pp[1] > 0.0f || pp[2] > 0.0f || pp[3] > 0.0f) {
           size_t r0 = (size_t)gy * width + gx, r1 = r0 + width;
-          hh[0] = hgt[r0];
-          hh[1] = hgt[r1];
-          hh[2] = hgt[r1 + 1];
-          hh[3] = hgt[r0 + 1];
+          hh[0] = PLB_HREAD(r0);
+          hh[1] = PLB_HREAD(r1);
+          hh[2] = PLB_HREAD(r1 + 1);
+          hh[3] = PLB_HREAD(r0 + 1);
           float L4[4], B4[4], E4[4];
           plb_grain(hh, pp, Fs, Fv, ba, da, wgt, L4, B4, E4);
           for (int k = 0; k < 4; ++k) {
@@ -150,12 +172,12 @@ void plb_apply_dabs(__global float* restrict hgt, __global float* restrict G,
         }
         if (Lsum > 0.0f || Bsum > 0.0f) {
           size_t c = (size_t)(by0 + ly) * width + (bx0 + lx);
-          float gg = G[c], cl = C[c], wx = W[c], s = S[c];
+          float gg = G[c], cl = C[c], wx = W[c], s = PLB_SREAD(c);
           plb_cell_deposit(Lsum, Bsum, msat, gp, cp, wp, &gg, &cl, &wx, &s);
           G[c] = gg;
           C[c] = cl;
           W[c] = wx;
-          S[c] = s;
+          PLB_SWRITE(c, s);
         }
 #if PLB_DAMAGE
         if (Emax > 0.0f) {
@@ -267,10 +289,10 @@ void plb_apply_groups(__global float* restrict hgt, __global float* restrict G,
         __global float* out = sg + ((size_t)j * scratch_stride + (size_t)gi) * 12;
         if (pp[0] > 0.0f || pp[1] > 0.0f || pp[2] > 0.0f || pp[3] > 0.0f) {
           const size_t r0 = (size_t)(by0 + ly) * width + (bx0 + lx), r1 = r0 + width;
-          hh[0] = hgt[r0];
-          hh[1] = hgt[r1];
-          hh[2] = hgt[r1 + 1];
-          hh[3] = hgt[r0 + 1];
+          hh[0] = PLB_HREAD(r0);
+          hh[1] = PLB_HREAD(r1);
+          hh[2] = PLB_HREAD(r1 + 1);
+          hh[3] = PLB_HREAD(r0 + 1);
           float L4[4], B4[4], E4[4];
           plb_grain(hh, pp, Fs, Fv, df[PLB_DF_BA], df[PLB_DF_DA], wgt, L4, B4, E4);
           for (int k = 0; k < 4; ++k) {
@@ -328,7 +350,7 @@ void plb_apply_groups(__global float* restrict hgt, __global float* restrict G,
             gg = G[c];
             cl = C[c];
             wx = W[c];
-            s = S[c];
+            s = PLB_SREAD(c);
             loaded = 1;
           }
           __global const float* df = dab_f + (size_t)dabs[j] * PLB_DAB_REALS;
@@ -341,7 +363,7 @@ void plb_apply_groups(__global float* restrict hgt, __global float* restrict G,
         G[c] = gg;
         C[c] = cl;
         W[c] = wx;
-        S[c] = s;
+        PLB_SWRITE(c, s);
       }
 #if PLB_DAMAGE
       if (Emax > 0.0f) hgt[c] = clamp(hgt[c] - Emax, 0.0f, 1.0f);

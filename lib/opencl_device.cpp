@@ -193,24 +193,75 @@ class ClPaper final : public PaperState {
                std::to_string(total >> 20) + " MiB but '" + ctx_->info.name + "' has " +
                std::to_string(ctx_->info.global_mem >> 20) + " MiB");
     for (auto* b : {&hgt_, &G_, &C_, &W_, &S_}) *b = ClBuffer(*ctx_, field);
+    dummy_ = ClBuffer(*ctx_, 4);
+  }
+
+  void configure(const PaperEffects& fx, bool fresh) override {
+    std::lock_guard<std::mutex> g(ctx_->lock());
+    fx_ = fx;
+    const size_t bytes = size_t(w_) * size_t(h_) * sizeof(float);
+    const bool want_h = fx.all || fx.textured || fx.damage, want_s = fx.all || fx.saturation;
+    // a buffer that appears stands for the constant it replaced
+    if (want_h && !hgt_.get()) {
+      hgt_ = ClBuffer(*ctx_, bytes);
+      cl_check(clEnqueueFillBuffer(ctx_->queue, hgt_.get(), &const_h_, sizeof(float), 0, bytes, 0, nullptr, nullptr),
+               "fill heights");
+    }
+    if (want_s && !S_.get()) {
+      const float one = 1.f;
+      S_ = ClBuffer(*ctx_, bytes);
+      cl_check(clEnqueueFillBuffer(ctx_->queue, S_.get(), &one, sizeof(float), 0, bytes, 0, nullptr, nullptr),
+               "fill saturation");
+    }
+    if (fresh) {
+      if (!want_h) hgt_ = ClBuffer();
+      if (!want_s) S_ = ClBuffer();
+    }
+    cl_check(clFinish(ctx_->queue), "configure");
+  }
+
+  std::string effects() const override {
+    std::string e = hgt_.get() ? (fx_.textured ? "texture" : "heights") : "flat paper (no heights buffer)";
+    e += fx_.damage || fx_.all ? ", damage" : ", no damage";
+    e += S_.get() ? ", saturation" : ", no saturation (M = 1, no S buffer)";
+    e += tools_.bytes() > 4 ? ", blender/eraser buffers" : ", no blender or eraser buffers";
+    if (fx_.all) e += " (effects = all)";
+    return e;
   }
 
   void reset(const std::vector<float>& heights) override {
     std::lock_guard<std::mutex> g(ctx_->lock());
     const size_t bytes = heights.size() * sizeof(float);
-    cl_check(clEnqueueWriteBuffer(ctx_->queue, hgt_.get(), CL_TRUE, 0, bytes, heights.data(), 0,
-                                  nullptr, nullptr),
-             "upload heights");
+    if (hgt_.get())
+      cl_check(clEnqueueWriteBuffer(ctx_->queue, hgt_.get(), CL_TRUE, 0, bytes, heights.data(), 0,
+                                    nullptr, nullptr),
+               "upload heights");
+    const_h_ = heights.empty() ? fx_.flat_height : heights[0];
     const float zero = 0.f, one = 1.f;
     for (auto* b : {&G_, &C_, &W_})
       cl_check(clEnqueueFillBuffer(ctx_->queue, b->get(), &zero, sizeof(float), 0, bytes, 0,
                                    nullptr, nullptr),
                "clear lead");
-    cl_check(clEnqueueFillBuffer(ctx_->queue, S_.get(), &one, sizeof(float), 0, bytes, 0,
-                                 nullptr, nullptr),
-             "clear saturation");
+    if (S_.get())
+      cl_check(clEnqueueFillBuffer(ctx_->queue, S_.get(), &one, sizeof(float), 0, bytes, 0,
+                                   nullptr, nullptr),
+               "clear saturation");
     // Finishing here makes a device that cannot back the buffers fail now, at commit.
     cl_check(clFinish(ctx_->queue), "clFinish");
+  }
+
+  // The effect defines of a batch's kernels (PLB_DAMAGE, PLB_TOOLS, PLB_SATURATION, PLB_CONST_H).
+  std::string effect_defines(const PreparedBatch& b) const {
+    const bool all = fx_.all;
+    std::string d = std::string("#define PLB_DAMAGE ") + (all || b.any_damage ? "1" : "0") +
+                    "\n#define PLB_TOOLS " + (all || b.any_tool ? "1" : "0") +
+                    "\n#define PLB_SATURATION " + (S_.get() ? "1" : "0");
+    if (!hgt_.get()) {
+      char v[64];
+      std::snprintf(v, sizeof v, "%.9gf", double(const_h_));
+      d += std::string("\n#define PLB_CONST_H 1\n#define PLB_HCONST ") + v;
+    }
+    return d;
   }
 
   void apply(const PreparedBatch& b, const PaperConstants& k) override {
@@ -237,16 +288,15 @@ class ClPaper final : public PaperState {
     if (scratch_.bytes() < scratch) scratch_ = ClBuffer(*ctx_, scratch);
     // Only the effects the batch uses are compiled: damage, and blenders/erasers.
     const int local_size = b.max_area <= kSmallDabArea ? kSmallLocalSize : kLocalSize;
-    const std::string defines = std::string("#define PLB_DAMAGE ") + (b.any_damage ? "1" : "0") +
-                                "\n#define PLB_TOOLS " + (b.any_tool ? "1" : "0") +
-                                "\n#define PLB_LOCAL " + std::to_string(local_size);
+    if (b.any_damage && !hgt_.get()) fail(PLB_ERROR_UNKNOWN, "damage on paper configured without heights");
+    const std::string defines = effect_defines(b) + "\n#define PLB_LOCAL " + std::to_string(local_size);
     if (!tools_.get()) tools_ = ClBuffer(*ctx_, 4);
     if (group > 1) {
       upload(first_, sch.segment_first);
       const std::string gdefines = defines + "\n#define PLB_GROUP " + std::to_string(group);
       cl_kernel kern = ctx_->kernel(gdefines, "plb_apply_groups");
       cl_uint a = 0;
-      for (auto* buf : {&hgt_, &G_, &C_, &W_, &S_}) set_arg(kern, a++, *buf);
+      for (auto* buf : {&hgt_, &G_, &C_, &W_, &S_}) set_arg(kern, a++, buf->get() ? *buf : dummy_);
       set_arg(kern, a++, cl_int(w_));
       set_arg(kern, a++, cl_int(h_));
       for (auto* buf : {&di_, &df_, &vxy_, &vv_, &start_, &count_, &order_, &first_, &scratch_})
@@ -268,7 +318,7 @@ class ClPaper final : public PaperState {
     }
     cl_kernel kern = ctx_->kernel(defines, "plb_apply_dabs");
     cl_uint a = 0;
-    for (auto* buf : {&hgt_, &G_, &C_, &W_, &S_}) set_arg(kern, a++, *buf);
+    for (auto* buf : {&hgt_, &G_, &C_, &W_, &S_}) set_arg(kern, a++, buf->get() ? *buf : dummy_);
     set_arg(kern, a++, cl_int(w_));
     set_arg(kern, a++, cl_int(h_));
     for (auto* buf : {&di_, &df_, &vxy_, &vv_, &start_, &count_, &order_, &scratch_})
@@ -296,6 +346,15 @@ class ClPaper final : public PaperState {
     const size_t cells = size_t(w_) * size_t(h_), bytes = cells * sizeof(float);
     const ClBuffer* src = nullptr;
     ClBuffer tmp;
+    // fields held as constants
+    if (field == PLB_FIELD_HEIGHT && !hgt_.get()) {
+      std::fill(out, out + cells, const_h_);
+      return;
+    }
+    if (field == PLB_FIELD_SATURATION && !S_.get()) {
+      std::fill(out, out + cells, 1.0f);
+      return;
+    }
     switch (field) {
       case PLB_FIELD_HEIGHT: src = &hgt_; break;
       case PLB_FIELD_GRAPHITE: src = &G_; break;
@@ -404,7 +463,9 @@ class ClPaper final : public PaperState {
   std::shared_ptr<ClContext> ctx_;
   int w_, h_;
   ClBuffer hgt_, G_, C_, W_, S_;
-  ClBuffer di_, df_, vxy_, vv_, order_, start_, count_, first_, scratch_;
+  ClBuffer di_, df_, vxy_, vv_, order_, start_, count_, first_, scratch_, dummy_;
+  PaperEffects fx_;
+  float const_h_ = 0.5f;
   size_t launches_ = 0;
   ClBuffer tools_;  // every blender and eraser buffer of this paper, allocated on first use
   size_t tool_floats_ = 0;

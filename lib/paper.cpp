@@ -46,6 +46,16 @@ int accuracy_group(const std::string& mode) {
   fail(PLB_ERROR_OUT_OF_RANGE, "accuracy '" + mode + "' is not exact or batched:K with K in 1..64");
 }
 
+PaperEffects effects_of(const ParamSet& p, const std::string& texture) {
+  PaperEffects fx;
+  fx.all = p.get_string("effects") == "all";
+  fx.damage = p.get_float("weight") > 0;
+  fx.saturation = p.get_float("M") < 1;
+  fx.textured = texture != "flat";
+  fx.flat_height = flat_paper_height();
+  return fx;
+}
+
 void Paper::commit() {
   accuracy_group(pending.get_string("accuracy"));  // validated before anything changes
   const bool remake = !state_ || pending.get_string("texture") != committed_.get_string("texture") ||
@@ -64,8 +74,11 @@ void Paper::commit() {
       h = procedural_heights(tex, width_, height_, uint32_t(pending.get_int("seed")));
     }
     if (!state_) state_ = device_->new_paper(width_, height_);
+    state_->configure(effects_of(pending, tex), true);
     state_->reset(h);
     heights_ = std::move(h);
+  } else {
+    state_->configure(effects_of(pending, pending.get_string("texture")), false);
   }
   committed_ = pending;
 }
@@ -137,10 +150,12 @@ std::vector<float> Paper::tool_buffer(uint64_t id, int* side) {
 
 void Paper::set_heights(std::vector<float> h) {
   if (!state_) fail(PLB_ERROR_INVALID_OPERATION, "the paper is not committed yet");
+  PaperEffects fx = effects_of(committed_, "image");  // heights from the caller: textured
   if (h.size() != size_t(width_) * size_t(height_))
     fail(PLB_ERROR_INVALID_ARGUMENT, "heights must hold width*height values");
   for (float v : h)
     if (!(v >= 0.f && v <= 1.f)) fail(PLB_ERROR_OUT_OF_RANGE, "heights must be in [0, 1]");
+  state_->configure(fx, true);
   state_->reset(h);
   heights_ = std::move(h);
 }

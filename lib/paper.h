@@ -59,6 +59,8 @@ class Paper {
   int height() const { return height_; }
   const Device& device() const { return *device_; }
   size_t bytes() const { return state_ ? state_->bytes() : 0; }
+  // The effects the state simulates and the buffers it holds (empty before the first commit).
+  std::string effects() const { return state_ ? state_->effects() : std::string(); }
   // Figures of the last apply(): dabs that touched the paper, grains examined (the grains of
   // their grown boxes), wall time in seconds and kernel launches.
   struct ApplyStats {

@@ -1,6 +1,7 @@
 // The state of a paper (heights, G, C, W, S) where it lives: host (reference) or device.
 #pragma once
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "dab.h"
@@ -9,9 +10,24 @@
 
 namespace plb {
 
+// The effects a paper can show, worked out from its parameters at commit (docs/accuracy.md).
+// Devices allocate only the buffers these need and compile kernels with only these.
+struct PaperEffects {
+  bool all = false;         // the paper parameter effects = all: every buffer and every effect
+  bool damage = true;       // weight > 0: dabs may lower the heights
+  bool saturation = true;   // M < 1: the saturation factor S changes
+  bool textured = true;     // the heights are not one constant
+  float flat_height = 0.5f;  // the constant height of untextured paper
+};
+
 class PaperState {
  public:
   virtual ~PaperState() = default;
+  // Sets the effects. fresh: a reset follows, so buffers may also be dropped; otherwise buffers
+  // are only added (filled with the constant they stood for), never dropped.
+  virtual void configure(const PaperEffects&, bool /*fresh*/) {}
+  // Names the effects simulated and the buffers held, for the API.
+  virtual std::string effects() const { return "all effects (host reference)"; }
   // Sets the heights and clears all lead (S = 1).
   virtual void reset(const std::vector<float>& heights) = 0;
   // Applies prepared dabs in order.

@@ -65,7 +65,7 @@ double value_noise(uint32_t seed, uint32_t octave, int x, int y, int p) {
 std::vector<float> procedural_heights(const std::string& name, int width, int height,
                                       uint32_t seed) {
   const size_t n = size_t(width) * size_t(height);
-  if (name == "flat") return std::vector<float>(n, 0.5f);
+  if (name == "flat") return std::vector<float>(n, flat_paper_height());
   const Preset pr = preset_of(name);
   std::vector<double> f(n, 0.0);
   static const int periods[7] = {1, 2, 4, 8, 16, 32, 64};

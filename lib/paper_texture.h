@@ -22,4 +22,7 @@ inline double unit_hash(uint32_t seed, uint32_t a, uint32_t b, uint32_t c) {
   return double(hash4(seed, a, b, c)) * (1.0 / 4294967296.0);
 }
 
+// The height of every cell of "flat" paper.
+inline float flat_paper_height() { return 0.5f; }
+
 }  // namespace plb

@@ -78,6 +78,10 @@ const std::vector<ParamSpec>& param_table() {
        "exact: dabs in order (only dabs whose grown boxes do not meet run together); batched:K "
        "(K = 1..64): groups of K consecutive dabs read the paper as it was before the group and "
        "their deposits are gathered in order (docs/accuracy.md). The host reference is always exact."},
+      {"paper", "effects", ParamType::String, 0, 0, 0, "auto", "auto|all", 0, 0,
+       "auto: devices hold only the buffers and compile only the effects this paper and each "
+       "batch use (no heights buffer for flat paper that takes no damage, no saturation buffer "
+       "when M = 1, no damage or blender code for batches without them); all: everything, always."},
       {"paper", "texture", ParamType::String, 0, 0, 0, "semi-rough",
        "flat|smooth|semi-rough|rough|image", 0, 0,
        "Height field: flat, a procedural preset, or image (height = luminance of "

@@ -116,3 +116,93 @@ TEST_CASE("accuracy modes are validated", "[accuracy]") {
   p->pending.set_string("accuracy", "batched:8");
   CHECK_NOTHROW(p->commit());
 }
+
+// ---- effects: only what the paper and the batch need --------------------------------------
+
+namespace {
+struct Run {
+  std::vector<std::vector<float>> fields;
+  size_t bytes = 0;
+  std::string effects;
+};
+
+Run draw(const PaperSpec& spec, const std::string& effects, const plb::DabBatch& b) {
+  auto p = make_paper(opencl_device(), spec);
+  p->pending.set_string("effects", effects);
+  p->commit();
+  p->apply(b);
+  Run r;
+  for (PlbField f : {PLB_FIELD_HEIGHT, PLB_FIELD_GRAPHITE, PLB_FIELD_CLAY, PLB_FIELD_WAX, PLB_FIELD_SATURATION,
+                     PLB_FIELD_INTENSITY})
+    r.fields.push_back(field(*p, f));
+  r.bytes = p->bytes();
+  r.effects = p->effects();
+  return r;
+}
+
+void same_bits(const Run& a, const Run& b) {
+  for (size_t f = 0; f < a.fields.size(); ++f) {
+    INFO("field " << f);
+    CHECK(std::memcmp(a.fields[f].data(), b.fields[f].data(), a.fields[f].size() * 4) == 0);
+  }
+}
+}  // namespace
+
+TEST_CASE("effects switched off give the same bits where they are zero, in less memory", "[effects]") {
+  const plb::DabBatch b = hatching(96);
+  SECTION("no damage: weight 0 compiles the damage out") {
+    const PaperSpec spec{96, 96, "rough", 3, 100, 0.0, 500, 2000, 0.98};
+    const Run on = draw(spec, "all", b), off = draw(spec, "auto", b);
+    same_bits(on, off);
+    CHECK(off.effects.find("no damage") != std::string::npos);
+  }
+  SECTION("no blenders: the tool code is compiled out, and no tool buffer is held") {
+    const PaperSpec spec{96, 96, "semi-rough", 3, 100, 0.3, 500, 2000, 0.98};
+    const Run on = draw(spec, "all", b), off = draw(spec, "auto", b);
+    same_bits(on, off);
+    CHECK(off.effects.find("no blender or eraser buffers") != std::string::npos);
+  }
+  SECTION("flat paper without damage holds no heights") {
+    const PaperSpec spec{96, 96, "flat", 3, 100, 0.0, 500, 2000, 0.98};
+    const Run on = draw(spec, "all", b), off = draw(spec, "auto", b);
+    same_bits(on, off);
+    CHECK(off.bytes + 96 * 96 * 4 <= on.bytes);
+    CHECK(off.effects.find("no heights buffer") != std::string::npos);
+  }
+  SECTION("M = 1: no saturation buffer") {
+    const PaperSpec spec{96, 96, "semi-rough", 3, 100, 0.3, 500, 2000, 1.0};
+    const Run on = draw(spec, "all", b), off = draw(spec, "auto", b);
+    same_bits(on, off);
+    CHECK(off.bytes + 96 * 96 * 4 <= on.bytes);
+    for (float s : off.fields[4]) REQUIRE(s == 1.0f);
+  }
+  SECTION("flat, undamaged, unsaturated paper: both buffers go") {
+    const PaperSpec spec{96, 96, "flat", 3, 100, 0.0, 500, 2000, 1.0};
+    const Run on = draw(spec, "all", b), off = draw(spec, "auto", b);
+    same_bits(on, off);
+    CHECK(off.bytes + 2 * 96 * 96 * 4 <= on.bytes);
+  }
+}
+
+TEST_CASE("a buffer that appears later stands for the constant it replaced", "[effects]") {
+  // flat paper without damage, then the weight is raised: the heights buffer appears, flat
+  auto p = make_paper(opencl_device(), {64, 64, "flat", 1, 100, 0.0, 500, 2000, 1.0});
+  const size_t small = p->bytes();
+  p->pending.set_float("weight", 0.5);
+  p->pending.set_float("M", 0.98);
+  p->commit();
+  CHECK(p->bytes() >= small + 2 * 64 * 64 * 4);
+  for (float h : field(*p, PLB_FIELD_HEIGHT)) REQUIRE(h == plb::flat_paper_height());
+  for (float s : field(*p, PLB_FIELD_SATURATION)) REQUIRE(s == 1.0f);
+  const plb::DabBatch b = hatching(64);
+  p->apply(b);
+  // the same as a paper made with those parameters from the start, with every effect
+  auto q = make_paper(opencl_device(), {64, 64, "flat", 1, 100, 0.5, 500, 2000, 0.98});
+  q->pending.set_string("effects", "all");
+  q->commit();
+  q->apply(b);
+  for (PlbField f : {PLB_FIELD_HEIGHT, PLB_FIELD_GRAPHITE, PLB_FIELD_SATURATION}) {
+    const auto x = field(*p, f), y = field(*q, f);
+    CHECK(std::memcmp(x.data(), y.data(), x.size() * 4) == 0);
+  }
+}

@@ -162,6 +162,10 @@ PLB_API PlbError plbSetPaperString(PlbPaper paper, const char* name, const char*
    "last_apply_dabs", "last_apply_grains" (grains examined), "last_apply_seconds",
    "last_apply_launches" (kernel launches). NaN on error. */
 PLB_API float plbGetPaperFloat(PlbPaper paper, const char* name);
+/* Returns a committed string parameter, or "effects": the effects the device simulates for this
+   paper and the buffers it holds (docs/accuracy.md). Valid until the next call on this thread;
+   NULL on error. */
+PLB_API const char* plbGetPaperString(PlbPaper paper, const char* name);
 /*
  * Validates the pending parameters and applies them. The first commit, and any commit that
  * changes "texture", "seed" or "height_image", (re)makes the heights and clears the lead;
