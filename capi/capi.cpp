@@ -721,6 +721,8 @@ PlbError render_into(Ref<PlbDeviceImpl>& dev, SceneSpec scene, const PlbRenderOp
     t_notices.clear();
     for (const auto& n : rep.notices) t_notices += n + "\n";
     report->notices = t_notices.c_str();
+    report->grains = uint64_t(rep.grains);
+    report->deviceBytes = rep.device_bytes;
   }
   return PLB_ERROR_NONE;
 }

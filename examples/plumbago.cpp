@@ -10,8 +10,10 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "plumbago/plumbago.hpp"
+#include "bench_cmd.h"
 #include "image_cmd.h"
 #include "render_cmd.h"
 #include "swatch.h"
@@ -63,116 +65,6 @@ std::string devices_text() {
   return out;
 }
 
-// A hatching sheet: `strokes` parallel strokes across a size x size paper, one dab per cell.
-void hatching(plumbago::Batch& b, const plumbago::Pencil& pen, int size, int strokes) {
-  std::vector<float> rec;
-  const float spacing = float(size - 16) / float(strokes);
-  for (int s = 0; s < strokes; ++s) {
-    float y = 8.f + spacing * (float(s) + 0.5f);
-    for (float x = 8.f; x < float(size - 8); x += 1.f) rec.insert(rec.end(), {x, y, 0.6f, 30.f, 0.f});
-  }
-  b.add(pen, rec.data(), rec.size() / 5);
-}
-
-int bench(const Common& c, int size, int strokes, int repeat) {
-  struct Row {
-    std::string device;
-    double seconds, dabs, grains, launches;
-    std::vector<float> I;
-  };
-  std::vector<Row> rows;
-  std::string devices[2] = {"reference", c.device.empty() ? "opencl" : c.device};
-  double build_first_ms = -1;
-  for (const auto& config : devices) {
-    plumbago::Device dev = open_device(config);
-    plumbago::Pencil pen(dev);
-    pen.set("grade", "2B").set("tip", "typical").commit();
-    plumbago::Batch b(dev);
-    hatching(b, pen, size, strokes);
-    // warm-up on a small paper builds the program, so the timed run measures drawing only
-    {
-      plumbago::Paper warm(dev, 64, 64);
-      warm.set("seed", int(c.seed)).commit();
-      plumbago::Batch wb(dev);
-      wb.add(pen, 32, 32, 0.5f);
-      auto t0 = std::chrono::steady_clock::now();
-      warm.apply(wb);
-      double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-      if (dev.string("kind") == "opencl") build_first_ms = ms;
-    }
-    // the median of `repeat` runs on fresh papers
-    plumbago::Paper paper(dev, size, size);
-    paper.set("seed", int(c.seed)).set("texture", "semi-rough").commit();
-    std::vector<double> times;
-    for (int k = 0; k < repeat; ++k) {
-      paper.clear();
-      paper.apply(b);
-      times.push_back(plbGetPaperFloat(paper.get(), "last_apply_seconds"));
-    }
-    std::sort(times.begin(), times.end());
-    Row r;
-    r.device = dev.string("name");
-    r.seconds = times[times.size() / 2];
-    r.dabs = plbGetPaperFloat(paper.get(), "last_apply_dabs");
-    r.grains = plbGetPaperFloat(paper.get(), "last_apply_grains");
-    r.launches = plbGetPaperFloat(paper.get(), "last_apply_launches");
-    r.I = paper.read(plumbago::Field::Intensity);
-    rows.push_back(std::move(r));
-  }
-  std::printf("hatching: %d strokes on %dx%d semi-rough paper, 2B typical point, pressure 0.6; "
-              "median of %d runs\n", strokes, size, size, repeat);
-  std::printf("%-40s %9s %9s %9s %10s %11s %9s\n", "device", "time s", "us/dab", "ns/grain",
-              "dabs/s", "grains/s", "launches");
-  for (const auto& r : rows)
-    std::printf("%-40s %9.3f %9.3f %9.3f %10.0f %11.4g %9.0f\n", r.device.substr(0, 40).c_str(),
-                r.seconds, 1e6 * r.seconds / r.dabs, 1e9 * r.seconds / r.grains, r.dabs / r.seconds,
-                r.grains / r.seconds, r.launches);
-  double mean = 0, mx = 0;
-  for (size_t i = 0; i < rows[0].I.size(); ++i) {
-    double d = std::fabs(double(rows[0].I[i]) - double(rows[1].I[i]));
-    mean += d;
-    mx = std::max(mx, d);
-  }
-  mean /= double(rows[0].I.size());
-  std::printf("speed-up of the device over the reference: %.2fx\n", rows[0].seconds / rows[1].seconds);
-  std::printf("intensity difference device vs reference: mean %.3g, max %.3g\n", mean, mx);
-  if (build_first_ms >= 0)
-    std::printf("first OpenCL dab of this process (program build, from PoCL's disk cache if warm): %.1f ms\n",
-                build_first_ms);
-  // mark-making: 10,000 hatching strokes, 100 marks of 100 strokes on a 10x10 grid of regions
-  std::printf("\nmark-making: 10,000 hatching strokes (100 marks of 100, each clipped to its 100x100 region) "
-              "on 1000x1000 semi-rough paper\n");
-  for (const auto& config : devices) {
-    plumbago::Device dev = open_device(config);
-    plumbago::Pencil pen(dev);
-    pen.set("grade", "2B").commit();
-    plumbago::Batch b(dev);
-    auto t0 = std::chrono::steady_clock::now();
-    for (int my = 0; my < 10; ++my)
-      for (int mx = 0; mx < 10; ++mx) {
-        // each mark shades its own 100x100 region, clipped to it (10 cells in from each side)
-        char json[400];
-        const int x0 = mx * 100, y0 = my * 100;
-        std::snprintf(json, sizeof json,
-                      R"({"type": "hatching", "path": [[%d, %d], [%d, %d]], "extent": 90, "d": 0.01,
-                          "theta": 30, "noise": 0.2, "seed": %d, "character": {"pressure": 0.6, "slant": 45},
-                          "clip": [[%d, %d], [%d, %d], [%d, %d], [%d, %d]]})",
-                      x0 + 5, y0 + 50, x0 + 95, y0 + 50, my * 10 + mx + 1, x0 + 10, y0 + 10, x0 + 90, y0 + 10,
-                      x0 + 90, y0 + 90, x0 + 10, y0 + 90);
-        if (plbBatchAddStrokeJSON(b.get(), pen.get(), json) != PLB_ERROR_NONE) throw std::runtime_error("bench mark");
-      }
-    double expand_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    plumbago::Paper paper(dev, 1000, 1000);
-    paper.set("seed", int(c.seed)).set("texture", "semi-rough").commit();
-    paper.apply(b);
-    double draw_s = plbGetPaperFloat(paper.get(), "last_apply_seconds");
-    std::printf("%-40s expansion %zu dabs %.3f s (%.3g dabs/s), drawing %.3f s (%.3g dabs/s, %.0f launches)\n",
-                dev.string("name").substr(0, 40).c_str(), b.size(), expand_s, double(b.size()) / expand_s,
-                draw_s, double(b.size()) / draw_s, plbGetPaperFloat(paper.get(), "last_apply_launches"));
-  }
-  return 0;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -220,13 +112,19 @@ int main(int argc, char** argv) {
   Common cp;
   add_common(params, cp, "-");
 
-  auto* bench_cmd = app.add_subcommand("bench", "time the same dab batch on the reference and a device");
+  auto* bench_cmd = app.add_subcommand("bench", "what accuracy costs in time: workloads x modes, with the reference (docs/accuracy.md)");
   Common cb;
   add_common(bench_cmd, cb, "-");
-  int bench_size = 512, bench_strokes = 200, bench_repeat = 5;
-  bench_cmd->add_option("--size", bench_size, "paper side in cells")->capture_default_str()->check(CLI::Range(64, 8192));
-  bench_cmd->add_option("--strokes", bench_strokes, "hatching strokes")->capture_default_str()->check(CLI::Range(1, 100000));
-  bench_cmd->add_option("--repeat", bench_repeat, "runs per device (the median is shown)")->capture_default_str()->check(CLI::Range(1, 100));
+  plbcli::BenchOptions bo;
+  std::string bench_modes = "exact,batched:8,batched:32", bench_workloads;
+  bench_cmd->add_option("--modes", bench_modes, "accuracy modes, comma-separated (exact is always run)")->capture_default_str();
+  bench_cmd->add_option("--workloads", bench_workloads,
+                        "comma-separated subset of hatching-200, hatching-10k, mass, church-2048, desk-2048, image-1mp");
+  bench_cmd->add_flag("--quick", bo.quick, "small versions of every workload (a smoke run)");
+  bench_cmd->add_flag("!--no-reference", bo.reference, "skip the host reference");
+  bench_cmd->add_flag("!--no-scaling", bo.scaling, "skip the scaling runs");
+  bench_cmd->add_option("--json", bo.json, "also write the results as JSON");
+  bench_cmd->add_option("--plot", bo.plot, "draw error against time (PNG)");
 
   auto* image = app.add_subcommand("image", "render an image in pencil: tone, then smudging and lifting (4.4.2)");
   Common ci;
@@ -351,7 +249,18 @@ int main(int argc, char** argv) {
     } else if (*testimage) {
       plbcli::write_test_image(test_kind, test_size, ct.output);
     } else if (*bench_cmd) {
-      return bench(cb, bench_size, bench_strokes, bench_repeat);
+      auto split = [](const std::string& text) {
+        std::vector<std::string> out;
+        std::stringstream ss(text);
+        for (std::string item; std::getline(ss, item, ',');)
+          if (!item.empty()) out.push_back(item);
+        return out;
+      };
+      bo.device = cb.device;
+      bo.seed = cb.seed;
+      bo.modes = split(bench_modes);
+      bo.workloads = split(bench_workloads);
+      return plbcli::run_bench(bo);
     }
   } catch (const plumbago::ApiError& e) {
     std::fprintf(stderr, "plumbago: error %d: %s\n", int(e.code()), e.what());

@@ -822,6 +822,7 @@ std::unique_ptr<Paper> render_scene(const std::shared_ptr<Device>& device, const
       DabBatch batch;
       rep.outline_dabs += outline_dabs(batch, an.segments, st.outline, outline_pencils, st.pressure_scale, seed);
       paper->apply(batch);
+      rep.grains += paper->last_apply().grains;
       batch.clear();
       rep.outline_seconds += seconds_since(to);
       if (charts[si]) {
@@ -838,6 +839,7 @@ std::unique_ptr<Paper> render_scene(const std::shared_ptr<Device>& device, const
                                               hash4(seed, uint32_t(ar.region), ar.shadow ? 1u : 0u, 911));
           if (batch.dabs.size() >= (size_t(1) << 18) || k + 1 == an.areas.size()) {
             paper->apply(batch);
+            rep.grains += paper->last_apply().grains;
             batch.clear();
             progress(stage, f0 + (f1 - f0) * double(k + 1) / double(an.areas.size()));
           }
@@ -849,6 +851,7 @@ std::unique_ptr<Paper> render_scene(const std::shared_ptr<Device>& device, const
     }
   }
   rep.total_seconds = seconds_since(t0);
+  rep.device_bytes = paper->bytes();
   if (report) *report = rep;
   return paper;
 }

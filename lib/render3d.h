@@ -163,6 +163,8 @@ struct RenderReport {
   size_t outline_dabs = 0, shading_dabs = 0;
   double visibility_seconds = 0, chart_seconds = 0, outline_seconds = 0, shading_seconds = 0, total_seconds = 0;
   int width = 0, height = 0;
+  double grains = 0;        // grain updates of every dab applied
+  size_t device_bytes = 0;  // the paper's memory at the end
   std::vector<std::string> notices;
 };
 

@@ -22,6 +22,13 @@ plb_test(test_tools test_tools.cpp)
 plb_test(test_strokes test_strokes.cpp)
 plb_test(test_render3d test_render3d.cpp)
 plb_test(test_accuracy test_accuracy.cpp)
+# stability under every mode: the core hard cases again, with each paper in an approximate mode
+foreach(mode batched:8 batched:64)
+  string(REPLACE ":" "_" tag ${mode})
+  add_test(NAME test_hard_cases_${tag} COMMAND test_hard_cases)
+  set_tests_properties(test_hard_cases_${tag} PROPERTIES ENVIRONMENT
+    "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/test_hard_cases_${tag};PLUMBAGO_DEVICE=;PLB_TEST_ACCURACY=${mode}")
+endforeach()
 target_compile_definitions(test_render3d PRIVATE PLB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(test_errors test_errors.cpp)
 target_link_libraries(test_errors PRIVATE plumbago_test_support Catch2::Catch2WithMain)

@@ -24,6 +24,8 @@ std::unique_ptr<plb::Paper> make_paper(const std::shared_ptr<plb::Device>& dev, 
   p->pending.set_float("Fs", s.Fs);
   p->pending.set_float("Fv", s.Fv);
   p->pending.set_float("M", s.M);
+  // ctest runs the hard cases once more under each approximate mode (tests/CMakeLists.txt)
+  if (const char* mode = std::getenv("PLB_TEST_ACCURACY")) p->pending.set_string("accuracy", mode);
   p->commit();
   return p;
 }

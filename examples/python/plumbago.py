@@ -47,7 +47,8 @@ class RenderReport(ctypes.Structure):
         (n, ctypes.c_uint64) for n in ("faces", "triangles", "edges", "visibleFaces", "regions", "visibleRegions",
                                        "visibleEdges", "segments", "areas", "outlineDabs", "shadingDabs")] + [
         (n, ctypes.c_double) for n in ("visibilitySeconds", "chartSeconds", "outlineSeconds", "shadingSeconds",
-                                       "totalSeconds")] + [("notices", ctypes.c_char_p)]
+                                       "totalSeconds")] + [("notices", ctypes.c_char_p), ("grains", ctypes.c_uint64),
+                                                           ("deviceBytes", ctypes.c_uint64)]
 
 
 def _load():

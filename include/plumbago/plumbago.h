@@ -300,6 +300,8 @@ typedef struct PlbRenderReport {
   double visibilitySeconds, chartSeconds, outlineSeconds, shadingSeconds, totalSeconds;
   const char* notices;  /* what was ignored or repaired in the model, one per line; valid until
                            the next render on this thread */
+  uint64_t grains;      /* grain updates of all dabs (the grains of their grown boxes) */
+  uint64_t deviceBytes; /* memory the paper holds on its device at the end */
 } PlbRenderReport;
 
 /* Fills options with the defaults (and its size field). */

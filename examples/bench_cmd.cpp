@@ -1,0 +1,343 @@
+#include "bench_cmd.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "font.h"
+#include "image_cmd.h"
+#include "plumbago/plumbago.hpp"
+
+namespace plbcli {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+void check(PlbError e, const plumbago::Device& dev) { plumbago::detail::check(e, dev.get()); }
+
+struct Result {
+  double seconds = 0, dabs = 0, grains = 0, bytes = 0;
+  int width = 0, height = 0;
+  std::vector<float> I;
+};
+
+// Adds a hatching mark of 100 strokes over the 100x100 region at (x0, y0), clipped to it.
+void hatch_region(plumbago::Batch& b, const plumbago::Pencil& pen, int x0, int y0, int seed) {
+  char json[420];
+  std::snprintf(json, sizeof json,
+                R"({"type": "hatching", "path": [[%d, %d], [%d, %d]], "extent": 90, "d": 0.01,
+                    "theta": 30, "noise": 0.2, "seed": %d, "character": {"pressure": 0.6, "slant": 45},
+                    "clip": [[%d, %d], [%d, %d], [%d, %d], [%d, %d]]})",
+                x0 + 5, y0 + 50, x0 + 95, y0 + 50, seed, x0 + 10, y0 + 10, x0 + 90, y0 + 10, x0 + 90, y0 + 90,
+                x0 + 10, y0 + 90);
+  if (plbBatchAddStrokeJSON(b.get(), pen.get(), json) != PLB_ERROR_NONE) throw std::runtime_error("bench: hatching mark");
+}
+
+// A fresh paper with the workload's parameters and the mode.
+plumbago::Paper paper(const plumbago::Device& dev, int w, int h, const std::string& mode, unsigned seed) {
+  plumbago::Paper p(dev, w, h);
+  p.set("texture", std::string("semi-rough")).set("seed", int(seed & 0x7fffffff)).set("accuracy", mode).commit();
+  return p;
+}
+
+Result finish(plumbago::Paper& p, double seconds, double dabs, double grains) {
+  Result r;
+  r.seconds = seconds;
+  r.dabs = dabs;
+  r.grains = grains;
+  r.bytes = double(plbGetPaperFloat(p.get(), "memory_mb")) * 1024 * 1024;
+  r.I = p.read(plumbago::Field::Intensity);
+  r.width = int(plbGetPaperFloat(p.get(), "width"));
+  r.height = int(plbGetPaperFloat(p.get(), "height"));
+  return r;
+}
+
+double stat(const plumbago::Paper& p, const char* name) { return double(plbGetPaperFloat(p.get(), name)); }
+
+// The workloads. Each returns the drawing and what it cost; `quick` makes them small.
+Result hatch200(const plumbago::Device& dev, const std::string& mode, bool quick, unsigned seed) {
+  const int size = quick ? 256 : 512, strokes = quick ? 50 : 200;
+  plumbago::Pencil pen(dev);
+  pen.set("grade", std::string("2B")).set("tip", std::string("typical")).commit();
+  plumbago::Batch b(dev);
+  std::vector<float> rec;
+  const float spacing = float(size - 16) / float(strokes);
+  for (int s = 0; s < strokes; ++s) {
+    const float y = 8.f + spacing * (float(s) + 0.5f);
+    for (float x = 8.f; x < float(size - 8); x += 1.f) rec.insert(rec.end(), {x, y, 0.6f, 30.f, 0.f});
+  }
+  b.add(pen, rec.data(), rec.size() / 5);
+  auto p = paper(dev, size, size, mode, seed);
+  p.apply(b);  // the first run builds the program
+  p.clear();
+  p.apply(b);
+  return finish(p, stat(p, "last_apply_seconds"), stat(p, "last_apply_dabs"), stat(p, "last_apply_grains"));
+}
+
+Result hatching10k(const plumbago::Device& dev, const std::string& mode, bool quick, unsigned seed) {
+  const int n = quick ? 5 : 10;  // n x n marks of 100 strokes
+  plumbago::Pencil pen(dev);
+  pen.set("grade", std::string("2B")).commit();
+  plumbago::Batch b(dev);
+  for (int my = 0; my < n; ++my)
+    for (int mx = 0; mx < n; ++mx) hatch_region(b, pen, mx * 100, my * 100, my * n + mx + 1);
+  auto p = paper(dev, n * 100, n * 100, mode, seed);
+  p.apply(b);
+  return finish(p, stat(p, "last_apply_seconds"), stat(p, "last_apply_dabs"), stat(p, "last_apply_grains"));
+}
+
+Result mass(const plumbago::Device& dev, const std::string& mode, bool quick, unsigned seed) {
+  const int size = quick ? 384 : 1024;
+  plumbago::Pencil pen(dev);
+  pen.set("grade", std::string("2B")).commit();
+  plumbago::Batch b(dev);
+  char json[400];
+  // mass shading (6.3.4): one zigzag across the whole paper, strokes 2.5 cells apart, slant 35
+  std::snprintf(json, sizeof json,
+                R"({"type": "zigzag", "path": [[0, %d], [%d, %d]], "extent": %d, "d": %.6f, "l": 1,
+                    "t1": 1, "t2": 0, "spacing": 2, "seed": 3, "character": {"pressure": 0.6, "slant": 35}})",
+                size / 2, size, size / 2, size, 2.5 / size);
+  if (plbBatchAddStrokeJSON(b.get(), pen.get(), json) != PLB_ERROR_NONE) throw std::runtime_error("bench: mass mark");
+  auto p = paper(dev, size, size, mode, seed);
+  p.apply(b);
+  return finish(p, stat(p, "last_apply_seconds"), stat(p, "last_apply_dabs"), stat(p, "last_apply_grains"));
+}
+
+Result scene(const plumbago::Device& dev, const std::string& mode, bool quick, const std::string& dir,
+             const std::string& name) {
+  const std::string path = dir + "/" + name + ".json";
+  std::ifstream f(path);
+  if (!f) throw std::runtime_error("bench: cannot read the scene '" + path + "' (run from the repository root or give --scenes)");
+  nlohmann::json j = nlohmann::json::parse(f);
+  j["paper"]["size"] = quick ? 384 : 2048;
+  j["paper"]["accuracy"] = mode;
+  const std::string text = j.dump();
+  PlbRenderReport rep{};
+  rep.size = sizeof rep;
+  PlbPaper raw = nullptr;
+  check(plbRenderSceneJSON(dev.get(), text.c_str(), dir.c_str(), nullptr, &raw, &rep), dev);
+  Result r;
+  r.seconds = rep.totalSeconds;
+  r.dabs = double(rep.outlineDabs + rep.shadingDabs);
+  r.grains = double(rep.grains);
+  r.bytes = double(rep.deviceBytes);
+  r.width = rep.width, r.height = rep.height;
+  r.I.resize(size_t(rep.width) * size_t(rep.height));
+  const PlbError e = plbReadPaperField(raw, PLB_FIELD_INTENSITY, r.I.data(), r.I.size());
+  plbReleasePaper(raw);
+  check(e, dev);
+  return r;
+}
+
+Result image(const plumbago::Device& dev, const std::string& mode, bool quick, unsigned seed) {
+  const int size = quick ? 256 : 1024;
+  const std::string tmp = "plumbago-bench-sphere.png";
+  write_test_image("sphere", size, tmp);
+  int w = 0, h = 0;
+  check(plbReadImageLuminance(tmp.c_str(), &w, &h, nullptr, 0), dev);
+  std::vector<float> img(size_t(w) * size_t(h));
+  check(plbReadImageLuminance(tmp.c_str(), &w, &h, img.data(), img.size()), dev);
+  std::remove(tmp.c_str());
+  plumbago::Pencil pen(dev), stump(dev), eraser(dev);
+  pen.set("grade", std::string("2B")).commit();
+  stump.set("tool", std::string("stump")).set("width_mm", 2.f).commit();
+  eraser.set("tool", std::string("eraser")).set("width_mm", 3.f).commit();
+  auto p = paper(dev, w, h, mode, seed);
+  auto t0 = Clock::now();
+  double dabs = 0, grains = 0;
+  check(plbDrawImageTone(p.get(), pen.get(), img.data(), img.size(), 0.7f), dev);
+  dabs += stat(p, "last_apply_dabs"), grains += stat(p, "last_apply_grains");
+  PlbSmudgeOptions so;
+  plbDefaultSmudgeOptions(&so);
+  check(plbSmudgeImage(p.get(), stump.get(), eraser.get(), img.data(), img.size(), &so), dev);
+  dabs += stat(p, "last_apply_dabs"), grains += stat(p, "last_apply_grains");
+  return finish(p, since(t0), dabs, grains);
+}
+
+struct Row {
+  std::string workload, mode, device;
+  Result r;
+  double err_mean = 0, err_max = 0, psnr = INFINITY;
+};
+
+void compare(Row& row, const std::vector<float>& exact) {
+  double s = 0, s2 = 0, mx = 0;
+  for (size_t i = 0; i < exact.size(); ++i) {
+    const double d = std::fabs(double(row.r.I[i]) - double(exact[i]));
+    s += d, s2 += d * d, mx = std::max(mx, d);
+  }
+  const double n = double(std::max<size_t>(exact.size(), 1));
+  row.err_mean = s / n, row.err_max = mx;
+  row.psnr = s2 > 0 ? 10 * std::log10(1.0 / (s2 / n)) : INFINITY;
+}
+
+// Error against time, one panel per workload (docs/images/accuracy.png).
+void draw_plot(const std::vector<Row>& rows, const std::vector<std::string>& workloads, const std::string& path) {
+  const int pw = 360, ph = 260, cols = std::min<int>(3, int(workloads.size()));
+  const int nrows = (int(workloads.size()) + cols - 1) / cols;
+  const int W = pw * cols, H = ph * nrows + 30;
+  std::vector<float> img(size_t(W) * size_t(H), 1.f);
+  auto dot = [&](int x, int y, int r, float ink) {
+    for (int dy = -r; dy <= r; ++dy)
+      for (int dx = -r; dx <= r; ++dx)
+        if (x + dx >= 0 && y + dy >= 0 && x + dx < W && y + dy < H) img[size_t(y + dy) * W + size_t(x + dx)] = ink;
+  };
+  draw_text(img, W, H, 10, 8, "MEAN ABS ERROR AGAINST EXACT (Y) AND TIME / EXACT TIME (X)", 2, 0.f);
+  for (size_t k = 0; k < workloads.size(); ++k) {
+    const int ox = int(k % size_t(cols)) * pw, oy = 30 + int(k / size_t(cols)) * ph;
+    const int x0 = ox + 50, x1 = ox + pw - 20, y0 = oy + ph - 40, y1 = oy + 30;  // axes box
+    double tmax = 0, emax = 0, texact = 0;
+    for (const auto& r : rows)
+      if (r.workload == workloads[k]) {
+        if (r.mode == "exact" && r.device != "reference") texact = r.r.seconds;
+      }
+    for (const auto& r : rows)
+      if (r.workload == workloads[k] && texact > 0) tmax = std::max(tmax, r.r.seconds / texact), emax = std::max(emax, r.err_mean);
+    tmax = std::max(1.0, std::ceil(tmax * 1.15 * 2) / 2);
+    emax = emax > 0 ? emax * 1.2 : 0.01;
+    draw_text(img, W, H, ox + 50, oy + 8, workloads[k], 2, 0.f);
+    for (int x = x0; x <= x1; ++x) img[size_t(y0) * W + size_t(x)] = 0.f;
+    for (int y = y1; y <= y0; ++y) img[size_t(y) * W + size_t(x0)] = 0.f;
+    char lab[32];
+    std::snprintf(lab, sizeof lab, "%.3g", emax);
+    draw_text(img, W, H, ox + 4, y1, lab, 1, 0.f);
+    draw_text(img, W, H, ox + 30, y0 - 4, "0", 1, 0.f);
+    std::snprintf(lab, sizeof lab, "%.1fX", tmax);
+    draw_text(img, W, H, x1 - 24, y0 + 6, lab, 1, 0.f);
+    draw_text(img, W, H, x0 - 2, y0 + 6, "0", 1, 0.f);
+    // the exact time
+    const int xe = x0 + int(double(x1 - x0) * (1.0 / tmax));
+    for (int y = y1; y <= y0; y += 3) img[size_t(y) * W + size_t(xe)] = 0.6f;
+    for (const auto& r : rows) {
+      if (r.workload != workloads[k] || texact <= 0) continue;
+      const int x = x0 + int(double(x1 - x0) * (r.r.seconds / texact / tmax));
+      const int y = y0 - int(double(y0 - y1) * (r.err_mean / emax));
+      const bool ref = r.device == "reference";
+      dot(x, y, ref ? 4 : 3, ref ? 0.45f : 0.f);
+      draw_text(img, W, H, std::min(x + 6, x1 - 60), y - 10, ref ? "REFERENCE" : r.mode, 1, 0.f);
+    }
+  }
+  if (plbWriteGreyImage(path.c_str(), W, H, img.data()) != PLB_ERROR_NONE) throw std::runtime_error("bench: cannot write " + path);
+}
+
+}  // namespace
+
+int run_bench(const BenchOptions& o) {
+  const std::vector<std::string> all = {"hatching-200", "hatching-10k", "mass", "church-2048", "desk-2048", "image-1mp"};
+  std::vector<std::string> workloads = o.workloads.empty() ? all : o.workloads;
+  for (const auto& w : workloads)
+    if (std::find(all.begin(), all.end(), w) == all.end())
+      throw std::runtime_error("bench: unknown workload '" + w + "' (hatching-200, hatching-10k, mass, church-2048, desk-2048, image-1mp)");
+  std::vector<std::string> modes = o.modes;
+  modes.erase(std::remove(modes.begin(), modes.end(), "exact"), modes.end());
+  modes.insert(modes.begin(), "exact");  // every error is measured against exact
+  plumbago::Device dev(o.device.empty() ? "opencl" : o.device);
+  const std::string name = dev.string("name");
+  std::vector<std::pair<std::string, plumbago::Device>> devices = {{name, dev}};
+  if (o.reference) devices.push_back({"reference", plumbago::Device("reference")});
+  const std::string scenes = "examples/scenes";
+  auto run = [&](const std::string& w, const plumbago::Device& d, const std::string& mode) {
+    if (w == "hatching-200") return hatch200(d, mode, o.quick, o.seed);
+    if (w == "hatching-10k") return hatching10k(d, mode, o.quick, o.seed);
+    if (w == "mass") return mass(d, mode, o.quick, o.seed);
+    if (w == "church-2048") return scene(d, mode, o.quick, scenes, "church");
+    if (w == "desk-2048") return scene(d, mode, o.quick, scenes, "desk");
+    return image(d, mode, o.quick, o.seed);
+  };
+  // Warm-up: every workload and mode once, small, so the timed runs find every kernel variant
+  // built (PoCL compiles each set of effect defines and each local size once per process).
+  for (const auto& w : workloads)
+    for (const auto& d : devices)
+      for (const auto& mode : (d.first == "reference" ? std::vector<std::string>{"exact"} : modes))
+        if (d.first != "reference") {
+          if (w == "hatching-200") hatch200(d.second, mode, true, o.seed);
+          else if (w == "hatching-10k") hatching10k(d.second, mode, true, o.seed);
+          else if (w == "mass") mass(d.second, mode, true, o.seed);
+          else if (w == "church-2048") scene(d.second, mode, true, scenes, "church");
+          else if (w == "desk-2048") scene(d.second, mode, true, scenes, "desk");
+          else image(d.second, mode, true, o.seed);
+        }
+  std::vector<Row> rows;
+  std::printf("plumbago bench%s on %s; errors are intensity differences from exact on the same device\n",
+              o.quick ? " --quick" : "", name.c_str());
+  std::printf("%-13s %-11s %-10s %9s %10s %11s %8s %9s %9s %7s\n", "workload", "mode", "device", "time s",
+              "dabs/s", "grains/s", "MiB", "err mean", "err max", "PSNR");
+  for (const auto& w : workloads) {
+    std::vector<float> exact;
+    for (const auto& d : devices)
+      for (const auto& mode : (d.first == "reference" ? std::vector<std::string>{"exact"} : modes)) {
+        Row row;
+        row.workload = w, row.mode = mode, row.device = d.first == "reference" ? "reference" : "device";
+        row.r = run(w, d.second, mode);
+        if (exact.empty()) exact = row.r.I;
+        compare(row, exact);
+        std::printf("%-13s %-11s %-10s %9.3f %10.4g %11.4g %8.1f %9.5f %9.5f %7s\n", w.c_str(), mode.c_str(),
+                    row.device.c_str(), row.r.seconds, row.r.dabs / row.r.seconds, row.r.grains / row.r.seconds,
+                    row.r.bytes / (1024.0 * 1024.0), row.err_mean, row.err_max,
+                    std::isinf(row.psnr) ? "inf" : std::to_string(int(std::lround(row.psnr))).c_str());
+        std::fflush(stdout);
+        rows.push_back(std::move(row));
+      }
+    double tref = 0, texact = 0;
+    for (const auto& r : rows)
+      if (r.workload == w) {
+        if (r.device == "reference") tref = r.r.seconds;
+        else if (r.mode == "exact") texact = r.r.seconds;
+      }
+    if (tref > 0 && texact > 0) std::printf("%-13s exact on the device: %.2fx the reference's speed\n", w.c_str(), tref / texact);
+  }
+  // how cost grows: with paper area (the same 1,000 strokes) and with dabs (the same paper)
+  nlohmann::json scaling = nlohmann::json::array();
+  if (o.scaling) {
+    std::printf("\nscaling (exact on %s): time of commit + apply + read-back\n", name.c_str());
+    std::printf("%-28s %10s %12s %10s %12s\n", "case", "paper", "dabs", "time s", "us per dab");
+    plumbago::Pencil pen(dev);
+    pen.set("grade", std::string("2B")).commit();
+    auto measure = [&](const std::string& label, int side, int strokes) {
+      plumbago::Batch b(dev);
+      const int per_row = std::max(1, side / 100);
+      for (int m = 0; m < strokes / 100; ++m) hatch_region(b, pen, (m % per_row) * 100, ((m / per_row) % per_row) * 100, m + 1);
+      auto t0 = Clock::now();
+      auto p = paper(dev, side, side, "exact", o.seed);
+      p.apply(b);
+      auto I = p.read(plumbago::Field::Intensity);
+      const double s = since(t0);
+      std::printf("%-28s %5dx%-5d %12zu %10.3f %12.3f\n", label.c_str(), side, side, b.size(), s, 1e6 * s / double(b.size()));
+      scaling.push_back({{"case", label}, {"paper", side}, {"strokes", strokes}, {"dabs", b.size()}, {"seconds", s}});
+    };
+    for (int side : o.quick ? std::vector<int>{512, 1024} : std::vector<int>{512, 1024, 2048, 4096})
+      measure("1,000 strokes, paper grows", side, 1000);
+    for (int strokes : o.quick ? std::vector<int>{1000, 10000} : std::vector<int>{1000, 10000, 100000})
+      measure(std::to_string(strokes) + " strokes on 2048x2048", 2048, strokes);
+  }
+  if (!o.json.empty()) {
+    nlohmann::json j = {{"device", name}, {"quick", o.quick}, {"rows", nlohmann::json::array()}, {"scaling", scaling}};
+    for (const auto& r : rows)
+      j["rows"].push_back({{"workload", r.workload},
+                           {"mode", r.mode},
+                           {"device", r.device},
+                           {"seconds", r.r.seconds},
+                           {"dabs", r.r.dabs},
+                           {"dabs_per_second", r.r.dabs / r.r.seconds},
+                           {"grains", r.r.grains},
+                           {"grains_per_second", r.r.grains / r.r.seconds},
+                           {"memory_mb", r.r.bytes / (1024.0 * 1024.0)},
+                           {"error_mean", r.err_mean},
+                           {"error_max", r.err_max},
+                           {"psnr", std::isinf(r.psnr) ? nlohmann::json(nullptr) : nlohmann::json(r.psnr)}});
+    std::ofstream f(o.json);
+    if (!f || !(f << j.dump(2) << "\n")) throw std::runtime_error("bench: cannot write " + o.json);
+  }
+  if (!o.plot.empty()) draw_plot(rows, workloads, o.plot);
+  return 0;
+}
+
+}  // namespace plbcli

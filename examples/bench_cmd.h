@@ -1,0 +1,24 @@
+// `plumbago bench`: what accuracy costs in time (docs/accuracy.md). One table, measured in one
+// run, of workloads x accuracy modes on a device, with the host reference on the same work.
+#pragma once
+#include <string>
+#include <vector>
+
+namespace plbcli {
+
+struct BenchOptions {
+  std::string device;                // the device under test ("" = opencl)
+  std::vector<std::string> modes{"exact", "batched:8", "batched:32"};
+  std::vector<std::string> workloads;  // empty = all
+  bool reference = true;             // also time the host reference
+  bool scaling = true;               // paper 512..4096 and strokes 1,000..100,000
+  bool quick = false;                // smaller workloads (a smoke run)
+  std::string json;                  // write the results here too
+  std::string plot;                  // draw error against time here (PNG)
+  unsigned seed = 1;
+};
+
+// Runs the suite, prints the table; returns the process exit code.
+int run_bench(const BenchOptions& o);
+
+}  // namespace plbcli
