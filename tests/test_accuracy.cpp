@@ -5,7 +5,9 @@
 #include <cstring>
 
 #include "errors.h"
+#include "demo_models.h"
 #include "markmaking.h"
+#include "render3d.h"
 #include "stroke_json.h"
 #include "support.h"
 
@@ -205,4 +207,36 @@ TEST_CASE("a buffer that appears later stands for the constant it replaced", "[e
     const auto x = field(*p, f), y = field(*q, f);
     CHECK(std::memcmp(x.data(), y.data(), x.size() * 4) == 0);
   }
+}
+
+TEST_CASE("effects on whole scenes: no damage, no blenders, flat paper", "[effects][scene]") {
+  plb::write_demo_model("accuracy_cube.obj", "cube");
+  auto render = [](const std::string& texture, double weight, const std::string& effects, size_t* bytes) {
+    plb::SceneSpec s;
+    s.model = "accuracy_cube.obj";
+    s.size = 128;
+    s.paper.set_string("texture", texture);
+    s.paper.set_float("weight", weight);
+    s.paper.set_float("dpi", 100);
+    s.paper.set_string("effects", effects);
+    plb::StepSpec st;
+    st.outline.method = "uniform";
+    st.shading.method = "hatching";
+    st.shading.chart.size = 4;
+    st.shading.chart.max_passes = 2;
+    s.steps = {st};
+    plb::RenderReport rep;
+    auto paper = plb::render_scene(opencl_device(), s, {}, &rep);
+    *bytes = rep.device_bytes;
+    return field(*paper, PLB_FIELD_INTENSITY);
+  };
+  size_t on = 0, off = 0;
+  // no blenders in any scene step, no damage on weight 0: the kernels without them agree
+  auto a = render("semi-rough", 0.0, "all", &on), b = render("semi-rough", 0.0, "auto", &off);
+  CHECK(std::memcmp(a.data(), b.data(), a.size() * 4) == 0);
+  // flat paper that takes no damage: no heights buffer, same bytes
+  a = render("flat", 0.0, "all", &on);
+  b = render("flat", 0.0, "auto", &off);
+  CHECK(std::memcmp(a.data(), b.data(), a.size() * 4) == 0);
+  CHECK(off < on);
 }
