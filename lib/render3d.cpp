@@ -321,8 +321,7 @@ SceneAnalysis analyse_scene(const Device& device, const Mesh& mesh, const View& 
   in.tris = project_triangles(mesh, view);
   in.edge_tol = float(0.002 * view.depth_scale);
   struct Span {
-    size_t edge, first, count;
-    Vec3 p, q;  // the clipped 3D segment
+    size_t edge, first, count;  // the edge's samples: [first, first + count)
   };
   std::vector<Span> spans;
   for (const Edge& E : mesh.edges)
@@ -339,7 +338,7 @@ SceneAnalysis analyse_scene(const Device& device, const Mesh& mesh, const View& 
     // only the part near the paper matters; very long projections are capped
     const double len = std::min(std::hypot(x1 - x0, y1 - y0), 4.0 * (view.width + view.height));
     const size_t n = size_t(std::max(3.0, std::ceil(len) + 1));
-    spans.push_back({e, in.samples.size() / 3, n, p, q});
+    spans.push_back({e, in.samples.size() / 3, n});
     in.sample_edge.insert(in.sample_edge.end(), n, int32_t(e));
     for (size_t i = 0; i < n; ++i) {
       double x, y, d;
