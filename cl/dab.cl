@@ -42,6 +42,36 @@
  * read-only and damage is compiled out) and PLB_TOOLS (0: no blender or eraser code).
  */
 
+/* One grain of a dab (3.4.3-3.4.5) into its 12 scratch values: L[4], B[4], E[4]. ps holds the
+   dab's box of pressures (width bw), (lx, ly) is the grain's corner in the box and r0 its
+   paper cell; corners h1=(x,y) h2=(x,y+1) h3=(x+1,y+1) h4=(x+1,y). An untouched grain gives 0. */
+static inline void plb_grain_scratch(__global const float* restrict hgt, __global const float* ps,
+                                     const int bw, const int lx, const int ly, const size_t r0,
+                                     const int width, const float Fs, const float Fv, const float ba,
+                                     const float da, const float wgt, __global float* out) {
+  float pp[4], hh[4];
+  pp[0] = ps[ly * bw + lx];
+  pp[1] = ps[(ly + 1) * bw + lx];
+  pp[2] = ps[(ly + 1) * bw + lx + 1];
+  pp[3] = ps[ly * bw + lx + 1];
+  if (pp[0] > 0.0f || pp[1] > 0.0f || pp[2] > 0.0f || pp[3] > 0.0f) {
+    const size_t r1 = r0 + width;
+    hh[0] = PLB_HREAD(r0);
+    hh[1] = PLB_HREAD(r1);
+    hh[2] = PLB_HREAD(r1 + 1);
+    hh[3] = PLB_HREAD(r0 + 1);
+    float L4[4], B4[4], E4[4];
+    plb_grain(hh, pp, Fs, Fv, ba, da, wgt, L4, B4, E4);
+    for (int k = 0; k < 4; ++k) {
+      out[k] = L4[k];
+      out[4 + k] = B4[k];
+      out[8 + k] = E4[k];
+    }
+  } else {
+    for (int k = 0; k < 12; ++k) out[k] = 0.0f;
+  }
+}
+
 __kernel __attribute__((reqd_work_group_size(PLB_LOCAL, 1, 1)))
 void plb_apply_dabs(__global float* restrict hgt, __global float* restrict G,
                     __global float* restrict C, __global float* restrict W,
@@ -99,31 +129,9 @@ void plb_apply_dabs(__global float* restrict hgt, __global float* restrict G,
     for (int t = 0; t < gtrips; ++t) {
       int gi = t * PLB_LOCAL + lid;
       if (gi < garea) {
-        int lx = gi % gw, ly = gi / gw;
-        int gx = bx0 + lx, gy = by0 + ly;
-        /* corners h1=(x,y) h2=(x,y+1) h3=(x+1,y+1) h4=(x+1,y) */
-        float pp[4], hh[4];
-        pp[0] = sps[ly * bw + lx];
-        pp[1] = sps[(ly + 1) * bw + lx];
-        pp[2] = sps[(ly + 1) * bw + lx + 1];
-        pp[3] = sps[ly * bw + lx + 1];
-        __global float* out = sg + (size_t)gi * 12;
-        if (pp[0] > 0.0f || pp[1] > 0.0f || pp[2] > 0.0f || pp[3] > 0.0f) {
-          size_t r0 = (size_t)gy * width + gx, r1 = r0 + width;
-          hh[0] = PLB_HREAD(r0);
-          hh[1] = PLB_HREAD(r1);
-          hh[2] = PLB_HREAD(r1 + 1);
-          hh[3] = PLB_HREAD(r0 + 1);
-          float L4[4], B4[4], E4[4];
-          plb_grain(hh, pp, Fs, Fv, ba, da, wgt, L4, B4, E4);
-          for (int k = 0; k < 4; ++k) {
-            out[k] = L4[k];
-            out[4 + k] = B4[k];
-            out[8 + k] = E4[k];
-          }
-        } else {
-          for (int k = 0; k < 12; ++k) out[k] = 0.0f;
-        }
+        const int lx = gi % gw, ly = gi / gw;
+        plb_grain_scratch(hgt, sps, bw, lx, ly, (size_t)(by0 + ly) * width + (bx0 + lx), width, Fs, Fv,
+                          ba, da, wgt, sg + (size_t)gi * 12);
       }
     }
     barrier(CLK_GLOBAL_MEM_FENCE);
@@ -280,29 +288,9 @@ void plb_apply_groups(__global float* restrict hgt, __global float* restrict G,
         const int gw = bw - 1;
         const int gi = gidx - gpre[j];
         const int lx = gi % gw, ly = gi / gw;
-        __global const float* ps = sps + j * scratch_stride;
-        float pp[4], hh[4];
-        pp[0] = ps[ly * bw + lx];
-        pp[1] = ps[(ly + 1) * bw + lx];
-        pp[2] = ps[(ly + 1) * bw + lx + 1];
-        pp[3] = ps[ly * bw + lx + 1];
-        __global float* out = sg + ((size_t)j * scratch_stride + (size_t)gi) * 12;
-        if (pp[0] > 0.0f || pp[1] > 0.0f || pp[2] > 0.0f || pp[3] > 0.0f) {
-          const size_t r0 = (size_t)(by0 + ly) * width + (bx0 + lx), r1 = r0 + width;
-          hh[0] = PLB_HREAD(r0);
-          hh[1] = PLB_HREAD(r1);
-          hh[2] = PLB_HREAD(r1 + 1);
-          hh[3] = PLB_HREAD(r0 + 1);
-          float L4[4], B4[4], E4[4];
-          plb_grain(hh, pp, Fs, Fv, df[PLB_DF_BA], df[PLB_DF_DA], wgt, L4, B4, E4);
-          for (int k = 0; k < 4; ++k) {
-            out[k] = L4[k];
-            out[4 + k] = B4[k];
-            out[8 + k] = E4[k];
-          }
-        } else {
-          for (int k = 0; k < 12; ++k) out[k] = 0.0f;
-        }
+        plb_grain_scratch(hgt, sps + j * scratch_stride, bw, lx, ly, (size_t)(by0 + ly) * width + (bx0 + lx), width,
+                          Fs, Fv, df[PLB_DF_BA], df[PLB_DF_DA], wgt,
+                          sg + ((size_t)j * scratch_stride + (size_t)gi) * 12);
       }
     }
     barrier(CLK_GLOBAL_MEM_FENCE);
