@@ -72,6 +72,25 @@ static inline void plb_grain_scratch(__global const float* restrict hgt, __globa
   }
 }
 
+/* What the grains of a dab's box (g: 12 scratch values per grain, gw x gh grains) give the cell
+   at (lx, ly) of the box: the sums of L and B over the grains with this cell as a corner, and
+   the largest E (kept across calls: *Emax is only raised). The grains with this cell as corner
+   k: (lx-1,ly-1) k=2, (lx-1,ly) k=3, (lx,ly-1) k=1, (lx,ly) k=0, in the order the reference
+   adds them. */
+static inline void plb_cell_gather(__global const float* g, const int gw, const int gh, const int lx,
+                                   const int ly, float* Lsum, float* Bsum, float* Emax) {
+  for (int q = 0; q < 4; ++q) {
+    const int ox = lx - ((q < 2) ? 1 : 0);
+    const int oy = ly - ((q == 0 || q == 2) ? 1 : 0);
+    if (ox < 0 || oy < 0 || ox >= gw || oy >= gh) continue;
+    const int k = (q == 0) ? 2 : (q == 1) ? 3 : (q == 2) ? 1 : 0;
+    __global const float* v = g + (size_t)(oy * gw + ox) * 12;
+    *Lsum += v[k];
+    *Bsum += v[4 + k];
+    *Emax = max(*Emax, v[8 + k]);
+  }
+}
+
 __kernel __attribute__((reqd_work_group_size(PLB_LOCAL, 1, 1)))
 void plb_apply_dabs(__global float* restrict hgt, __global float* restrict G,
                     __global float* restrict C, __global float* restrict W,
@@ -166,18 +185,7 @@ void plb_apply_dabs(__global float* restrict hgt, __global float* restrict G,
       if (idx < area) {
         int lx = idx % bw, ly = idx / bw;
         float Lsum = 0.0f, Bsum = 0.0f, Emax = 0.0f;
-        /* the grains with this cell as corner k: (lx-1,ly-1) k=2, (lx-1,ly) k=3,
-           (lx,ly-1) k=1, (lx,ly) k=0, in the order the reference adds them */
-        for (int q = 0; q < 4; ++q) {
-          int ox = lx - ((q < 2) ? 1 : 0);
-          int oy = ly - ((q == 0 || q == 2) ? 1 : 0);
-          if (ox < 0 || oy < 0 || ox >= gw || oy >= gh) continue;
-          int k = (q == 0) ? 2 : (q == 1) ? 3 : (q == 2) ? 1 : 0;
-          __global const float* g = sg + (size_t)(oy * gw + ox) * 12;
-          Lsum += g[k];
-          Bsum += g[4 + k];
-          Emax = max(Emax, g[8 + k]);
-        }
+        plb_cell_gather(sg, gw, gh, lx, ly, &Lsum, &Bsum, &Emax);
         if (Lsum > 0.0f || Bsum > 0.0f) {
           size_t c = (size_t)(by0 + ly) * width + (bx0 + lx);
           float gg = G[c], cl = C[c], wx = W[c], s = PLB_SREAD(c);
@@ -323,16 +331,7 @@ void plb_apply_groups(__global float* restrict hgt, __global float* restrict G,
         if (lx < 0 || ly < 0 || lx >= bw || ly >= bh) continue;
         const int gw = bw - 1, gh = bh - 1;
         float Lsum = 0.0f, Bsum = 0.0f;
-        for (int q = 0; q < 4; ++q) {
-          const int ox = lx - ((q < 2) ? 1 : 0);
-          const int oy = ly - ((q == 0 || q == 2) ? 1 : 0);
-          if (ox < 0 || oy < 0 || ox >= gw || oy >= gh) continue;
-          const int k = (q == 0) ? 2 : (q == 1) ? 3 : (q == 2) ? 1 : 0;
-          __global const float* g = sg + ((size_t)j * scratch_stride + (size_t)(oy * gw + ox)) * 12;
-          Lsum += g[k];
-          Bsum += g[4 + k];
-          Emax = max(Emax, g[8 + k]);
-        }
+        plb_cell_gather(sg + (size_t)j * scratch_stride * 12, gw, gh, lx, ly, &Lsum, &Bsum, &Emax);
         if (Lsum > 0.0f || Bsum > 0.0f) {
           if (!loaded) {
             gg = G[c];

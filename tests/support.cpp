@@ -115,4 +115,18 @@ std::vector<float> field(plb::Paper& p, PlbField f) {
   return v;
 }
 
+plb::SceneSpec quick_scene(const std::string& model, int size, const std::string& shading, int chart_size,
+                           int max_passes) {
+  plb::SceneSpec s;
+  s.model = model;
+  s.size = size;
+  plb::StepSpec st;
+  st.outline.method = "uniform";
+  st.shading.method = shading;
+  st.shading.chart.size = chart_size;
+  st.shading.chart.max_passes = max_passes;
+  s.steps = {st};
+  return s;
+}
+
 }  // namespace plbtest

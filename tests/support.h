@@ -13,6 +13,7 @@
 #include "paper.h"
 #include "paper_texture.h"
 #include "reference.h"
+#include "render3d.h"
 
 namespace plbtest {
 
@@ -60,6 +61,11 @@ plb::DabBatch random_batch(Rng& rng, int width, int height, int dabs);
 // Runs the batch on a host reference paper made like make_paper(spec) would make it, and returns
 // it (its threshold marks and tool buffers included).
 std::unique_ptr<plb::ReferencePaper> run_reference(const PaperSpec& spec, const plb::DabBatch& batch);
+
+// A small scene of one step: a uniform outline and `shading` matched to a chart of `chart_size`
+// entries of at most `max_passes` passes (quick to render).
+plb::SceneSpec quick_scene(const std::string& model, int size, const std::string& shading, int chart_size,
+                           int max_passes);
 
 // Reads a field into a vector.
 std::vector<float> field(plb::Paper& p, PlbField f);

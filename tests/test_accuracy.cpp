@@ -212,19 +212,11 @@ TEST_CASE("a buffer that appears later stands for the constant it replaced", "[e
 TEST_CASE("effects on whole scenes: no damage, no blenders, flat paper", "[effects][scene]") {
   plb::write_demo_model("accuracy_cube.obj", "cube");
   auto render = [](const std::string& texture, double weight, const std::string& effects, size_t* bytes) {
-    plb::SceneSpec s;
-    s.model = "accuracy_cube.obj";
-    s.size = 128;
+    plb::SceneSpec s = quick_scene("accuracy_cube.obj", 128, "hatching", 4, 2);
     s.paper.set_string("texture", texture);
     s.paper.set_float("weight", weight);
     s.paper.set_float("dpi", 100);
     s.paper.set_string("effects", effects);
-    plb::StepSpec st;
-    st.outline.method = "uniform";
-    st.shading.method = "hatching";
-    st.shading.chart.size = 4;
-    st.shading.chart.max_passes = 2;
-    s.steps = {st};
     plb::RenderReport rep;
     auto paper = plb::render_scene(opencl_device(), s, {}, &rep);
     *bytes = rep.device_bytes;

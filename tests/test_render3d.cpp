@@ -501,15 +501,7 @@ TEST_CASE("every assimp test model renders or gives a clear error", "[render3d][
   auto dev = opencl_device();
   size_t rendered = 0;
   for (const auto& f : files) {
-    plb::SceneSpec s;
-    s.model = f;
-    s.size = 64;
-    plb::StepSpec st;
-    st.outline.method = "uniform";
-    st.shading.method = "mass";
-    st.shading.chart.size = 3;
-    st.shading.chart.max_passes = 1;
-    s.steps = {st};
+    const plb::SceneSpec s = quick_scene(f, 64, "mass", 3, 1);
     std::string msg;
     const PlbError e = error_of([&] { plb::render_scene(dev, s, {}, nullptr); }, &msg);
     INFO(f << ": " << msg);
@@ -523,15 +515,7 @@ TEST_CASE("every assimp test model renders or gives a clear error", "[render3d][
 TEST_CASE("hard scenes: camera inside the model, model behind the camera", "[render3d][robust]") {
   auto dev = opencl_device();
   const std::string cube = demo_obj("cube");
-  plb::SceneSpec s;
-  s.model = cube;
-  s.size = 96;
-  plb::StepSpec st;
-  st.outline.method = "uniform";
-  st.shading.method = "hatching";
-  st.shading.chart.size = 3;
-  st.shading.chart.max_passes = 1;
-  s.steps = {st};
+  plb::SceneSpec s = quick_scene(cube, 96, "hatching", 3, 1);
   s.camera.automatic = false;
   SECTION("inside: the walls around are drawn, clipped at the near plane") {
     s.camera.eye = {0.2, 0.1, 0.3};
