@@ -549,3 +549,28 @@ TEST_CASE("3D scenes through the C API: render, report, progress, cancel, errors
   CHECK(plbWriteDemoModels(nullptr) == PLB_ERROR_INVALID_ARGUMENT);
   CHECK(plbWriteDemoModels("no/such/folder") == PLB_ERROR_IO);
 }
+
+TEST_CASE("paper strings: parameters, effects, bad names", "[capi][effects]") {
+  Fixture fx;
+  CHECK(plbGetPaperString(nullptr, "effects") == nullptr);
+  CHECK(take(nullptr) == PLB_ERROR_INVALID_HANDLE);
+  PlbPaper p = plbNewPaper(fx.dev, 32, 32);
+  REQUIRE(p);
+  CHECK(plbGetPaperString(p, "effects") == nullptr);  // not committed yet
+  CHECK(take(fx.dev) == PLB_ERROR_INVALID_OPERATION);
+  REQUIRE(plbSetPaperString(p, "texture", "flat") == PLB_ERROR_NONE);
+  REQUIRE(plbSetPaperFloat(p, "weight", 0.f) == PLB_ERROR_NONE);
+  REQUIRE(plbCommitPaper(p) == PLB_ERROR_NONE);
+  const char* e = plbGetPaperString(p, "effects");
+  REQUIRE(e);
+  CHECK(std::string(e).find("no damage") != std::string::npos);
+  CHECK(std::string(plbGetPaperString(p, "accuracy")) == "exact");
+  CHECK(plbGetPaperString(p, "no_such_thing") == nullptr);
+  CHECK(take(fx.dev) == PLB_ERROR_UNKNOWN_PARAMETER);
+  CHECK(plbGetPaperString(p, nullptr) == nullptr);
+  CHECK(take(fx.dev) == PLB_ERROR_INVALID_ARGUMENT);
+  CHECK(plbSetPaperString(p, "accuracy", "batched:0") == PLB_ERROR_NONE);  // validated at commit
+  CHECK(plbCommitPaper(p) == PLB_ERROR_OUT_OF_RANGE);
+  CHECK(plbSetPaperString(p, "effects", "some") == PLB_ERROR_OUT_OF_RANGE);
+  plbReleasePaper(p);
+}
