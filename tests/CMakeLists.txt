@@ -94,3 +94,10 @@ set_tests_properties(install_consumer PROPERTIES RUN_SERIAL ON)
 # Only plb* symbols leave the shared library.
 add_test(NAME exported_symbols COMMAND ${CMAKE_COMMAND} -DLIB=$<TARGET_FILE:plumbago>
          -P ${CMAKE_CURRENT_SOURCE_DIR}/symbols_test.cmake)
+
+# Renders are byte-identical to the images stored before the layout change (issue 15).
+if(PLUMBAGO_BUILD_EXAMPLES)
+  add_test(NAME golden_renders COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:plumbago_cli> -DSRC=${PROJECT_SOURCE_DIR}
+           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/golden -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_test.cmake)
+  set_tests_properties(golden_renders PROPERTIES ENVIRONMENT "${PLB_CLI_ENV}")
+endif()

@@ -1,0 +1,42 @@
+# Renders stay byte-identical across refactors: every output below is compared with the image
+# stored in tests/golden/ (made before the library was reorganised into layers, issue 15).
+# -DCLI=<plumbago> -DSRC=<source root> -DWORK=<scratch folder> [-DUPDATE=ON to store new images]
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+set(G ${SRC}/tests/golden)
+set(S ${SRC}/examples/scenes)
+set(failures "")
+
+function(golden name)
+  execute_process(COMMAND ${CLI} ${ARGN} -o ${WORK}/${name}.png RESULT_VARIABLE rc
+                  OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "plumbago ${ARGN}: exit ${rc}\n${out}\n${err}")
+  endif()
+  if(UPDATE)
+    file(COPY_FILE ${WORK}/${name}.png ${G}/${name}.png)
+    return()
+  endif()
+  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK}/${name}.png ${G}/${name}.png
+                  RESULT_VARIABLE diff)
+  if(NOT diff EQUAL 0)
+    set(failures "${failures} ${name}" PARENT_SCOPE)
+  endif()
+endfunction()
+
+foreach(scene cube_mass cube_hatching cube_feathering parallelepipeds church desk chair)
+  golden(${scene} render ${S}/${scene}.json --size 160 --quiet)
+endforeach()
+golden(church_reference render ${S}/church.json --size 128 --device reference --quiet)
+golden(church_seed7 render ${S}/church.obj --size 128 --seed 7 --quiet)
+golden(chart_church chart ${S}/church.json --step 1)
+golden(swatch swatch --size 16 --quiet)
+golden(strokes draw ${G}/strokes.json)
+golden(strokes_reference draw ${G}/strokes.json --device reference)
+golden(sphere testimage sphere --size 96)
+execute_process(COMMAND ${CLI} testimage sphere --size 96 -o ${WORK}/input.png RESULT_VARIABLE rc)
+golden(image image ${WORK}/input.png --quiet)
+
+if(failures)
+  message(FATAL_ERROR "renders differ from the stored images:${failures} (outputs in ${WORK})")
+endif()
