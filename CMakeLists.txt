@@ -46,45 +46,16 @@ endif()
 # ---- version header -------------------------------------------------------------------------
 configure_file(cmake/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/plumbago/plumbago_version.h @ONLY)
 
-# ---- kernels: real .cl files turned into C++ strings at build time --------------------------
-set(PLB_CL_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cl/plumbago_common.cl
-                   ${CMAKE_CURRENT_SOURCE_DIR}/cl/dab.cl
-                   ${CMAKE_CURRENT_SOURCE_DIR}/cl/readback.cl
-                   ${CMAKE_CURRENT_SOURCE_DIR}/cl/raster.cl)
-string(REPLACE ";" "|" PLB_CL_SOURCES_ARG "${PLB_CL_SOURCES}")
-set(PLB_CL_EMBEDDED ${CMAKE_CURRENT_BINARY_DIR}/generated/cl_sources.cpp)
-add_custom_command(
-  OUTPUT ${PLB_CL_EMBEDDED}
-  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${PLB_CL_EMBEDDED} "-DSOURCES=${PLB_CL_SOURCES_ARG}"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/EmbedCL.cmake
-  DEPENDS ${PLB_CL_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/EmbedCL.cmake
-  COMMENT "Embedding OpenCL kernels" VERBATIM)
+# ---- the library: one object library per layer of lib/ (lib/CMakeLists.txt), then the C API -
+add_subdirectory(lib)
+add_subdirectory(capi)
+get_property(PLB_LAYER_TARGETS GLOBAL PROPERTY PLB_LAYER_TARGETS)
+set(PLB_OBJECTS "")
+foreach(t IN LISTS PLB_LAYER_TARGETS)
+  list(APPEND PLB_OBJECTS $<TARGET_OBJECTS:${t}>)
+endforeach()
 
-# ---- the library: an object library shared by libplumbago and the internal tests -----------
-set(PLB_LIB_SOURCES
-  lib/errors.cpp lib/params.cpp lib/grades.cpp lib/tip.cpp lib/paper_texture.cpp
-  lib/dab.cpp lib/reference.cpp lib/scheduler.cpp lib/opencl_device.cpp lib/device.cpp
-  lib/paper.cpp lib/image_io.cpp lib/image_pipeline.cpp lib/stroke.cpp lib/markmaking.cpp lib/stroke_json.cpp
-  lib/json_util.cpp lib/mesh.cpp lib/view.cpp lib/visibility.cpp lib/render3d.cpp lib/scene_json.cpp
-  lib/demo_models.cpp
-  capi/capi.cpp capi/handles.cpp
-  ${PLB_CL_EMBEDDED})
-add_library(plumbago_objects OBJECT ${PLB_LIB_SOURCES})
-target_include_directories(plumbago_objects PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/lib>)
-target_compile_definitions(plumbago_objects PUBLIC CL_TARGET_OPENCL_VERSION=120
-                           PRIVATE PLB_BUILDING_LIBRARY)
-target_compile_options(plumbago_objects PRIVATE ${PLB_WARNINGS})
-set_target_properties(plumbago_objects PROPERTIES CXX_VISIBILITY_PRESET hidden
-                      VISIBILITY_INLINES_HIDDEN ON)
-target_link_libraries(plumbago_objects PUBLIC OpenCL::OpenCL OpenImageIO::OpenImageIO Threads::Threads
-                      tinyobjloader::tinyobjloader
-                      nlohmann_json::nlohmann_json)
-
-
-add_library(plumbago SHARED $<TARGET_OBJECTS:plumbago_objects>)
+add_library(plumbago SHARED ${PLB_OBJECTS})
 target_link_libraries(plumbago PRIVATE OpenCL::OpenCL OpenImageIO::OpenImageIO Threads::Threads
                       tinyobjloader::tinyobjloader)
 target_include_directories(plumbago PUBLIC
@@ -100,8 +71,8 @@ target_link_options(plumbago PRIVATE
 set_property(TARGET plumbago APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/plumbago.map)
 
 # Static archive of the same objects, for tests that reach the internals (reference, scheduler).
-add_library(plumbago_internal STATIC $<TARGET_OBJECTS:plumbago_objects>)
-target_link_libraries(plumbago_internal PUBLIC plumbago_objects)
+add_library(plumbago_internal STATIC ${PLB_OBJECTS})
+target_link_libraries(plumbago_internal PUBLIC ${PLB_LAYER_TARGETS})
 
 # ---- install and package files --------------------------------------------------------------
 install(TARGETS plumbago EXPORT plumbagoTargets

@@ -7,16 +7,16 @@
 #include <sstream>
 #include <vector>
 
-#include "errors.h"
+#include "core/errors.h"
 #include "handles.h"
-#include "image_io.h"
-#include "image_pipeline.h"
-#include "opencl_device.h"
-#include "params.h"
-#include "stroke_json.h"
-#include "demo_models.h"
-#include "render3d.h"
-#include "scene_json.h"
+#include "core/image_io.h"
+#include "image/image_pipeline.h"
+#include "device/opencl/opencl_device.h"
+#include "model/params.h"
+#include "strokes/stroke_json.h"
+#include "scene/demo_models.h"
+#include "scene/render3d.h"
+#include "scene/scene_json.h"
 
 using namespace plb;
 

@@ -6,9 +6,9 @@
 #include <mutex>
 #include <string>
 
-#include "dab.h"
-#include "device.h"
-#include "paper.h"
+#include "model/dab.h"
+#include "device/device.h"
+#include "device/paper.h"
 #include "plumbago/plumbago.h"
 
 namespace plb {

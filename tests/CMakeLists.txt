@@ -101,3 +101,9 @@ if(PLUMBAGO_BUILD_EXAMPLES)
            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/golden -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_test.cmake)
   set_tests_properties(golden_renders PROPERTIES ENVIRONMENT "${PLB_CLI_ENV}")
 endif()
+
+# The layers of lib/ use only the layers below them; examples use only the public API.
+get_property(PLB_LAYER_RULES GLOBAL PROPERTY PLB_LAYER_RULES)
+string(REPLACE ";" "|" PLB_LAYER_RULES_ARG "${PLB_LAYER_RULES}")
+add_test(NAME layers COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} "-DRULES=${PLB_LAYER_RULES_ARG}"
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.cmake)

@@ -2,7 +2,7 @@
 
 #include <cstdlib>
 
-#include "errors.h"
+#include "core/errors.h"
 
 namespace plbtest {
 

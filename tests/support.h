@@ -7,13 +7,13 @@
 #include <string>
 #include <vector>
 
-#include "dab.h"
-#include "device.h"
-#include "grades.h"
-#include "paper.h"
-#include "paper_texture.h"
-#include "reference.h"
-#include "render3d.h"
+#include "model/dab.h"
+#include "device/device.h"
+#include "model/grades.h"
+#include "device/paper.h"
+#include "model/paper_texture.h"
+#include "model/reference.h"
+#include "scene/render3d.h"
 
 namespace plbtest {
 

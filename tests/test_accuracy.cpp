@@ -4,11 +4,11 @@
 
 #include <cstring>
 
-#include "errors.h"
-#include "demo_models.h"
-#include "markmaking.h"
-#include "render3d.h"
-#include "stroke_json.h"
+#include "core/errors.h"
+#include "scene/demo_models.h"
+#include "strokes/markmaking.h"
+#include "scene/render3d.h"
+#include "strokes/stroke_json.h"
 #include "support.h"
 
 using namespace plbtest;

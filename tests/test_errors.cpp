@@ -3,8 +3,8 @@
 
 #include <cstdlib>
 
-#include "errors.h"
-#include "opencl_device.h"
+#include "core/errors.h"
+#include "device/opencl/opencl_device.h"
 #include "support.h"
 
 TEST_CASE("a failed program build returns its build log", "[errors]") {

@@ -6,8 +6,8 @@
 #include <cstring>
 #include <filesystem>
 
-#include "errors.h"
-#include "image_io.h"
+#include "core/errors.h"
+#include "core/image_io.h"
 #include "support.h"
 
 using namespace plbtest;

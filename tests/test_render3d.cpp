@@ -11,10 +11,10 @@
 #include <fstream>
 #include <set>
 
-#include "demo_models.h"
-#include "errors.h"
-#include "render3d.h"
-#include "scene_json.h"
+#include "scene/demo_models.h"
+#include "core/errors.h"
+#include "scene/render3d.h"
+#include "scene/scene_json.h"
 #include "support.h"
 
 using namespace plbtest;

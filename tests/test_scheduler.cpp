@@ -3,7 +3,7 @@
 // launch share no cell.
 #include <catch2/catch.hpp>
 
-#include "scheduler.h"
+#include "model/scheduler.h"
 #include "support.h"
 
 using namespace plbtest;

@@ -5,10 +5,10 @@
 
 #include <cstring>
 
-#include "errors.h"
-#include "markmaking.h"
-#include "stroke.h"
-#include "stroke_json.h"
+#include "core/errors.h"
+#include "strokes/markmaking.h"
+#include "strokes/stroke.h"
+#include "strokes/stroke_json.h"
 #include "support.h"
 
 using namespace plbtest;

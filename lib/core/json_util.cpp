@@ -1,0 +1,22 @@
+#include "core/json_util.h"
+
+#include <cmath>
+
+#include "core/errors.h"
+
+namespace plb {
+
+void json_bad(const std::string& where, const std::string& what) {
+  fail(PLB_ERROR_INVALID_ARGUMENT, where + ": " + what);
+}
+
+double json_number(const nlohmann::json& j, const std::string& where, double lo, double hi) {
+  if (!j.is_number()) json_bad(where, "expected a number");
+  double v = j.get<double>();
+  if (!std::isfinite(v) || v < lo || v > hi)
+    fail(PLB_ERROR_OUT_OF_RANGE, where + ": " + std::to_string(v) + " is outside [" + std::to_string(lo) + ", " +
+                                     std::to_string(hi) + "]");
+  return v;
+}
+
+}  // namespace plb

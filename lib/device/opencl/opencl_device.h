@@ -1,0 +1,91 @@
+// OpenCL: device discovery, one context and in-order queue per opened device, a program cache
+// keyed by (device, options), and the paper state that lives in device buffers.
+#pragma once
+#define CL_USE_DEPRECATED_OPENCL_1_2_APIS
+#include <CL/cl.h>
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "device/paper_state.h"
+
+namespace plb {
+
+struct ClDeviceInfo {
+  int platform = 0, device = 0;
+  std::string platform_name, name, version;
+  cl_device_type type = 0;
+  int compute_units = 1;
+  uint64_t global_mem = 0, max_alloc = 0;
+};
+
+// Lists every OpenCL device of every platform; empty when there is no platform (no throw).
+std::vector<ClDeviceInfo> cl_enumerate();
+
+// Throws PLB_ERROR_DEVICE_FAILURE (or OUT_OF_MEMORY) when err is not CL_SUCCESS.
+void cl_check(cl_int err, const char* what);
+
+class ClContext {
+ public:
+  explicit ClContext(const ClDeviceInfo& info);
+  ~ClContext();
+  ClContext(const ClContext&) = delete;
+  ClContext& operator=(const ClContext&) = delete;
+
+  // Returns the program for these feature defines, building it on first use. A failed build
+  // throws PLB_ERROR_BUILD_FAILED with the build log. `extra_source` is appended (tests use it
+  // to check the failure path).
+  cl_program program(const std::string& defines, const std::string& extra_source = "");
+  // Returns a kernel of a cached program (kernels are cached too; use under lock()).
+  cl_kernel kernel(const std::string& defines, const char* name);
+  std::mutex& lock() { return mutex_; }
+  int builds() const { return builds_; }
+  double last_build_seconds() const { return last_build_seconds_; }
+
+  const ClDeviceInfo info;
+  cl_context context = nullptr;
+  cl_command_queue queue = nullptr;
+
+ private:
+  std::mutex mutex_;
+  std::map<std::string, cl_program> programs_;
+  std::map<std::string, cl_kernel> kernels_;
+  int builds_ = 0;
+  double last_build_seconds_ = 0;
+};
+
+// Owns one cl_mem.
+class ClBuffer {
+ public:
+  ClBuffer() = default;
+  ClBuffer(ClContext& ctx, size_t bytes, cl_mem_flags flags = CL_MEM_READ_WRITE);
+  ~ClBuffer();
+  ClBuffer(ClBuffer&& o) noexcept : mem_(o.mem_), bytes_(o.bytes_) { o.mem_ = nullptr; o.bytes_ = 0; }
+  ClBuffer& operator=(ClBuffer&& o) noexcept;
+  cl_mem get() const { return mem_; }
+  size_t bytes() const { return bytes_; }
+
+ private:
+  cl_mem mem_ = nullptr;
+  size_t bytes_ = 0;
+};
+
+// Sets kernel argument i to a buffer or a plain value (throws on failure).
+inline void set_arg(cl_kernel k, cl_uint i, const ClBuffer& b) {
+  cl_mem m = b.get();
+  cl_check(clSetKernelArg(k, i, sizeof(cl_mem), &m), "clSetKernelArg");
+}
+template <class T>
+void set_arg(cl_kernel k, cl_uint i, const T& v) {
+  cl_check(clSetKernelArg(k, i, sizeof(T), &v), "clSetKernelArg");
+}
+
+// Returns a paper state held in buffers of this context.
+std::unique_ptr<PaperState> new_cl_paper(const std::shared_ptr<ClContext>& ctx, int width,
+                                         int height);
+
+}  // namespace plb

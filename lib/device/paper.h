@@ -1,0 +1,81 @@
+// Library objects behind the C handles: pencils (parameters + committed state), papers
+// (parameters + state on a device), and the application of dab batches.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "model/dab.h"
+#include "device/device.h"
+#include "model/params.h"
+
+namespace plb {
+
+class Pencil {
+ public:
+  Pencil();
+  ParamSet pending{"pencil"};
+  // Validates pending and makes it the committed state.
+  void commit();
+  const PencilState& state() const { return state_; }
+  const ParamSet& committed() const { return committed_; }
+  uint64_t version() const { return version_; }
+  uint64_t id() const { return id_; }
+
+ private:
+  uint64_t id_;
+  ParamSet committed_{"pencil"};
+  PencilState state_;
+  uint64_t version_ = 0;
+};
+
+// Returns the group size of an accuracy mode ("exact" = 1, "batched:K" = K); throws
+// PLB_ERROR_OUT_OF_RANGE for anything else.
+int accuracy_group(const std::string& mode);
+
+// Largest paper side accepted (cells); fixed-point tip vertices stay far from overflow.
+constexpr int kMaxPaperSide = 1 << 20;
+
+class Paper {
+ public:
+  Paper(std::shared_ptr<Device> device, int width, int height);
+  ParamSet pending{"paper"};
+  void commit();
+  void clear();
+  // Applies the batch's dabs in order (in chunks, so huge batches need bounded memory).
+  void apply(const DabBatch& batch);
+  // Copies a field; out holds width*height floats.
+  void read(PlbField field, float* out);
+  // Returns a blender's or eraser's buffer on this paper (3 floats G, C, W per entry, side x
+  // side entries), empty with side 0 if the tool has not touched this paper.
+  std::vector<float> tool_buffer(uint64_t id, int* side);
+  void clear_tool_buffer(uint64_t id);
+  // Replaces the heights (validated, in [0,1]) and clears the lead.
+  void set_heights(std::vector<float> heights);
+  const ParamSet& committed() const { return committed_; }
+  bool is_committed() const { return state_ != nullptr; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+  const Device& device() const { return *device_; }
+  size_t bytes() const { return state_ ? state_->bytes() : 0; }
+  // The effects the state simulates and the buffers it holds (empty before the first commit).
+  std::string effects() const { return state_ ? state_->effects() : std::string(); }
+  // Figures of the last apply(): dabs that touched the paper, grains examined (the grains of
+  // their grown boxes), wall time in seconds and kernel launches.
+  struct ApplyStats {
+    double dabs = 0, grains = 0, seconds = 0, launches = 0;
+  };
+  const ApplyStats& last_apply() const { return last_; }
+
+ private:
+  PaperConstants constants() const;
+  std::shared_ptr<Device> device_;
+  int width_, height_;
+  ParamSet committed_{"paper"};
+  std::unique_ptr<PaperState> state_;
+  std::vector<float> heights_;  // the undamaged heights, for clear()
+  ApplyStats last_;
+};
+
+}  // namespace plb

@@ -1,0 +1,196 @@
+#include "model/dab.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "model/model_host.h"
+#include "core/errors.h"
+#include "core/geometry.h"
+
+namespace plb {
+
+void DabBatch::add(const PencilState& pencil, uint64_t version, const float* records,
+                   size_t count, size_t stride) {
+  if (count && !records) fail(PLB_ERROR_INVALID_ARGUMENT, "dab records are NULL");
+  if (stride < 5) fail(PLB_ERROR_INVALID_ARGUMENT, "dab record stride must be at least 5 floats");
+  for (size_t i = 0; i < count; ++i) {
+    const float* r = records + i * stride;
+    for (int k = 0; k < 5; ++k)
+      if (!std::isfinite(r[k]))
+        fail(PLB_ERROR_OUT_OF_RANGE, "dab " + std::to_string(i) + " has a NaN or infinite " +
+                                         (k < 2 ? "position" : k == 2 ? "pressure" : k == 3 ? "slant" : "rotation"));
+    if (r[2] < 0.f || r[2] > 1.f)
+      fail(PLB_ERROR_OUT_OF_RANGE, "dab " + std::to_string(i) + " pressure " +
+                                       std::to_string(r[2]) + " is outside [0, 1]");
+    if (r[3] < 0.f || r[3] > float(kMaxSlantDeg))
+      fail(PLB_ERROR_OUT_OF_RANGE, "dab " + std::to_string(i) + " slant " + std::to_string(r[3]) +
+                                       " is outside [0, 75] degrees");
+    if (stride >= 6 && !(r[5] >= 0.f && r[5] <= 8.f))
+      fail(PLB_ERROR_OUT_OF_RANGE, "dab " + std::to_string(i) + " point size scale is outside [0, 8]");
+    if (stride >= 7 && !(r[6] >= 0.f && r[6] <= 4.f))
+      fail(PLB_ERROR_OUT_OF_RANGE, "dab " + std::to_string(i) + " coefficient scale is outside [0, 4]");
+  }
+  int32_t idx = -1;
+  for (size_t k = 0; k < pencils.size(); ++k)
+    if (pencils[k].id == pencil.id && pencil_versions[k] == version) idx = int32_t(k);
+  if (idx < 0) {
+    idx = int32_t(pencils.size());
+    pencils.push_back(pencil);
+    pencil_versions.push_back(version);
+  }
+  if (dabs.capacity() < dabs.size() + count)  // grow geometrically: one dab at a time is common
+    dabs.reserve(std::max(dabs.size() + count, 2 * dabs.capacity()));
+  for (size_t i = 0; i < count; ++i) {
+    const float* r = records + i * stride;
+    dabs.push_back(RawDab{r[0], r[1], r[2], r[3], r[4], stride >= 6 ? r[5] : 1.f,
+                          stride >= 7 ? r[6] : 1.f, idx});
+  }
+}
+
+void DabBatch::clear() {
+  dabs.clear();
+  pencils.clear();
+  pencil_versions.clear();
+}
+
+bool DabBatch::has_tools() const {
+  for (const auto& p : pencils)
+    if (p.is_tool()) return true;
+  return false;
+}
+
+namespace {
+
+// The buffer half-size of a tool: its polygon's reach at full pressure, plus room for the
+// shears' rounding (up to about 1.5 cells).
+int tool_radius(const PencilState& pen, double dpi) {
+  double r = 0;
+  for (size_t i = 0; i < pen.polygon.size() / 2; ++i)
+    r = std::max(r, std::hypot(pen.polygon[2 * i], pen.polygon[2 * i + 1]));
+  return int(std::ceil(r * tip_scale_cells(pen, dpi, 1.0))) + 3;
+}
+
+// Rotation by beta as (half turn?, shear a, shear b) in 16.16 fixed point (Paeth's three shears:
+// x -= tan(beta/2) y, y += sin(beta) x, x -= tan(beta/2) y), with beta brought into [-90, 90].
+void tool_rotation(double beta_deg, int32_t& flip, int32_t& a, int32_t& b) {
+  double beta = std::remainder(beta_deg, 360.0);  // (-180, 180]
+  flip = 0;
+  if (beta > 90) {
+    beta -= 180;
+    flip = 1;
+  } else if (beta < -90) {
+    beta += 180;
+    flip = 1;
+  }
+  const double r = beta * kPi / 180.0;
+  a = int32_t(std::llround(-std::tan(r / 2) * 65536.0));
+  b = int32_t(std::llround(std::sin(r) * 65536.0));
+}
+}  // namespace
+
+PreparedBatch prepare_batch(const DabBatch& batch, const PaperGeometry& paper, double weight,
+                            size_t first, size_t last, const ToolSlotFn& slots) {
+  PreparedBatch out;
+  out.count = last - first;
+  out.di.assign(out.count * PLB_DAB_INTS, 0);
+  out.df.assign(out.count * PLB_DAB_REALS, 0.f);
+  out.resource.assign(out.count, -1);
+  out.virtual_x0 = paper.width + 64;
+  std::vector<uint64_t> resource_ids;
+  std::vector<int64_t> fx;                                // one dab's fixed-point vertices
+  std::vector<int> radius(batch.pencils.size(), -1);      // tool buffer half-size, per pencil
+  for (size_t n = 0; n < out.count; ++n) {
+    const RawDab& d = batch.dabs[first + n];
+    const PencilState& pen = batch.pencils[d.pencil];
+    int32_t* di = &out.di[n * PLB_DAB_INTS];
+    float* df = &out.df[n * PLB_DAB_REALS];
+    df[PLB_DF_P] = d.pressure;
+    df[PLB_DF_GP] = float(pen.graphite);
+    df[PLB_DF_CP] = float(pen.clay);
+    df[PLB_DF_WP] = float(pen.wax);
+    df[PLB_DF_BA] = float(pen.bite);
+    df[PLB_DF_DA] = float(pen.damage);
+    df[PLB_DF_MSAT] = float(std::pow(paper.M, double(d.pressure)));  // M^p, eq. 3.13
+    di[PLB_DI_KIND] = int32_t(pen.tool);
+    df[PLB_DF_LIFT] = float(pen.plr_lift);
+    df[PLB_DF_DEPOSIT] = float(pen.plr_deposit);
+    df[PLB_DF_T] = float(pen.t);
+    if (d.pressure <= 0.f) continue;  // pressure 0: no cell has ps > 0, nothing changes
+    if (pen.zero_area) continue;  // a tip of zero area touches nothing (no slivers from rounding)
+    PlacedTip tip = place_tip(pen, paper.dpi, d.x, d.y, d.pressure, d.slant, d.rotation, d.size,
+                              d.coefficients);
+    const size_t nv = tip.value.size();
+    // Far off the paper the fixed-point vertices could overflow: such dabs change nothing.
+    double lim = 4.0 * double(std::max(paper.width, paper.height)) + 1e5;
+    bool far = false;
+    for (size_t i = 0; i < 2 * nv; ++i) far |= !(std::fabs(tip.xy[i]) < lim);
+    if (far) continue;
+    auto fix = [](double v) { return int64_t(std::llround(v * PLB_FIXED_ONE)); };
+    fx.resize(2 * nv);
+    int64_t x0 = fix(tip.xy[0]), x1 = x0, y0 = fix(tip.xy[1]), y1 = y0;
+    for (size_t i = 0; i < nv; ++i) {
+      fx[2 * i] = fix(tip.xy[2 * i]);
+      fx[2 * i + 1] = fix(tip.xy[2 * i + 1]);
+      x0 = std::min(x0, fx[2 * i]);
+      x1 = std::max(x1, fx[2 * i]);
+      y0 = std::min(y0, fx[2 * i + 1]);
+      y1 = std::max(y1, fx[2 * i + 1]);
+    }
+    // Cells whose centre (i + 1/2) lies in the fixed-point bounds, grown by one cell (the other
+    // corners of touched grains), clipped to the paper. Computed from the snapped vertices, so
+    // the box holds every cell the exact inside test can accept.
+    const double one = PLB_FIXED_ONE, half = PLB_FIXED_ONE / 2;
+    double cx0 = std::ceil((double(x0) - half) / one) - 1;
+    double cx1 = std::floor((double(x1) - half) / one) + 2;
+    double cy0 = std::ceil((double(y0) - half) / one) - 1;
+    double cy1 = std::floor((double(y1) - half) / one) + 2;
+    cx0 = std::max(cx0, 0.0);
+    cy0 = std::max(cy0, 0.0);
+    cx1 = std::min(cx1, double(paper.width));
+    cy1 = std::min(cy1, double(paper.height));
+    if (cx0 >= cx1 || cy0 >= cy1) continue;  // entirely off the paper
+    if ((cx1 - cx0) * (cy1 - cy0) > double(kMaxDabArea))
+      fail(PLB_ERROR_OUT_OF_RANGE,
+           "a dab's tip covers more than 4M cells at this dpi; lower point_size or dpi");
+    di[PLB_DI_BX0] = int32_t(cx0);
+    di[PLB_DI_BY0] = int32_t(cy0);
+    di[PLB_DI_BX1] = int32_t(cx1);
+    di[PLB_DI_BY1] = int32_t(cy1);
+    di[PLB_DI_VFIRST] = int32_t(out.vv.size());
+    di[PLB_DI_NVERTS] = int32_t(nv);
+    di[PLB_DI_CX] = int32_t(fix(tip.cx));
+    di[PLB_DI_CY] = int32_t(fix(tip.cy));
+    df[PLB_DF_CVAL] = float(tip.cvalue);
+    for (size_t i = 0; i < nv; ++i) {
+      out.vxy.push_back(int32_t(fx[2 * i]));
+      out.vxy.push_back(int32_t(fx[2 * i + 1]));
+      out.vv.push_back(float(tip.value[i]));
+    }
+    out.max_area = std::max(out.max_area, out.area(n));
+    if (pen.is_tool()) {
+      if (!slots) fail(PLB_ERROR_INVALID_OPERATION, "blender dabs need a paper's tool buffers");
+      int& R = radius[size_t(d.pencil)];
+      if (R < 0) R = tool_radius(pen, paper.dpi);
+      ToolSlot slot = slots(pen.id, R);
+      di[PLB_DI_BUF] = slot.offset;
+      di[PLB_DI_BUFR] = slot.R;
+      di[PLB_DI_BASEX] = int32_t(std::floor(d.x));
+      di[PLB_DI_BASEY] = int32_t(std::floor(d.y));
+      tool_rotation(d.rotation, di[PLB_DI_FLIP], di[PLB_DI_SHA], di[PLB_DI_SHB]);
+      auto it = std::find(resource_ids.begin(), resource_ids.end(), pen.id);
+      out.resource[n] = int32_t(it - resource_ids.begin());
+      if (it == resource_ids.end()) resource_ids.push_back(pen.id);
+      out.any_tool = true;
+    } else if (pen.damage > 0 && weight > 0) {
+      out.any_damage = true;
+    }
+  }
+  if (out.vv.empty()) {  // keep device buffers non-empty
+    out.vxy.assign(2, 0);
+    out.vv.assign(1, 0.f);
+  }
+  return out;
+}
+
+}  // namespace plb

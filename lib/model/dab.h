@@ -1,0 +1,92 @@
+// Dabs: one placement of the tip (3.4). A batch holds raw dabs and the pencil states they use;
+// preparing it for a paper evaluates every tip (3.4.1) into the flat records that both the
+// host reference and the kernels read (cl/model.cl names the fields).
+#pragma once
+#include <cstdint>
+#include <algorithm>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "model/tip.h"
+
+namespace plb {
+
+struct RawDab {
+  float x, y, pressure, slant, rotation;
+  float size = 1, coefficients = 1;  // the stroke's point size and c, c_i scales (5.1)
+  int32_t pencil = 0;                // index into DabBatch::pencils
+};
+
+struct DabBatch {
+  std::vector<RawDab> dabs;
+  std::vector<PencilState> pencils;
+  std::vector<uint64_t> pencil_versions;  // with PencilState::id, which entry a dab shares
+  // Validates and appends dabs (all or none); throws PLB_ERROR_OUT_OF_RANGE on NaN, infinite
+  // or out-of-range values. pencil.id and version identify the committed state. A record is
+  // x, y, pressure, slant, rotation, then optionally (stride >= 6, 7) a point size scale in
+  // [0, 8] and a pressure distribution coefficient scale in [0, 4].
+  void add(const PencilState& pencil, uint64_t version, const float* records, size_t count,
+           size_t stride);
+  void clear();
+  bool has_tools() const;
+};
+
+// Where a blender's or eraser's buffer lives in the paper's tool storage.
+struct ToolSlot {
+  int32_t offset = 0;  // first float; entry e holds G, C, W at offset + 3e
+  int32_t R = 0;       // entries (u, v) in [-R, R]^2
+};
+// Returns the slot of tool `id` with half-size R, making or resizing it (keeping what overlaps).
+using ToolSlotFn = std::function<ToolSlot(uint64_t id, int R)>;
+
+struct PaperGeometry {
+  int width = 0, height = 0;
+  double dpi = 150, M = 0.98;
+};
+
+// The cells a dab may change and read: the bounding box of the cell centres its tip can cover,
+// grown by one cell (the corners of touched grains), clipped to the paper. Half-open.
+struct PreparedBatch {
+  std::vector<int32_t> di;   // PLB_DAB_INTS per dab
+  std::vector<float> df;     // PLB_DAB_REALS per dab
+  std::vector<int32_t> vxy;  // fixed-point vertices
+  std::vector<float> vv;     // p * c_i per vertex
+  std::vector<int32_t> resource;  // per dab: the tool buffer it uses (index), or -1
+  int virtual_x0 = 0;        // the scheduler's stand-in boxes for buffers start here
+  size_t count = 0;
+  int max_area = 0;          // largest box (cells), for scratch sizing
+  bool any_damage = false;   // some dab has da > 0 (with paper weight > 0)
+  bool any_tool = false;     // some dab is a blender or eraser
+  int box(size_t d, int k) const { return di[d * 16 + k]; }
+  int area(size_t d) const {
+    int w = box(d, 2) - box(d, 0), h = box(d, 3) - box(d, 1);
+    return (w > 0 && h > 0) ? w * h : 0;
+  }
+};
+
+// Returns a buffer of half-size newR holding the entries of `old` (half-size oldR) that overlap
+// it, centred; 3 values per entry. A shrinking footprint keeps what overlaps (4.3.2).
+template <class T>
+std::vector<T> relayout_tool_buffer(const T* old, int oldR, int newR) {
+  const int ns = 2 * newR + 1, os = 2 * oldR + 1;
+  std::vector<T> out(size_t(ns) * size_t(ns) * 3, T(0));
+  for (int v = -std::min(oldR, newR); v <= std::min(oldR, newR); ++v)
+    for (int u = -std::min(oldR, newR); u <= std::min(oldR, newR); ++u)
+      for (int k = 0; k < 3; ++k)
+        out[(size_t(v + newR) * ns + size_t(u + newR)) * 3 + k] =
+            old[(size_t(v + oldR) * os + size_t(u + oldR)) * 3 + k];
+  return out;
+}
+// Returns the number of floats a buffer of half-size R takes.
+inline size_t tool_buffer_floats(int R) { return size_t(2 * R + 1) * size_t(2 * R + 1) * 3; }
+
+// Largest footprint box one dab may have (cells); larger tips are an error, not a slow crawl.
+constexpr int kMaxDabArea = 1 << 22;
+
+// Evaluates the tips of dabs [first, last) for the paper. Blenders and erasers get their buffer
+// slots from `slots` (needed only when the batch has tools).
+PreparedBatch prepare_batch(const DabBatch& batch, const PaperGeometry& paper, double weight,
+                            size_t first, size_t last, const ToolSlotFn& slots = nullptr);
+
+}  // namespace plb

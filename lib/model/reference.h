@@ -1,0 +1,44 @@
+// The host reference: chapter 3 in double precision, one dab after another, one grain at a
+// time (scatter), on the same prepared dabs as the device. It is the "reference" device and the
+// ground truth of the device tests.
+#pragma once
+#include <cstdint>
+#include <map>
+#include <vector>
+
+#include "model/dab.h"
+
+namespace plb {
+
+struct PaperConstants {
+  double Fs = 500, Fv = 2000, weight = 0.3;
+  int group = 1;  // accuracy: 1 = exact; K > 1 = batched:K (devices only; the reference is exact)
+};
+
+class ReferencePaper {
+ public:
+  ReferencePaper(int width, int height);
+  // Applies dabs [0, batch.count) in order.
+  void apply(const PreparedBatch& batch, const PaperConstants& k);
+  // Sets heights and clears lead, saturation and the ambiguity marks (tool buffers stay).
+  void reset(const std::vector<float>& heights);
+  // The slot of a tool's buffer (made or resized on demand), see ToolSlotFn.
+  ToolSlot tool_slot(uint64_t id, int R);
+  // Returns a tool's buffer, 3 values (G, C, W) per entry, or nullptr if it has none.
+  const double* tool_buffer(uint64_t id, int* R) const;
+  void clear_tool_buffer(uint64_t id);
+
+  int width, height;
+  std::vector<double> h, G, C, W, S;
+  // Threshold decisions taken within rounding distance of the threshold, where float and double
+  // may branch differently, so the device tests compare those cells more loosely:
+  // near_flat marks cells next to a flat-grain or zero-height-sum decision; near_saturation
+  // counts the saturation tests (T >= L) that were close. Once a cell's lead may have diverged,
+  // "close" widens from 1e-4 to 5% relative, the most one flip (one factor M^p) moves it.
+  std::vector<uint8_t> near_flat;
+  std::vector<uint16_t> near_saturation;
+  std::vector<double> tools;             // every tool buffer, one after another
+  std::map<uint64_t, ToolSlot> slots;
+};
+
+}  // namespace plb

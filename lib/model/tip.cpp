@@ -1,0 +1,183 @@
+#include "model/tip.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/errors.h"
+#include "model/grades.h"
+#include "core/geometry.h"
+
+namespace plb {
+
+namespace {
+
+// Regular-ish outline through nv points on an ellipse of radii (rx, ry).
+std::vector<double> ellipse(int nv, double rx, double ry) {
+  std::vector<double> v;
+  for (int i = 0; i < nv; ++i) {
+    double a = 2 * kPi * (i + 0.5) / nv;
+    v.push_back(rx * std::cos(a));
+    v.push_back(ry * std::sin(a));
+  }
+  return v;
+}
+
+double signed_area(const std::vector<double>& p) {
+  double a = 0;
+  size_t n = p.size() / 2;
+  for (size_t i = 0; i < n; ++i) {
+    size_t j = (i + 1) % n;
+    a += p[2 * i] * p[2 * j + 1] - p[2 * j] * p[2 * i + 1];
+  }
+  return 0.5 * a;
+}
+
+// Point in polygon (even-odd), for validating c's location.
+bool inside_polygon(const std::vector<double>& p, double x, double y) {
+  bool in = false;
+  size_t n = p.size() / 2;
+  for (size_t i = 0, j = n - 1; i < n; j = i++) {
+    double xi = p[2 * i], yi = p[2 * i + 1], xj = p[2 * j], yj = p[2 * j + 1];
+    if ((yi > y) != (yj > y) && x < (xj - xi) * (y - yi) / (yj - yi) + xi) in = !in;
+  }
+  return in;
+}
+}  // namespace
+
+std::vector<double> canonical_tip(const std::string& name) {
+  // Sizes are in lead diameters. A typical (conical) point meets the paper with a small round
+  // area; a broad point is worn flat into a wide oval; a chisel point is a thin straight edge.
+  if (name == "typical") return ellipse(10, 0.22, 0.22);
+  if (name == "broad") return ellipse(12, 0.45, 0.26);
+  if (name == "chisel") return {-0.5, -0.03, -0.44, -0.07, 0.44, -0.07, 0.5, -0.03,
+                                0.5, 0.03,   0.44,  0.07,  -0.44, 0.07, -0.5, 0.03};
+  // Blenders and the eraser are in units of their width (fig. 4.2): a tortillon's tapered tip
+  // touches with a small pointed oval, a stump with a round end, a kneaded eraser with a
+  // flattened, irregular blob.
+  if (name == "tortillon") return {0.5, 0.0, 0.3, 0.16, 0.0, 0.24, -0.3, 0.2, -0.46, 0.0,
+                                   -0.3, -0.2, 0.0, -0.24, 0.3, -0.16};
+  if (name == "stump") return ellipse(12, 0.5, 0.5);
+  if (name == "kneaded") return {0.5, 0.05, 0.38, 0.32, 0.1, 0.46, -0.2, 0.42, -0.45, 0.25,
+                                 -0.5, -0.05, -0.35, -0.35, -0.05, -0.45, 0.25, -0.4, 0.45, -0.22};
+  fail(PLB_ERROR_OUT_OF_RANGE, "unknown tip shape '" + name + "'");
+}
+
+namespace {
+ToolKind tool_kind(const std::string& t) {
+  if (t == "tortillon") return ToolKind::Tortillon;
+  if (t == "stump") return ToolKind::Stump;
+  if (t == "eraser") return ToolKind::Eraser;
+  return ToolKind::Pencil;
+}
+}  // namespace
+
+PencilState make_pencil_state(const ParamSet& params) {
+  PencilState s;
+  s.tool = tool_kind(params.get_string("tool"));
+  s.grade = grade_index(params.get_string("grade"));
+  if (s.grade < 0) fail(PLB_ERROR_OUT_OF_RANGE, "unknown grade " + params.get_string("grade"));
+  std::string tip = params.get_string("tip");
+  if (!params.is_set("tip") && s.is_tool())
+    tip = s.tool == ToolKind::Tortillon ? "tortillon" : s.tool == ToolKind::Stump ? "stump" : "kneaded";
+  if (tip == "custom") {
+    const auto& poly = params.get_floats("tip_polygon");
+    if (poly.size() < 6 || poly.size() % 2)
+      fail(PLB_ERROR_INVALID_OPERATION,
+           "tip = custom needs tip_polygon with at least 3 vertices (an even count of values)");
+    s.polygon.assign(poly.begin(), poly.end());
+  } else {
+    s.polygon = canonical_tip(tip);
+  }
+  const size_t nv = s.polygon.size() / 2;
+  // The main coefficient sits at the centroid unless placed; a polygon of zero area has no
+  // centroid, so the vertex mean stands in (such a tip deposits nothing anyway).
+  double area = signed_area(s.polygon);
+  double extent = 0;
+  for (double v : s.polygon) extent = std::max(extent, std::fabs(v));
+  s.zero_area = std::fabs(area) <= 1e-12 * std::max(extent * extent, 1e-30);
+  double mx = 0, my = 0;
+  for (size_t i = 0; i < nv; ++i) {
+    mx += s.polygon[2 * i] / double(nv);
+    my += s.polygon[2 * i + 1] / double(nv);
+  }
+  s.cx = mx;
+  s.cy = my;
+  if (std::fabs(area) > 1e-12) {
+    double ax = 0, ay = 0;
+    for (size_t i = 0; i < nv; ++i) {
+      size_t j = (i + 1) % nv;
+      double cr = s.polygon[2 * i] * s.polygon[2 * j + 1] - s.polygon[2 * j] * s.polygon[2 * i + 1];
+      ax += (s.polygon[2 * i] + s.polygon[2 * j]) * cr;
+      ay += (s.polygon[2 * i + 1] + s.polygon[2 * j + 1]) * cr;
+    }
+    s.cx = ax / (6 * area);
+    s.cy = ay / (6 * area);
+  }
+  const auto& loc = params.get_floats("c_location");
+  if (!loc.empty()) {
+    if (loc.size() != 2) fail(PLB_ERROR_INVALID_ARGUMENT, "c_location takes 2 values (x, y)");
+    if (!inside_polygon(s.polygon, loc[0], loc[1]))
+      fail(PLB_ERROR_OUT_OF_RANGE, "c_location lies outside the tip polygon");
+    s.cx = loc[0];
+    s.cy = loc[1];
+  }
+  s.c = params.get_float("c");
+  const auto& civ = params.get_floats("ci_vertices");
+  if (!civ.empty() && civ.size() != nv)
+    fail(PLB_ERROR_INVALID_OPERATION, "ci_vertices has " + std::to_string(civ.size()) +
+                                          " values but the tip has " + std::to_string(nv) +
+                                          " vertices");
+  s.ci.assign(nv, params.get_float("ci"));
+  for (size_t i = 0; i < civ.size(); ++i) s.ci[i] = civ[i];
+  s.point_size = params.get_float("point_size");
+  const Grade& g = grade(s.grade);
+  s.graphite = g.graphite;
+  s.clay = g.clay;
+  s.wax = g.wax;
+  const auto& bt = params.get_floats("ba_table");
+  const auto& dt = params.get_floats("da_table");
+  if (!bt.empty() && bt.size() != size_t(kGradeCount))
+    fail(PLB_ERROR_INVALID_OPERATION, "ba_table needs 19 values (9H..8B)");
+  if (!dt.empty() && dt.size() != size_t(kGradeCount))
+    fail(PLB_ERROR_INVALID_OPERATION, "da_table needs 19 values (9H..8B)");
+  s.bite = bt.empty() ? default_bite_adjustment(s.grade) : bt[s.grade];
+  s.damage = dt.empty() ? default_damage_adjustment(s.grade) : dt[s.grade];
+  s.thickness_mm = lead_thickness_mm(s.grade);
+  const double default_width = s.tool == ToolKind::Tortillon ? 4.0 : s.tool == ToolKind::Stump ? 10.0 : 12.0;
+  s.width_mm = params.get_float("width_mm") > 0 ? params.get_float("width_mm") : default_width;
+  s.plr_lift = params.get_float("plr_lift");
+  s.plr_deposit = params.get_float("plr_deposit");
+  s.t = params.is_set("t") ? params.get_float("t") : (s.tool == ToolKind::Stump ? 0.5 : 0.2);
+  return s;
+}
+
+double tip_scale_cells(const PencilState& pencil, double dpi, double pressure) {
+  if (pencil.is_tool())
+    return pencil.point_size * pencil.width_mm * dpi / 25.4 * tool_pressure_scale(pressure);
+  return pencil.point_size * pencil.thickness_mm * dpi / 25.4;
+}
+
+PlacedTip place_tip(const PencilState& pencil, double dpi, double x, double y, double pressure,
+                    double slant_deg, double rotation_deg, double size, double coefficients) {
+  const double scale = tip_scale_cells(pencil, dpi, pressure) * size;
+  const double stretch = pencil.is_tool() ? 1.0 : 1.0 / std::cos(slant_deg * kPi / 180.0);  // fig. 3.11
+  const double cb = std::cos(rotation_deg * kPi / 180.0), sb = std::sin(rotation_deg * kPi / 180.0);
+  auto place = [&](double u, double v, double& ox, double& oy) {
+    double lx = u * scale * stretch, ly = v * scale;
+    ox = x + cb * lx - sb * ly;
+    oy = y + sb * lx + cb * ly;
+  };
+  PlacedTip t;
+  const size_t nv = pencil.polygon.size() / 2;
+  t.xy.resize(2 * nv);
+  t.value.resize(nv);
+  for (size_t i = 0; i < nv; ++i) {
+    place(pencil.polygon[2 * i], pencil.polygon[2 * i + 1], t.xy[2 * i], t.xy[2 * i + 1]);
+    t.value[i] = pressure * std::min(1.0, pencil.ci[i] * coefficients);  // eq. 3.1
+  }
+  place(pencil.cx, pencil.cy, t.cx, t.cy);
+  t.cvalue = pressure * std::min(1.0, pencil.c * coefficients);
+  return t;
+}
+
+}  // namespace plb

@@ -1,0 +1,58 @@
+// Pencil points (3.2.2) and the evaluation of the tip polygon for one dab (3.4.1).
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "model/params.h"
+
+namespace plb {
+
+// Slant is bounded so the stretch 1/cos(alpha) of the tip stays finite (at most 3.86).
+constexpr double kMaxSlantDeg = 75.0;
+
+// What a tool does to the paper (cl/model.cl uses the same numbers).
+enum class ToolKind : int { Pencil = 0, Tortillon = 1, Stump = 2, Eraser = 3 };
+
+// The committed state of a pencil, blender or eraser: everything a dab needs.
+struct PencilState {
+  uint64_t id = 0;  // the tool object's identity: a blender's buffer belongs to it
+  ToolKind tool = ToolKind::Pencil;
+  double width_mm = 0;  // blenders and erasers: width at full pressure
+  double plr_lift = 0.7, plr_deposit = 0.5, t = 0.2;
+  bool is_tool() const { return tool != ToolKind::Pencil; }
+  int grade = 10;
+  std::vector<double> polygon;  // canonical tip, x0,y0,x1,y1,... in lead diameters
+  double c = 1, cx = 0, cy = 0;  // main coefficient and its location (tip units)
+  std::vector<double> ci;        // one per vertex
+  double point_size = 1;
+  bool zero_area = false;  // the polygon encloses nothing (all vertices collinear)
+  double graphite = 0, clay = 0, wax = 0, bite = 0, damage = 0;
+  double thickness_mm = 3;
+};
+
+// Returns the canonical polygon of "typical", "broad", "chisel" (fig. 3.3), "tortillon",
+// "stump" or "kneaded" (fig. 4.2).
+std::vector<double> canonical_tip(const std::string& name);
+// Validates a pencil's parameters and returns its state (throws plb::Error).
+PencilState make_pencil_state(const ParamSet& params);
+
+// A tip placed on the paper: vertices in cells, with pressure values p*c_i, and c's point.
+struct PlacedTip {
+  std::vector<double> xy;  // x0,y0,...
+  std::vector<double> value;
+  double cx = 0, cy = 0, cvalue = 0;
+};
+// Evaluates the tip for one dab (3.4.1, eq. 3.1): scale by the point size and lead thickness
+// at the paper's dpi, stretch along the lean by 1/cos(slant), rotate by rotation, move to (x, y).
+// Blenders and erasers (4.3.1) ignore the slant and scale with the pressure instead.
+// size scales the polygon and coefficients scales c and the c_i (each capped at 1), so a
+// stroke's character function can vary them along the stroke (5.1).
+PlacedTip place_tip(const PencilState& pencil, double dpi, double x, double y, double pressure,
+                    double slant_deg, double rotation_deg, double size = 1, double coefficients = 1);
+// Returns the tip's scale in cells at this pressure (the polygon is in these units).
+double tip_scale_cells(const PencilState& pencil, double dpi, double pressure);
+// A blender's or eraser's footprint scales with pressure: 0.5 + 0.5 p of its width (4.3.1).
+inline double tool_pressure_scale(double p) { return 0.5 + 0.5 * p; }
+
+}  // namespace plb

@@ -1,0 +1,239 @@
+#include "scene/mesh.h"
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <tiny_obj_loader.h>
+
+#include "core/errors.h"
+
+namespace plb {
+
+namespace {
+
+// Twice the signed area of (a, b, c) in the plane's 2D coordinates.
+double orient(const double* a, const double* b, const double* c) {
+  return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+}
+
+bool in_triangle(const double* p, const double* a, const double* b, const double* c) {
+  return orient(a, b, p) >= 0 && orient(b, c, p) >= 0 && orient(c, a, p) >= 0;
+}
+
+}  // namespace
+
+std::vector<int> triangulate_polygon(const std::vector<Vec3>& poly, Vec3 n) {
+  const size_t count = poly.size();
+  std::vector<int> out;
+  if (count < 3) return out;
+  // 2D coordinates in the plane: drop the normal's dominant axis, keep the winding counter-
+  // clockwise with respect to the normal.
+  const double ax = std::fabs(n.x), ay = std::fabs(n.y), az = std::fabs(n.z);
+  std::vector<double> p(2 * count);
+  for (size_t i = 0; i < count; ++i) {
+    const Vec3& q = poly[i];
+    if (az >= ax && az >= ay) {
+      p[2 * i] = q.x, p[2 * i + 1] = n.z >= 0 ? q.y : -q.y;
+    } else if (ax >= ay) {
+      p[2 * i] = q.y, p[2 * i + 1] = n.x >= 0 ? q.z : -q.z;
+    } else {
+      p[2 * i] = q.z, p[2 * i + 1] = n.y >= 0 ? q.x : -q.x;
+    }
+  }
+  std::vector<int> left(count);
+  for (size_t i = 0; i < count; ++i) left[i] = int(i);
+  while (left.size() > 3) {
+    const size_t m = left.size();
+    size_t best = m;
+    double best_turn = -1e300;
+    for (size_t i = 0; i < m && best == m; ++i) {
+      const int a = left[(i + m - 1) % m], b = left[i], c = left[(i + 1) % m];
+      const double turn = orient(&p[2 * a], &p[2 * b], &p[2 * c]);
+      if (turn <= 0) continue;  // reflex or flat: not an ear
+      bool empty = true;
+      for (size_t j = 0; j < m && empty; ++j) {
+        const int q = left[j];
+        if (q == a || q == b || q == c) continue;
+        if (in_triangle(&p[2 * q], &p[2 * a], &p[2 * b], &p[2 * c])) empty = false;
+      }
+      if (empty) best = i;
+    }
+    if (best == m) {
+      // No ear (the polygon crosses itself or is degenerate): cut the most convex corner.
+      for (size_t i = 0; i < m; ++i) {
+        const double turn = orient(&p[2 * left[(i + m - 1) % m]], &p[2 * left[i]], &p[2 * left[(i + 1) % m]]);
+        if (turn > best_turn) best_turn = turn, best = i;
+      }
+    }
+    out.push_back(left[(best + m - 1) % m]);
+    out.push_back(left[best]);
+    out.push_back(left[(best + 1) % m]);
+    left.erase(left.begin() + long(best));
+  }
+  out.insert(out.end(), left.begin(), left.end());
+  return out;
+}
+
+void Mesh::finish() {
+  for (const Face& f : faces)
+    for (int i : f.v)
+      if (i < 0 || size_t(i) >= positions.size())
+        fail(PLB_ERROR_INVALID_ARGUMENT, "a face refers to vertex " + std::to_string(i) + " of " +
+                                             std::to_string(positions.size()));
+  for (const Vec3& p : positions)
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      fail(PLB_ERROR_OUT_OF_RANGE, "the model has a NaN or infinite vertex coordinate");
+  // The bounding box of the vertices that faces use; its diagonal sets the welding tolerance.
+  bool any = false;
+  for (const Face& f : faces)
+    for (int i : f.v) {
+      const Vec3& p = positions[size_t(i)];
+      if (!any) lo = hi = p, any = true;
+      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+    }
+  if (!any) fail(PLB_ERROR_INVALID_ARGUMENT, "the model has no faces");
+  const double diag = length(hi - lo);
+  if (!std::isfinite(diag) || diag > 1e30)
+    fail(PLB_ERROR_OUT_OF_RANGE, "the model's coordinates are too large (bounding box diagonal " +
+                                     std::to_string(diag) + "; at most 1e30)");
+  if (!(diag > 0)) fail(PLB_ERROR_INVALID_ARGUMENT, "the model's faces have no extent (all vertices coincide)");
+  // Weld vertices closer than 1e-7 of the diagonal: files often repeat a corner per face.
+  const double q = diag * 1e-7;
+  std::map<std::array<long long, 3>, int> cells;
+  std::vector<int> remap(positions.size(), -1);
+  std::vector<Vec3> welded;
+  for (Face& f : faces)
+    for (int& i : f.v) {
+      if (remap[size_t(i)] < 0) {
+        const Vec3& p = positions[size_t(i)];
+        std::array<long long, 3> key{(long long)std::llround((p.x - lo.x) / q), (long long)std::llround((p.y - lo.y) / q),
+                                     (long long)std::llround((p.z - lo.z) / q)};
+        auto it = cells.emplace(key, int(welded.size()));
+        if (it.second) welded.push_back(p);
+        remap[size_t(i)] = it.first->second;
+      }
+      i = remap[size_t(i)];
+    }
+  positions = std::move(welded);
+  // Planes, degenerate polygons, triangles and edges.
+  size_t degenerate = 0;
+  std::map<std::pair<int, int>, int> edge_index;
+  triangles.clear();
+  edges.clear();
+  for (size_t fi = 0; fi < faces.size(); ++fi) {
+    Face& f = faces[fi];
+    // drop repeated consecutive vertices left by welding
+    std::vector<int> v;
+    for (int i : f.v)
+      if (v.empty() || v.back() != i) v.push_back(i);
+    while (v.size() > 1 && v.front() == v.back()) v.pop_back();
+    f.v = v;
+    Vec3 nn;
+    for (size_t i = 0; i < v.size(); ++i) {
+      const Vec3 &a = positions[size_t(v[i])], &b = positions[size_t(v[(i + 1) % v.size()])];
+      nn = nn + Vec3{(a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y)};
+    }
+    f.area = 0.5 * length(nn);
+    if (v.size() < 3 || !(f.area > 1e-12 * diag * diag)) {
+      f.normal = {};
+      f.area = 0;
+      ++degenerate;
+      continue;
+    }
+    f.normal = normalized(nn);
+    Vec3 c;
+    for (int i : v) c = c + positions[size_t(i)];
+    f.offset = dot(f.normal, c * (1.0 / double(v.size())));
+    std::vector<Vec3> poly;
+    for (int i : v) poly.push_back(positions[size_t(i)]);
+    const std::vector<int> t = triangulate_polygon(poly, f.normal);
+    for (size_t k = 0; k + 2 < t.size(); k += 3)
+      triangles.push_back({{v[size_t(t[k])], v[size_t(t[k + 1])], v[size_t(t[k + 2])]}, int(fi)});
+    for (size_t i = 0; i < v.size(); ++i) {
+      int a = v[i], b = v[(i + 1) % v.size()];
+      if (a > b) std::swap(a, b);
+      auto it = edge_index.emplace(std::make_pair(a, b), int(edges.size()));
+      if (it.second) edges.push_back({a, b, {}});
+      edges[size_t(it.first->second)].faces.push_back(int(fi));
+    }
+  }
+  if (degenerate)
+    notices.push_back(std::to_string(degenerate) + " degenerate or zero-area face(s) ignored");
+  if (triangles.empty()) fail(PLB_ERROR_INVALID_ARGUMENT, "the model has no face with area");
+}
+
+Mesh load_obj(const std::string& path) {
+  {
+    std::ifstream probe(path, std::ios::binary);
+    if (!probe) fail(PLB_ERROR_IO, "cannot open model '" + path + "'");
+  }
+  tinyobj::attrib_t attrib;
+  std::vector<tinyobj::shape_t> shapes;
+  std::vector<tinyobj::material_t> materials;
+  std::string warn, err;
+  std::string base = path.substr(0, path.find_last_of('/') == std::string::npos ? 0 : path.find_last_of('/') + 1);
+  // triangulate = false: the original polygons are kept (their edges are the model's edges).
+  const bool ok = tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, path.c_str(),
+                                   base.empty() ? nullptr : base.c_str(), false, false);
+  if (!ok) {
+    while (!err.empty() && err.back() == '\n') err.pop_back();
+    fail(PLB_ERROR_INVALID_ARGUMENT, "model '" + path + "' could not be read: " + (err.empty() ? "malformed OBJ" : err));
+  }
+  Mesh m;
+  if (attrib.vertices.size() % 3) fail(PLB_ERROR_INVALID_ARGUMENT, "model '" + path + "': vertex array is not xyz triples");
+  const size_t nv = attrib.vertices.size() / 3;
+  for (size_t i = 0; i < nv; ++i)
+    m.positions.push_back({attrib.vertices[3 * i], attrib.vertices[3 * i + 1], attrib.vertices[3 * i + 2]});
+  size_t points = 0, lines = 0;
+  for (const auto& s : shapes) {
+    size_t total = 0;
+    for (unsigned char c : s.mesh.num_face_vertices) total += c;
+    if (total != s.mesh.indices.size())
+      fail(PLB_ERROR_INVALID_ARGUMENT, "model '" + path + "', shape '" + s.name + "': face vertex counts add up to " +
+                                           std::to_string(total) + " but there are " +
+                                           std::to_string(s.mesh.indices.size()) + " indices");
+    size_t k = 0;
+    for (size_t f = 0; f < s.mesh.num_face_vertices.size(); ++f) {
+      Face face;
+      for (unsigned c = 0; c < s.mesh.num_face_vertices[f]; ++c, ++k) {
+        const int idx = s.mesh.indices[k].vertex_index;
+        if (idx < 0 || size_t(idx) >= nv)
+          fail(PLB_ERROR_INVALID_ARGUMENT, "model '" + path + "', shape '" + s.name + "', face " + std::to_string(f) +
+                                               ": vertex index " + std::to_string(idx) + " is outside 0.." +
+                                               std::to_string(nv == 0 ? 0 : nv - 1));
+        face.v.push_back(idx);
+      }
+      if (f < s.mesh.material_ids.size()) face.material = s.mesh.material_ids[f];
+      m.faces.push_back(std::move(face));
+    }
+    points += s.points.indices.size();
+    lines += s.lines.num_line_vertices.size();
+  }
+  if (points) m.notices.push_back(std::to_string(points) + " point(s) in the file ignored");
+  if (lines) m.notices.push_back(std::to_string(lines) + " line(s) in the file ignored");
+  if (m.faces.empty()) fail(PLB_ERROR_INVALID_ARGUMENT, "model '" + path + "' has no faces");
+  try {
+    m.finish();
+  } catch (const Error& e) {
+    fail(e.code(), "model '" + path + "': " + e.what());
+  }
+  return m;
+}
+
+void write_obj(const std::string& path, const std::vector<Vec3>& positions,
+               const std::vector<std::vector<int>>& polygons, const std::string& comment) {
+  std::ofstream o(path);
+  if (!o) fail(PLB_ERROR_IO, "cannot write '" + path + "'");
+  o << "# " << comment << "\n";
+  o.precision(9);
+  for (const Vec3& p : positions) o << "v " << p.x << ' ' << p.y << ' ' << p.z << "\n";
+  for (const auto& f : polygons) {
+    o << 'f';
+    for (int i : f) o << ' ' << i + 1;
+    o << "\n";
+  }
+  if (!o) fail(PLB_ERROR_IO, "writing '" + path + "' failed");
+}
+
+}  // namespace plb

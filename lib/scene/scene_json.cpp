@@ -1,0 +1,255 @@
+#include "scene/scene_json.h"
+
+#include <fstream>
+#include <sstream>
+
+#include "core/errors.h"
+#include "model/params_json.h"
+
+namespace plb {
+
+namespace {
+using nlohmann::json;
+
+Vec3 vec3(const json& j, const std::string& where) {
+  if (!j.is_array() || j.size() != 3) json_bad(where, "expected [x, y, z]");
+  return {json_number(j[0], where + "[0]", -1e30, 1e30), json_number(j[1], where + "[1]", -1e30, 1e30),
+          json_number(j[2], where + "[2]", -1e30, 1e30)};
+}
+
+std::string text(const json& j, const std::string& where) {
+  if (!j.is_string()) json_bad(where, "expected a string");
+  return j.get<std::string>();
+}
+
+bool boolean(const json& j, const std::string& where) {
+  if (!j.is_boolean()) json_bad(where, "expected true or false");
+  return j.get<bool>();
+}
+
+void object(const json& j, const std::string& where) {
+  if (!j.is_object()) json_bad(where, "expected an object");
+}
+
+CameraSpec camera(const json& j, const std::string& where) {
+  object(j, where);
+  CameraSpec c;
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string& k = it.key();
+    const std::string w = where + "." + k;
+    if (k == "projection") {
+      const std::string p = text(*it, w);
+      if (p != "perspective" && p != "orthographic") json_bad(w, "expected \"perspective\" or \"orthographic\"");
+      c.perspective = p == "perspective";
+    } else if (k == "azimuth") c.azimuth = json_number(*it, w, -3600, 3600);
+    else if (k == "elevation") c.elevation = json_number(*it, w, -89.9, 89.9);
+    else if (k == "fov") c.fov = json_number(*it, w, 1, 170);
+    else if (k == "margin") c.margin = json_number(*it, w, 0, 0.44);
+    else if (k == "eye") c.eye = vec3(*it, w), c.automatic = false;
+    else if (k == "target") c.target = vec3(*it, w), c.automatic = false;
+    else if (k == "up") c.up = vec3(*it, w);
+    else if (k == "height") c.ortho_height = json_number(*it, w, 0, 1e30);
+    else json_bad(w, "unknown camera field (projection, azimuth, elevation, fov, margin, eye, target, up, height)");
+  }
+  if (!c.automatic && (!j.contains("eye") || !j.contains("target")))
+    json_bad(where, "an explicit camera needs both \"eye\" and \"target\"");
+  return c;
+}
+
+LightSpec light(const json& j, const std::string& where) {
+  object(j, where);
+  LightSpec l;
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string& k = it.key();
+    const std::string w = where + "." + k;
+    if (k == "azimuth") l.azimuth = json_number(*it, w, -3600, 3600);
+    else if (k == "elevation") l.elevation = json_number(*it, w, -90, 90);
+    else if (k == "relative_to") {
+      const std::string r = text(*it, w);
+      if (r != "camera" && r != "world") json_bad(w, "expected \"camera\" or \"world\"");
+      l.relative_to_camera = r == "camera";
+    } else if (k == "direction") l.direction = vec3(*it, w), l.explicit_direction = true;
+    else if (k == "ambient") l.ambient = json_number(*it, w, 0, 1);
+    else if (k == "diffuse") l.diffuse = json_number(*it, w, 0, 1);
+    else if (k == "specular") l.specular = json_number(*it, w, 0, 1);
+    else if (k == "shininess") l.shininess = json_number(*it, w, 1, 1000);
+    else if (k == "shadows") l.shadows = boolean(*it, w);
+    else json_bad(w, "unknown light field (azimuth, elevation, relative_to, direction, ambient, diffuse, specular, "
+                     "shininess, shadows)");
+  }
+  return l;
+}
+
+unsigned edge_set(const json& j, const std::string& where) {
+  if (!j.is_array()) json_bad(where, "expected an array of edge kinds");
+  unsigned m = 0;
+  for (size_t i = 0; i < j.size(); ++i) {
+    const std::string k = text(j[i], where + "[" + std::to_string(i) + "]");
+    bool found = false;
+    for (int e = 0; e <= int(EdgeKind::Shadow); ++e)
+      if (k == edge_kind_name(EdgeKind(e))) m |= edge_bit(EdgeKind(e)), found = true;
+    if (k == "all") m |= 0x1f, found = true;
+    if (!found) json_bad(where + "[" + std::to_string(i) + "]", "unknown edge kind '" + k +
+                                                                    "' (boundary, crease, silhouette, polygon, shadow, all)");
+  }
+  return m;
+}
+
+ParamSet pencil(const json& j, const std::string& where) {
+  ParamSet p("pencil");
+  if (j.is_string()) p.set_string("grade", text(j, where));  // a grade alone
+  else json_params(p, j, where);
+  return p;
+}
+
+OutlineSpec outline(const json& j, const std::string& where) {
+  OutlineSpec o;
+  if (j.is_string()) {
+    o.method = text(j, where);
+    return o;
+  }
+  object(j, where);
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string& k = it.key();
+    const std::string w = where + "." + k;
+    if (k == "method") o.method = text(*it, w);
+    else if (k == "accent") o.accent = text(*it, w);
+    else if (k == "pencil") o.pencils = {pencil(*it, w)};
+    else if (k == "pencils") {
+      if (!it->is_array() || it->empty()) json_bad(w, "expected a non-empty array of pencils");
+      for (size_t i = 0; i < it->size(); ++i) o.pencils.push_back(pencil((*it)[i], w + "[" + std::to_string(i) + "]"));
+    } else if (k == "edges") o.edges = edge_set(*it, w);
+    else if (k == "pressure") o.pressure = json_number(*it, w, 0, 1);
+    else if (k == "strokes") o.sketch_strokes = int(json_number(*it, w, 1, 8));
+    else if (k == "overshoot") o.overshoot = json_number(*it, w, 0, 0.5);
+    else if (k == "offset") o.offset = json_number(*it, w, 0, 50);
+    else json_bad(w, "unknown outline field (method, accent, pencil, pencils, edges, pressure, strokes, overshoot, offset)");
+  }
+  return o;
+}
+
+ShadingSpec shading(const json& j, const std::string& where) {
+  ShadingSpec s;
+  if (j.is_string()) {
+    s.method = text(j, where);
+    return s;
+  }
+  object(j, where);
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string& k = it.key();
+    const std::string w = where + "." + k;
+    if (k == "method") s.method = text(*it, w);
+    else if (k == "pencil") s.pencil = pencil(*it, w);
+    else if (k == "spacing") s.spacing = json_number(*it, w, 0.25, 1000);
+    else if (k == "dab_spacing") s.dab_spacing = json_number(*it, w, 0.25, 100);
+    else if (k == "chart") {
+      object(*it, w);
+      for (auto c = it->begin(); c != it->end(); ++c) {
+        const std::string wc = w + "." + c.key();
+        if (c.key() == "approach") s.chart.approach = text(*c, wc);
+        else if (c.key() == "size") s.chart.size = int(json_number(*c, wc, 3, 11));
+        else if (c.key() == "pressure") s.chart.pressure = json_number(*c, wc, 0.01, 1);
+        else if (c.key() == "max_passes") s.chart.max_passes = int(json_number(*c, wc, 1, 16));
+        else if (c.key() == "grades") {
+          if (!c->is_array() || c->empty()) json_bad(wc, "expected a non-empty array of grades");
+          s.chart.grades.clear();
+          for (size_t i = 0; i < c->size(); ++i) {
+            const std::string g = text((*c)[i], wc + "[" + std::to_string(i) + "]");
+            ParamSet probe("pencil");
+            try {
+              probe.set_string("grade", g);
+            } catch (const Error& e) {
+              fail(e.code(), wc + "[" + std::to_string(i) + "]: " + e.what());
+            }
+            s.chart.grades.push_back(g);
+          }
+        } else json_bad(wc, "unknown chart field (approach, size, pressure, max_passes, grades)");
+      }
+    } else json_bad(w, "unknown shading field (method, pencil, spacing, dab_spacing, chart)");
+  }
+  return s;
+}
+
+StepSpec step(const json& j, const std::string& where) {
+  object(j, where);
+  StepSpec s;
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string& k = it.key();
+    const std::string w = where + "." + k;
+    if (k == "name") s.name = text(*it, w);
+    else if (k == "outline") s.outline = outline(*it, w);
+    else if (k == "shading") s.shading = shading(*it, w);
+    else if (k == "pressure_scale") s.pressure_scale = json_number(*it, w, 0.01, 2);
+    else if (k == "repeat") s.repeat = int(json_number(*it, w, 1, 100));
+    else json_bad(w, "unknown step field (name, outline, shading, pressure_scale, repeat)");
+  }
+  try {
+    apply_method_defaults(s);
+  } catch (const Error& e) {
+    fail(e.code(), where + ": " + e.what());
+  }
+  return s;
+}
+}  // namespace
+
+SceneSpec parse_scene(const std::string& body, const std::string& base_dir) {
+  json j;
+  try {
+    j = json::parse(body);
+  } catch (const json::parse_error& e) {
+    fail(PLB_ERROR_INVALID_ARGUMENT, std::string("scene: not valid JSON: ") + e.what());
+  }
+  object(j, "scene");
+  SceneSpec s;
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string& k = it.key();
+    const std::string w = "scene." + k;
+    if (k == "model") s.model = text(*it, w);
+    else if (k == "camera") s.camera = camera(*it, w);
+    else if (k == "light") s.light = light(*it, w);
+    else if (k == "paper") {
+      object(*it, w);
+      json rest = json::object();
+      for (auto p = it->begin(); p != it->end(); ++p) {
+        if (p.key() == "size") s.size = int(json_number(*p, w + ".size", 16, 16384));
+        else if (p.key() == "aspect") s.aspect = json_number(*p, w + ".aspect", 0, 10);
+        else rest[p.key()] = *p;
+      }
+      json_params(s.paper, rest, w);
+    } else if (k == "seed") s.seed = uint32_t(json_number(*it, w, 0, 4294967295.0));
+    else if (k == "crease_angle") s.crease_angle = json_number(*it, w, 0, 180);
+    else if (k == "coplanar_angle") s.coplanar_angle = json_number(*it, w, 0, 45);
+    else if (k == "steps") {
+      if (!it->is_array() || it->empty()) json_bad(w, "expected a non-empty array of steps");
+      for (size_t i = 0; i < it->size(); ++i) s.steps.push_back(step((*it)[i], w + "[" + std::to_string(i) + "]"));
+    } else if (k == "comment" || k == "title") {
+      // free text for people
+    } else json_bad(w, "unknown scene field (model, camera, light, paper, seed, crease_angle, coplanar_angle, steps)");
+  }
+  if (s.model.empty()) json_bad("scene", "a scene needs a \"model\" (an OBJ file)");
+  if (!base_dir.empty() && s.model[0] != '/') s.model = base_dir + "/" + s.model;
+  if (s.steps.empty()) s.steps = default_steps();
+  return s;
+}
+
+SceneSpec load_scene_file(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) fail(PLB_ERROR_IO, "cannot open scene '" + path + "'");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  const size_t slash = path.find_last_of('/');
+  try {
+    return parse_scene(ss.str(), slash == std::string::npos ? "." : path.substr(0, slash));
+  } catch (const Error& e) {
+    fail(e.code(), path + ": " + e.what());
+  }
+}
+
+SceneSpec default_scene(const std::string& model_path) {
+  SceneSpec s;
+  s.model = model_path;
+  s.steps = default_steps();
+  return s;
+}
+
+}  // namespace plb

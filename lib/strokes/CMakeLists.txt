@@ -1,0 +1,3 @@
+plb_layer(strokes
+  SOURCES stroke.cpp markmaking.cpp stroke_json.cpp
+  DEPS core model)
