@@ -15,7 +15,7 @@
 #include "model/params.h"
 #include "strokes/stroke_json.h"
 #include "scene/demo_models.h"
-#include "scene/render3d.h"
+#include "scene/render.h"
 #include "scene/scene_json.h"
 
 using namespace plb;

@@ -13,7 +13,7 @@
 #include "device/paper.h"
 #include "model/paper_texture.h"
 #include "model/reference.h"
-#include "scene/render3d.h"
+#include "scene/render.h"
 
 namespace plbtest {
 

@@ -7,7 +7,7 @@
 #include "core/errors.h"
 #include "scene/demo_models.h"
 #include "strokes/markmaking.h"
-#include "scene/render3d.h"
+#include "scene/render.h"
 #include "strokes/stroke_json.h"
 #include "support.h"
 

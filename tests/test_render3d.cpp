@@ -13,7 +13,7 @@
 
 #include "scene/demo_models.h"
 #include "core/errors.h"
-#include "scene/render3d.h"
+#include "scene/render.h"
 #include "scene/scene_json.h"
 #include "support.h"
 

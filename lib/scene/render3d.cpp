@@ -1,4 +1,4 @@
-#include "scene/render3d.h"
+#include "scene/render.h"
 
 #include <algorithm>
 #include <chrono>

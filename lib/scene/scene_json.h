@@ -3,7 +3,7 @@
 #pragma once
 #include <string>
 
-#include "scene/render3d.h"
+#include "scene/render.h"
 
 namespace plb {
 

@@ -1,0 +1,33 @@
+// Tone value charts (6.3.1): swatches simulated on the scene's paper with a step's pencils.
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "device/device.h"
+#include "model/params.h"
+#include "scene/spec.h"
+
+namespace plb {
+
+struct ToneEntry {
+  double vmin = 0.9, vmax = 1, av = 0.95;  // 5th and 95th percentile and mean intensity
+  std::string grade;                       // empty: the white of the paper
+  double pressure = 0;
+  int passes = 0;
+};
+
+struct ToneChart {
+  std::vector<ToneEntry> entries;  // darkest first; the last is the white of the paper
+  int swatch = 0;                  // swatch side (cells)
+  std::vector<float> image;        // the swatches side by side (fig. 6.8), swatch x (n * swatch)
+  // Returns the entry whose av is nearest to the target (targets beyond the ends clamp).
+  size_t lookup(double target) const;
+};
+
+// Builds (or returns from the process-wide cache) the chart of a shading method on this paper
+// (its parameters) with these pencils, by simulating swatches.
+std::shared_ptr<const ToneChart> tone_chart(const std::shared_ptr<Device>& device, const ParamSet& paper,
+                                            const ShadingSpec& shading);
+
+}  // namespace plb
