@@ -107,3 +107,6 @@ get_property(PLB_LAYER_RULES GLOBAL PROPERTY PLB_LAYER_RULES)
 string(REPLACE ";" "|" PLB_LAYER_RULES_ARG "${PLB_LAYER_RULES}")
 add_test(NAME layers COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} "-DRULES=${PLB_LAYER_RULES_ARG}"
          -P ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.cmake)
+
+# docs/architecture.md's thesis index names files and functions that exist.
+add_test(NAME docs_index COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/docs_index_test.cmake)

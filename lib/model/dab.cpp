@@ -54,12 +54,6 @@ void DabBatch::clear() {
   pencil_versions.clear();
 }
 
-bool DabBatch::has_tools() const {
-  for (const auto& p : pencils)
-    if (p.is_tool()) return true;
-  return false;
-}
-
 namespace {
 
 // The buffer half-size of a tool: its polygon's reach at full pressure, plus room for the

@@ -29,7 +29,6 @@ struct DabBatch {
   void add(const PencilState& pencil, uint64_t version, const float* records, size_t count,
            size_t stride);
   void clear();
-  bool has_tools() const;
 };
 
 // Where a blender's or eraser's buffer lives in the paper's tool storage.

@@ -229,8 +229,5 @@ bool ParamSet::is_set(const std::string& name) const {
   auto it = values_.find(name);
   return it != values_.end() && it->second.set;
 }
-bool ParamSet::operator==(const ParamSet& o) const {
-  return object_ == o.object_ && values_ == o.values_;
-}
 
 }  // namespace plb

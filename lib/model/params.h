@@ -45,7 +45,6 @@ class ParamSet {
   const std::vector<float>& get_floats(const std::string& name) const;
   // Returns whether the parameter was set explicitly (some defaults depend on others).
   bool is_set(const std::string& name) const;
-  bool operator==(const ParamSet& o) const;
 
  private:
   struct Value {
@@ -53,9 +52,6 @@ class ParamSet {
     std::string text;
     std::vector<float> list;
     bool set = false;
-    bool operator==(const Value& o) const {
-      return number == o.number && text == o.text && list == o.list && set == o.set;
-    }
   };
   const ParamSpec& spec(const std::string& name, ParamType want) const;
   std::string object_;
