@@ -2,7 +2,9 @@
 // and batched:K is a real approximation whose error does not shrink as K grows.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstring>
+#include <utility>
 
 #include "core/errors.h"
 #include "scene/demo_models.h"
@@ -148,41 +150,44 @@ void same_bits(const Run& a, const Run& b) {
     CHECK(std::memcmp(a.fields[f].data(), b.fields[f].data(), a.fields[f].size() * 4) == 0);
   }
 }
+
+// Draws with every effect forced and with the effects the paper needs, checks equal bits and
+// returns how many bytes the paper saved and what it simulates.
+std::pair<size_t, Run> effects_saved(const PaperSpec& spec, const plb::DabBatch& b) {
+  const Run on = draw(spec, "all", b), off = draw(spec, "auto", b);
+  same_bits(on, off);
+  return {on.bytes - std::min(on.bytes, off.bytes), off};
+}
 }  // namespace
 
 TEST_CASE("effects switched off give the same bits where they are zero, in less memory", "[effects]") {
   const plb::DabBatch b = hatching(96);
   SECTION("no damage: weight 0 compiles the damage out") {
     const PaperSpec spec{96, 96, "rough", 3, 100, 0.0, 500, 2000, 0.98};
-    const Run on = draw(spec, "all", b), off = draw(spec, "auto", b);
-    same_bits(on, off);
+    const auto [saved, off] = effects_saved(spec, b);
     CHECK(off.effects.find("no damage") != std::string::npos);
   }
   SECTION("no blenders: the tool code is compiled out, and no tool buffer is held") {
     const PaperSpec spec{96, 96, "semi-rough", 3, 100, 0.3, 500, 2000, 0.98};
-    const Run on = draw(spec, "all", b), off = draw(spec, "auto", b);
-    same_bits(on, off);
+    const auto [saved, off] = effects_saved(spec, b);
     CHECK(off.effects.find("no blender or eraser buffers") != std::string::npos);
   }
   SECTION("flat paper without damage holds no heights") {
     const PaperSpec spec{96, 96, "flat", 3, 100, 0.0, 500, 2000, 0.98};
-    const Run on = draw(spec, "all", b), off = draw(spec, "auto", b);
-    same_bits(on, off);
-    CHECK(off.bytes + 96 * 96 * 4 <= on.bytes);
+    const auto [saved, off] = effects_saved(spec, b);
+    CHECK(saved >= 96 * 96 * 4);
     CHECK(off.effects.find("no heights buffer") != std::string::npos);
   }
   SECTION("M = 1: no saturation buffer") {
     const PaperSpec spec{96, 96, "semi-rough", 3, 100, 0.3, 500, 2000, 1.0};
-    const Run on = draw(spec, "all", b), off = draw(spec, "auto", b);
-    same_bits(on, off);
-    CHECK(off.bytes + 96 * 96 * 4 <= on.bytes);
+    const auto [saved, off] = effects_saved(spec, b);
+    CHECK(saved >= 96 * 96 * 4);
     for (float s : off.fields[4]) REQUIRE(s == 1.0f);
   }
   SECTION("flat, undamaged, unsaturated paper: both buffers go") {
     const PaperSpec spec{96, 96, "flat", 3, 100, 0.0, 500, 2000, 1.0};
-    const Run on = draw(spec, "all", b), off = draw(spec, "auto", b);
-    same_bits(on, off);
-    CHECK(off.bytes + 2 * 96 * 96 * 4 <= on.bytes);
+    const auto [saved, off] = effects_saved(spec, b);
+    CHECK(saved >= 2 * 96 * 96 * 4);
   }
 }
 
