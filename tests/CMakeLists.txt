@@ -22,6 +22,7 @@ plb_test(test_tools test_tools.cpp)
 plb_test(test_strokes test_strokes.cpp)
 plb_test(test_render3d test_render3d.cpp)
 plb_test(test_accuracy test_accuracy.cpp)
+plb_test(test_metrics test_metrics.cpp)
 # stability under every mode: the core hard cases again, with each paper in an approximate mode
 foreach(mode batched:8 batched:64)
   string(REPLACE ":" "_" tag ${mode})

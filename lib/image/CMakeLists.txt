@@ -1,3 +1,3 @@
 plb_layer(image
-  SOURCES image_pipeline.cpp
+  SOURCES image_pipeline.cpp metrics.cpp
   DEPS core model device strokes)

@@ -1,0 +1,65 @@
+// Measures of how a drawing looks (issue 10): black specks, the direction strokes show in a
+// window, and how well the blurred tone follows a reference. Images are intensities in [0, 1]
+// (1 = white paper), row-major.
+#pragma once
+#include <cstddef>
+#include <vector>
+
+namespace plb {
+
+struct GreyView {
+  int width = 0, height = 0;
+  const float* pixels = nullptr;
+  float at(int x, int y) const { return pixels[size_t(y) * size_t(width) + size_t(x)]; }
+};
+
+// A speck is a compact dark blob: an 8-connected set of pixels darker than `dark`, of
+// min_pixels..max_pixels pixels and under max_extent pixels across, whose ring (the pixels
+// within `ring` of it, the blob and other dark pixels excluded) is lighter than the blob's
+// mean by more than `contrast`. Drawn area: pixels whose 5 x 5 mean is below `drawn`.
+struct SpeckOptions {
+  float dark = 0.3f;
+  size_t min_pixels = 3, max_pixels = 150;
+  int max_extent = 14;
+  int ring = 4;
+  double contrast = 0.4;
+  float drawn = 0.97f;
+};
+
+struct SpeckCount {
+  size_t specks = 0;
+  size_t drawn_pixels = 0;
+  double per_megapixel = 0;  // specks per million drawn pixels (0 when nothing is drawn)
+};
+
+SpeckCount count_specks(const GreyView& img, const SpeckOptions& opt = {});
+
+// Directional energy of a window's power spectrum (mean removed, Hann window), in 5-degree
+// bins over 180 degrees for wavelengths of 2 to size/2 pixels. ratio: the strongest bin over
+// the mean bin (1 for isotropic texture). stroke_deg: the direction of the strokes that make
+// the strongest bin (perpendicular to its frequency), in [0, 180), measured from +x towards +y
+// (image rows grow downwards). second_*: the strongest bin at least 30 degrees from the first.
+struct Anisotropy {
+  double ratio = 1, stroke_deg = 0;
+  double second_ratio = 1, second_deg = 0;
+};
+
+// size: a power of two from 8 to 1024; the window must lie inside the image.
+Anisotropy anisotropy(const GreyView& img, int x0, int y0, int size);
+
+// Separable Gaussian blur (edges clamped), radius 3 sigma.
+std::vector<float> gaussian_blur(const GreyView& img, double sigma);
+
+// The value below which a fraction q in [0, 1] of the values lie (nearest rank).
+double percentile(std::vector<float> values, double q);
+
+struct ToneError {
+  double mean = 0, max = 0;          // |blur(out) - blur(ref)| over every pixel
+  double out_p5 = 0, out_p95 = 0;    // percentiles of blur(out)
+  double ref_p5 = 0, ref_p95 = 0;    // percentiles of blur(ref)
+};
+
+// Compares the tones of a drawing with a reference of the same size after a blur of sigma.
+ToneError tone_error(const GreyView& out, const GreyView& ref, double sigma = 3);
+
+}  // namespace plb
