@@ -766,7 +766,8 @@ PLB_API PlbError plbMakeToneChart(PlbDevice d, const char* scenePath, int step, 
   if (step < 0 || size_t(step) >= scene.steps.size())
     fail(PLB_ERROR_OUT_OF_RANGE, "the scene has no step " + std::to_string(step));
   StepSpec st = scene.steps[size_t(step)];
-  if (st.shading.method == "none") fail(PLB_ERROR_INVALID_OPERATION, "step " + std::to_string(step) + " does no shading");
+  apply_method_defaults(st);  // parsed scenes leave them to the renderer
+  if (st.shading.method == ShadingMethod::None) fail(PLB_ERROR_INVALID_OPERATION, "step " + std::to_string(step) + " does no shading");
   ParamSet paper = scene.paper;
   Paper probe(dev->device, 16, 16);  // validates the paper's parameters
   probe.pending = paper;

@@ -121,8 +121,8 @@ plb::SceneSpec quick_scene(const std::string& model, int size, const std::string
   s.model = model;
   s.size = size;
   plb::StepSpec st;
-  st.outline.method = "uniform";
-  st.shading.method = shading;
+  st.outline.method = plb::OutlineMethod::Uniform;
+  st.shading.method = plb::parse_method<plb::ShadingMethod>(shading);
   st.shading.chart.size = chart_size;
   st.shading.chart.max_passes = max_passes;
   s.steps = {st};

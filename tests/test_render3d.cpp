@@ -86,7 +86,7 @@ plb::SceneSpec shading_scene(const std::string& model_path, const std::string& m
   s.paper.set_float("dpi", 100);
   plb::StepSpec st;
   st.name = "shade";
-  st.shading.method = method;
+  st.shading.method = plb::parse_method<plb::ShadingMethod>(method);
   st.shading.chart.size = 9;
   st.shading.chart.max_passes = 4;
   s.steps = {st};
@@ -351,8 +351,8 @@ TEST_CASE("tone value charts are monotone; targets outside clamp to the ends", "
   paper.set_float("dpi", 100);
   for (const char* approach : {"single", "grades"}) {
     plb::ShadingSpec s;
-    s.method = "mass";
-    s.chart.approach = approach;
+    s.method = plb::ShadingMethod::Mass;
+    s.chart.approach = plb::parse_method<plb::ChartApproach>(approach);
     s.chart.size = 11;
     s.chart.max_passes = 4;
     plb::StepSpec st;
@@ -443,7 +443,7 @@ TEST_CASE("shading strokes stay inside their region, dilated by the tip", "[rend
   const plb::SceneAnalysis a = analyse(dev, m, v, true);
   REQUIRE(a.areas.size() >= 4);
   plb::ShadingSpec s;
-  s.method = "hatching";
+  s.method = plb::ShadingMethod::Hatching;
   plb::StepSpec st;
   st.shading = s;
   plb::apply_method_defaults(st);

@@ -1,4 +1,4 @@
 plb_layer(scene
-  SOURCES mesh.cpp camera.cpp visibility.cpp render3d.cpp scene_json.cpp demo_models.cpp
+  SOURCES mesh.cpp camera.cpp visibility.cpp spec.cpp methods.cpp fields.cpp analysis.cpp marks.cpp tone_chart.cpp render.cpp scene_json.cpp demo_models.cpp
   DEPS core model device strokes
   LIBS tinyobjloader::tinyobjloader)

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/projection.h"
+#include "scene/fields.h"
 #include "scene/mesh.h"
 
 namespace plb {
@@ -12,19 +13,21 @@ namespace plb {
 struct CameraSpec {
   bool perspective = true;
   bool automatic = true;          // frame the whole model from azimuth and elevation
-  double azimuth = 35, elevation = 25;  // degrees; azimuth 0 looks along -z, 90 along -x
-  double fov = 30;                // vertical field of view (degrees), perspective
-  double margin = 0.06;           // fraction of the paper left free on each side (automatic)
+  // degrees; azimuth 0 looks along -z, 90 along -x
+  double azimuth = field(Field::CameraAzimuth).def, elevation = field(Field::CameraElevation).def;
+  double fov = field(Field::CameraFov).def;        // vertical field of view (degrees), perspective
+  double margin = field(Field::CameraMargin).def;  // fraction of the paper left free on each side
   Vec3 eye{0, 0, 5}, target{0, 0, 0}, up{0, 1, 0};  // explicit camera
-  double ortho_height = 0;        // explicit orthographic: world height of the paper (0 = auto)
+  double ortho_height = field(Field::CameraHeight).def;  // explicit orthographic (0 = auto)
 };
 
 struct LightSpec {
   bool relative_to_camera = true;  // azimuth/elevation in the camera's frame (else world)
-  double azimuth = -40, elevation = 45;  // where the light comes from (degrees)
+  double azimuth = field(Field::LightAzimuth).def, elevation = field(Field::LightElevation).def;
   bool explicit_direction = false;
   Vec3 direction{0, 1, 0};  // towards the light, when explicit
-  double ambient = 0.25, diffuse = 0.75, specular = 0, shininess = 10;
+  double ambient = field(Field::LightAmbient).def, diffuse = field(Field::LightDiffuse).def;
+  double specular = field(Field::LightSpecular).def, shininess = field(Field::LightShininess).def;
   bool shadows = true;
 };
 

@@ -3,6 +3,7 @@
 #pragma once
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "device/paper.h"
@@ -13,6 +14,10 @@
 
 namespace plb {
 
+// A committed pencil from parameters, with another grade where `grade` is not empty.
+std::shared_ptr<Pencil> make_pencil(const ParamSet& base, const std::string& grade);
+// Half the tip's largest extent in cells, stretched by the slant of the method's marks.
+double shading_tip_radius(const PencilState& pencil, double dpi, ShadingMethod method);
 // Appends the outline strokes of the segments whose kind the step draws.
 size_t outline_dabs(DabBatch& batch, const std::vector<VisibleSegment>& segments, const OutlineSpec& o,
                     const std::vector<std::shared_ptr<Pencil>>& pencils, double pressure_scale, uint32_t seed);

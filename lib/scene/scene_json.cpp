@@ -31,6 +31,24 @@ void object(const json& j, const std::string& where) {
   if (!j.is_object()) json_bad(where, "expected an object");
 }
 
+// A number in the field's range (fields.h); 0 too where 0 means automatic.
+double number(const json& j, const std::string& where, Field f) {
+  const FieldSpec& s = field(f);
+  if (s.zero_is_auto && j.is_number() && j.get<double>() == 0) return 0;
+  return json_number(j, where, s.lo, s.hi);
+}
+
+// A method by name; errors name the step (`step_where`), as they always have.
+template <class E>
+E method(const json& j, const std::string& where, const std::string& step_where) {
+  const std::string name = text(j, where);
+  try {
+    return parse_method<E>(name);
+  } catch (const Error& e) {
+    fail(e.code(), step_where + ": " + e.what());
+  }
+}
+
 CameraSpec camera(const json& j, const std::string& where) {
   object(j, where);
   CameraSpec c;
@@ -41,14 +59,14 @@ CameraSpec camera(const json& j, const std::string& where) {
       const std::string p = text(*it, w);
       if (p != "perspective" && p != "orthographic") json_bad(w, "expected \"perspective\" or \"orthographic\"");
       c.perspective = p == "perspective";
-    } else if (k == "azimuth") c.azimuth = json_number(*it, w, -3600, 3600);
-    else if (k == "elevation") c.elevation = json_number(*it, w, -89.9, 89.9);
-    else if (k == "fov") c.fov = json_number(*it, w, 1, 170);
-    else if (k == "margin") c.margin = json_number(*it, w, 0, 0.44);
+    } else if (k == "azimuth") c.azimuth = number(*it, w, Field::CameraAzimuth);
+    else if (k == "elevation") c.elevation = number(*it, w, Field::CameraElevation);
+    else if (k == "fov") c.fov = number(*it, w, Field::CameraFov);
+    else if (k == "margin") c.margin = number(*it, w, Field::CameraMargin);
     else if (k == "eye") c.eye = vec3(*it, w), c.automatic = false;
     else if (k == "target") c.target = vec3(*it, w), c.automatic = false;
     else if (k == "up") c.up = vec3(*it, w);
-    else if (k == "height") c.ortho_height = json_number(*it, w, 0, 1e30);
+    else if (k == "height") c.ortho_height = number(*it, w, Field::CameraHeight);
     else json_bad(w, "unknown camera field (projection, azimuth, elevation, fov, margin, eye, target, up, height)");
   }
   if (!c.automatic && (!j.contains("eye") || !j.contains("target")))
@@ -62,17 +80,17 @@ LightSpec light(const json& j, const std::string& where) {
   for (auto it = j.begin(); it != j.end(); ++it) {
     const std::string& k = it.key();
     const std::string w = where + "." + k;
-    if (k == "azimuth") l.azimuth = json_number(*it, w, -3600, 3600);
-    else if (k == "elevation") l.elevation = json_number(*it, w, -90, 90);
+    if (k == "azimuth") l.azimuth = number(*it, w, Field::LightAzimuth);
+    else if (k == "elevation") l.elevation = number(*it, w, Field::LightElevation);
     else if (k == "relative_to") {
       const std::string r = text(*it, w);
       if (r != "camera" && r != "world") json_bad(w, "expected \"camera\" or \"world\"");
       l.relative_to_camera = r == "camera";
     } else if (k == "direction") l.direction = vec3(*it, w), l.explicit_direction = true;
-    else if (k == "ambient") l.ambient = json_number(*it, w, 0, 1);
-    else if (k == "diffuse") l.diffuse = json_number(*it, w, 0, 1);
-    else if (k == "specular") l.specular = json_number(*it, w, 0, 1);
-    else if (k == "shininess") l.shininess = json_number(*it, w, 1, 1000);
+    else if (k == "ambient") l.ambient = number(*it, w, Field::LightAmbient);
+    else if (k == "diffuse") l.diffuse = number(*it, w, Field::LightDiffuse);
+    else if (k == "specular") l.specular = number(*it, w, Field::LightSpecular);
+    else if (k == "shininess") l.shininess = number(*it, w, Field::LightShininess);
     else if (k == "shadows") l.shadows = boolean(*it, w);
     else json_bad(w, "unknown light field (azimuth, elevation, relative_to, direction, ambient, diffuse, specular, "
                      "shininess, shadows)");
@@ -102,54 +120,54 @@ ParamSet pencil(const json& j, const std::string& where) {
   return p;
 }
 
-OutlineSpec outline(const json& j, const std::string& where) {
+OutlineSpec outline(const json& j, const std::string& where, const std::string& step_where) {
   OutlineSpec o;
   if (j.is_string()) {
-    o.method = text(j, where);
+    o.method = method<OutlineMethod>(j, where, step_where);
     return o;
   }
   object(j, where);
   for (auto it = j.begin(); it != j.end(); ++it) {
     const std::string& k = it.key();
     const std::string w = where + "." + k;
-    if (k == "method") o.method = text(*it, w);
-    else if (k == "accent") o.accent = text(*it, w);
+    if (k == "method") o.method = method<OutlineMethod>(*it, w, step_where);
+    else if (k == "accent") o.accent = method<Accent>(*it, w, step_where);
     else if (k == "pencil") o.pencils = {pencil(*it, w)};
     else if (k == "pencils") {
       if (!it->is_array() || it->empty()) json_bad(w, "expected a non-empty array of pencils");
       for (size_t i = 0; i < it->size(); ++i) o.pencils.push_back(pencil((*it)[i], w + "[" + std::to_string(i) + "]"));
     } else if (k == "edges") o.edges = edge_set(*it, w);
-    else if (k == "pressure") o.pressure = json_number(*it, w, 0, 1);
-    else if (k == "strokes") o.sketch_strokes = int(json_number(*it, w, 1, 8));
-    else if (k == "overshoot") o.overshoot = json_number(*it, w, 0, 0.5);
-    else if (k == "offset") o.offset = json_number(*it, w, 0, 50);
+    else if (k == "pressure") o.pressure = number(*it, w, Field::OutlinePressure);
+    else if (k == "strokes") o.sketch_strokes = int(number(*it, w, Field::OutlineStrokes));
+    else if (k == "overshoot") o.overshoot = number(*it, w, Field::OutlineOvershoot);
+    else if (k == "offset") o.offset = number(*it, w, Field::OutlineOffset);
     else json_bad(w, "unknown outline field (method, accent, pencil, pencils, edges, pressure, strokes, overshoot, offset)");
   }
   return o;
 }
 
-ShadingSpec shading(const json& j, const std::string& where) {
+ShadingSpec shading(const json& j, const std::string& where, const std::string& step_where) {
   ShadingSpec s;
   if (j.is_string()) {
-    s.method = text(j, where);
+    s.method = method<ShadingMethod>(j, where, step_where);
     return s;
   }
   object(j, where);
   for (auto it = j.begin(); it != j.end(); ++it) {
     const std::string& k = it.key();
     const std::string w = where + "." + k;
-    if (k == "method") s.method = text(*it, w);
+    if (k == "method") s.method = method<ShadingMethod>(*it, w, step_where);
     else if (k == "pencil") s.pencil = pencil(*it, w);
-    else if (k == "spacing") s.spacing = json_number(*it, w, 0.25, 1000);
-    else if (k == "dab_spacing") s.dab_spacing = json_number(*it, w, 0.25, 100);
+    else if (k == "spacing") s.spacing = number(*it, w, Field::ShadingSpacing);
+    else if (k == "dab_spacing") s.dab_spacing = number(*it, w, Field::ShadingDabSpacing);
     else if (k == "chart") {
       object(*it, w);
       for (auto c = it->begin(); c != it->end(); ++c) {
         const std::string wc = w + "." + c.key();
-        if (c.key() == "approach") s.chart.approach = text(*c, wc);
-        else if (c.key() == "size") s.chart.size = int(json_number(*c, wc, 3, 11));
-        else if (c.key() == "pressure") s.chart.pressure = json_number(*c, wc, 0.01, 1);
-        else if (c.key() == "max_passes") s.chart.max_passes = int(json_number(*c, wc, 1, 16));
+        if (c.key() == "approach") s.chart.approach = method<ChartApproach>(*c, wc, step_where);
+        else if (c.key() == "size") s.chart.size = int(number(*c, wc, Field::ChartSize));
+        else if (c.key() == "pressure") s.chart.pressure = number(*c, wc, Field::ChartPressure);
+        else if (c.key() == "max_passes") s.chart.max_passes = int(number(*c, wc, Field::ChartMaxPasses));
         else if (c.key() == "grades") {
           if (!c->is_array() || c->empty()) json_bad(wc, "expected a non-empty array of grades");
           s.chart.grades.clear();
@@ -177,18 +195,13 @@ StepSpec step(const json& j, const std::string& where) {
     const std::string& k = it.key();
     const std::string w = where + "." + k;
     if (k == "name") s.name = text(*it, w);
-    else if (k == "outline") s.outline = outline(*it, w);
-    else if (k == "shading") s.shading = shading(*it, w);
-    else if (k == "pressure_scale") s.pressure_scale = json_number(*it, w, 0.01, 2);
-    else if (k == "repeat") s.repeat = int(json_number(*it, w, 1, 100));
+    else if (k == "outline") s.outline = outline(*it, w, where);
+    else if (k == "shading") s.shading = shading(*it, w, where);
+    else if (k == "pressure_scale") s.pressure_scale = number(*it, w, Field::PressureScale);
+    else if (k == "repeat") s.repeat = int(number(*it, w, Field::Repeat));
     else json_bad(w, "unknown step field (name, outline, shading, pressure_scale, repeat)");
   }
-  try {
-    apply_method_defaults(s);
-  } catch (const Error& e) {
-    fail(e.code(), where + ": " + e.what());
-  }
-  return s;
+  return s;  // the method defaults are applied by render_scene
 }
 }  // namespace
 
@@ -211,14 +224,14 @@ SceneSpec parse_scene(const std::string& body, const std::string& base_dir) {
       object(*it, w);
       json rest = json::object();
       for (auto p = it->begin(); p != it->end(); ++p) {
-        if (p.key() == "size") s.size = int(json_number(*p, w + ".size", 16, 16384));
-        else if (p.key() == "aspect") s.aspect = json_number(*p, w + ".aspect", 0, 10);
+        if (p.key() == "size") s.size = int(number(*p, w + ".size", Field::PaperSize));
+        else if (p.key() == "aspect") s.aspect = number(*p, w + ".aspect", Field::PaperAspect);
         else rest[p.key()] = *p;
       }
       json_params(s.paper, rest, w);
-    } else if (k == "seed") s.seed = uint32_t(json_number(*it, w, 0, 4294967295.0));
-    else if (k == "crease_angle") s.crease_angle = json_number(*it, w, 0, 180);
-    else if (k == "coplanar_angle") s.coplanar_angle = json_number(*it, w, 0, 45);
+    } else if (k == "seed") s.seed = uint32_t(number(*it, w, Field::Seed));
+    else if (k == "crease_angle") s.crease_angle = number(*it, w, Field::CreaseAngle);
+    else if (k == "coplanar_angle") s.coplanar_angle = number(*it, w, Field::CoplanarAngle);
     else if (k == "steps") {
       if (!it->is_array() || it->empty()) json_bad(w, "expected a non-empty array of steps");
       for (size_t i = 0; i < it->size(); ++i) s.steps.push_back(step((*it)[i], w + "[" + std::to_string(i) + "]"));

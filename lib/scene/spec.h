@@ -7,6 +7,8 @@
 
 #include "model/params.h"
 #include "scene/camera.h"
+#include "scene/fields.h"
+#include "scene/methods.h"
 
 namespace plb {
 
@@ -17,38 +19,38 @@ constexpr unsigned kDefaultEdges = edge_bit(EdgeKind::Boundary) | edge_bit(EdgeK
 const char* edge_kind_name(EdgeKind k);
 
 struct ChartSpec {
-  std::string approach = "single";  // "single": one pencil, p = 1 - av; "grades": 6B ... 6H
-  int size = 11;                    // entries, 3..11; the lightest is the white of the paper
-  double pressure = 0.5;            // "grades": the constant pressure
-  int max_passes = 6;               // passes of the darkest entry
+  ChartApproach approach = ChartApproach::Single;
+  int size = int(field(Field::ChartSize).def);  // the lightest entry is the white of the paper
+  double pressure = field(Field::ChartPressure).def;  // grades: the constant pressure
+  int max_passes = int(field(Field::ChartMaxPasses).def);  // passes of the darkest entry
   std::vector<std::string> grades{"6B", "4B", "2B", "HB", "2H", "4H", "6H"};  // "grades"
 };
 
 struct OutlineSpec {
-  std::string method = "none";      // uniform | accented | sketchy | none
-  std::string accent = "lightness"; // accented: "lightness" (p = 1 - e(t)) or "sine" (w4)
+  OutlineMethod method = OutlineMethod::None;
+  Accent accent = Accent::Lightness;
   std::vector<ParamSet> pencils;    // sketchy cycles through them; others use the first
   unsigned edges = kDefaultEdges;
   double pressure = -1;             // < 0: the method's default (table 6.1)
-  int sketch_strokes = 2;           // sketchy: strokes per edge
-  double overshoot = 0.05;          // sketchy: fraction of the edge drawn past each end
-  double offset = 1.5;              // sketchy: largest sideways offset (cells)
+  int sketch_strokes = int(field(Field::OutlineStrokes).def);
+  double overshoot = field(Field::OutlineOvershoot).def;
+  double offset = field(Field::OutlineOffset).def;
 };
 
 struct ShadingSpec {
-  std::string method = "none";      // mass | hatching | crosshatching | feathering | none
-  ParamSet pencil{"pencil"};        // the pencil of the "single" chart (grade, tip, ...)
+  ShadingMethod method = ShadingMethod::None;
+  ParamSet pencil{"pencil"};        // the pencil of the single-pencil chart (grade, tip, ...)
   ChartSpec chart;
   double spacing = -1;              // cells between strokes; < 0: the method's default
-  double dab_spacing = 2;           // cells between dabs along a stroke
+  double dab_spacing = field(Field::ShadingDabSpacing).def;
 };
 
 struct StepSpec {
   std::string name;
   OutlineSpec outline;
   ShadingSpec shading;
-  double pressure_scale = 1;        // scales every pressure of the step
-  int repeat = 1;
+  double pressure_scale = field(Field::PressureScale).def;  // scales every pressure of the step
+  int repeat = int(field(Field::Repeat).def);
 };
 
 struct SceneSpec {
@@ -56,17 +58,21 @@ struct SceneSpec {
   CameraSpec camera;
   LightSpec light;
   ParamSet paper{"paper"};
-  int size = 1024;                  // longest side of the paper in cells
-  double aspect = 0;                // width / height; 0 = the model's projected shape
-  double crease_angle = 30;         // degrees
-  double coplanar_angle = 1;        // degrees: adjacent faces closer than this merge
-  uint32_t seed = 1;
+  int size = int(field(Field::PaperSize).def);  // longest side of the paper in cells
+  double aspect = field(Field::PaperAspect).def;  // width / height; 0 = the model's projected shape
+  double crease_angle = field(Field::CreaseAngle).def;
+  double coplanar_angle = field(Field::CoplanarAngle).def;
+  uint32_t seed = uint32_t(field(Field::Seed).def);
   std::vector<StepSpec> steps;
 };
 
-// Returns the default drawing steps (an outline, mass shading, an accented outline).
+// Returns the default drawing steps (a sketch, mass shading, an accented outline); their
+// method defaults are not applied yet (render_scene applies them).
 std::vector<StepSpec> default_steps();
-// Fills in a method's defaults of tables 6.1 and 6.2 (pencils, spacing, pressure).
+// Fills in a method's defaults of tables 6.1 and 6.2 (pencils, spacing, pressure) and checks the
+// step's fields (PLB_ERROR_OUT_OF_RANGE). render_scene calls it once per step.
 void apply_method_defaults(StepSpec& step);
+// Checks the scene's fields that render_scene uses before any work.
+void validate_scene(const SceneSpec& scene);
 
 }  // namespace plb

@@ -25,8 +25,9 @@ struct ToneChart {
   size_t lookup(double target) const;
 };
 
-// Builds (or returns from the process-wide cache) the chart of a shading method on this paper
-// (its parameters) with these pencils, by simulating swatches.
+// Builds (or returns from the device's bounded result cache) the chart of a shading method on
+// this paper (its parameters) with these pencils, by simulating swatches. The shading's
+// method defaults must be applied (apply_method_defaults).
 std::shared_ptr<const ToneChart> tone_chart(const std::shared_ptr<Device>& device, const ParamSet& paper,
                                             const ShadingSpec& shading);
 

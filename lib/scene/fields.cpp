@@ -1,0 +1,37 @@
+#include "scene/fields.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/errors.h"
+
+namespace plb {
+
+namespace {
+std::string number_text(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.10g", v);
+  return b;
+}
+}  // namespace
+
+bool in_range(Field f, double v) {
+  const FieldSpec& s = field(f);
+  return (s.zero_is_auto && v == 0) || (v >= s.lo && v <= s.hi);
+}
+
+std::string range_text(Field f) {
+  const FieldSpec& s = field(f);
+  return std::string(s.zero_is_auto ? "0 or [" : "[") + number_text(s.lo) + ", " + number_text(s.hi) + "]";
+}
+
+void check_field(Field f, double v) {
+  const FieldSpec& s = field(f);
+  if (!in_range(f, v)) {
+    const std::string group = s.group;
+    const std::string path = group == "top level" || group == "steps" ? s.name : group + "." + s.name;
+    fail(PLB_ERROR_OUT_OF_RANGE, path + " must be in " + range_text(f));
+  }
+}
+
+}  // namespace plb

@@ -1,0 +1,44 @@
+#include "scene/methods.h"
+
+#include "core/errors.h"
+
+namespace plb {
+
+namespace {
+
+// Indexed by OutlineMethod. `none` keeps the pressure the old fallback gave it.
+constexpr OutlineStyle kOutlineStyles[] = {
+    {1, {"2B", ""}, {"typical", ""}, 0.7, 0, 1.0, 0.3, 0.2, 0, 0.5, 20},           // uniform
+    {1, {"B", ""}, {"broad", ""}, 0.8, 0, 0.85, 0.4, 0, 0.3, 0.55, 30},            // accented
+    {2, {"HB", "4B"}, {"broad", "chisel"}, 0.55, 0.25, 0.6, 0.6, 0, 0.3, 0.65, 30},  // sketchy
+    {0, {"", ""}, {"", ""}, 0.55, 0, 1.0, 0, 0, 0, 0.5, 30},                      // none
+};
+
+// Indexed by ShadingMethod: mass within +-45 degrees, cross-hatching across.
+constexpr ShadingStyle kShadingStyles[] = {
+    {"2B", "typical", 2.5, 35, MarkSpec::Kind::Zigzag, {0, 40, -40, 20, -20, 10, -10, 30}, 1.0, 0.03, 0.85, 0.3},
+    {"HB", "typical", 5, 50, MarkSpec::Kind::Hatching, {0, 4, -4, 2, -2, 5, -5, 1}, 1.0, 0.06, 0.9, 0.3},
+    {"HB", "typical", 5, 50, MarkSpec::Kind::Hatching, {0, 60, -60, 30, -30, 90, 15, -15}, 1.0, 0.06, 0.9, 0.3},
+    {"2B", "broad", 4, 30, MarkSpec::Kind::Feathering, {0, 15, -15, 8, -8, 12, -12, 4}, 0.85, 0.06, 0.75, 0.5},
+    {"HB", "typical", 5, 30, MarkSpec::Kind::Hatching, {0, 15, -15, 8, -8, 12, -12, 4}, 1.0, 0.06, 0.9, 0.3},  // none
+};
+
+static_assert(std::size(kOutlineStyles) == MethodNames<OutlineMethod>::names.size());
+static_assert(std::size(kShadingStyles) == MethodNames<ShadingMethod>::names.size());
+
+}  // namespace
+
+std::string name_list(const char* const* names, size_t n) {
+  std::string s;
+  for (size_t i = 0; i < n; ++i) s += std::string(i == 0 ? "" : i + 1 == n ? " or " : ", ") + names[i];
+  return s;
+}
+
+void bad_method_name(const char* what, const std::string& name, const std::string& list) {
+  fail(PLB_ERROR_INVALID_ARGUMENT, std::string(what) + " '" + name + "' is not " + list);
+}
+
+const OutlineStyle& outline_style(OutlineMethod m) { return kOutlineStyles[size_t(m)]; }
+const ShadingStyle& shading_style(ShadingMethod m) { return kShadingStyles[size_t(m)]; }
+
+}  // namespace plb

@@ -1,0 +1,156 @@
+#include "scene/render.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+
+#include "core/errors.h"
+#include "core/random.h"
+
+namespace plb {
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+using Progress = std::function<void(const std::string& stage, double fraction)>;
+
+// Applies a batch to the paper and empties it, counting the grains.
+void apply(Paper& paper, DabBatch& batch, RenderReport& rep) {
+  paper.apply(batch);
+  rep.grains += paper.last_apply().grains;
+  batch.clear();
+}
+
+struct StepRun {
+  const StepSpec& st;
+  const SceneAnalysis& an;
+  const ToneChart* chart;
+  std::vector<std::shared_ptr<Pencil>> outline_pencils;
+  std::map<std::string, std::shared_ptr<Pencil>> shade_pencils;
+  double dpi;
+};
+
+// One repetition's shading: every area with its chart entry, in batches of at most 2^18 dabs.
+void shade(Paper& paper, StepRun& run, uint32_t seed, RenderReport& rep, const std::function<void(double)>& done) {
+  const ToneChart& chart = *run.chart;
+  const std::vector<ShadedArea>& areas = run.an.areas;
+  DabBatch batch;
+  for (size_t k = 0; k < areas.size(); ++k) {
+    const ShadedArea& ar = areas[k];
+    const ToneEntry& e = chart.entries[chart.lookup(ar.target)];
+    if (e.passes == 0) continue;
+    auto& pen = run.shade_pencils[e.grade];
+    if (!pen) pen = make_pencil(run.st.shading.pencil, e.grade);
+    const double r = shading_tip_radius(pen->state(), run.dpi, run.st.shading.method);
+    rep.shading_dabs += shade_area_dabs(batch, ar, run.st.shading, e, *pen, run.st.pressure_scale, r,
+                                        hash4(seed, uint32_t(ar.region), ar.shadow ? 1u : 0u, 911));
+    if (batch.dabs.size() >= (size_t(1) << 18) || k + 1 == areas.size()) {
+      apply(paper, batch, rep);
+      done(double(k + 1) / double(areas.size()));
+    }
+  }
+}
+
+// The tone value chart of every step that shades.
+std::vector<std::shared_ptr<const ToneChart>> step_charts(const std::shared_ptr<Device>& device, const SceneSpec& scene,
+                                                          const ParamSet& paper, const Progress& progress) {
+  std::vector<std::shared_ptr<const ToneChart>> charts(scene.steps.size());
+  for (size_t i = 0; i < scene.steps.size(); ++i)
+    if (scene.steps[i].shading.method != ShadingMethod::None) {
+      charts[i] = tone_chart(device, paper, scene.steps[i].shading);
+      progress("tone value charts", 0.05 + 0.1 * double(i + 1) / double(scene.steps.size()));
+    }
+  return charts;
+}
+
+void draw_steps(Paper& paper, const SceneSpec& scene, const SceneAnalysis& an,
+                const std::vector<std::shared_ptr<const ToneChart>>& charts, const RenderCallbacks& cb,
+                const Progress& progress, RenderReport& rep) {
+  const double dpi = paper.committed().get_float("dpi");
+  size_t units = 0;
+  for (const auto& st : scene.steps) units += size_t(st.repeat);
+  size_t unit = 0;
+  for (size_t si = 0; si < scene.steps.size(); ++si) {
+    const StepSpec& st = scene.steps[si];
+    StepRun run{st, an, charts[si].get(), {}, {}, dpi};
+    for (const auto& p : st.outline.pencils) run.outline_pencils.push_back(make_pencil(p, ""));
+    for (int rpt = 0; rpt < st.repeat; ++rpt, ++unit) {
+      const std::string stage = "step " + std::to_string(si + 1) + (st.name.empty() ? "" : " (" + st.name + ")");
+      const double f0 = 0.15 + 0.85 * double(unit) / double(units), f1 = 0.15 + 0.85 * double(unit + 1) / double(units);
+      progress(stage, f0);
+      const uint32_t seed = hash4(scene.seed, uint32_t(si), uint32_t(rpt), 907);
+      auto to = std::chrono::steady_clock::now();
+      DabBatch batch;
+      rep.outline_dabs += outline_dabs(batch, an.segments, st.outline, run.outline_pencils, st.pressure_scale, seed);
+      apply(paper, batch, rep);
+      rep.outline_seconds += seconds_since(to);
+      if (run.chart) {
+        auto ts = std::chrono::steady_clock::now();
+        shade(paper, run, seed, rep, [&](double f) { progress(stage, f0 + (f1 - f0) * f); });
+        rep.shading_seconds += seconds_since(ts);
+      }
+      if (cb.frame) cb.frame(int(si), rpt, st.name, paper);
+      progress(stage, f1);
+    }
+  }
+}
+
+}  // namespace
+
+void scene_paper_size(const SceneSpec& scene, const Mesh& mesh, int& width, int& height) {
+  check_field(Field::PaperSize, scene.size);
+  check_field(Field::PaperAspect, scene.aspect);
+  const double aspect = scene.aspect > 0 ? scene.aspect : preferred_aspect(scene.camera, mesh);
+  width = aspect >= 1 ? scene.size : std::max(16, int(std::lround(scene.size * aspect)));
+  height = aspect >= 1 ? std::max(16, int(std::lround(scene.size / aspect))) : scene.size;
+}
+
+std::unique_ptr<Paper> render_scene(const std::shared_ptr<Device>& device, const SceneSpec& scene0,
+                                    const RenderCallbacks& cb, RenderReport* report) {
+  const auto t0 = std::chrono::steady_clock::now();
+  SceneSpec scene = scene0;
+  if (scene.steps.empty()) scene.steps = default_steps();
+  for (auto& st : scene.steps) apply_method_defaults(st);
+  validate_scene(scene);
+  RenderReport rep;
+  const Progress progress = [&](const std::string& stage, double f) {
+    if (cb.progress && !cb.progress(stage, std::clamp(f, 0.0, 1.0)))
+      fail(PLB_ERROR_CANCELLED, "rendering was cancelled during " + stage);
+  };
+  progress("model", 0);
+  Mesh mesh = load_obj(scene.model);
+  rep.notices = mesh.notices;
+  rep.faces = mesh.faces.size(), rep.triangles = mesh.triangles.size(), rep.edges = mesh.edges.size();
+  int W, H;
+  scene_paper_size(scene, mesh, W, H);
+  rep.width = W, rep.height = H;
+  const View view = make_view(scene.camera, mesh, W, H);
+  // the paper first: a paper too large for the device fails before any work
+  auto paper = std::make_unique<Paper>(device, W, H);
+  paper->pending = scene.paper;
+  paper->commit();
+  progress("visibility", 0.01);
+  AnalysisOptions ao;
+  ao.crease_angle = scene.crease_angle, ao.coplanar_angle = scene.coplanar_angle, ao.shadows = scene.light.shadows;
+  const SceneAnalysis an = analyse_scene(*device, mesh, view, scene.light, ao);
+  if (an.visible_faces == 0)
+    fail(PLB_ERROR_INVALID_OPERATION, "no part of the model is in front of the camera and on the paper");
+  rep.visibility_seconds = an.seconds;
+  rep.visible_faces = an.visible_faces, rep.regions = size_t(an.regions), rep.visible_regions = an.visible_regions;
+  rep.visible_edges = an.visible_edges, rep.segments = an.segments.size(), rep.areas = an.areas.size();
+  progress("tone value charts", 0.05);
+  const auto tc = std::chrono::steady_clock::now();
+  const auto charts = step_charts(device, scene, paper->committed(), progress);
+  rep.chart_seconds = seconds_since(tc);
+  draw_steps(*paper, scene, an, charts, cb, progress, rep);
+  rep.total_seconds = seconds_since(t0);
+  rep.device_bytes = paper->bytes();
+  if (report) *report = rep;
+  return paper;
+}
+
+}  // namespace plb

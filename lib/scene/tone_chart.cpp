@@ -1,0 +1,217 @@
+#include "scene/tone_chart.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "core/errors.h"
+#include "core/geometry.h"
+#include "model/grades.h"
+#include "scene/marks.h"
+
+namespace plb {
+
+namespace {
+
+std::string param_key(const ParamSet& p, const char* object) {
+  std::ostringstream o;
+  o.precision(17);
+  for (const ParamSpec& s : param_table()) {
+    if (std::string(s.object) != object) continue;
+    o << s.name << '=';
+    switch (s.type) {
+      case ParamType::Int:
+      case ParamType::Float: o << p.get_number(s.name); break;
+      case ParamType::String: o << p.get_string(s.name); break;
+      case ParamType::Floats:
+        for (float f : p.get_floats(s.name)) o << f << ',';
+        break;
+    }
+    o << ';';
+  }
+  return o.str();
+}
+
+// What makes charts of one device differ: the paper, the pencil, the method and the chart.
+std::string chart_key(const ParamSet& paper, const ShadingSpec& shading) {
+  const ChartSpec& cs = shading.chart;
+  std::ostringstream key;
+  key.precision(17);
+  key << param_key(paper, "paper") << '|' << param_key(shading.pencil, "pencil") << '|' << method_name(shading.method)
+      << ' ' << shading.spacing << ' ' << shading.dab_spacing << '|' << method_name(cs.approach) << ' ' << cs.size << ' '
+      << cs.pressure << ' ' << cs.max_passes;
+  for (const auto& g : cs.grades) key << ' ' << g;
+  return key.str();
+}
+
+// A swatch on the scene's paper and what is measured on it: large against the tip, measured
+// inside, away from the clipped border.
+struct Swatch {
+  int S, inner;
+  double r;  // the tip's radius (cells)
+  Paper paper;
+  ShadedArea area;
+  std::vector<float> I;
+  float darkest_cell = 1;
+
+  Swatch(const std::shared_ptr<Device>& device, const ParamSet& params, double tip_radius)
+      : S(int(std::clamp(std::ceil(6 * tip_radius), 64.0, 256.0))), inner(int(std::ceil(tip_radius)) + 1),
+        r(tip_radius), paper(device, S, S), I(size_t(S) * size_t(S)) {
+    paper.pending = params;
+    paper.commit();
+    area.x0 = area.y0 = 0;
+    area.x1 = area.y1 = S;
+    area.mask.assign(size_t(S) * size_t(S), 1);
+    area.cells = size_t(S) * size_t(S);
+    area.centre = {S / 2.0, S / 2.0};
+    area.direction = {std::cos(40 * kPi / 180), std::sin(40 * kPi / 180)};
+  }
+
+  void measure(ToneEntry& e) {
+    paper.read(PLB_FIELD_INTENSITY, I.data());
+    std::vector<float> v;
+    double sum = 0;
+    for (int y = inner; y < S - inner; ++y)
+      for (int x = inner; x < S - inner; ++x) {
+        v.push_back(I[size_t(y) * size_t(S) + size_t(x)]);
+        sum += v.back();
+      }
+    std::sort(v.begin(), v.end());
+    darkest_cell = v.front();
+    e.av = sum / double(v.size());
+    e.vmin = v[v.size() / 20];
+    e.vmax = v[v.size() - 1 - v.size() / 20];
+  }
+};
+
+using Pencils = std::map<std::string, std::shared_ptr<Pencil>>;
+
+// Candidates: series of passes laid one at a time on a clean swatch, each pass measured
+// (6.3.1: darker values take more passes). A pass that leaves black specks in the deep
+// valleys of the tooth (the model's deposit has no cap per cell, so they saturate long
+// before the rest) ends its series: a light tone with black specks is no value of a chart.
+void series(Swatch& sw, const ShadingSpec& shading, Pencils& pencils, const std::string& grade, double p,
+            std::vector<ToneEntry>& candidates) {
+  ToneEntry e;
+  e.grade = grade;
+  e.pressure = p;
+  auto& pen = pencils[grade];
+  if (!pen) pen = make_pencil(shading.pencil, grade);
+  sw.paper.clear();
+  for (int np = 1; np <= shading.chart.max_passes; ++np) {
+    e.passes = np;
+    DabBatch b;
+    shade_area_dabs(b, sw.area, shading, e, *pen, 1.0, sw.r, 0x51a7c4u, np - 1);
+    sw.paper.apply(b);
+    sw.measure(e);
+    if (e.av > 0.7 && sw.darkest_cell < 0.05) break;
+    candidates.push_back(e);
+  }
+}
+
+std::vector<ToneEntry> candidates(Swatch& sw, const ShadingSpec& shading, Pencils& pencils, int n, double top) {
+  const ChartSpec& cs = shading.chart;
+  std::vector<ToneEntry> out;
+  if (cs.approach == ChartApproach::Single) {
+    // one pencil; the pressure of a value is p = 1 - av (6.3.1 a), for values spread over the
+    // range, and full pressure for the darkest
+    const std::string grade = shading.pencil.get_string("grade");
+    for (int k = 0; k < n; ++k)
+      series(sw, shading, pencils, grade, std::clamp(1 - (0.1 + (top - 0.1) * k / std::max(n - 1, 1)), 0.05, 1.0), out);
+    series(sw, shading, pencils, grade, 1.0, out);
+  } else {
+    // grades from the softest to the hardest (whatever order the scene lists), one pressure
+    std::vector<std::string> grades = cs.grades;
+    std::stable_sort(grades.begin(), grades.end(),
+                     [](const std::string& x, const std::string& y) { return grade_index(x) > grade_index(y); });
+    grades.erase(std::unique(grades.begin(), grades.end()), grades.end());
+    for (const auto& g : grades) series(sw, shading, pencils, g, cs.pressure, out);
+  }
+  if (out.empty()) fail(PLB_ERROR_INVALID_OPERATION, "the chart's pencils leave no tone on this paper");
+  return out;
+}
+
+// Values evenly spread from the darkest to `top`, each the candidate nearest to its target
+// among those darker than the value before: the chart is monotone by what was measured.
+std::vector<ToneEntry> pick_entries(const std::vector<ToneEntry>& candidates, double white, int n, double top,
+                                    bool single) {
+  double dark = 1;
+  for (const auto& c : candidates) dark = std::min(dark, c.av);
+  std::vector<ToneEntry> entries;
+  double lighter = white;
+  for (int k = n - 1; k >= 0; --k) {
+    const double target = dark + (std::max(top, dark) - dark) * (n > 1 ? double(k) / double(n - 1) : 0);
+    // distance to the target; with one pencil, also to the rule p = 1 - av; then fewer passes
+    const auto cost = [&](const ToneEntry& c) {
+      return std::fabs(c.av - target) + (single ? 0.1 * std::fabs(c.pressure - (1 - c.av)) : 0) + 1e-4 * c.passes;
+    };
+    const ToneEntry* best = nullptr;
+    for (const auto& c : candidates)
+      if (c.av < lighter - 0.003 && (!best || cost(c) < cost(*best))) best = &c;
+    if (!best) break;  // the pencils reach no darker value: a shorter chart
+    entries.insert(entries.begin(), *best);
+    lighter = best->av;
+  }
+  return entries;
+}
+
+// The chart as an image: each entry's swatch again, side by side (fig. 6.8).
+void chart_image(ToneChart& chart, Swatch& sw, const ShadingSpec& shading, Pencils& pencils, int n, float white) {
+  const int S = sw.S, size = shading.chart.size;
+  chart.image.assign(size_t(S) * size_t(S) * size_t(size), white);
+  for (int i = 0; i < n; ++i) {
+    const ToneEntry& e = chart.entries[size_t(i)];
+    sw.paper.clear();
+    DabBatch b;
+    shade_area_dabs(b, sw.area, shading, e, *pencils[e.grade], 1.0, sw.r, 0x51a7c4u);
+    sw.paper.apply(b);
+    sw.paper.read(PLB_FIELD_INTENSITY, sw.I.data());
+    for (int y = 0; y < S; ++y)
+      for (int x = 0; x < S; ++x)
+        chart.image[size_t(y) * size_t(S) * size_t(size) + size_t(i) * size_t(S) + size_t(x)] = sw.I[size_t(y) * size_t(S) + size_t(x)];
+  }
+}
+
+std::shared_ptr<const ToneChart> build_chart(const std::shared_ptr<Device>& device, const ParamSet& paper,
+                                             const ShadingSpec& shading) {
+  auto chart = std::make_shared<ToneChart>();
+  const double r = shading_tip_radius(make_pencil(shading.pencil, "")->state(), paper.get_float("dpi"), shading.method);
+  Swatch sw(device, paper, r);
+  chart->swatch = sw.S;
+  Pencils pencils;
+  ToneEntry white;
+  sw.paper.clear();
+  sw.measure(white);
+  white.passes = 0;
+  const int n = shading.chart.size - 1;  // simulated entries; the last one is the white of the paper
+  const double top = std::min(0.92, white.av - 0.02);
+  const std::vector<ToneEntry> cands = candidates(sw, shading, pencils, n, top);
+  chart->entries = pick_entries(cands, white.av, n, top, shading.chart.approach == ChartApproach::Single);
+  chart->entries.push_back(white);
+  chart_image(*chart, sw, shading, pencils, n, float(white.av));
+  return chart;
+}
+
+}  // namespace
+
+size_t ToneChart::lookup(double target) const {
+  size_t best = 0;
+  double err = 1e300;
+  for (size_t i = 0; i < entries.size(); ++i) {
+    const double e = std::fabs(entries[i].av - target);
+    if (e < err) err = e, best = i;
+  }
+  return best;
+}
+
+std::shared_ptr<const ToneChart> tone_chart(const std::shared_ptr<Device>& device, const ParamSet& paper,
+                                            const ShadingSpec& shading) {
+  const std::string key = "tone chart|" + chart_key(paper, shading);
+  if (auto hit = device->results().find<ToneChart>(key)) return hit;
+  auto chart = build_chart(device, paper, shading);
+  device->results().insert<ToneChart>(key, chart);
+  return chart;
+}
+
+}  // namespace plb
