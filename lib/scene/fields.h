@@ -39,7 +39,7 @@ inline constexpr std::array<FieldSpec, 27> kFields{{
   {Field::CameraMargin, "camera", "margin", false, 0, 0.44, false, 0.06, "fraction of the paper left free on each side"},
   {Field::CameraHeight, "camera", "height", false, 0, 1e30, false, 0, "explicit orthographic: world height of the paper; 0 frames the model"},
   {Field::LightAzimuth, "light", "azimuth", false, -3600, 3600, false, -40, "where the light comes from (degrees)"},
-  {Field::LightElevation, "light", "elevation", false, -90, 90, false, 45, "where the light comes from (degrees above)"},
+  {Field::LightElevation, "light", "elevation", false, -90, 90, false, 45, "where the light comes from (degrees above the horizon)"},
   {Field::LightAmbient, "light", "ambient", false, 0, 1, false, 0.25, "ka"},
   {Field::LightDiffuse, "light", "diffuse", false, 0, 1, false, 0.75, "kd"},
   {Field::LightSpecular, "light", "specular", false, 0, 1, false, 0, "ks"},

@@ -1,0 +1,145 @@
+// The scene's declared fields, its method names and its tone chart cache.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cctype>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include "support.h"
+#include "core/errors.h"
+#include "scene/fields.h"
+#include "scene/methods.h"
+#include "scene/scene_json.h"
+#include "scene/tone_chart.h"
+
+namespace {
+
+// The code and message of what f throws (PLB_ERROR_NONE when it throws nothing).
+template <class F>
+PlbError thrown(F f, std::string* message = nullptr) {
+  try {
+    f();
+    return PLB_ERROR_NONE;
+  } catch (const plb::Error& e) {
+    if (message) *message = e.what();
+    return e.code();
+  }
+}
+
+std::string trim(const std::string& s) {
+  const size_t a = s.find_first_not_of(' '), b = s.find_last_not_of(' ');
+  return a == std::string::npos ? "" : s.substr(a, b - a + 1);
+}
+
+std::string number_text(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.10g", v);
+  return b;
+}
+
+// The rows of docs/scenes.md's tables, by section: {section, cells}.
+std::vector<std::pair<std::string, std::vector<std::string>>> doc_rows() {
+  std::ifstream f(std::string(PLB_SOURCE_DIR) + "/docs/scenes.md");
+  REQUIRE(f.good());
+  std::vector<std::pair<std::string, std::vector<std::string>>> rows;
+  std::string line, section;
+  while (std::getline(f, line)) {
+    if (line.rfind("#", 0) == 0) section = trim(line.substr(line.find_first_not_of('#')));
+    if (line.rfind("|", 0) != 0) continue;
+    std::vector<std::string> cells;
+    std::stringstream ss(line.substr(1));
+    std::string c;
+    while (std::getline(ss, c, '|')) cells.push_back(trim(c));
+    rows.push_back({section, cells});
+  }
+  return rows;
+}
+
+}  // namespace
+
+TEST_CASE("docs/scenes.md documents every field of the field table", "[scene][docs]") {
+  const auto rows = doc_rows();
+  for (const plb::FieldSpec& s : plb::kFields) {
+    const std::string name = std::string("`") + s.name + "`";
+    const std::string def = std::isnan(s.def) ? "by method" : number_text(s.def);
+    INFO("expected in section '" << s.group << "': | " << name << " | " << s.meaning << " | "
+                                 << plb::range_text(s.id) << " | " << def << " |");
+    bool found = false;
+    for (const auto& r : rows) {
+      if (r.second.size() < 4 || r.second[0] != name) continue;
+      std::string section = r.first;
+      for (char& ch : section) ch = char(std::tolower((unsigned char)ch));
+      if (section != s.group) continue;
+      found = true;
+      CHECK(r.second[2] == plb::range_text(s.id));
+      CHECK(r.second[3].rfind(def, 0) == 0);  // the default, perhaps followed by more words
+    }
+    CHECK(found);
+  }
+}
+
+TEST_CASE("fields: ranges and the paper size range", "[scene][fields]") {
+  CHECK(plb::kMinPaperSize == 16);
+  CHECK(plb::kMaxPaperSize == 16384);
+  CHECK(plb::range_text(plb::Field::PaperSize) == "[16, 16384]");
+  CHECK(plb::range_text(plb::Field::PaperAspect) == "0 or [0.1, 10]");
+  CHECK(plb::in_range(plb::Field::PaperAspect, 0));
+  CHECK(!plb::in_range(plb::Field::PaperAspect, 0.05));
+  CHECK(!plb::in_range(plb::Field::PressureScale, std::nan("")));
+  // pressure_scale: the JSON reader's range holds for specs built in code too
+  plb::StepSpec st;
+  st.pressure_scale = 0.005;
+  CHECK(thrown([&] { plb::apply_method_defaults(st); }) == PLB_ERROR_OUT_OF_RANGE);
+  st.pressure_scale = 0.01;
+  plb::apply_method_defaults(st);
+}
+
+TEST_CASE("method names: one table each for parsing, messages and printing", "[scene][methods]") {
+  CHECK(plb::parse_method<plb::OutlineMethod>("sketchy") == plb::OutlineMethod::Sketchy);
+  CHECK(std::string(plb::method_name(plb::ShadingMethod::Crosshatching)) == "crosshatching");
+  CHECK(std::string(plb::method_name(plb::ChartApproach::Grades)) == "grades");
+  for (int i = 0; i < 5; ++i) CHECK(plb::parse_method<plb::ShadingMethod>(plb::method_name(plb::ShadingMethod(i))) == plb::ShadingMethod(i));
+  std::string msg;
+  CHECK(thrown([] { plb::parse_method<plb::OutlineMethod>("dotted"); }, &msg) == PLB_ERROR_INVALID_ARGUMENT);
+  CHECK(msg == "outline method 'dotted' is not uniform, accented, sketchy or none");
+  CHECK(thrown([] { plb::parse_scene(R"({"model": "x.obj", "steps": [{"shading": "wash"}]})", "."); }, &msg) ==
+        PLB_ERROR_INVALID_ARGUMENT);
+  CHECK(msg == "scene.steps[0]: shading method 'wash' is not mass, hatching, crosshatching, feathering or none");
+  CHECK(thrown([] {
+          plb::parse_scene(R"({"model": "x.obj", "steps": [{"outline": {"method": "accented", "accent": "cosine"}}]})", ".");
+        }, &msg) == PLB_ERROR_INVALID_ARGUMENT);
+  CHECK(msg == "scene.steps[0]: outline accent 'cosine' is not lightness or sine");
+  CHECK(thrown([] {
+          plb::parse_scene(R"({"model": "x.obj", "steps": [{"shading": {"chart": {"approach": "many"}}}]})", ".");
+        }, &msg) == PLB_ERROR_INVALID_ARGUMENT);
+  CHECK(msg == "scene.steps[0]: chart approach 'many' is not single or grades");
+}
+
+TEST_CASE("tone charts: the device's cache is bounded and returns the same chart again", "[scene][chart]") {
+  auto dev = plb::Device::open("reference");  // a cache of its own
+  plb::ParamSet paper("paper");
+  paper.set_float("dpi", 100);
+  const auto spec = [](int k) {
+    plb::StepSpec st;
+    st.shading.method = plb::ShadingMethod::Hatching;
+    st.shading.spacing = 20;
+    st.shading.chart.size = 3;
+    st.shading.chart.max_passes = 1;
+    st.shading.chart.pressure = 0.01 * (k + 1);  // distinct keys; a single chart ignores it
+    plb::apply_method_defaults(st);
+    return st.shading;
+  };
+  const size_t cap = dev->results().capacity();
+  REQUIRE(cap == plb::Device::kResultCacheEntries);
+  auto first = plb::tone_chart(dev, paper, spec(0));
+  CHECK(plb::tone_chart(dev, paper, spec(0)) == first);
+  for (size_t k = 1; k <= cap + 2; ++k) {
+    plb::tone_chart(dev, paper, spec(int(k % 99)));
+    CHECK(dev->results().size() <= cap);
+  }
+  CHECK(dev->results().size() == cap);
+  CHECK(plb::tone_chart(dev, paper, spec(0)) != first);  // the first was dropped and built again
+}
