@@ -74,48 +74,62 @@ std::vector<int> triangulate_polygon(const std::vector<Vec3>& poly, Vec3 n) {
   return out;
 }
 
-void Mesh::finish() {
-  for (const Face& f : faces)
+namespace {
+
+// Checks the indices and coordinates, sets the bounding box and returns its diagonal.
+double check_and_bound(Mesh& m) {
+  for (const Face& f : m.faces)
     for (int i : f.v)
-      if (i < 0 || size_t(i) >= positions.size())
+      if (i < 0 || size_t(i) >= m.positions.size())
         fail(PLB_ERROR_INVALID_ARGUMENT, "a face refers to vertex " + std::to_string(i) + " of " +
-                                             std::to_string(positions.size()));
-  for (const Vec3& p : positions)
+                                             std::to_string(m.positions.size()));
+  for (const Vec3& p : m.positions)
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
       fail(PLB_ERROR_OUT_OF_RANGE, "the model has a NaN or infinite vertex coordinate");
   // The bounding box of the vertices that faces use; its diagonal sets the welding tolerance.
   bool any = false;
-  for (const Face& f : faces)
+  for (const Face& f : m.faces)
     for (int i : f.v) {
-      const Vec3& p = positions[size_t(i)];
-      if (!any) lo = hi = p, any = true;
-      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+      const Vec3& p = m.positions[size_t(i)];
+      if (!any) m.lo = m.hi = p, any = true;
+      m.lo = {std::min(m.lo.x, p.x), std::min(m.lo.y, p.y), std::min(m.lo.z, p.z)};
+      m.hi = {std::max(m.hi.x, p.x), std::max(m.hi.y, p.y), std::max(m.hi.z, p.z)};
     }
   if (!any) fail(PLB_ERROR_INVALID_ARGUMENT, "the model has no faces");
-  const double diag = length(hi - lo);
+  const double diag = length(m.hi - m.lo);
   if (!std::isfinite(diag) || diag > 1e30)
     fail(PLB_ERROR_OUT_OF_RANGE, "the model's coordinates are too large (bounding box diagonal " +
                                      std::to_string(diag) + "; at most 1e30)");
   if (!(diag > 0)) fail(PLB_ERROR_INVALID_ARGUMENT, "the model's faces have no extent (all vertices coincide)");
+  return diag;
+}
+
+void weld(Mesh& m, double diag) {
   // Weld vertices closer than 1e-7 of the diagonal: files often repeat a corner per face.
   const double q = diag * 1e-7;
   std::map<std::array<long long, 3>, int> cells;
-  std::vector<int> remap(positions.size(), -1);
+  std::vector<int> remap(m.positions.size(), -1);
   std::vector<Vec3> welded;
-  for (Face& f : faces)
+  for (Face& f : m.faces)
     for (int& i : f.v) {
       if (remap[size_t(i)] < 0) {
-        const Vec3& p = positions[size_t(i)];
-        std::array<long long, 3> key{(long long)std::llround((p.x - lo.x) / q), (long long)std::llround((p.y - lo.y) / q),
-                                     (long long)std::llround((p.z - lo.z) / q)};
+        const Vec3& p = m.positions[size_t(i)];
+        std::array<long long, 3> key{(long long)std::llround((p.x - m.lo.x) / q), (long long)std::llround((p.y - m.lo.y) / q),
+                                     (long long)std::llround((p.z - m.lo.z) / q)};
         auto it = cells.emplace(key, int(welded.size()));
         if (it.second) welded.push_back(p);
         remap[size_t(i)] = it.first->second;
       }
       i = remap[size_t(i)];
     }
-  positions = std::move(welded);
+  m.positions = std::move(welded);
+}
+
+}  // namespace
+
+void Mesh::finish() {
+  const double diag = check_and_bound(*this);
+  weld(*this, diag);
   // Planes, degenerate polygons, triangles and edges.
   size_t degenerate = 0;
   std::map<std::pair<int, int>, int> edge_index;
