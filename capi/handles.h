@@ -25,7 +25,8 @@ struct Object {
 }  // namespace plb
 
 struct PlbDeviceImpl : plb::Object {
-  PlbDeviceImpl() : Object(plb::Tag::Device) {}
+  static constexpr plb::Tag kTag = plb::Tag::Device;
+  PlbDeviceImpl() : Object(kTag) {}
   std::shared_ptr<plb::Device> device;
   std::mutex callback_mutex;
   PlbErrorFunction callback = nullptr;
@@ -34,21 +35,24 @@ struct PlbDeviceImpl : plb::Object {
 
 // Each object keeps its device handle alive (released with the object).
 struct PlbPencilImpl : plb::Object {
-  PlbPencilImpl() : Object(plb::Tag::Pencil) {}
+  static constexpr plb::Tag kTag = plb::Tag::Pencil;
+  PlbPencilImpl() : Object(kTag) {}
   PlbDeviceImpl* owner = nullptr;
   std::mutex mutex;
   plb::Pencil pencil;
 };
 
 struct PlbPaperImpl : plb::Object {
-  PlbPaperImpl() : Object(plb::Tag::Paper) {}
+  static constexpr plb::Tag kTag = plb::Tag::Paper;
+  PlbPaperImpl() : Object(kTag) {}
   PlbDeviceImpl* owner = nullptr;
   std::mutex mutex;
   std::unique_ptr<plb::Paper> paper;
 };
 
 struct PlbBatchImpl : plb::Object {
-  PlbBatchImpl() : Object(plb::Tag::Batch) {}
+  static constexpr plb::Tag kTag = plb::Tag::Batch;
+  PlbBatchImpl() : Object(kTag) {}
   PlbDeviceImpl* owner = nullptr;
   std::mutex mutex;
   plb::DabBatch batch;
@@ -58,6 +62,14 @@ namespace plb {
 
 // Registers a new object as live.
 void register_object(Object* o);
+// Registers a new object of the device; it holds a reference to the device until it is freed.
+template <class T>
+T* publish(std::unique_ptr<T> o, PlbDeviceImpl* device) {
+  o->owner = device;
+  device->refs.fetch_add(1);
+  register_object(o.get());
+  return o.release();
+}
 // Returns o as T if it is a live object with T's tag, else records PLB_ERROR_INVALID_HANDLE
 // and returns nullptr. The registry lock is held while the reference is taken, so a handle
 // cannot be freed between the check and its use.

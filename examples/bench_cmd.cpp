@@ -21,13 +21,20 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-void check(PlbError e, const plumbago::Device& dev) { plumbago::detail::check(e, dev.get()); }
-
 struct Result {
   double seconds = 0, dabs = 0, grains = 0, bytes = 0;
   int width = 0, height = 0;
   std::vector<float> I;
 };
+
+// Adds a stroke or mark; a failure is reported as `what`.
+void add_mark(plumbago::Batch& b, const plumbago::Pencil& pen, const char* json, const char* what) {
+  try {
+    b.add_json(pen, json);
+  } catch (const plumbago::ApiError&) {
+    throw std::runtime_error(what);
+  }
+}
 
 // Adds a hatching mark of 100 strokes over the 100x100 region at (x0, y0), clipped to it.
 void hatch_region(plumbago::Batch& b, const plumbago::Pencil& pen, int x0, int y0, int seed) {
@@ -38,7 +45,7 @@ void hatch_region(plumbago::Batch& b, const plumbago::Pencil& pen, int x0, int y
                     "clip": [[%d, %d], [%d, %d], [%d, %d], [%d, %d]]})",
                 x0 + 5, y0 + 50, x0 + 95, y0 + 50, seed, x0 + 10, y0 + 10, x0 + 90, y0 + 10, x0 + 90, y0 + 90,
                 x0 + 10, y0 + 90);
-  if (plbBatchAddStrokeJSON(b.get(), pen.get(), json) != PLB_ERROR_NONE) throw std::runtime_error("bench: hatching mark");
+  add_mark(b, pen, json, "bench: hatching mark");
 }
 
 // A fresh paper with the workload's parameters and the mode.
@@ -53,14 +60,14 @@ Result finish(plumbago::Paper& p, double seconds, double dabs, double grains) {
   r.seconds = seconds;
   r.dabs = dabs;
   r.grains = grains;
-  r.bytes = double(plbGetPaperFloat(p.get(), "memory_mb")) * 1024 * 1024;
+  r.bytes = double(p.number("memory_mb")) * 1024 * 1024;
   r.I = p.read(plumbago::Field::Intensity);
-  r.width = int(plbGetPaperFloat(p.get(), "width"));
-  r.height = int(plbGetPaperFloat(p.get(), "height"));
+  r.width = p.width();
+  r.height = p.height();
   return r;
 }
 
-double stat(const plumbago::Paper& p, const char* name) { return double(plbGetPaperFloat(p.get(), name)); }
+double stat(const plumbago::Paper& p, const char* name) { return double(p.number(name)); }
 
 // The workloads. Each returns the drawing and what it cost; `quick` makes them small.
 Result hatch200(const plumbago::Device& dev, const std::string& mode, bool quick, unsigned seed) {
@@ -105,7 +112,7 @@ Result mass(const plumbago::Device& dev, const std::string& mode, bool quick, un
                 R"({"type": "zigzag", "path": [[0, %d], [%d, %d]], "extent": %d, "d": %.6f, "l": 1,
                     "t1": 1, "t2": 0, "spacing": 2, "seed": 3, "character": {"pressure": 0.6, "slant": 35}})",
                 size / 2, size, size / 2, size, 2.5 / size);
-  if (plbBatchAddStrokeJSON(b.get(), pen.get(), json) != PLB_ERROR_NONE) throw std::runtime_error("bench: mass mark");
+  add_mark(b, pen, json, "bench: mass mark");
   auto p = paper(dev, size, size, mode, seed);
   p.apply(b);
   return finish(p, stat(p, "last_apply_seconds"), stat(p, "last_apply_dabs"), stat(p, "last_apply_grains"));
@@ -120,20 +127,15 @@ Result scene(const plumbago::Device& dev, const std::string& mode, bool quick, c
   j["paper"]["size"] = quick ? 384 : 2048;
   j["paper"]["accuracy"] = mode;
   const std::string text = j.dump();
-  PlbRenderReport rep{};
-  rep.size = sizeof rep;
-  PlbPaper raw = nullptr;
-  check(plbRenderSceneJSON(dev.get(), text.c_str(), dir.c_str(), nullptr, &raw, &rep), dev);
+  plumbago::RenderReport rep;
+  plumbago::Paper p = plumbago::render_scene_json(dev, text, dir, nullptr, &rep);
   Result r;
   r.seconds = rep.totalSeconds;
   r.dabs = double(rep.outlineDabs + rep.shadingDabs);
   r.grains = double(rep.grains);
   r.bytes = double(rep.deviceBytes);
   r.width = rep.width, r.height = rep.height;
-  r.I.resize(size_t(rep.width) * size_t(rep.height));
-  const PlbError e = plbReadPaperField(raw, PLB_FIELD_INTENSITY, r.I.data(), r.I.size());
-  plbReleasePaper(raw);
-  check(e, dev);
+  r.I = p.read(plumbago::Field::Intensity);
   return r;
 }
 
@@ -141,10 +143,9 @@ Result image(const plumbago::Device& dev, const std::string& mode, bool quick, u
   const int size = quick ? 256 : 1024;
   const std::string tmp = "plumbago-bench-sphere.png";
   write_test_image("sphere", size, tmp);
-  int w = 0, h = 0;
-  check(plbReadImageLuminance(tmp.c_str(), &w, &h, nullptr, 0), dev);
-  std::vector<float> img(size_t(w) * size_t(h));
-  check(plbReadImageLuminance(tmp.c_str(), &w, &h, img.data(), img.size()), dev);
+  const plumbago::GreyImage grey = plumbago::read_image(tmp);
+  const int w = grey.width, h = grey.height;
+  const std::vector<float>& img = grey.pixels;
   std::remove(tmp.c_str());
   plumbago::Pencil pen(dev), stump(dev), eraser(dev);
   pen.set("grade", std::string("2B")).commit();
@@ -153,11 +154,10 @@ Result image(const plumbago::Device& dev, const std::string& mode, bool quick, u
   auto p = paper(dev, w, h, mode, seed);
   auto t0 = Clock::now();
   double dabs = 0, grains = 0;
-  check(plbDrawImageTone(p.get(), pen.get(), img.data(), img.size(), 0.7f), dev);
+  p.draw_image_tone(pen, img, 0.7f);
   dabs += stat(p, "last_apply_dabs"), grains += stat(p, "last_apply_grains");
-  PlbSmudgeOptions so;
-  plbDefaultSmudgeOptions(&so);
-  check(plbSmudgeImage(p.get(), stump.get(), eraser.get(), img.data(), img.size(), &so), dev);
+  const PlbSmudgeOptions so = plumbago::default_smudge_options();
+  p.smudge_image(stump, &eraser, img, &so);
   dabs += stat(p, "last_apply_dabs"), grains += stat(p, "last_apply_grains");
   return finish(p, since(t0), dabs, grains);
 }
@@ -225,7 +225,11 @@ void draw_plot(const std::vector<Row>& rows, const std::vector<std::string>& wor
       draw_text(img, W, H, std::min(x + 6, x1 - 60), y - 10, ref ? "REFERENCE" : r.mode, 1, 0.f);
     }
   }
-  if (plbWriteGreyImage(path.c_str(), W, H, img.data()) != PLB_ERROR_NONE) throw std::runtime_error("bench: cannot write " + path);
+  try {
+    plumbago::write_image(path, W, H, img);
+  } catch (const plumbago::ApiError&) {
+    throw std::runtime_error("bench: cannot write " + path);
+  }
 }
 
 }  // namespace

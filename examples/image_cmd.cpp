@@ -16,40 +16,18 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-struct Grey {
-  int w = 0, h = 0;
-  std::vector<float> px;
-};
-
-Grey read_grey(const std::string& path, double max_mp) {
-  Grey g;
-  if (plbReadImageLuminance(path.c_str(), &g.w, &g.h, nullptr, 0) != PLB_ERROR_NONE) {
-    const char* msg = nullptr;
-    PlbError e = plbGetDeviceError(nullptr, &msg);
-    throw plumbago::ApiError(plumbago::ErrorCode(e), msg ? msg : "");
-  }
-  if (double(g.w) * double(g.h) > max_mp * 1e6)
-    throw std::runtime_error("'" + path + "' is " + std::to_string(g.w) + "x" + std::to_string(g.h) +
+// The image's luminance in [0,1], refused when larger than max_mp megapixels or below 2x2.
+plumbago::GreyImage read_grey(const std::string& path, double max_mp) {
+  const plumbago::GreyImage size = plumbago::image_size(path);
+  if (double(size.width) * double(size.height) > max_mp * 1e6)
+    throw std::runtime_error("'" + path + "' is " + std::to_string(size.width) + "x" + std::to_string(size.height) +
                              ", more than --max-megapixels " + std::to_string(max_mp));
-  if (g.w < 2 || g.h < 2)
-    throw std::runtime_error("'" + path + "' is " + std::to_string(g.w) + "x" + std::to_string(g.h) +
+  if (size.width < 2 || size.height < 2)
+    throw std::runtime_error("'" + path + "' is " + std::to_string(size.width) + "x" + std::to_string(size.height) +
                              ": pencil rendering needs at least 2x2 pixels");
-  g.px.resize(size_t(g.w) * size_t(g.h));
-  if (plbReadImageLuminance(path.c_str(), &g.w, &g.h, g.px.data(), g.px.size()) != PLB_ERROR_NONE) {
-    const char* msg = nullptr;
-    PlbError e = plbGetDeviceError(nullptr, &msg);
-    throw plumbago::ApiError(plumbago::ErrorCode(e), msg ? msg : "");
-  }
-  for (float& v : g.px) v = std::fmin(std::fmax(v, 0.f), 1.f);
+  plumbago::GreyImage g = plumbago::read_image(path);
+  for (float& v : g.pixels) v = std::fmin(std::fmax(v, 0.f), 1.f);
   return g;
-}
-
-void check(PlbError e, const plumbago::Device& dev) {
-  if (e == PLB_ERROR_NONE) return;
-  const char* msg = nullptr;
-  PlbError code = plbGetDeviceError(dev.get(), &msg);
-  if (code == PLB_ERROR_NONE) code = plbGetDeviceError(nullptr, &msg);
-  throw plumbago::ApiError(plumbago::ErrorCode(code == PLB_ERROR_NONE ? e : code), msg ? msg : "");
 }
 
 plumbago::Pencil tool(const plumbago::Device& dev, const std::string& kind, float width_mm) {
@@ -64,10 +42,10 @@ plumbago::Pencil tool(const plumbago::Device& dev, const std::string& kind, floa
 void run_image(const plumbago::Device& dev, const ImageOptions& opt) {
   if (opt.input.empty() && opt.paper_from.empty())
     throw std::runtime_error("give a reference image, or --paper-from for a rubbing");
-  Grey ref, heights;
+  plumbago::GreyImage ref, heights;
   if (!opt.input.empty()) ref = read_grey(opt.input, opt.max_megapixels);
   if (!opt.paper_from.empty()) heights = read_grey(opt.paper_from, opt.max_megapixels);
-  const int w = ref.w ? ref.w : heights.w, h = ref.w ? ref.h : heights.h;
+  const int w = ref.width ? ref.width : heights.width, h = ref.width ? ref.height : heights.height;
   plumbago::Paper paper(dev, w, h);
   paper.set("dpi", opt.dpi).set("seed", int(opt.seed & 0x7fffffff)).set("weight", 0.f);
   if (!opt.paper_from.empty()) paper.set("texture", "image").set("height_image", opt.paper_from);
@@ -78,33 +56,29 @@ void run_image(const plumbago::Device& dev, const ImageOptions& opt) {
   auto say = [&](const char* what, double s) {
     if (!opt.quiet) std::fprintf(stderr, "image: %s %.3f s (%dx%d, %s)\n", what, s, w, h, dev.string("name").c_str());
   };
-  if (ref.w) {
+  if (ref.width) {
     if (opt.paper_from.empty()) {
       // 3.5.3: h = i, mixed with the paper's own tooth (docs/model.md, "Image-based rendering")
       std::vector<float> hgt = paper.read(plumbago::Field::Height);
-      for (size_t i = 0; i < hgt.size(); ++i) hgt[i] = (1 - opt.tooth) * ref.px[i] + opt.tooth * hgt[i];
-      check(plbSetPaperHeights(paper.get(), hgt.data(), hgt.size()), dev);
+      for (size_t i = 0; i < hgt.size(); ++i) hgt[i] = (1 - opt.tooth) * ref.pixels[i] + opt.tooth * hgt[i];
+      paper.set_heights(hgt);
     }
     auto t0 = Clock::now();
-    for (int pass = 0; pass < opt.passes; ++pass)
-      check(plbDrawImageTone(paper.get(), pencil.get(), ref.px.data(), ref.px.size(), opt.pressure), dev);
+    for (int pass = 0; pass < opt.passes; ++pass) paper.draw_image_tone(pencil, ref.pixels, opt.pressure);
     say("first stage (tone, one-cell pencil)", since(t0));
     if (!opt.first_stage.empty()) paper.save(opt.first_stage);
     if (opt.smudge) {
       auto blender = tool(dev, opt.blender, opt.blend_width_mm);
       auto eraser = tool(dev, "eraser", opt.erase_width_mm);
-      PlbSmudgeOptions so;
-      plbDefaultSmudgeOptions(&so);
+      PlbSmudgeOptions so = plumbago::default_smudge_options();
       so.seed = opt.seed;
       auto t1 = Clock::now();
-      check(plbSmudgeImage(paper.get(), blender.get(), opt.erase ? eraser.get() : nullptr, ref.px.data(),
-                           ref.px.size(), &so),
-            dev);
+      paper.smudge_image(blender, opt.erase ? &eraser : nullptr, ref.pixels, &so);
       say("second stage (smudge and lift)", since(t1));
     }
   } else {
     auto t0 = Clock::now();
-    check(plbRubPaper(paper.get(), pencil.get(), std::fmin(opt.pressure, 1.f) * 0.6f), dev);
+    paper.rub(pencil, std::fmin(opt.pressure, 1.f) * 0.6f);
     say("rubbing (frottage)", since(t0));
   }
   if (!opt.strokes.empty()) {
@@ -144,10 +118,10 @@ long apply_stroke_file(const plumbago::Device& dev, plumbago::Paper& paper, cons
         if (it.contains(k)) pen.set(k, it[k].get<double>());
       pen.commit();
       const std::string text = it.dump();
-      if (plbBatchAddStrokeJSON(b.get(), pen.get(), text.c_str()) != PLB_ERROR_NONE) {
-        const char* msg = nullptr;
-        plbGetDeviceError(dev.get(), &msg);
-        std::string m = msg ? msg : "";
+      try {
+        b.add_json(pen, text);
+      } catch (const plumbago::ApiError& e) {
+        std::string m = e.what();
         if (m.rfind("item", 0) == 0) m = m.substr(4);  // "item.points[1]: ..." -> ".points[1]: ..."
         else m = ": " + m;
         throw std::runtime_error(path + ": " + where + m);
@@ -201,7 +175,7 @@ void write_test_image(const std::string& kind, int size, const std::string& path
       }
       img[size_t(y) * size + x] = float(v);
     }
-  save_grey(path, size, size, img);
+  plumbago::write_image(path, size, size, img);
 }
 
 }  // namespace plbcli

@@ -54,14 +54,9 @@ plumbago::Device open_device(const std::string& config) {
 
 std::string devices_text() {
   std::string out;
-  int n = plbGetDeviceCount();
-  for (int i = 0; i < n; ++i) {
-    out += plbGetDeviceConfig(i);
-    out += "\t";
-    out += plbGetDeviceDescription(i);
-    out += "\n";
-  }
-  if (n <= 1) out += "(no OpenCL device found: install an OpenCL driver such as pocl-opencl-icd)\n";
+  const auto list = plumbago::devices();
+  for (const auto& d : list) out += d.config + "\t" + d.description + "\n";
+  if (list.size() <= 1) out += "(no OpenCL device found: install an OpenCL driver such as pocl-opencl-icd)\n";
   return out;
 }
 
@@ -197,7 +192,7 @@ int main(int argc, char** argv) {
       plumbago::Device dev = open_device(cc.device);
       plbcli::run_chart(dev, chart_scene, chart_step, cc.output);
     } else if (*models) {
-      plumbago::detail::check(plbWriteDemoModels(models_dir.c_str()), nullptr);
+      plumbago::write_demo_models(models_dir);
       std::fprintf(stderr, "models: wrote the demo models into %s\n", models_dir.c_str());
     } else if (*swatch) {
       plumbago::Device dev = open_device(c.device);
@@ -211,7 +206,7 @@ int main(int argc, char** argv) {
     } else if (*devices) {
       emit(cd.output, devices_text());
     } else if (*params) {
-      emit(cp.output, plbGetParameterMarkdown());
+      emit(cp.output, plumbago::parameter_markdown());
     } else if (*image) {
       plumbago::Device dev = open_device(ci.device);
       io.output = ci.output;

@@ -46,26 +46,26 @@ void run_render(const plumbago::Device& dev, const RenderOptions& o) {
   Bar bar;
   bar.tty = isatty(2);
   bar.quiet = o.quiet;
-  PlbRenderOptions opt;
-  plbDefaultRenderOptions(&opt);
+  plumbago::RenderOptions opt;
   opt.paperSize = o.size;
   opt.dpi = o.dpi;
   opt.seed = o.seed;
   opt.framesDir = o.frames.empty() ? nullptr : o.frames.c_str();
   opt.progress = progress;
   opt.progressUserPtr = &bar;
-  PlbRenderReport rep{};
-  rep.size = sizeof rep;
-  PlbPaper raw = nullptr;
-  const PlbError e = plbRenderScene(dev.get(), o.input.c_str(), &opt, &raw, &rep);
-  if (bar.tty && !o.quiet) std::fprintf(stderr, "\n");
-  plumbago::detail::check(e, dev.get());
-  // own the paper from here (released by the wrapper)
-  struct Own {
-    PlbPaper p;
-    ~Own() { plbReleasePaper(p); }
-  } own{raw};
-  plumbago::detail::check(plbSavePaperImage(raw, o.output.c_str()), dev.get());
+  plumbago::RenderReport rep;
+  const auto end_bar = [&] {
+    if (bar.tty && !o.quiet) std::fprintf(stderr, "\n");
+  };
+  plumbago::Paper paper;
+  try {
+    paper = plumbago::render_scene(dev, o.input, &opt, &rep);
+  } catch (...) {
+    end_bar();
+    throw;
+  }
+  end_bar();
+  paper.save(o.output);
   if (rep.notices && *rep.notices && !o.quiet) std::fprintf(stderr, "render: note: %s", rep.notices);
   if (!o.quiet)
     std::fprintf(stderr,
@@ -78,37 +78,17 @@ void run_render(const plumbago::Device& dev, const RenderOptions& o) {
                  (unsigned long long)rep.shadingDabs, rep.visibilitySeconds, rep.chartSeconds, rep.outlineSeconds,
                  rep.shadingSeconds, rep.totalSeconds, dev.string("name").c_str());
   if (!o.report.empty()) {
-    nlohmann::json j = {{"scene", o.input},
-                        {"device", dev.string("name")},
-                        {"width", rep.width},
-                        {"height", rep.height},
-                        {"faces", rep.faces},
-                        {"triangles", rep.triangles},
-                        {"edges", rep.edges},
-                        {"visible_faces", rep.visibleFaces},
-                        {"regions", rep.regions},
-                        {"visible_regions", rep.visibleRegions},
-                        {"visible_edges", rep.visibleEdges},
-                        {"segments", rep.segments},
-                        {"areas", rep.areas},
-                        {"outline_dabs", rep.outlineDabs},
-                        {"shading_dabs", rep.shadingDabs},
-                        {"seconds",
-                         {{"visibility", rep.visibilitySeconds},
-                          {"chart", rep.chartSeconds},
-                          {"outline", rep.outlineSeconds},
-                          {"shading", rep.shadingSeconds},
-                          {"total", rep.totalSeconds}}}};
+    // the library's report, with what only the command line knows
+    nlohmann::json j = nlohmann::json::parse(rep.json());
+    j["scene"] = o.input;
+    j["device"] = dev.string("name");
     std::ofstream f(o.report);
     if (!f || !(f << j.dump(2) << "\n")) throw std::runtime_error("cannot write '" + o.report + "'");
   }
 }
 
 void run_chart(const plumbago::Device& dev, const std::string& scene, int step, const std::string& image) {
-  const char* table = nullptr;
-  plumbago::detail::check(plbMakeToneChart(dev.get(), scene.c_str(), step, image.empty() ? nullptr : image.c_str(), &table),
-                          dev.get());
-  std::fputs(table, stdout);
+  std::fputs(plumbago::tone_chart(dev, scene, step, image).c_str(), stdout);
   if (!image.empty()) std::fprintf(stderr, "chart: wrote %s\n", image.c_str());
 }
 

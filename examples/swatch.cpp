@@ -28,7 +28,7 @@ struct Sheet {
       }
   }
   void text(int x, int y, const std::string& s, int scale = 1) { draw_text(px, width, height, x, y, s, scale); }
-  void save(const std::string& path) const { save_grey(path, width, height, px); }
+  void save(const std::string& path) const { plumbago::write_image(path, width, height, px); }
 };
 
 plumbago::Pencil pencil(const plumbago::Device& dev, const char* grade, const char* tip, float size = 1.f) {
@@ -50,14 +50,6 @@ std::string pressure_label(float p) {
   return b;
 }
 }  // namespace
-
-void save_grey(const std::string& path, int width, int height, const std::vector<float>& px) {
-  if (plbWriteGreyImage(path.c_str(), width, height, px.data()) != PLB_ERROR_NONE) {
-    const char* msg = nullptr;
-    PlbError e = plbGetDeviceError(nullptr, &msg);
-    throw plumbago::ApiError(plumbago::ErrorCode(e), msg ? msg : "");
-  }
-}
 
 void rub_square(plumbago::Batch& batch, const plumbago::Pencil& pen, float x0, float y0, float side,
                 float angle, float pressure, float spacing, float slant) {
@@ -246,10 +238,10 @@ long render_swatch_sheet(const plumbago::Device& dev, const SwatchOptions& opt) 
       plumbago::Pencil p(dev);
       p.set("grade", grade).set("tip", tip).commit();
       plumbago::Batch b(dev);
-      if (plbBatchAddStrokeJSON(b.get(), p.get(), json.c_str()) != PLB_ERROR_NONE) {
-        const char* msg = nullptr;
-        plbGetDeviceError(dev.get(), &msg);
-        throw std::runtime_error(std::string("swatch stroke: ") + (msg ? msg : ""));
+      try {
+        b.add_json(p, json);
+      } catch (const plumbago::ApiError& e) {
+        throw std::runtime_error(std::string("swatch stroke: ") + e.what());
       }
       pap.apply(b);
       dabs += long(b.size());

@@ -18,9 +18,6 @@ struct SwatchOptions {
 // Renders the sheet and writes it; returns the number of dabs drawn. Throws on failure.
 long render_swatch_sheet(const plumbago::Device& device, const SwatchOptions& opt);
 
-// Writes grey values in [0,1] through the library (.png, .tif, .exr). Throws on failure.
-void save_grey(const std::string& path, int width, int height, const std::vector<float>& px);
-
 // Appends dabs that rub a square (x0, y0, side) with parallel back-and-forth lines at
 // `angle` degrees, `spacing` cells apart, one dab per cell along each line.
 void rub_square(plumbago::Batch& batch, const plumbago::Pencil& pencil, float x0, float y0,

@@ -318,6 +318,9 @@ PLB_API PlbError plbRenderScene(PlbDevice device, const char* path, const PlbRen
 PLB_API PlbError plbRenderSceneJSON(PlbDevice device, const char* json, const char* baseDir,
                                     const PlbRenderOptions* options, PlbPaper* outPaper,
                                     PlbRenderReport* report);
+/* Returns a filled report as JSON text (keys in snake_case, the stage times under "seconds",
+   notices as an array), valid until the next call on this thread; NULL on error. */
+PLB_API const char* plbGetRenderReportJSON(const PlbRenderReport* report);
 /*
  * Builds the tone value chart of step `step` (0-based) of a scene (fig. 6.8) and writes its
  * swatches side by side to imagePath (NULL: no image). *outTable (if not NULL) receives the

@@ -105,7 +105,66 @@ class Device : public detail::Handle<PlbDevice, plbRetainDevice, plbReleaseDevic
     if (v < 0) detail::throw_pending(h_);
     return v;
   }
+  // Returns and clears this thread's first unqueried error of the device (see plbGetDeviceError).
+  ErrorCode take_error(std::string* message = nullptr) const {
+    const char* msg = nullptr;
+    const PlbError e = plbGetDeviceError(h_, &msg);
+    if (message) *message = msg ? msg : "";
+    return ErrorCode(e);
+  }
+  // Sets the function that sees the device's errors as they happen (nullptr removes it).
+  void set_error_function(PlbErrorFunction f, void* user = nullptr) const { plbSetDeviceErrorFunction(h_, f, user); }
 };
+
+// A device plbNewDevice can open: its config string and a one-line description.
+struct DeviceInfo {
+  std::string config, description;
+};
+// The devices plbNewDevice can open ("reference" included).
+inline std::vector<DeviceInfo> devices() {
+  std::vector<DeviceInfo> out;
+  const int n = plbGetDeviceCount();
+  for (int i = 0; i < n; ++i) {
+    const char* config = plbGetDeviceConfig(i);
+    if (!config) detail::throw_pending(nullptr);
+    DeviceInfo d{config, ""};
+    const char* description = plbGetDeviceDescription(i);
+    if (!description) detail::throw_pending(nullptr);
+    d.description = description;
+    out.push_back(d);
+  }
+  return out;
+}
+
+inline int version() { return plbGetVersion(); }
+inline std::string version_string() { return plbGetVersionString(); }
+// The table of every object's parameters as Markdown (docs/parameters.md).
+inline std::string parameter_markdown() { return plbGetParameterMarkdown(); }
+
+// A grey image: width*height values, row-major, row 0 at the top.
+struct GreyImage {
+  int width = 0, height = 0;
+  std::vector<float> pixels;
+};
+// Returns the size of an image file without reading its pixels.
+inline GreyImage image_size(const std::string& path) {
+  GreyImage g;
+  detail::check(plbReadImageLuminance(path.c_str(), &g.width, &g.height, nullptr, 0), nullptr);
+  return g;
+}
+// Reads an image file's luminance (see plbReadImageLuminance).
+inline GreyImage read_image(const std::string& path) {
+  GreyImage g = image_size(path);
+  g.pixels.resize(size_t(g.width) * size_t(g.height));
+  detail::check(plbReadImageLuminance(path.c_str(), &g.width, &g.height, g.pixels.data(), g.pixels.size()), nullptr);
+  return g;
+}
+// Writes width*height grey values in [0,1] to .png, .tif/.tiff or .exr.
+inline void write_image(const std::string& path, int width, int height, const std::vector<float>& values) {
+  detail::check(plbWriteGreyImage(path.c_str(), width, height, values.data()), nullptr);
+}
+// Writes the demo models as OBJ files into dir.
+inline void write_demo_models(const std::string& dir) { detail::check(plbWriteDemoModels(dir.c_str()), nullptr); }
 
 class Pencil : public detail::Handle<PlbPencil, plbRetainPencil, plbReleasePencil> {
  public:
@@ -124,6 +183,12 @@ class Pencil : public detail::Handle<PlbPencil, plbRetainPencil, plbReleasePenci
   }
   // Validates and applies the pending parameters.
   Pencil& commit() { return done(plbCommitPencil(h_)); }
+  // Returns a committed float (or integer) parameter.
+  float number(const char* name) const {
+    const float v = plbGetPencilFloat(h_, name);
+    if (v != v) detail::throw_pending(dev_.get());
+    return v;
+  }
 
  private:
   Pencil& done(PlbError e) {
@@ -163,10 +228,16 @@ class Batch : public detail::Handle<PlbBatch, plbRetainBatch, plbReleaseBatch> {
 
 class Paper : public detail::Handle<PlbPaper, plbRetainPaper, plbReleasePaper> {
  public:
+  Paper() = default;
   // Creates a paper of width x height cells (set parameters, then commit()).
   Paper(const Device& d, int width, int height)
       : Handle(plbNewPaper(d.get(), width, height)), dev_(d), w_(width), h_cells_(height) {
     if (!h_) detail::throw_pending(d.get());
+  }
+  // Takes over a paper handle the C API returned (plbRenderScene).
+  Paper(const Device& d, PlbPaper adopted) : Handle(adopted), dev_(d) {
+    w_ = int(number("width"));
+    h_cells_ = int(number("height"));
   }
   Paper& set(const char* name, int v) { return done(plbSetPaperInt(h_, name, v)); }
   Paper& set(const char* name, float v) { return done(plbSetPaperFloat(h_, name, v)); }
@@ -190,6 +261,24 @@ class Paper : public detail::Handle<PlbPaper, plbRetainPaper, plbReleasePaper> {
     detail::check(plbReadPaperIntensity8(h_, v.data(), v.size()), dev_.get());
     return v;
   }
+  // Returns the intensity quantised to 16 bits.
+  std::vector<uint16_t> read16() const {
+    std::vector<uint16_t> v(size_t(w_) * size_t(h_cells_));
+    detail::check(plbReadPaperIntensity16(h_, v.data(), v.size()), dev_.get());
+    return v;
+  }
+  // Returns a committed parameter or a property ("width", "memory_mb", "last_apply_dabs", ...).
+  float number(const char* name) const {
+    const float v = plbGetPaperFloat(h_, name);
+    if (v != v) detail::throw_pending(dev_.get());
+    return v;
+  }
+  // Returns a committed string parameter or "effects".
+  std::string string(const char* name) const {
+    const char* s = plbGetPaperString(h_, name);
+    if (!s) detail::throw_pending(dev_.get());
+    return s;
+  }
   // Writes the intensity to .png, .tif/.tiff or .exr.
   void save(const std::string& path) const { detail::check(plbSavePaperImage(h_, path.c_str()), dev_.get()); }
   // Replaces the heights (width*height values in [0,1]) and clears the lead.
@@ -205,6 +294,8 @@ class Paper : public detail::Handle<PlbPaper, plbRetainPaper, plbReleasePaper> {
     if (s) detail::check(plbReadToolBuffer(h_, tool.get(), PlbField(f), v.data(), v.size()), dev_.get());
     return v;
   }
+  // Empties a tool's buffer on this paper.
+  Paper& clear_tool_buffer(const Pencil& tool) { return done(plbClearToolBuffer(h_, tool.get())); }
   // First stage of image-based rendering (see plbDrawImageTone).
   Paper& draw_image_tone(const Pencil& pencil, const std::vector<float>& intensity, float extra_pressure = 0.7f) {
     return done(plbDrawImageTone(h_, pencil.get(), intensity.data(), intensity.size(), extra_pressure));
@@ -215,6 +306,8 @@ class Paper : public detail::Handle<PlbPaper, plbRetainPaper, plbReleasePaper> {
     return done(plbSmudgeImage(h_, blender.get(), eraser ? eraser->get() : nullptr, intensity.data(),
                                intensity.size(), options));
   }
+  // Rubs the pencil over the whole paper (frottage).
+  Paper& rub(const Pencil& pencil, float pressure) { return done(plbRubPaper(h_, pencil.get(), pressure)); }
   int width() const { return w_; }
   int height() const { return h_cells_; }
 
@@ -224,7 +317,52 @@ class Paper : public detail::Handle<PlbPaper, plbRetainPaper, plbReleasePaper> {
     return *this;
   }
   Device dev_;
-  int w_, h_cells_;
+  int w_ = 0, h_cells_ = 0;
 };
+
+// The smudging stage's defaults.
+inline PlbSmudgeOptions default_smudge_options() {
+  PlbSmudgeOptions o;
+  plbDefaultSmudgeOptions(&o);
+  return o;
+}
+
+// plbRenderScene's options, from the defaults.
+struct RenderOptions : PlbRenderOptions {
+  RenderOptions() : PlbRenderOptions() { plbDefaultRenderOptions(this); }
+};
+
+// What a render found and did (PlbRenderReport, size set).
+struct RenderReport : PlbRenderReport {
+  RenderReport() : PlbRenderReport() { size = sizeof(PlbRenderReport); }
+  // The report as JSON (plbGetRenderReportJSON).
+  std::string json() const {
+    const char* s = plbGetRenderReportJSON(this);
+    if (!s) detail::throw_pending(nullptr);
+    return s;
+  }
+};
+
+// Renders a scene file (.json) or OBJ model into a new paper; report may be null.
+inline Paper render_scene(const Device& d, const std::string& path, const PlbRenderOptions* options = nullptr,
+                          RenderReport* report = nullptr) {
+  PlbPaper raw = nullptr;
+  detail::check(plbRenderScene(d.get(), path.c_str(), options, &raw, report), d.get());
+  return Paper(d, raw);
+}
+// As render_scene, from scene JSON text (relative model paths from base_dir).
+inline Paper render_scene_json(const Device& d, const std::string& json, const std::string& base_dir,
+                               const PlbRenderOptions* options = nullptr, RenderReport* report = nullptr) {
+  PlbPaper raw = nullptr;
+  detail::check(plbRenderSceneJSON(d.get(), json.c_str(), base_dir.c_str(), options, &raw, report), d.get());
+  return Paper(d, raw);
+}
+// Builds a scene step's tone value chart, writes its image (unless image is empty) and returns
+// it as text.
+inline std::string tone_chart(const Device& d, const std::string& scene, int step, const std::string& image = "") {
+  const char* table = nullptr;
+  detail::check(plbMakeToneChart(d.get(), scene.c_str(), step, image.empty() ? nullptr : image.c_str(), &table), d.get());
+  return table;
+}
 
 }  // namespace plumbago

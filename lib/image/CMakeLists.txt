@@ -1,3 +1,3 @@
 plb_layer(image
-  SOURCES image_pipeline.cpp
+  SOURCES image_pipeline.cpp api_ops.cpp
   DEPS core model device strokes)

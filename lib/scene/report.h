@@ -1,20 +1,54 @@
 // What a render did: counts, stage times and notices (the C API's PlbRenderReport).
 #pragma once
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
+
+#include "plumbago/plumbago.h"
+
+// The one list of the report's fields, in PlbRenderReport's order (after its `size`):
+// X(c_name, cxx_name, cxx_type, c_type, json_key, meaning). A json_key "a/b" nests b in
+// object a. The struct below, the copies to and from PlbRenderReport and the JSON form are
+// generated from it; tests/test_report_table.cpp checks plumbago.h, the Python Structure and
+// docs/scenes.md against it.
+#define PLB_RENDER_REPORT_FIELDS(X)                                                                  \
+  X(width, width, int, int, "width", "paper width in cells")                                         \
+  X(height, height, int, int, "height", "paper height in cells")                                     \
+  X(faces, faces, size_t, uint64_t, "faces", "polygons of the model as read")                        \
+  X(triangles, triangles, size_t, uint64_t, "triangles", "triangles of the model")                   \
+  X(edges, edges, size_t, uint64_t, "edges", "edges of the model")                                   \
+  X(visibleFaces, visible_faces, size_t, uint64_t, "visible_faces", "faces seen by the camera")      \
+  X(regions, regions, size_t, uint64_t, "regions", "regions of coplanar faces")                      \
+  X(visibleRegions, visible_regions, size_t, uint64_t, "visible_regions", "regions seen")            \
+  X(visibleEdges, visible_edges, size_t, uint64_t, "visible_edges", "edges drawn as outline")        \
+  X(segments, segments, size_t, uint64_t, "segments", "visible edge segments")                       \
+  X(areas, areas, size_t, uint64_t, "areas", "shaded areas (regions and shadows)")                   \
+  X(outlineDabs, outline_dabs, size_t, uint64_t, "outline_dabs", "dabs of the outline strokes")      \
+  X(shadingDabs, shading_dabs, size_t, uint64_t, "shading_dabs", "dabs of the shading marks")        \
+  X(visibilitySeconds, visibility_seconds, double, double, "seconds/visibility", "visibility time")  \
+  X(chartSeconds, chart_seconds, double, double, "seconds/chart", "tone chart time")                 \
+  X(outlineSeconds, outline_seconds, double, double, "seconds/outline", "outline time")              \
+  X(shadingSeconds, shading_seconds, double, double, "seconds/shading", "shading time")              \
+  X(totalSeconds, total_seconds, double, double, "seconds/total", "whole render time")               \
+  X(notices, notices, std::vector<std::string>, const char*, "notices",                             \
+    "what was ignored or repaired in the model, one per line")                                       \
+  X(grains, grains, double, uint64_t, "grains", "grain updates of every dab applied")                \
+  X(deviceBytes, device_bytes, size_t, uint64_t, "device_bytes", "memory the paper holds at the end")
 
 namespace plb {
 
 struct RenderReport {
-  size_t faces = 0, triangles = 0, edges = 0;
-  size_t visible_faces = 0, regions = 0, visible_regions = 0, visible_edges = 0, segments = 0, areas = 0;
-  size_t outline_dabs = 0, shading_dabs = 0;
-  double visibility_seconds = 0, chart_seconds = 0, outline_seconds = 0, shading_seconds = 0, total_seconds = 0;
-  int width = 0, height = 0;
-  double grains = 0;        // grain updates of every dab applied
-  size_t device_bytes = 0;  // the paper's memory at the end
-  std::vector<std::string> notices;
+#define PLB_REPORT_MEMBER(c, cxx, cxx_type, c_type, json, meaning) cxx_type cxx{};
+  PLB_RENDER_REPORT_FIELDS(PLB_REPORT_MEMBER)
+#undef PLB_REPORT_MEMBER
 };
+
+// The report as JSON (keys from the table), indented by `indent` (< 0: one line).
+std::string report_json(const RenderReport& r, int indent = 2);
+// Fills a caller's PlbRenderReport (its size is kept); notices points into `notices`.
+void export_report(const RenderReport& r, PlbRenderReport& out, std::string& notices);
+// The reverse: a report from a PlbRenderReport (notices split at newlines).
+RenderReport import_report(const PlbRenderReport& in);
 
 }  // namespace plb

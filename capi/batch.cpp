@@ -1,0 +1,79 @@
+// Dab batches: dabs, strokes and marks added with a pencil's committed state, then applied.
+#include "image/api_ops.h"
+#include "entry.h"
+
+using namespace plb;
+using namespace plb::capi;
+
+namespace {
+void same_device(const PlbBatchImpl& b, const PlbPencilImpl& p) {
+  if (b.owner != p.owner && b.owner->device != p.owner->device)
+    fail(PLB_ERROR_INVALID_OPERATION, "the pencil and the batch belong to different devices");
+}
+}  // namespace
+
+extern "C" {
+
+PLB_API PlbBatch plbNewBatch(PlbDevice d) {
+  return value("plbNewBatch", PlbBatch(nullptr), [](PlbDeviceImpl& dev) {
+    return publish(std::make_unique<PlbBatchImpl>(), &dev);
+  }, d);
+}
+PLB_API void plbRetainBatch(PlbBatch b) { retain_handle(b, Tag::Batch, "plbRetainBatch"); }
+PLB_API void plbReleaseBatch(PlbBatch b) { release_handle(b, Tag::Batch, "plbReleaseBatch"); }
+
+PLB_API PlbError plbBatchAddDabs(PlbBatch hb, PlbPencil hp, const float* records, size_t count, size_t stride) {
+  return code("plbBatchAddDabs", [&](PlbBatchImpl& b, PlbPencilImpl& p) {
+    same_device(b, p);
+    std::lock_guard<std::mutex> gp(p.mutex);
+    std::lock_guard<std::mutex> gb(b.mutex);
+    b.batch.add(p.pencil.state(), p.pencil.version(), records, count, stride);
+  }, hb, hp);
+}
+
+PLB_API PlbError plbBatchAddDab(PlbBatch hb, PlbPencil hp, float x, float y, float pressure, float slant,
+                                float rotation) {
+  const float r[5] = {x, y, pressure, slant, rotation};
+  return plbBatchAddDabs(hb, hp, r, 1, 5);
+}
+
+PLB_API PlbError plbBatchAddStrokeJSON(PlbBatch hb, PlbPencil hp, const char* json) {
+  return code("plbBatchAddStrokeJSON", [&](PlbBatchImpl& b, PlbPencilImpl& p) {
+    if (!json) fail(PLB_ERROR_INVALID_ARGUMENT, "the JSON text is NULL");
+    same_device(b, p);
+    PencilState pen;
+    uint64_t version = 0;
+    {
+      std::lock_guard<std::mutex> gp(p.mutex);
+      pen = p.pencil.state();
+      version = p.pencil.version();
+    }
+    std::lock_guard<std::mutex> gb(b.mutex);
+    add_stroke_json(b.batch, json, pen, version);
+  }, hb, hp);
+}
+
+PLB_API size_t plbGetBatchSize(PlbBatch hb) {
+  return value("plbGetBatchSize", size_t(0), [](PlbBatchImpl& b) {
+    std::lock_guard<std::mutex> g(b.mutex);
+    return b.batch.dabs.size();
+  }, hb);
+}
+
+PLB_API PlbError plbClearBatch(PlbBatch hb) {
+  return code("plbClearBatch", [](PlbBatchImpl& b) {
+    std::lock_guard<std::mutex> g(b.mutex);
+    b.batch.clear();
+  }, hb);
+}
+
+PLB_API PlbError plbApplyBatch(PlbPaper h, PlbBatch hb) {
+  return paper_call("plbApplyBatch", h, [](Paper& p, PlbBatchImpl& b, PlbPaperImpl& o) {
+    if (b.owner->device != o.owner->device)
+      fail(PLB_ERROR_INVALID_OPERATION, "the batch and the paper belong to different devices");
+    std::lock_guard<std::mutex> gb(b.mutex);
+    p.apply(b.batch);
+  }, hb);
+}
+
+}  // extern "C"

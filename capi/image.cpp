@@ -1,0 +1,64 @@
+// Image files and image-based rendering (3.5.3, 4.4.2): tone, smudging, frottage.
+#include "core/image_io.h"
+#include "image/api_ops.h"
+#include "entry.h"
+
+using namespace plb;
+using namespace plb::capi;
+
+extern "C" {
+
+PLB_API PlbError plbReadImageLuminance(const char* path, int* width, int* height, float* dst, size_t count) {
+  return code("plbReadImageLuminance", [&] {
+    if (!path || !width || !height) fail(PLB_ERROR_INVALID_ARGUMENT, "path, width and height must not be NULL");
+    read_luminance_into(path, width, height, dst, count);
+  });
+}
+
+PLB_API PlbError plbWriteGreyImage(const char* path, int width, int height, const float* values) {
+  return code("plbWriteGreyImage", [&] {
+    if (!path || !*path || !values) fail(PLB_ERROR_INVALID_ARGUMENT, "path and values must not be NULL");
+    if (width < 1 || height < 1) fail(PLB_ERROR_INVALID_ARGUMENT, "the image needs at least 1x1 pixels");
+    write_grey(path, width, height, std::vector<float>(values, values + size_t(width) * size_t(height)));
+  });
+}
+
+PLB_API void plbDefaultSmudgeOptions(PlbSmudgeOptions* o) {
+  if (o) *o = default_smudge_options();
+  else record_error(nullptr, PLB_ERROR_INVALID_ARGUMENT, "plbDefaultSmudgeOptions: options is NULL");
+}
+
+PLB_API PlbError plbDrawImageTone(PlbPaper h, PlbPencil hp, const float* intensity, size_t count, float extra) {
+  return paper_call("plbDrawImageTone", h, [&](Paper& p, PlbPencilImpl& pen, auto&&...) {
+    std::lock_guard<std::mutex> gp(pen.mutex);
+    draw_image_tone(p, pen.pencil.state(), pen.pencil.version(), intensity, count, extra);
+  }, hp);
+}
+
+PLB_API PlbError plbSmudgeImage(PlbPaper h, PlbPencil hb, PlbPencil he, const float* intensity, size_t count,
+                                const PlbSmudgeOptions* options) {
+  return paper_call("plbSmudgeImage", h, [&](Paper& p, PlbPencilImpl& blender, PlbPencilImpl* eraser, auto&&...) {
+    // each tool's state copied under its own lock, one at a time (they may be the same handle)
+    PencilState bl, er;
+    uint64_t version = 0;
+    {
+      std::lock_guard<std::mutex> gb(blender.mutex);
+      bl = blender.pencil.state();
+      version = blender.pencil.version();
+    }
+    if (eraser) {
+      std::lock_guard<std::mutex> ge(eraser->mutex);
+      er = eraser->pencil.state();
+    }
+    smudge_image(p, bl, eraser ? &er : nullptr, version, intensity, count, options);
+  }, hb, maybe(he));
+}
+
+PLB_API PlbError plbRubPaper(PlbPaper h, PlbPencil hp, float pressure) {
+  return paper_call("plbRubPaper", h, [&](Paper& p, PlbPencilImpl& pen, auto&&...) {
+    std::lock_guard<std::mutex> gp(pen.mutex);
+    rub_paper(p, pen.pencil.state(), pen.pencil.version(), pressure);
+  }, hp);
+}
+
+}  // extern "C"

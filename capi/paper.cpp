@@ -1,0 +1,101 @@
+// Papers: parameters, commit, read-outs, heights and tool buffers. Every call holds the paper's
+// lock.
+#include "image/api_ops.h"
+#include "entry.h"
+
+using namespace plb;
+using namespace plb::capi;
+
+extern "C" {
+
+PLB_API PlbPaper plbNewPaper(PlbDevice d, int width, int height) {
+  return value("plbNewPaper", PlbPaper(nullptr), [&](PlbDeviceImpl& dev) {
+    auto impl = std::make_unique<PlbPaperImpl>();
+    impl->paper = std::make_unique<Paper>(dev.device, width, height);
+    return publish(std::move(impl), &dev);
+  }, d);
+}
+PLB_API void plbRetainPaper(PlbPaper p) { retain_handle(p, Tag::Paper, "plbRetainPaper"); }
+PLB_API void plbReleasePaper(PlbPaper p) { release_handle(p, Tag::Paper, "plbReleasePaper"); }
+
+PLB_API PlbError plbSetPaperInt(PlbPaper h, const char* name, int v) {
+  return set_param("plbSetPaperInt", h, name, [&](PlbPaperImpl& o, const std::string& n) { o.paper->pending.set_int(n, v); });
+}
+
+PLB_API PlbError plbSetPaperFloat(PlbPaper h, const char* name, float v) {
+  return set_param("plbSetPaperFloat", h, name, [&](PlbPaperImpl& o, const std::string& n) { o.paper->pending.set_float(n, double(v)); });
+}
+
+PLB_API PlbError plbSetPaperString(PlbPaper h, const char* name, const char* v) {
+  return set_param("plbSetPaperString", h, name, [&](PlbPaperImpl& o, const std::string& n) {
+    if (!v) fail(PLB_ERROR_INVALID_ARGUMENT, "the string value is NULL");
+    o.paper->pending.set_string(n, v);
+  });
+}
+
+PLB_API const char* plbGetPaperString(PlbPaper h, const char* name) {
+  return value("plbGetPaperString", (const char*)nullptr, [&](PlbPaperImpl& o) {
+    const std::string n = checked_name(name);
+    std::lock_guard<std::mutex> g(o.mutex);
+    return returned<Text::Paper>(paper_string(*o.paper, n));
+  }, h);
+}
+
+PLB_API float plbGetPaperFloat(PlbPaper h, const char* name) {
+  return value("plbGetPaperFloat", float(NAN), [&](PlbPaperImpl& o) {
+    const std::string n = checked_name(name);
+    std::lock_guard<std::mutex> g(o.mutex);
+    return float(paper_number(*o.paper, n));
+  }, h);
+}
+
+PLB_API PlbError plbCommitPaper(PlbPaper h) {
+  return paper_call("plbCommitPaper", h, [](Paper& p, auto&&...) { p.commit(); });
+}
+
+PLB_API PlbError plbClearPaper(PlbPaper h) {
+  return paper_call("plbClearPaper", h, [](Paper& p, auto&&...) { p.clear(); });
+}
+
+PLB_API PlbError plbReadPaperField(PlbPaper h, PlbField field, float* dst, size_t count) {
+  return paper_call("plbReadPaperField", h, [&](Paper& p, auto&&...) { read_field_checked(p, field, dst, count); });
+}
+
+PLB_API PlbError plbSetPaperHeights(PlbPaper h, const float* heights, size_t count) {
+  return paper_call("plbSetPaperHeights", h, [&](Paper& p, auto&&...) { set_heights_checked(p, heights, count); });
+}
+
+PLB_API int plbGetToolBufferSide(PlbPaper h, PlbPencil t) {
+  return value("plbGetToolBufferSide", -1, [](PlbPaperImpl& o, PlbPencilImpl& tool) {
+    std::lock_guard<std::mutex> g(o.mutex);
+    int side = 0;
+    o.paper->tool_buffer(tool.pencil.id(), &side);
+    return side;
+  }, h, t);
+}
+
+PLB_API PlbError plbReadToolBuffer(PlbPaper h, PlbPencil t, PlbField field, float* dst, size_t count) {
+  return paper_call("plbReadToolBuffer", h, [&](Paper& p, PlbPencilImpl& tool, auto&&...) {
+    read_tool_component(p, tool.pencil.id(), field, dst, count);
+  }, t);
+}
+
+PLB_API PlbError plbClearToolBuffer(PlbPaper h, PlbPencil t) {
+  return paper_call("plbClearToolBuffer", h, [](Paper& p, PlbPencilImpl& tool, auto&&...) {
+    p.clear_tool_buffer(tool.pencil.id());
+  }, t);
+}
+
+PLB_API PlbError plbReadPaperIntensity8(PlbPaper h, uint8_t* dst, size_t count) {
+  return paper_call("plbReadPaperIntensity8", h, [&](Paper& p, auto&&...) { read_intensity8(p, dst, count); });
+}
+
+PLB_API PlbError plbReadPaperIntensity16(PlbPaper h, uint16_t* dst, size_t count) {
+  return paper_call("plbReadPaperIntensity16", h, [&](Paper& p, auto&&...) { read_intensity16(p, dst, count); });
+}
+
+PLB_API PlbError plbSavePaperImage(PlbPaper h, const char* path) {
+  return paper_call("plbSavePaperImage", h, [&](Paper& p, auto&&...) { save_intensity(p, path); });
+}
+
+}  // extern "C"

@@ -1,0 +1,57 @@
+// Pencils (and blenders, erasers): parameters and commit.
+#include "entry.h"
+
+using namespace plb;
+using namespace plb::capi;
+
+extern "C" {
+
+PLB_API PlbPencil plbNewPencil(PlbDevice d) {
+  return value("plbNewPencil", PlbPencil(nullptr), [](PlbDeviceImpl& dev) {
+    return publish(std::make_unique<PlbPencilImpl>(), &dev);
+  }, d);
+}
+PLB_API void plbRetainPencil(PlbPencil p) { retain_handle(p, Tag::Pencil, "plbRetainPencil"); }
+PLB_API void plbReleasePencil(PlbPencil p) { release_handle(p, Tag::Pencil, "plbReleasePencil"); }
+
+PLB_API PlbError plbSetPencilInt(PlbPencil h, const char* name, int v) {
+  return set_param("plbSetPencilInt", h, name, [&](PlbPencilImpl& o, const std::string& n) { o.pencil.pending.set_int(n, v); });
+}
+
+PLB_API PlbError plbSetPencilFloat(PlbPencil h, const char* name, float v) {
+  return set_param("plbSetPencilFloat", h, name, [&](PlbPencilImpl& o, const std::string& n) { o.pencil.pending.set_float(n, double(v)); });
+}
+
+PLB_API PlbError plbSetPencilString(PlbPencil h, const char* name, const char* v) {
+  return set_param("plbSetPencilString", h, name, [&](PlbPencilImpl& o, const std::string& n) {
+    if (!v) fail(PLB_ERROR_INVALID_ARGUMENT, "the string value is NULL");
+    o.pencil.pending.set_string(n, v);
+  });
+}
+
+PLB_API PlbError plbSetPencilFloats(PlbPencil h, const char* name, const float* values, size_t count) {
+  return code("plbSetPencilFloats", [&](PlbPencilImpl& o) {
+    const std::string n = checked_name(name);
+    if (count && !values) fail(PLB_ERROR_INVALID_ARGUMENT, "values is NULL");
+    if (count > 4096) fail(PLB_ERROR_INVALID_ARGUMENT, "too many values");
+    std::lock_guard<std::mutex> g(o.mutex);
+    o.pencil.pending.set_floats(n, std::vector<float>(values, values + count));
+    if (n == "tip_polygon" && count) o.pencil.pending.set_string("tip", "custom");
+  }, h);
+}
+
+PLB_API float plbGetPencilFloat(PlbPencil h, const char* name) {
+  return value("plbGetPencilFloat", float(NAN), [&](PlbPencilImpl& o) {
+    std::lock_guard<std::mutex> g(o.mutex);
+    return float(o.pencil.committed().get_number(checked_name(name)));
+  }, h);
+}
+
+PLB_API PlbError plbCommitPencil(PlbPencil h) {
+  return code("plbCommitPencil", [](PlbPencilImpl& o) {
+    std::lock_guard<std::mutex> g(o.mutex);
+    o.pencil.commit();
+  }, h);
+}
+
+}  // extern "C"

@@ -1,0 +1,82 @@
+// 3D models in pencil (chapter 6): renders, the render report, tone charts, demo models.
+#include "image/api_ops.h"
+#include "scene/demo_models.h"
+#include "scene/render_request.h"
+#include "scene/report.h"
+#include "scene/scene_json.h"
+#include "entry.h"
+
+using namespace plb;
+using namespace plb::capi;
+
+namespace {
+
+void render_into(PlbDeviceImpl& dev, SceneSpec scene, const PlbRenderOptions* opt, PlbPaper* out,
+                     PlbRenderReport* report) {
+  if (!out) fail(PLB_ERROR_INVALID_ARGUMENT, "outPaper must not be NULL");
+  *out = nullptr;
+  if (report && report->size < sizeof(PlbRenderReport))
+    fail(PLB_ERROR_INVALID_ARGUMENT, "PlbRenderReport.size must be sizeof(PlbRenderReport)");
+  apply_render_options(scene, opt);
+  RenderCallbacks cb;
+  cb.progress = progress_of(opt);
+  if (opt && opt->framesDir && *opt->framesDir) cb.frame = frame_writer(opt->framesDir);
+  RenderReport rep;
+  auto impl = std::make_unique<PlbPaperImpl>();
+  impl->paper = render_scene(dev.device, scene, cb, &rep);
+  *out = publish(std::move(impl), &dev);
+  if (report) export_report(rep, *report, text_buffer<Text::Notices>());
+}
+
+}  // namespace
+
+extern "C" {
+
+PLB_API void plbDefaultRenderOptions(PlbRenderOptions* o) {
+  if (!o) return;
+  *o = PlbRenderOptions{};
+  o->size = sizeof(PlbRenderOptions);
+  o->seed = -1;
+}
+
+PLB_API PlbError plbRenderScene(PlbDevice d, const char* path, const PlbRenderOptions* options, PlbPaper* outPaper,
+                                PlbRenderReport* report) {
+  return code("plbRenderScene", [&](PlbDeviceImpl& dev) {
+    render_into(dev, scene_from_path(path), options, outPaper, report);
+  }, d);
+}
+
+PLB_API PlbError plbRenderSceneJSON(PlbDevice d, const char* json, const char* baseDir, const PlbRenderOptions* options,
+                                    PlbPaper* outPaper, PlbRenderReport* report) {
+  return code("plbRenderSceneJSON", [&](PlbDeviceImpl& dev) {
+    if (!json) fail(PLB_ERROR_INVALID_ARGUMENT, "the scene JSON is NULL");
+    render_into(dev, parse_scene(json, baseDir ? baseDir : ""), options, outPaper, report);
+  }, d);
+}
+
+PLB_API const char* plbGetRenderReportJSON(const PlbRenderReport* report) {
+  return value("plbGetRenderReportJSON", (const char*)nullptr, [&] {
+    if (!report || report->size < sizeof(PlbRenderReport))
+      fail(PLB_ERROR_INVALID_ARGUMENT, "plbGetRenderReportJSON: the report is NULL or its size is too small");
+    return returned<Text::ReportJSON>(report_json(import_report(*report)));
+  });
+}
+
+PLB_API PlbError plbMakeToneChart(PlbDevice d, const char* scenePath, int step, const char* imagePath,
+                                  const char** outTable) {
+  return code("plbMakeToneChart", [&](PlbDeviceImpl& dev) {
+    auto chart = step_tone_chart(dev.device, scene_from_path(scenePath), step);
+    if (imagePath && *imagePath) write_chart_image(*chart, imagePath);
+    const char* table = returned<Text::Chart>(tone_chart_text(*chart));
+    if (outTable) *outTable = table;
+  }, d);
+}
+
+PLB_API PlbError plbWriteDemoModels(const char* dir) {
+  return code("plbWriteDemoModels", [&] {
+    if (!dir || !*dir) fail(PLB_ERROR_INVALID_ARGUMENT, "the folder is NULL or empty");
+    write_demo_models(dir);
+  });
+}
+
+}  // extern "C"

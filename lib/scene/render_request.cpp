@@ -1,0 +1,84 @@
+#include "scene/render_request.h"
+
+#include <cctype>
+#include <sstream>
+
+#include "core/errors.h"
+#include "core/image_io.h"
+#include "device/paper.h"
+#include "scene/demo_models.h"
+#include "scene/scene_json.h"
+
+namespace plb {
+
+namespace {
+bool ends_with(const std::string& s, const std::string& tail) {
+  if (s.size() < tail.size()) return false;
+  std::string end = s.substr(s.size() - tail.size());
+  for (char& c : end) c = char(std::tolower((unsigned char)c));
+  return end == tail;
+}
+}  // namespace
+
+SceneSpec scene_from_path(const char* path) {
+  if (!path || !*path) fail(PLB_ERROR_INVALID_ARGUMENT, "the scene path is NULL or empty");
+  const std::string p(path);
+  return ends_with(p, ".obj") ? default_scene(p) : load_scene_file(p);
+}
+
+void apply_render_options(SceneSpec& scene, const PlbRenderOptions* opt) {
+  if (!opt) return;
+  if (opt->size < sizeof(PlbRenderOptions))
+    fail(PLB_ERROR_INVALID_ARGUMENT, "PlbRenderOptions.size is too small: start from plbDefaultRenderOptions");
+  if (opt->paperSize != 0) {
+    if (opt->paperSize < 16 || opt->paperSize > 16384) fail(PLB_ERROR_OUT_OF_RANGE, "paperSize must be 0 or in [16, 16384]");
+    scene.size = opt->paperSize;
+  }
+  if (opt->dpi != 0) scene.paper.set_float("dpi", opt->dpi);
+  if (opt->seed >= 0) {
+    if (opt->seed > 4294967295LL) fail(PLB_ERROR_OUT_OF_RANGE, "seed must be below 2^32");
+    scene.seed = uint32_t(opt->seed);
+  }
+}
+
+decltype(RenderCallbacks::progress) progress_of(const PlbRenderOptions* opt) {
+  if (!opt || !opt->progress) return {};
+  PlbProgressFunction f = opt->progress;
+  void* user = opt->progressUserPtr;
+  return [f, user](const std::string& stage, double frac) { return f(user, stage.c_str(), frac) != 0; };
+}
+
+std::shared_ptr<const ToneChart> step_tone_chart(const std::shared_ptr<Device>& device,
+                                                 const SceneSpec& scene, int step) {
+  if (step < 0 || size_t(step) >= scene.steps.size())
+    fail(PLB_ERROR_OUT_OF_RANGE, "the scene has no step " + std::to_string(step));
+  const StepSpec& st = scene.steps[size_t(step)];
+  if (st.shading.method == "none") fail(PLB_ERROR_INVALID_OPERATION, "step " + std::to_string(step) + " does no shading");
+  Paper probe(device, 16, 16);  // validates the paper's parameters
+  probe.pending = scene.paper;
+  probe.commit();
+  return tone_chart(device, probe.committed(), st.shading);
+}
+
+std::string tone_chart_text(const ToneChart& chart) {
+  std::ostringstream o;
+  o.setf(std::ios::fixed);
+  o.precision(3);
+  o << "# entry vmin vmax av grade pressure passes\n";
+  for (size_t i = 0; i < chart.entries.size(); ++i) {
+    const ToneEntry& e = chart.entries[i];
+    o << i << ' ' << e.vmin << ' ' << e.vmax << ' ' << e.av << ' ' << (e.grade.empty() ? "paper" : e.grade) << ' '
+      << e.pressure << ' ' << e.passes << "\n";
+  }
+  return o.str();
+}
+
+void write_chart_image(const ToneChart& chart, const std::string& path) {
+  write_grey(path, chart.swatch * int(chart.entries.size()), chart.swatch, chart.image);
+}
+
+void write_demo_models(const std::string& dir) {
+  for (const auto& name : demo_model_names()) write_demo_model(dir + "/" + name + ".obj", name);
+}
+
+}  // namespace plb

@@ -1,0 +1,32 @@
+// What the C API's render and tone chart entry points ask of the scene layer: the scene from a
+// path, the caller's overrides (PlbRenderOptions) and a step's tone chart with its text.
+#pragma once
+#include <memory>
+#include <string>
+
+#include "device/device.h"
+#include "plumbago/plumbago.h"
+#include "scene/render.h"
+#include "scene/spec.h"
+#include "scene/tone_chart.h"
+
+namespace plb {
+
+// A scene file (JSON) or, for .obj (any case), the default scene of that model.
+SceneSpec scene_from_path(const char* path);
+// Applies the options' paper size, dpi and seed (NULL: none); validates them.
+void apply_render_options(SceneSpec& scene, const PlbRenderOptions* options);
+// The progress callback of the options (empty when there is none).
+decltype(RenderCallbacks::progress) progress_of(const PlbRenderOptions* options);
+// The tone value chart of a scene's step (0-based), on the scene's paper.
+std::shared_ptr<const ToneChart> step_tone_chart(const std::shared_ptr<Device>& device,
+                                                 const SceneSpec& scene, int step);
+// The chart as text: a header, then "entry vmin vmax av grade pressure passes" per line.
+std::string tone_chart_text(const ToneChart& chart);
+
+// Writes the chart's swatches side by side (fig. 6.8).
+void write_chart_image(const ToneChart& chart, const std::string& path);
+// Writes the demo models as dir/<name>.obj.
+void write_demo_models(const std::string& dir);
+
+}  // namespace plb
