@@ -107,3 +107,10 @@ get_property(PLB_LAYER_RULES GLOBAL PROPERTY PLB_LAYER_RULES)
 string(REPLACE ";" "|" PLB_LAYER_RULES_ARG "${PLB_LAYER_RULES}")
 add_test(NAME layers COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} "-DRULES=${PLB_LAYER_RULES_ARG}"
          -P ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.cmake)
+
+# The render report's table against plumbago.h's struct, the Python Structure and the JSON form.
+plb_test(test_report_table test_report_table.cpp)
+target_compile_definitions(test_report_table PRIVATE PLB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The C++ wrapper covers every function of the C API.
+add_test(NAME wrapper_coverage COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/wrapper_coverage_test.cmake)

@@ -43,12 +43,31 @@ class RenderOptions(ctypes.Structure):
 class RenderReport(ctypes.Structure):
     """PlbRenderReport."""
 
-    _fields_ = [("size", ctypes.c_size_t), ("width", ctypes.c_int), ("height", ctypes.c_int)] + [
-        (n, ctypes.c_uint64) for n in ("faces", "triangles", "edges", "visibleFaces", "regions", "visibleRegions",
-                                       "visibleEdges", "segments", "areas", "outlineDabs", "shadingDabs")] + [
-        (n, ctypes.c_double) for n in ("visibilitySeconds", "chartSeconds", "outlineSeconds", "shadingSeconds",
-                                       "totalSeconds")] + [("notices", ctypes.c_char_p), ("grains", ctypes.c_uint64),
-                                                           ("deviceBytes", ctypes.c_uint64)]
+    # one field a line, in plumbago.h's order (tests/test_report_table.cpp reads this list)
+    _fields_ = [
+        ("size", ctypes.c_size_t),
+        ("width", ctypes.c_int),
+        ("height", ctypes.c_int),
+        ("faces", ctypes.c_uint64),
+        ("triangles", ctypes.c_uint64),
+        ("edges", ctypes.c_uint64),
+        ("visibleFaces", ctypes.c_uint64),
+        ("regions", ctypes.c_uint64),
+        ("visibleRegions", ctypes.c_uint64),
+        ("visibleEdges", ctypes.c_uint64),
+        ("segments", ctypes.c_uint64),
+        ("areas", ctypes.c_uint64),
+        ("outlineDabs", ctypes.c_uint64),
+        ("shadingDabs", ctypes.c_uint64),
+        ("visibilitySeconds", ctypes.c_double),
+        ("chartSeconds", ctypes.c_double),
+        ("outlineSeconds", ctypes.c_double),
+        ("shadingSeconds", ctypes.c_double),
+        ("totalSeconds", ctypes.c_double),
+        ("notices", ctypes.c_char_p),
+        ("grains", ctypes.c_uint64),
+        ("deviceBytes", ctypes.c_uint64),
+    ]
 
 
 def _load():
