@@ -15,12 +15,9 @@ void same_device(const PlbBatchImpl& b, const PlbPencilImpl& p) {
 extern "C" {
 
 PLB_API PlbBatch plbNewBatch(PlbDevice d) {
-  return value("plbNewBatch", PlbBatch(nullptr), [](PlbDeviceImpl& dev) {
-    return publish(std::make_unique<PlbBatchImpl>(), &dev);
-  }, d);
+  return new_object<PlbBatchImpl>("plbNewBatch", d);
 }
-PLB_API void plbRetainBatch(PlbBatch b) { retain_handle(b, Tag::Batch, "plbRetainBatch"); }
-PLB_API void plbReleaseBatch(PlbBatch b) { release_handle(b, Tag::Batch, "plbReleaseBatch"); }
+PLB_RETAIN_RELEASE(Batch)
 
 PLB_API PlbError plbBatchAddDabs(PlbBatch hb, PlbPencil hp, const float* records, size_t count, size_t stride) {
   return code("plbBatchAddDabs", [&](PlbBatchImpl& b, PlbPencilImpl& p) {
@@ -54,17 +51,11 @@ PLB_API PlbError plbBatchAddStrokeJSON(PlbBatch hb, PlbPencil hp, const char* js
 }
 
 PLB_API size_t plbGetBatchSize(PlbBatch hb) {
-  return value("plbGetBatchSize", size_t(0), [](PlbBatchImpl& b) {
-    std::lock_guard<std::mutex> g(b.mutex);
-    return b.batch.dabs.size();
-  }, hb);
+  return locked_value("plbGetBatchSize", size_t(0), [](PlbBatchImpl& b) { return b.batch.dabs.size(); }, hb);
 }
 
 PLB_API PlbError plbClearBatch(PlbBatch hb) {
-  return code("plbClearBatch", [](PlbBatchImpl& b) {
-    std::lock_guard<std::mutex> g(b.mutex);
-    b.batch.clear();
-  }, hb);
+  return locked("plbClearBatch", [](PlbBatchImpl& b) { b.batch.clear(); }, hb);
 }
 
 PLB_API PlbError plbApplyBatch(PlbPaper h, PlbBatch hb) {

@@ -38,8 +38,7 @@ PLB_API PlbDevice plbNewDevice(const char* config) {
   });
 }
 
-PLB_API void plbRetainDevice(PlbDevice d) { retain_handle(d, Tag::Device, "plbRetainDevice"); }
-PLB_API void plbReleaseDevice(PlbDevice d) { release_handle(d, Tag::Device, "plbReleaseDevice"); }
+PLB_RETAIN_RELEASE(Device)
 
 PLB_API const char* plbGetDeviceString(PlbDevice d, const char* name) {
   return value("plbGetDeviceString", (const char*)nullptr, [&](PlbDeviceImpl& dev) {

@@ -121,31 +121,49 @@ PlbError code(const char* fn, F&& body, H... handles) {
   return value(fn, PLB_ERROR_NONE, run, handles...);
 }
 
+// A new default object of the device (pencils, batches).
+template <class T>
+T* new_object(const char* fn, PlbDeviceImpl* device) {
+  return value(fn, (T*)nullptr, [](PlbDeviceImpl& dev) { return publish(std::make_unique<T>(), &dev); }, device);
+}
+
 // A parameter or property name, checked.
 inline std::string checked_name(const char* name) {
   if (!name) fail(PLB_ERROR_INVALID_ARGUMENT, "the parameter name is NULL");
   return name;
 }
 
-// Sets one pending parameter: set(object, name) under the object's lock.
-template <class T, class F>
-PlbError set_param(const char* fn, T* handle, const char* name, F&& set) {
-  return code(fn, [&](T& o) {
-    const std::string n = checked_name(name);
-    std::lock_guard<std::mutex> g(o.mutex);
-    set(o, n);
-  }, handle);
+// As value() and code(), with the lock of the last handle's object held around body.
+template <class R, class F, class... H>
+R locked_value(const char* fn, R bad, F&& body, H... handles) {
+  auto run = [&](auto&... objects) -> decltype(auto) {
+    auto& last = std::get<sizeof...(objects) - 1>(std::tie(objects...));
+    std::lock_guard<std::mutex> g(last.mutex);
+    return body(objects...);
+  };
+  return value(fn, bad, run, handles...);
+}
+template <class F, class... H>
+PlbError locked(const char* fn, F&& body, H... handles) {
+  return locked_value(fn, PLB_ERROR_NONE, [&](auto&... objects) {
+    body(objects...);
+    return PLB_ERROR_NONE;
+  }, handles...);
 }
 
 // A paper call: body(paper, objects...) under the paper's lock; the other handles are
 // acquired before the paper's.
 template <class F, class... H>
 PlbError paper_call(const char* fn, PlbPaperImpl* h, F&& body, H... first) {
-  return code(fn, [&](auto&... objects) {
-    auto& paper = std::get<sizeof...(H)>(std::tie(objects...));
-    std::lock_guard<std::mutex> g(paper.mutex);
-    body(*paper.paper, objects...);
+  return locked(fn, [&](auto&... objects) {
+    body(*std::get<sizeof...(H)>(std::tie(objects...)).paper, objects...);
   }, first..., h);
+}
+
+// Sets one pending parameter: set(object, name) under the object's lock.
+template <class T, class F>
+PlbError set_param(const char* fn, T* handle, const char* name, F&& set) {
+  return locked(fn, [&](T& o) { set(o, checked_name(name)); }, handle);
 }
 
 // Strings returned to C, one buffer per kind, each valid until the next call of its kind on
@@ -164,3 +182,8 @@ const char* returned(std::string s) {
 }
 
 }  // namespace plb::capi
+
+// plbRetain<Name> and plbRelease<Name>: the handle's reference count.
+#define PLB_RETAIN_RELEASE(Name)                                                                       \
+  PLB_API void plbRetain##Name(Plb##Name h) { plb::retain_handle(h, plb::Tag::Name, "plbRetain" #Name); } \
+  PLB_API void plbRelease##Name(Plb##Name h) { plb::release_handle(h, plb::Tag::Name, "plbRelease" #Name); }

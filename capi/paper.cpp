@@ -15,8 +15,7 @@ PLB_API PlbPaper plbNewPaper(PlbDevice d, int width, int height) {
     return publish(std::move(impl), &dev);
   }, d);
 }
-PLB_API void plbRetainPaper(PlbPaper p) { retain_handle(p, Tag::Paper, "plbRetainPaper"); }
-PLB_API void plbReleasePaper(PlbPaper p) { release_handle(p, Tag::Paper, "plbReleasePaper"); }
+PLB_RETAIN_RELEASE(Paper)
 
 PLB_API PlbError plbSetPaperInt(PlbPaper h, const char* name, int v) {
   return set_param("plbSetPaperInt", h, name, [&](PlbPaperImpl& o, const std::string& n) { o.paper->pending.set_int(n, v); });
@@ -34,18 +33,14 @@ PLB_API PlbError plbSetPaperString(PlbPaper h, const char* name, const char* v) 
 }
 
 PLB_API const char* plbGetPaperString(PlbPaper h, const char* name) {
-  return value("plbGetPaperString", (const char*)nullptr, [&](PlbPaperImpl& o) {
-    const std::string n = checked_name(name);
-    std::lock_guard<std::mutex> g(o.mutex);
-    return returned<Text::Paper>(paper_string(*o.paper, n));
+  return locked_value("plbGetPaperString", (const char*)nullptr, [&](PlbPaperImpl& o) {
+    return returned<Text::Paper>(paper_string(*o.paper, checked_name(name)));
   }, h);
 }
 
 PLB_API float plbGetPaperFloat(PlbPaper h, const char* name) {
-  return value("plbGetPaperFloat", float(NAN), [&](PlbPaperImpl& o) {
-    const std::string n = checked_name(name);
-    std::lock_guard<std::mutex> g(o.mutex);
-    return float(paper_number(*o.paper, n));
+  return locked_value("plbGetPaperFloat", float(NAN), [&](PlbPaperImpl& o) {
+    return float(paper_number(*o.paper, checked_name(name)));
   }, h);
 }
 

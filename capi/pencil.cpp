@@ -7,12 +7,9 @@ using namespace plb::capi;
 extern "C" {
 
 PLB_API PlbPencil plbNewPencil(PlbDevice d) {
-  return value("plbNewPencil", PlbPencil(nullptr), [](PlbDeviceImpl& dev) {
-    return publish(std::make_unique<PlbPencilImpl>(), &dev);
-  }, d);
+  return new_object<PlbPencilImpl>("plbNewPencil", d);
 }
-PLB_API void plbRetainPencil(PlbPencil p) { retain_handle(p, Tag::Pencil, "plbRetainPencil"); }
-PLB_API void plbReleasePencil(PlbPencil p) { release_handle(p, Tag::Pencil, "plbReleasePencil"); }
+PLB_RETAIN_RELEASE(Pencil)
 
 PLB_API PlbError plbSetPencilInt(PlbPencil h, const char* name, int v) {
   return set_param("plbSetPencilInt", h, name, [&](PlbPencilImpl& o, const std::string& n) { o.pencil.pending.set_int(n, v); });
@@ -41,17 +38,13 @@ PLB_API PlbError plbSetPencilFloats(PlbPencil h, const char* name, const float* 
 }
 
 PLB_API float plbGetPencilFloat(PlbPencil h, const char* name) {
-  return value("plbGetPencilFloat", float(NAN), [&](PlbPencilImpl& o) {
-    std::lock_guard<std::mutex> g(o.mutex);
+  return locked_value("plbGetPencilFloat", float(NAN), [&](PlbPencilImpl& o) {
     return float(o.pencil.committed().get_number(checked_name(name)));
   }, h);
 }
 
 PLB_API PlbError plbCommitPencil(PlbPencil h) {
-  return code("plbCommitPencil", [](PlbPencilImpl& o) {
-    std::lock_guard<std::mutex> g(o.mutex);
-    o.pencil.commit();
-  }, h);
+  return locked("plbCommitPencil", [](PlbPencilImpl& o) { o.pencil.commit(); }, h);
 }
 
 }  // extern "C"

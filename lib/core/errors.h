@@ -19,7 +19,4 @@ class Error : public std::runtime_error {
 // Throws an Error with the code and message.
 [[noreturn]] void fail(PlbError code, const std::string& message);
 
-// Returns the stable name of an error code ("PLB_ERROR_OUT_OF_RANGE").
-const char* error_name(PlbError code);
-
 }  // namespace plb
