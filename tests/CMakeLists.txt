@@ -114,3 +114,9 @@ target_compile_definitions(test_report_table PRIVATE PLB_SOURCE_DIR="${PROJECT_S
 # The C++ wrapper covers every function of the C API.
 add_test(NAME wrapper_coverage COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}
          -P ${CMAKE_CURRENT_SOURCE_DIR}/wrapper_coverage_test.cmake)
+add_executable(test_wrapper test_wrapper.cpp)
+target_link_libraries(test_wrapper PRIVATE plumbago Catch2::Catch2WithMain)
+target_compile_options(test_wrapper PRIVATE ${PLB_WARNINGS})
+add_test(NAME test_wrapper COMMAND test_wrapper)
+set_tests_properties(test_wrapper PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} ENVIRONMENT
+  "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/test_wrapper;PLUMBAGO_DEVICE=")
