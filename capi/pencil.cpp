@@ -1,4 +1,5 @@
 // Pencils (and blenders, erasers): parameters and commit.
+#include "image/api_ops.h"
 #include "entry.h"
 
 using namespace plb;
@@ -27,14 +28,9 @@ PLB_API PlbError plbSetPencilString(PlbPencil h, const char* name, const char* v
 }
 
 PLB_API PlbError plbSetPencilFloats(PlbPencil h, const char* name, const float* values, size_t count) {
-  return code("plbSetPencilFloats", [&](PlbPencilImpl& o) {
-    const std::string n = checked_name(name);
-    if (count && !values) fail(PLB_ERROR_INVALID_ARGUMENT, "values is NULL");
-    if (count > 4096) fail(PLB_ERROR_INVALID_ARGUMENT, "too many values");
-    std::lock_guard<std::mutex> g(o.mutex);
-    o.pencil.pending.set_floats(n, std::vector<float>(values, values + count));
-    if (n == "tip_polygon" && count) o.pencil.pending.set_string("tip", "custom");
-  }, h);
+  return set_param("plbSetPencilFloats", h, name, [&](PlbPencilImpl& o, const std::string& n) {
+    set_pencil_floats(o.pencil, n, values, count);
+  });
 }
 
 PLB_API float plbGetPencilFloat(PlbPencil h, const char* name) {

@@ -118,6 +118,13 @@ std::string paper_string(const Paper& p, const std::string& n) {
   return p.effects();
 }
 
+void set_pencil_floats(Pencil& pencil, const std::string& n, const float* values, size_t count) {
+  if (count && !values) fail(PLB_ERROR_INVALID_ARGUMENT, "values is NULL");
+  if (count > 4096) fail(PLB_ERROR_INVALID_ARGUMENT, "too many values");
+  pencil.pending.set_floats(n, std::vector<float>(values, values + count));
+  if (n == "tip_polygon" && count) pencil.pending.set_string("tip", "custom");
+}
+
 void add_stroke_json(DabBatch& batch, const char* json, const PencilState& pen, uint64_t version) {
   DrawItem item = parse_draw_item(std::string(json));
   // expanded straight into the batch (no copy of the whole stroke); a failure takes back this

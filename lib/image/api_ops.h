@@ -37,6 +37,9 @@ double paper_number(const Paper& p, const std::string& name);
 // "effects" (committed papers only), else a committed string parameter.
 std::string paper_string(const Paper& p, const std::string& name);
 
+// Sets an array parameter of the pencil (pending); a tip polygon makes the tip "custom".
+void set_pencil_floats(Pencil& pencil, const std::string& name, const float* values, size_t count);
+
 // Parses a stroke or mark (JSON) and appends its dabs; on failure the batch's dabs are as before.
 void add_stroke_json(DabBatch& batch, const char* json, const PencilState& pen, uint64_t version);
 
