@@ -62,6 +62,12 @@ std::string devices_text() {
 
 }  // namespace
 
+// A CLI11 range check that takes its bounds from the library's field tables.
+static CLI::Range library_range(const std::string& object, const std::string& name) {
+  const plumbago::FieldRange r = plumbago::field_range(object, name);
+  return CLI::Range(r.min, r.max);
+}
+
 int main(int argc, char** argv) {
   CLI::App app{"plumbago: graphite pencil drawing on OpenCL devices (Sousa 1999)"};
   app.require_subcommand(1);
@@ -73,8 +79,8 @@ int main(int argc, char** argv) {
   plbcli::RenderOptions ro;
   render->add_option("input", ro.input, "scene file (.json, docs/scenes.md) or model (.obj)")->required();
   render->add_option("--frames", ro.frames, "folder that gets one image per drawing step");
-  render->add_option("--size", ro.size, "longest side of the paper in cells (default: the scene's, else 1024)")->check(CLI::Range(16, 16384));
-  render->add_option("--dpi", ro.dpi, "paper resolution in cells per inch (default: the scene's, else 150)")->check(CLI::Range(10.f, 4800.f));
+  render->add_option("--size", ro.size, "longest side of the paper in cells (default: the scene's, else 1024)")->check(library_range("scene", "paper.size"));
+  render->add_option("--dpi", ro.dpi, "paper resolution in cells per inch (default: the scene's, else 150)")->check(library_range("paper", "dpi"));
   render->add_option("--report", ro.report, "also write the render report (counts, times) as JSON");
   render->add_flag("-q,--quiet", ro.quiet, "no progress bar or summary");
   bool render_seed_set = false;
@@ -95,7 +101,7 @@ int main(int argc, char** argv) {
   auto* swatch = app.add_subcommand("swatch", "render the swatch sheet of the thesis's experiments");
   add_common(swatch, c, "swatch.png");
   plbcli::SwatchOptions so;
-  swatch->add_option("--dpi", so.dpi, "paper resolution (cells per inch)")->capture_default_str()->check(CLI::Range(10.f, 4800.f));
+  swatch->add_option("--dpi", so.dpi, "paper resolution (cells per inch)")->capture_default_str()->check(library_range("paper", "dpi"));
   swatch->add_option("--size", so.size, "side of one swatch in cells")->capture_default_str()->check(CLI::Range(8, 400));
   swatch->add_flag("-q,--quiet", so.quiet, "no progress messages");
 
@@ -128,7 +134,7 @@ int main(int argc, char** argv) {
   image->add_option("input", io.input, "reference image (any format OpenImageIO reads)");
   image->add_option("--grade", io.grade, "pencil grade of the first stage")->capture_default_str();
   image->add_option("--pressure", io.pressure, "extra pressure pa (p = (1 - i) pa)")->capture_default_str()->check(CLI::Range(0.f, 10.f));
-  image->add_option("--dpi", io.dpi, "paper resolution")->capture_default_str()->check(CLI::Range(10.f, 4800.f));
+  image->add_option("--dpi", io.dpi, "paper resolution")->capture_default_str()->check(library_range("paper", "dpi"));
   image->add_option("--tooth", io.tooth, "share of the paper's tooth in the heights, h = (1 - a) i + a tooth (0: h = i)")
       ->capture_default_str()
       ->check(CLI::Range(0.f, 1.f));
@@ -158,7 +164,7 @@ int main(int argc, char** argv) {
   draw->add_option("file", draw_file, "the stroke file (JSON)")->required();
   draw->add_option("--width", draw_w, "paper width in cells (the file's \"paper\" overrides)")->capture_default_str()->check(CLI::Range(1, 1 << 20));
   draw->add_option("--height", draw_h, "paper height in cells")->capture_default_str()->check(CLI::Range(1, 1 << 20));
-  draw->add_option("--dpi", draw_dpi, "paper resolution")->capture_default_str()->check(CLI::Range(10.f, 4800.f));
+  draw->add_option("--dpi", draw_dpi, "paper resolution")->capture_default_str()->check(library_range("paper", "dpi"));
   draw->add_option("--texture", draw_texture, "paper texture")->capture_default_str()->check(CLI::IsMember({"flat", "smooth", "semi-rough", "rough"}));
 
   auto* testimage = app.add_subcommand("testimage", "write a test image: a hatched or shaded sphere, or a ramp");

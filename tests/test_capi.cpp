@@ -574,3 +574,21 @@ TEST_CASE("paper strings: parameters, effects, bad names", "[capi][effects]") {
   CHECK(plbSetPaperString(p, "effects", "some") == PLB_ERROR_OUT_OF_RANGE);
   plbReleasePaper(p);
 }
+
+TEST_CASE("plbGetFieldRange gives the ranges of the parameter and scene tables", "[capi]") {
+  double lo = 0, hi = 0;
+  REQUIRE(plbGetFieldRange("scene", "paper.size", &lo, &hi) == PLB_ERROR_NONE);
+  CHECK(lo == 16);
+  CHECK(hi == 16384);
+  REQUIRE(plbGetFieldRange("scene", "outline.pressure", &lo, &hi) == PLB_ERROR_NONE);
+  CHECK(lo == 0);
+  CHECK(hi == 1);
+  REQUIRE(plbGetFieldRange("paper", "dpi", &lo, &hi) == PLB_ERROR_NONE);
+  CHECK(lo == 10);
+  CHECK(hi == 4800);
+  CHECK(plbGetFieldRange("scene", "no.such", &lo, &hi) == PLB_ERROR_UNKNOWN_PARAMETER);
+  CHECK(plbGetFieldRange("paper", "texture", &lo, &hi) == PLB_ERROR_WRONG_TYPE);
+  CHECK(plbGetFieldRange("pencil", "nope", &lo, &hi) == PLB_ERROR_UNKNOWN_PARAMETER);
+  CHECK(plbGetFieldRange(nullptr, "dpi", &lo, &hi) == PLB_ERROR_INVALID_ARGUMENT);
+  CHECK(plbGetFieldRange("paper", "dpi", nullptr, &hi) == PLB_ERROR_INVALID_ARGUMENT);
+}

@@ -86,6 +86,12 @@ PLB_API PlbError plbWriteGreyImage(const char* path, int width, int height, cons
    Markdown, the text of docs/parameters.md. */
 PLB_API const char* plbGetParameterMarkdown(void);
 
+/* Returns the range of a numeric field: object "pencil" or "paper" with a parameter name, or
+   "scene" with a scene field's path ("paper.size", "repeat", "outline.pressure"; docs/scenes.md).
+   Unknown names are PLB_ERROR_UNKNOWN_PARAMETER, string parameters PLB_ERROR_WRONG_TYPE. */
+PLB_API PlbError plbGetFieldRange(const char* object, const char* name, double* minValue,
+                                  double* maxValue);
+
 /* ---- devices ------------------------------------------------------------------------------ */
 
 /* Returns how many devices plbNewDevice can open ("reference" included). */

@@ -140,6 +140,15 @@ inline int version() { return plbGetVersion(); }
 inline std::string version_string() { return plbGetVersionString(); }
 // The table of every object's parameters as Markdown (docs/parameters.md).
 inline std::string parameter_markdown() { return plbGetParameterMarkdown(); }
+// The range of a numeric field: ("paper", "dpi"), ("pencil", "c") or ("scene", "paper.size").
+struct FieldRange {
+  double min = 0, max = 0;
+};
+inline FieldRange field_range(const std::string& object, const std::string& name) {
+  FieldRange r;
+  detail::check(plbGetFieldRange(object.c_str(), name.c_str(), &r.min, &r.max), nullptr);
+  return r;
+}
 
 // A grey image: width*height values, row-major, row 0 at the top.
 struct GreyImage {

@@ -77,6 +77,10 @@ bool in_range(Field f, double v);
 std::string range_text(Field f);
 // Throws PLB_ERROR_OUT_OF_RANGE ("outline.pressure must be in [0, 1]") outside the range.
 void check_field(Field f, double v);
+// The path of a field in messages and in the C API: "paper.size", "repeat", "outline.pressure".
+std::string field_path(const FieldSpec& s);
+// Returns the field with this path, or nullptr.
+const FieldSpec* find_field(const std::string& path);
 // The range of a scene's paper size (cells), for the C API's options.
 inline constexpr double kMinPaperSize = field(Field::PaperSize).lo, kMaxPaperSize = field(Field::PaperSize).hi;
 

@@ -7,6 +7,7 @@
 #include "core/image_io.h"
 #include "device/paper.h"
 #include "scene/demo_models.h"
+#include "scene/fields.h"
 #include "scene/scene_json.h"
 
 namespace plb {
@@ -31,7 +32,8 @@ void apply_render_options(SceneSpec& scene, const PlbRenderOptions* opt) {
   if (opt->size < sizeof(PlbRenderOptions))
     fail(PLB_ERROR_INVALID_ARGUMENT, "PlbRenderOptions.size is too small: start from plbDefaultRenderOptions");
   if (opt->paperSize != 0) {
-    if (opt->paperSize < 16 || opt->paperSize > 16384) fail(PLB_ERROR_OUT_OF_RANGE, "paperSize must be 0 or in [16, 16384]");
+    if (!in_range(Field::PaperSize, opt->paperSize))
+      fail(PLB_ERROR_OUT_OF_RANGE, "paperSize must be 0 or in " + range_text(Field::PaperSize));
     scene.size = opt->paperSize;
   }
   if (opt->dpi != 0) scene.paper.set_float("dpi", opt->dpi);
