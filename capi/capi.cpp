@@ -11,7 +11,6 @@
 #include "handles.h"
 #include "core/image_io.h"
 #include "image/image_pipeline.h"
-#include "device/opencl/opencl_device.h"
 #include "model/params.h"
 #include "strokes/stroke_json.h"
 #include "scene/demo_models.h"
@@ -201,8 +200,8 @@ PLB_API int64_t plbGetDeviceInt(PlbDevice d, const char* name) {
   if (n == "compute_units") return x.compute_units;
   if (n == "global_memory_mb") return int64_t(x.global_mem >> 20);
   if (n == "max_allocation_mb") return int64_t(x.max_alloc >> 20);
-  if (n == "program_builds") return x.cl() ? x.cl()->builds() : 0;
-  if (n == "last_build_us") return x.cl() ? int64_t(x.cl()->last_build_seconds() * 1e6) : 0;
+  if (n == "program_builds") return x.program_builds();
+  if (n == "last_build_us") return int64_t(x.last_build_seconds() * 1e6);
   fail(PLB_ERROR_UNKNOWN_PARAMETER, "devices have no integer property '" + n + "'");
   PLB_CATCH(dev.get(), AS_MINUS1)
 }

@@ -1,6 +1,4 @@
-#ifndef PLB_RASTER /* the visibility program (cl/raster.cl) leaves the dab kernels out */
-
-/* Effects the prelude may switch off (lib/opencl_device.cpp): PLB_CONST_H 1 reads every
+/* Effects the prelude may switch off (lib/device/opencl/cl_paper.cpp): PLB_CONST_H 1 reads every
    height as PLB_HCONST (flat paper that takes no damage holds no heights buffer);
    PLB_SATURATION 0 reads S as 1 and never writes it (M = 1: S cannot change). */
 #ifndef PLB_CONST_H
@@ -22,7 +20,7 @@
 #define PLB_SWRITE(i, v) ((void)0)
 #endif
 /*
- * Ordered dab batches on the paper (3.4). The host (lib/scheduler.cpp) splits a batch into
+ * Ordered dab batches on the paper (3.4). The host (lib/model/scheduler.cpp) splits a batch into
  * levels of lanes: a lane is a list of dabs that run in order; the lanes of one launch never
  * share a cell of their footprints grown by one cell, so they run concurrently, one work-group
  * each, and launches run level after level.
@@ -104,7 +102,7 @@ void plb_apply_dabs(__global float* restrict hgt, __global float* restrict G,
   const int lane = lane_base + get_group_id(0);
   const int lid = get_local_id(0);
   /* per work-group: ps (one per cell), then 12 per grain: L[4], B[4], E[4] */
-  __global float* sps = scratch + (size_t)get_group_id(0) * 13 * (size_t)scratch_stride;
+  __global float* sps = scratch + (size_t)get_group_id(0) * PLB_SCRATCH_FLOATS * (size_t)scratch_stride;
   __global float* sg = sps + scratch_stride;
   const int first = lane_start[lane];
   const int count = lane_count[lane];
@@ -122,7 +120,7 @@ void plb_apply_dabs(__global float* restrict hgt, __global float* restrict G,
     const int kind = di[PLB_DI_KIND];
     const int gw = bw - 1, gh = bh - 1;
     /* blenders and erasers have no grain phase: they work cell by cell (4.3.4) */
-    const int garea = (gw > 0 && gh > 0 && kind == 0) ? gw * gh : 0;
+    const int garea = (gw > 0 && gh > 0 && kind == PLB_TOOL_PENCIL) ? gw * gh : 0;
     const int gtrips = (garea + PLB_LOCAL - 1) / PLB_LOCAL;
     const int nv = di[PLB_DI_NVERTS];
     __global const int* vx = vert_xy + 2 * (size_t)di[PLB_DI_VFIRST];
@@ -159,7 +157,7 @@ void plb_apply_dabs(__global float* restrict hgt, __global float* restrict G,
     for (int t = 0; t < trips; ++t) {
       int idx = t * PLB_LOCAL + lid;
 #if PLB_TOOLS
-      if (idx < area && kind != 0) {
+      if (idx < area && kind != PLB_TOOL_PENCIL) {
         float ps = sps[idx];
         int x = bx0 + idx % bw, y = by0 + idx / bw;
         int e = (ps > 0.0f) ? plb_tool_entry(x - di[PLB_DI_BASEX], y - di[PLB_DI_BASEY],
@@ -171,7 +169,7 @@ void plb_apply_dabs(__global float* restrict hgt, __global float* restrict G,
           __global float* bp = tools + di[PLB_DI_BUF] + 3 * (size_t)e;
           float paper[3] = {G[c], C[c], W[c]};
           float buf[3] = {bp[0], bp[1], bp[2]};
-          plb_tool_transfer(ps, df[PLB_DF_LIFT], df[PLB_DF_DEPOSIT], df[PLB_DF_T], kind == 3,
+          plb_tool_transfer(ps, df[PLB_DF_LIFT], df[PLB_DF_DEPOSIT], df[PLB_DF_T], kind == PLB_TOOL_ERASER,
                             paper, buf);
           G[c] = paper[0];
           C[c] = paper[1];
@@ -235,7 +233,7 @@ void plb_apply_groups(__global float* restrict hgt, __global float* restrict G,
                       const float Fv, const float wgt, const int lane_base) {
   const int lane = lane_base + get_group_id(0);
   const int lid = get_local_id(0);
-  __global float* sps = scratch + (size_t)get_group_id(0) * 13 * (size_t)PLB_GROUP * (size_t)scratch_stride;
+  __global float* sps = scratch + (size_t)get_group_id(0) * PLB_SCRATCH_FLOATS * (size_t)PLB_GROUP * (size_t)scratch_stride;
   __global float* sg = sps + (size_t)PLB_GROUP * scratch_stride;
   __local int pre[PLB_GROUP + 1];   /* prefix sums of the boxes' cells */
   __local int gpre[PLB_GROUP + 1];  /* prefix sums of the boxes' grains */
@@ -360,6 +358,4 @@ void plb_apply_groups(__global float* restrict hgt, __global float* restrict G,
     n0 += n;
   }
 }
-#endif
-
 #endif

@@ -1,11 +1,11 @@
 /*
  * The pencil-and-paper equations of chapter 3, written once in the subset of C that is both
  * OpenCL C 1.2 and C++17. The OpenCL kernels include this text with PLB_REAL = float; the host
- * reference (lib/reference.cpp) includes it with PLB_REAL = double. Keeping one text means the
+ * reference (lib/model/reference.cpp) includes it with PLB_REAL = double. Keeping one text means the
  * device and the reference cannot drift apart in the equations; they differ only in precision
  * and in how the work is scheduled (gather per cell on the device, scatter per grain on the host).
  *
- * The host defines PLB_REAL, PLB_LONG, PLB_INLINE, PLB_FMIN/FMAX before including.
+ * The includer defines PLB_REAL, PLB_LONG, PLB_INLINE, PLB_FMIN/FMAX and includes cl/shared.h first.
  */
 #ifndef PLB_COMMON_CL
 #define PLB_COMMON_CL
@@ -26,36 +26,7 @@
    dropped is below the float resolution of any cell that holds visible lead. */
 #define PLB_FLUSH 1e-30
 
-/* Per-dab record: 16 integers and 12 reals (see lib/dab.h). */
-#define PLB_DI_BX0 0
-#define PLB_DI_BY0 1
-#define PLB_DI_BX1 2
-#define PLB_DI_BY1 3
-#define PLB_DI_VFIRST 4
-#define PLB_DI_NVERTS 5
-#define PLB_DI_CX 6
-#define PLB_DI_CY 7
-#define PLB_DI_KIND 8    /* 0 pencil, 1 tortillon, 2 stump, 3 eraser */
-#define PLB_DI_BUF 9     /* first float of the tool's buffer */
-#define PLB_DI_BUFR 10   /* buffer half-size R: entries (u, v) in [-R, R]^2 */
-#define PLB_DI_BASEX 11  /* the cell holding the tool's centre: local (0, 0) */
-#define PLB_DI_BASEY 12
-#define PLB_DI_SHA 13    /* rotation as three shears, 16.16 fixed point */
-#define PLB_DI_SHB 14
-#define PLB_DI_FLIP 15   /* 1: a half turn before the shears */
-#define PLB_DF_CVAL 0
-#define PLB_DF_P 1
-#define PLB_DF_GP 2
-#define PLB_DF_CP 3
-#define PLB_DF_WP 4
-#define PLB_DF_BA 5
-#define PLB_DF_DA 6
-#define PLB_DF_MSAT 7
-#define PLB_DF_LIFT 8
-#define PLB_DF_DEPOSIT 9
-#define PLB_DF_T 10
-#define PLB_DAB_INTS 16
-#define PLB_DAB_REALS 12
+/* The dab record layout is in cl/shared.h, included before this file. */
 
 /* Twice the signed area of (a, b, p), exact in 64-bit integers (fixed-point inputs). */
 PLB_INLINE PLB_LONG plb_edge(PLB_LONG ax, PLB_LONG ay, PLB_LONG bx, PLB_LONG by,

@@ -1,13 +1,9 @@
 /*
  * Visibility of a 3D model on the device (6.1.1): a depth and face-id buffer at the paper's
  * resolution, the visibility of sample points along the model's edges, and the shadow mask
- * from a shadow map. lib/visibility.cpp has the host reference of each kernel and describes
- * the data. Compiled only into the program whose prelude defines PLB_RASTER.
+ * from a shadow map. lib/device/reference/ has the host reference of each kernel and
+ * lib/device/visibility.h describes the data. Built with cl/shared.h only.
  */
-#ifdef PLB_RASTER
-
-#define PLB_TILE 16
-#define PLB_FAR 3.0e38f
 
 /* Twice the signed area of (a, b, p): the barycentric weight of the third vertex. */
 static inline float plb_edge_fn(float ax, float ay, float bx, float by, float px, float py) {
@@ -25,7 +21,7 @@ __kernel void plb_raster(__global const float* restrict tri, __global const int*
   if (x >= width || y >= height) return;
   const int t = (y / PLB_TILE) * tiles_x + x / PLB_TILE;
   const float px = x + 0.5f, py = y + 0.5f;
-  float best = PLB_FAR;
+  float best = PLB_FAR_DEPTH;
   int best_face = -1;
   for (int k = tile_start[t]; k < tile_start[t + 1]; ++k) {
     const int i = tile_tris[k];
@@ -69,7 +65,7 @@ __kernel void plb_edge_visible(__global const float* restrict s, __global const 
   }
   const int e = sample_edge[i];
   const int f0 = edge_faces[2 * e], f1 = edge_faces[2 * e + 1];
-  float lo = PLB_FAR, hi = -PLB_FAR;
+  float lo = PLB_FAR_DEPTH, hi = -PLB_FAR_DEPTH;
   int surfaces = 0, own = 0;
   for (int dy = -1; dy <= 1; ++dy)
     for (int dx = -1; dx <= 1; ++dx) {
@@ -79,7 +75,7 @@ __kernel void plb_edge_visible(__global const float* restrict s, __global const 
       const float v = depth[c];
       const int f = face[c];
       if (f >= 0 && (f == f0 || f == f1)) own = 1;
-      if (v < PLB_FAR) {
+      if (v < PLB_FAR_DEPTH) {
         lo = min(lo, v);
         hi = max(hi, v);
         ++surfaces;
@@ -88,10 +84,10 @@ __kernel void plb_edge_visible(__global const float* restrict s, __global const 
   out[i] = (uchar)(own || surfaces == 0 || d <= hi + tol + (hi - lo));
 }
 
-/* One work-item per cell: 0 lit, 1 in a cast shadow (the shadow map holds a nearer surface),
-   2 facing away from the light, 3 empty paper. p: the camera (eye, right, up, forward, window
-   u0 u1 v0 v1), the light's view (the same 16 numbers), the direction towards the light, and
-   the shadow bias (absolute, per shadow-map cell). */
+/* One work-item per cell: lit, in a cast shadow (the shadow map holds a nearer surface), facing
+   away from the light, or empty paper. p: the PLB_SP_* numbers of cl/shared.h. */
+static inline float3 plb_vec3(__constant float* q) { return (float3)(q[0], q[1], q[2]); }
+
 __kernel void plb_shadow(__global const float* restrict depth, __global const int* restrict face,
                          const int width, const int height, const int perspective,
                          __constant float* p, __global const float* restrict smap, const int side,
@@ -101,37 +97,37 @@ __kernel void plb_shadow(__global const float* restrict depth, __global const in
   const int c = y * width + x;
   const int f = face[c];
   if (f < 0) {
-    out[c] = 3;
+    out[c] = PLB_SHADOW_EMPTY;
     return;
   }
   const float d = depth[c];
-  const float3 eye = (float3)(p[0], p[1], p[2]), rt = (float3)(p[3], p[4], p[5]);
-  const float3 up = (float3)(p[6], p[7], p[8]), fw = (float3)(p[9], p[10], p[11]);
-  const float u = p[12] + (x + 0.5f) / width * (p[13] - p[12]);
-  const float v = p[15] - (y + 0.5f) / height * (p[15] - p[14]);
+  __constant float* cam = p + PLB_SP_CAMERA;
+  __constant float* lv = p + PLB_SP_LIGHT;
+  const float3 eye = plb_vec3(cam + PLB_SP_EYE), rt = plb_vec3(cam + PLB_SP_RIGHT);
+  const float3 up = plb_vec3(cam + PLB_SP_UP), fw = plb_vec3(cam + PLB_SP_FORWARD);
+  const float u = cam[PLB_SP_U0] + (x + 0.5f) / width * (cam[PLB_SP_U1] - cam[PLB_SP_U0]);
+  const float v = cam[PLB_SP_V1] - (y + 0.5f) / height * (cam[PLB_SP_V1] - cam[PLB_SP_V0]);
   const float3 P = perspective ? eye + (fw + rt * u + up * v) * d : eye + fw * d + rt * u + up * v;
-  const float3 L = (float3)(p[32], p[33], p[34]);
+  const float3 L = plb_vec3(p + PLB_SP_TO_LIGHT);
   float3 n = (float3)(normals[3 * f], normals[3 * f + 1], normals[3 * f + 2]);
   const float3 to_viewer = perspective ? eye - P : -fw;
   if (dot(n, to_viewer) < 0.0f) n = -n;
   const float nl = dot(n, L);
   if (nl <= 0.0f) {
-    out[c] = 2;
+    out[c] = PLB_SHADOW_FACING_AWAY;
     return;
   }
-  const float3 leye = (float3)(p[16], p[17], p[18]), lr = (float3)(p[19], p[20], p[21]);
-  const float3 lu = (float3)(p[22], p[23], p[24]), lf = (float3)(p[25], p[26], p[27]);
+  const float3 leye = plb_vec3(lv + PLB_SP_EYE), lr = plb_vec3(lv + PLB_SP_RIGHT);
+  const float3 lu = plb_vec3(lv + PLB_SP_UP), lf = plb_vec3(lv + PLB_SP_FORWARD);
   const float3 r = P - leye;
-  const float sx = (dot(r, lr) - p[28]) / (p[29] - p[28]) * side;
-  const float sy = (p[31] - dot(r, lu)) / (p[31] - p[30]) * side;
+  const float sx = (dot(r, lr) - lv[PLB_SP_U0]) / (lv[PLB_SP_U1] - lv[PLB_SP_U0]) * side;
+  const float sy = (lv[PLB_SP_V1] - dot(r, lu)) / (lv[PLB_SP_V1] - lv[PLB_SP_V0]) * side;
   const int ix = (int)floor(sx), iy = (int)floor(sy);
-  uchar res = 0;
+  uchar res = PLB_SHADOW_LIT;
   if (ix >= 0 && iy >= 0 && ix < side && iy < side) {
     const float slope = sqrt(max(1.0f - nl * nl, 0.0f)) / max(nl, 0.1f);
-    const float bias = p[35] + p[36] * (1.5f + 1.5f * slope);
-    if (dot(r, lf) > smap[iy * side + ix] + bias) res = 1;
+    const float bias = p[PLB_SP_BIAS] + p[PLB_SP_TEXEL] * (1.5f + 1.5f * slope);
+    if (dot(r, lf) > smap[iy * side + ix] + bias) res = PLB_SHADOW_CAST;
   }
   out[c] = res;
 }
-
-#endif

@@ -4,13 +4,13 @@
 #include <cstdlib>
 
 #include "core/errors.h"
-#include "device/opencl/opencl_device.h"
+#include "device/opencl/cl_device.h"
 #include "support.h"
 
 TEST_CASE("a failed program build returns its build log", "[errors]") {
   auto dev = plbtest::opencl_device();
   try {
-    dev->cl()->program("#define PLB_DAMAGE 0\n#define PLB_LOCAL 64", "__kernel void broken(__global float* p) { p[0] = undeclared_name; }\n");
+    plb::cl_context(*dev).program(plb::kDabProgram, "#define PLB_DAMAGE 0\n#define PLB_LOCAL 64", "__kernel void broken(__global float* p) { p[0] = undeclared_name; }\n");
     FAIL("the broken program built");
   } catch (const plb::Error& e) {
     CHECK(e.code() == PLB_ERROR_BUILD_FAILED);
@@ -21,11 +21,11 @@ TEST_CASE("a failed program build returns its build log", "[errors]") {
 
 TEST_CASE("programs are built once per device and option set", "[errors]") {
   auto dev = plbtest::opencl_device();
-  int before = dev->cl()->builds();
-  dev->cl()->program("#define PLB_DAMAGE 1\n#define PLB_LOCAL 64");
-  int once = dev->cl()->builds();
-  dev->cl()->program("#define PLB_DAMAGE 1\n#define PLB_LOCAL 64");
-  CHECK(dev->cl()->builds() == once);
+  int before = dev->program_builds();
+  plb::cl_context(*dev).program(plb::kDabProgram, "#define PLB_DAMAGE 1\n#define PLB_LOCAL 64");
+  int once = dev->program_builds();
+  plb::cl_context(*dev).program(plb::kDabProgram, "#define PLB_DAMAGE 1\n#define PLB_LOCAL 64");
+  CHECK(dev->program_builds() == once);
   CHECK(once - before <= 1);
 }
 

@@ -1,5 +1,7 @@
-# Kernels: real .cl files turned into C++ strings at build time.
-set(PLB_CL_SOURCES ${PROJECT_SOURCE_DIR}/cl/model.cl
+# Kernels: real cl/ files turned into C++ strings at build time; each program names its files
+# (lib/device/opencl/context.h).
+set(PLB_CL_SOURCES ${PROJECT_SOURCE_DIR}/cl/shared.h
+                   ${PROJECT_SOURCE_DIR}/cl/model.cl
                    ${PROJECT_SOURCE_DIR}/cl/dab.cl
                    ${PROJECT_SOURCE_DIR}/cl/readback.cl
                    ${PROJECT_SOURCE_DIR}/cl/raster.cl)
@@ -13,6 +15,9 @@ add_custom_command(
   COMMENT "Embedding OpenCL kernels" VERBATIM)
 
 plb_layer(device
-  SOURCES device.cpp paper.cpp opencl/opencl_device.cpp ${PLB_CL_EMBEDDED}
+  SOURCES device.cpp paper.cpp visibility.cpp
+          reference/reference_device.cpp reference/reference_visibility.cpp
+          opencl/context.cpp opencl/cl_device.cpp opencl/cl_paper.cpp opencl/cl_visibility.cpp
+          ${PLB_CL_EMBEDDED}
   DEPS core model
   LIBS OpenCL::OpenCL)

@@ -1,15 +1,16 @@
-// A device: the host reference or one OpenCL device, chosen by a config string.
+// A device: one interface, with back ends for the host reference (reference/) and OpenCL
+// (opencl/); open() chooses one by a config string.
 #pragma once
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "device/paper_state.h"
 #include "device/result_cache.h"
+#include "device/visibility.h"
 
 namespace plb {
-
-class ClContext;
 
 struct DeviceEntry {
   std::string config;       // opens this device
@@ -26,9 +27,17 @@ class Device {
   // Lists the devices that open() can choose, the reference first.
   static std::vector<DeviceEntry> list();
 
-  bool is_reference() const { return !cl_; }
-  std::unique_ptr<PaperState> new_paper(int width, int height) const;
-  const std::shared_ptr<ClContext>& cl() const { return cl_; }
+  virtual ~Device() = default;
+  Device(const Device&) = delete;
+  Device& operator=(const Device&) = delete;
+
+  virtual bool is_reference() const { return false; }
+  // Returns a paper state held by this device; throws PLB_ERROR_OUT_OF_MEMORY when it cannot fit.
+  virtual std::unique_ptr<PaperState> new_paper(int width, int height) const = 0;
+  virtual VisibilityResult compute_visibility(const VisibilityInput& in) const = 0;
+  // Kernel programs built so far and the last build's wall time (none on the host).
+  virtual int program_builds() const { return 0; }
+  virtual double last_build_seconds() const { return 0; }
 
   // Results simulated on this device (tone value charts), bounded; see result_cache.h.
   ResultCache& results() const { return results_; }
@@ -37,8 +46,10 @@ class Device {
   int compute_units = 1;
   uint64_t global_mem = 0, max_alloc = 0;
 
+ protected:
+  Device() = default;
+
  private:
-  std::shared_ptr<ClContext> cl_;
   mutable ResultCache results_{kResultCacheEntries};
 };
 

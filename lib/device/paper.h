@@ -57,7 +57,6 @@ class Paper {
   bool is_committed() const { return state_ != nullptr; }
   int width() const { return width_; }
   int height() const { return height_; }
-  const Device& device() const { return *device_; }
   size_t bytes() const { return state_ ? state_->bytes() : 0; }
   // The effects the state simulates and the buffers it holds (empty before the first commit).
   std::string effects() const { return state_ ? state_->effects() : std::string(); }

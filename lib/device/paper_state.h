@@ -46,7 +46,4 @@ class PaperState {
   virtual void clear_tool_buffer(uint64_t id) = 0;
 };
 
-// Returns a paper state on the host reference. Throws PLB_ERROR_OUT_OF_MEMORY when it cannot fit.
-std::unique_ptr<PaperState> new_reference_paper(int width, int height);
-
 }  // namespace plb

@@ -105,7 +105,6 @@ PreparedBatch prepare_batch(const DabBatch& batch, const PaperGeometry& paper, d
     const PencilState& pen = batch.pencils[d.pencil];
     int32_t* di = &out.di[n * PLB_DAB_INTS];
     float* df = &out.df[n * PLB_DAB_REALS];
-    df[PLB_DF_P] = d.pressure;
     df[PLB_DF_GP] = float(pen.graphite);
     df[PLB_DF_CP] = float(pen.clay);
     df[PLB_DF_WP] = float(pen.wax);

@@ -12,4 +12,5 @@ inline double plb_host_fmin(double a, double b) { return b < a ? b : a; }
 inline double plb_host_fmax(double a, double b) { return a < b ? b : a; }
 #define PLB_FMIN plb_host_fmin
 #define PLB_FMAX plb_host_fmax
+#include "../../cl/shared.h"
 #include "../../cl/model.cl"

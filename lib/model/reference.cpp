@@ -80,7 +80,7 @@ void ReferencePaper::apply(const PreparedBatch& b, const PaperConstants& k) {
                                                   double(df[PLB_DF_CVAL]), vx, vv,
                                                   di[PLB_DI_NVERTS]);
       }
-    if (di[PLB_DI_KIND] != 0) {  // a blender or eraser: cell by cell with its buffer (4.3.4)
+    if (di[PLB_DI_KIND] != PLB_TOOL_PENCIL) {  // a blender or eraser: cell by cell with its buffer (4.3.4)
       const int R = di[PLB_DI_BUFR];
       for (int j = 0; j < bh; ++j)
         for (int i = 0; i < bw; ++i) {
@@ -94,7 +94,7 @@ void ReferencePaper::apply(const PreparedBatch& b, const PaperConstants& k) {
           double* buf = &tools[size_t(di[PLB_DI_BUF]) + 3 * size_t(e)];
           double paper[3] = {G[c], C[c], W[c]};
           plb_tool_transfer(p, double(df[PLB_DF_LIFT]), double(df[PLB_DF_DEPOSIT]),
-                            double(df[PLB_DF_T]), di[PLB_DI_KIND] == 3, paper, buf);
+                            double(df[PLB_DF_T]), di[PLB_DI_KIND] == PLB_TOOL_ERASER, paper, buf);
           G[c] = paper[0];
           C[c] = paper[1];
           W[c] = paper[2];

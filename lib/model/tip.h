@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "model/params.h"
+#include "../../cl/shared.h"
 
 namespace plb {
 
@@ -12,7 +13,7 @@ namespace plb {
 constexpr double kMaxSlantDeg = 75.0;
 
 // What a tool does to the paper (cl/model.cl uses the same numbers).
-enum class ToolKind : int { Pencil = 0, Tortillon = 1, Stump = 2, Eraser = 3 };
+enum class ToolKind : int { Pencil = PLB_TOOL_PENCIL, Tortillon = PLB_TOOL_TORTILLON, Stump = PLB_TOOL_STUMP, Eraser = PLB_TOOL_ERASER };
 
 // The committed state of a pencil, blender or eraser: everything a dab needs.
 struct PencilState {

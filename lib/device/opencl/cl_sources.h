@@ -1,4 +1,4 @@
-// The OpenCL C files of cl/, embedded at build time by cmake/EmbedCL.cmake.
+// The kernel files of cl/, embedded at build time by cmake/EmbedCL.cmake.
 #pragma once
 #include <vector>
 
@@ -7,6 +7,6 @@ struct ClSource {
   const char* name;
   const char* text;
 };
-// Returns the kernel files in the order they are concatenated.
+// Returns the kernel files of cl/; programs pick theirs by name (context.h).
 const std::vector<ClSource>& cl_sources();
 }  // namespace plb

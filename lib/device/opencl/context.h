@@ -1,17 +1,14 @@
-// OpenCL: device discovery, one context and in-order queue per opened device, a program cache
-// keyed by (device, options), and the paper state that lives in device buffers.
+// OpenCL: device discovery, one context and in-order queue per opened device, and a program
+// cache keyed by (kernel files, defines).
 #pragma once
 #define CL_USE_DEPRECATED_OPENCL_1_2_APIS
 #include <CL/cl.h>
 
 #include <cstdint>
 #include <map>
-#include <memory>
 #include <mutex>
 #include <string>
 #include <vector>
-
-#include "device/paper_state.h"
 
 namespace plb {
 
@@ -29,6 +26,11 @@ std::vector<ClDeviceInfo> cl_enumerate();
 // Throws PLB_ERROR_DEVICE_FAILURE (or OUT_OF_MEMORY) when err is not CL_SUCCESS.
 void cl_check(cl_int err, const char* what);
 
+// The files of cl/ a program is built from, in order.
+using ClFiles = std::vector<std::string>;
+inline const ClFiles kDabProgram{"shared.h", "model.cl", "dab.cl", "readback.cl"};
+inline const ClFiles kRasterProgram{"shared.h", "raster.cl"};
+
 class ClContext {
  public:
   explicit ClContext(const ClDeviceInfo& info);
@@ -36,12 +38,13 @@ class ClContext {
   ClContext(const ClContext&) = delete;
   ClContext& operator=(const ClContext&) = delete;
 
-  // Returns the program for these feature defines, building it on first use. A failed build
-  // throws PLB_ERROR_BUILD_FAILED with the build log. `extra_source` is appended (tests use it
-  // to check the failure path).
-  cl_program program(const std::string& defines, const std::string& extra_source = "");
+  // Returns the program of these files and feature defines, building it on first use. A failed
+  // build throws PLB_ERROR_BUILD_FAILED with the build log. `extra_source` is appended (tests
+  // use it to check the failure path).
+  cl_program program(const ClFiles& files, const std::string& defines,
+                     const std::string& extra_source = "");
   // Returns a kernel of a cached program (kernels are cached too; use under lock()).
-  cl_kernel kernel(const std::string& defines, const char* name);
+  cl_kernel kernel(const ClFiles& files, const std::string& defines, const char* name);
   std::mutex& lock() { return mutex_; }
   int builds() const { return builds_; }
   double last_build_seconds() const { return last_build_seconds_; }
@@ -51,6 +54,7 @@ class ClContext {
   cl_command_queue queue = nullptr;
 
  private:
+  cl_program build(const std::string& source);
   std::mutex mutex_;
   std::map<std::string, cl_program> programs_;
   std::map<std::string, cl_kernel> kernels_;
@@ -83,9 +87,17 @@ template <class T>
 void set_arg(cl_kernel k, cl_uint i, const T& v) {
   cl_check(clSetKernelArg(k, i, sizeof(T), &v), "clSetKernelArg");
 }
-
-// Returns a paper state held in buffers of this context.
-std::unique_ptr<PaperState> new_cl_paper(const std::shared_ptr<ClContext>& ctx, int width,
-                                         int height);
+// Sets arguments first, first + 1, ... in order; returns the index after the last.
+template <class... Args>
+cl_uint set_args_at(cl_kernel k, cl_uint first, const Args&... args) {
+  cl_uint i = first;
+  (set_arg(k, i++, args), ...);
+  return i;
+}
+// Sets arguments 0, 1, ... in order; returns the index after the last.
+template <class... Args>
+cl_uint set_args(cl_kernel k, const Args&... args) {
+  return set_args_at(k, 0, args...);
+}
 
 }  // namespace plb

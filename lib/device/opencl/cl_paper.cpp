@@ -1,0 +1,285 @@
+// A paper state held in the buffers of one OpenCL context; dab batches run as the kernels of
+// cl/dab.cl in the levels of model/scheduler.h.
+#include <algorithm>
+#include <cstdio>
+#include <map>
+
+#include "core/errors.h"
+#include "device/opencl/cl_device.h"
+#include "model/scheduler.h"
+
+namespace plb {
+
+namespace {
+
+// Work-group sizes are fixed per program (each new local size is another PoCL compile): 64 for
+// ordinary tips, 8 for batches whose every dab covers at most 64 cells (one-cell pencils of the
+// image pipeline), where 56 of 64 work-items would idle.
+constexpr int kLocalSize = 64;
+constexpr int kSmallLocalSize = 8;
+constexpr int kSmallDabArea = 64;
+constexpr int kSegment = 32;    // dabs a lane runs in order before the next level may start
+
+class ClPaper final : public PaperState {
+ public:
+  ClPaper(std::shared_ptr<ClContext> ctx, int w, int h) : ctx_(std::move(ctx)), w_(w), h_(h) {
+    const size_t cells = size_t(w) * size_t(h), field = cells * sizeof(float);
+    const uint64_t total = 5ull * field;
+    if (total > ctx_->info.global_mem)
+      fail(PLB_ERROR_OUT_OF_MEMORY,
+           "a " + std::to_string(w) + "x" + std::to_string(h) + " paper needs " +
+               std::to_string(total >> 20) + " MiB but '" + ctx_->info.name + "' has " +
+               std::to_string(ctx_->info.global_mem >> 20) + " MiB");
+    for (auto* b : {&hgt_, &G_, &C_, &W_, &S_}) *b = ClBuffer(*ctx_, field);
+    dummy_ = ClBuffer(*ctx_, 4);
+  }
+
+  void configure(const PaperEffects& fx, bool fresh) override {
+    std::lock_guard<std::mutex> g(ctx_->lock());
+    fx_ = fx;
+    const size_t bytes = size_t(w_) * size_t(h_) * sizeof(float);
+    const bool want_h = fx.all || fx.textured || fx.damage, want_s = fx.all || fx.saturation;
+    // a buffer that appears stands for the constant it replaced
+    if (want_h && !hgt_.get()) {
+      hgt_ = ClBuffer(*ctx_, bytes);
+      fill(hgt_, const_h_, 0, bytes, "fill heights");
+    }
+    if (want_s && !S_.get()) {
+      S_ = ClBuffer(*ctx_, bytes);
+      fill(S_, 1.f, 0, bytes, "fill saturation");
+    }
+    if (fresh) {
+      if (!want_h) hgt_ = ClBuffer();
+      if (!want_s) S_ = ClBuffer();
+    }
+    cl_check(clFinish(ctx_->queue), "configure");
+  }
+
+  std::string effects() const override {
+    std::string e = hgt_.get() ? (fx_.textured ? "texture" : "heights") : "flat paper (no heights buffer)";
+    e += fx_.damage || fx_.all ? ", damage" : ", no damage";
+    e += S_.get() ? ", saturation" : ", no saturation (M = 1, no S buffer)";
+    e += tools_.bytes() > 4 ? ", blender/eraser buffers" : ", no blender or eraser buffers";
+    if (fx_.all) e += " (effects = all)";
+    return e;
+  }
+
+  void reset(const std::vector<float>& heights) override {
+    std::lock_guard<std::mutex> g(ctx_->lock());
+    const size_t bytes = heights.size() * sizeof(float);
+    if (hgt_.get())
+      cl_check(clEnqueueWriteBuffer(ctx_->queue, hgt_.get(), CL_TRUE, 0, bytes, heights.data(), 0,
+                                    nullptr, nullptr),
+               "upload heights");
+    const_h_ = heights.empty() ? fx_.flat_height : heights[0];
+    for (auto* b : {&G_, &C_, &W_}) fill(*b, 0.f, 0, bytes, "clear lead");
+    if (S_.get()) fill(S_, 1.f, 0, bytes, "clear saturation");
+    // Finishing here makes a device that cannot back the buffers fail now, at commit.
+    cl_check(clFinish(ctx_->queue), "clFinish");
+  }
+
+  // The effect defines of a batch's kernels (PLB_DAMAGE, PLB_TOOLS, PLB_SATURATION, PLB_CONST_H).
+  std::string effect_defines(const PreparedBatch& b) const {
+    const bool all = fx_.all;
+    std::string d = std::string("#define PLB_DAMAGE ") + (all || b.any_damage ? "1" : "0") +
+                    "\n#define PLB_TOOLS " + (all || b.any_tool ? "1" : "0") +
+                    "\n#define PLB_SATURATION " + (S_.get() ? "1" : "0");
+    if (!hgt_.get()) {
+      char v[64];
+      std::snprintf(v, sizeof v, "%.9gf", double(const_h_));
+      d += std::string("\n#define PLB_CONST_H 1\n#define PLB_HCONST ") + v;
+    }
+    return d;
+  }
+
+  void apply(const PreparedBatch& b, const PaperConstants& k) override {
+    if (!b.count) return;
+    const bool cpu = (ctx_->info.type & CL_DEVICE_TYPE_CPU) != 0;
+    int max_lanes = ctx_->info.compute_units * (cpu ? 2 : 16);
+    // scratch: PLB_SCRATCH_FLOATS per cell for each lane's largest box, under 256 MiB
+    const size_t area = size_t(std::max(b.max_area, 1));
+    const size_t lane_bytes = PLB_SCRATCH_FLOATS * sizeof(float) * area;
+    // batched:K groups dabs K at a time (never blenders or erasers: those batches run exactly)
+    const int group = b.any_tool ? 1 : std::max(k.group, 1);
+    max_lanes = int(std::max<size_t>(1, std::min<size_t>(size_t(max_lanes),
+                                                         (size_t(256) << 20) / (lane_bytes * size_t(group)))));
+    Schedule sch = schedule_dabs(b, group > 1 ? group : kSegment, max_lanes);
+    if (sch.launches.empty()) return;
+    std::lock_guard<std::mutex> g(ctx_->lock());
+    upload(di_, b.di);
+    upload(df_, b.df);
+    upload(vxy_, b.vxy);
+    upload(vv_, b.vv);
+    upload(order_, sch.order);
+    upload(start_, sch.start);
+    upload(count_, sch.count);
+    if (group > 1) upload(first_, sch.segment_first);
+    const size_t scratch = sch.max_lanes() * lane_bytes * size_t(group);
+    if (scratch_.bytes() < scratch) scratch_ = ClBuffer(*ctx_, scratch);
+    if (b.any_damage && !hgt_.get()) fail(PLB_ERROR_UNKNOWN, "damage on paper configured without heights");
+    if (!tools_.get()) tools_ = ClBuffer(*ctx_, 4);
+    // Only the effects the batch uses are compiled: damage, and blenders/erasers.
+    const int local_size = b.max_area <= kSmallDabArea ? kSmallLocalSize : kLocalSize;
+    std::string defines = effect_defines(b) + "\n#define PLB_LOCAL " + std::to_string(local_size);
+    if (group > 1) defines += "\n#define PLB_GROUP " + std::to_string(group);
+    const char* name = group > 1 ? "plb_apply_groups" : "plb_apply_dabs";
+    cl_kernel kern = ctx_->kernel(kDabProgram, defines, name);
+    cl_uint a = set_args(kern, field(hgt_), field(G_), field(C_), field(W_), field(S_), cl_int(w_), cl_int(h_),
+                         di_, df_, vxy_, vv_, start_, count_, order_);
+    const cl_int lane_area = cl_int(area);
+    if (group > 1)
+      a = set_args_at(kern, a, first_, scratch_, lane_area, cl_float(k.Fs), cl_float(k.Fv), cl_float(k.weight));
+    else
+      a = set_args_at(kern, a, scratch_, lane_area, cl_float(k.Fs), cl_float(k.Fv), cl_float(k.weight), tools_);
+    // Arguments are captured at enqueue, so one kernel object serves every level.
+    const std::string what = std::string("enqueue ") + name;
+    for (const auto& l : sch.launches) {
+      set_arg(kern, a, cl_int(l.first_lane));
+      size_t local = size_t(local_size), global = size_t(l.lanes) * size_t(local_size);
+      cl_check(clEnqueueNDRangeKernel(ctx_->queue, kern, 1, nullptr, &global, &local, 0, nullptr, nullptr),
+               what.c_str());
+    }
+    launches_ += sch.launches.size();
+    cl_check(clFinish(ctx_->queue), name);
+  }
+
+  void read(PlbField field, float* out, double Ft) override {
+    std::lock_guard<std::mutex> g(ctx_->lock());
+    const size_t cells = size_t(w_) * size_t(h_), bytes = cells * sizeof(float);
+    const ClBuffer* src = nullptr;
+    ClBuffer tmp;
+    // fields held as constants
+    if (field == PLB_FIELD_HEIGHT && !hgt_.get()) {
+      std::fill(out, out + cells, const_h_);
+      return;
+    }
+    if (field == PLB_FIELD_SATURATION && !S_.get()) {
+      std::fill(out, out + cells, 1.0f);
+      return;
+    }
+    switch (field) {
+      case PLB_FIELD_HEIGHT: src = &hgt_; break;
+      case PLB_FIELD_GRAPHITE: src = &G_; break;
+      case PLB_FIELD_CLAY: src = &C_; break;
+      case PLB_FIELD_WAX: src = &W_; break;
+      case PLB_FIELD_SATURATION: src = &S_; break;
+      case PLB_FIELD_INTENSITY: {
+        tmp = ClBuffer(*ctx_, bytes);
+        cl_kernel kern = ctx_->kernel(
+            kDabProgram, "#define PLB_DAMAGE 0\n#define PLB_TOOLS 0\n#define PLB_LOCAL " + std::to_string(kLocalSize),
+            "plb_intensity_field");
+        set_args(kern, G_, tmp, cl_int(cells), cl_float(Ft));
+        size_t local = kLocalSize;
+        size_t global = (cells + local - 1) / local * local;
+        cl_check(clEnqueueNDRangeKernel(ctx_->queue, kern, 1, nullptr, &global, &local, 0,
+                                        nullptr, nullptr),
+                 "enqueue plb_intensity_field");
+        src = &tmp;
+        break;
+      }
+    }
+    if (!src) fail(PLB_ERROR_OUT_OF_RANGE, "unknown paper field");
+    cl_check(clEnqueueReadBuffer(ctx_->queue, src->get(), CL_TRUE, 0, bytes, out, 0, nullptr,
+                                 nullptr),
+             "read back");
+  }
+
+  size_t launches() const override { return launches_; }
+
+  ToolSlot tool_slot(uint64_t id, int R) override {
+    auto it = slots_.find(id);
+    if (it != slots_.end() && it->second.R == R) return it->second;
+    std::vector<float> data(tool_buffer_floats(R), 0.f);
+    if (it != slots_.end()) {  // a resized footprint keeps what overlaps
+      std::vector<float> old;
+      int oldR = 0;
+      read_tool_buffer(id, &oldR, old);
+      data = relayout_tool_buffer(old.data(), oldR, R);
+    }
+    std::lock_guard<std::mutex> g(ctx_->lock());
+    const size_t offset = tool_floats_, need = (offset + data.size()) * sizeof(float);
+    if (tools_.bytes() < need) {  // grow, keeping every buffer
+      ClBuffer bigger(*ctx_, need * 2);
+      if (offset)
+        cl_check(clEnqueueCopyBuffer(ctx_->queue, tools_.get(), bigger.get(), 0, 0,
+                                     offset * sizeof(float), 0, nullptr, nullptr),
+                 "grow tool buffers");
+      tools_ = std::move(bigger);
+    }
+    cl_check(clEnqueueWriteBuffer(ctx_->queue, tools_.get(), CL_TRUE, offset * sizeof(float),
+                                  data.size() * sizeof(float), data.data(), 0, nullptr, nullptr),
+             "upload tool buffer");
+    tool_floats_ += data.size();
+    if (tool_floats_ > size_t(INT32_MAX)) fail(PLB_ERROR_OUT_OF_MEMORY, "too many tool buffers");
+    ToolSlot slot{int32_t(offset), R};
+    slots_[id] = slot;
+    return slot;
+  }
+
+  bool read_tool_buffer(uint64_t id, int* R, std::vector<float>& out) override {
+    auto it = slots_.find(id);
+    if (it == slots_.end()) return false;
+    *R = it->second.R;
+    out.resize(tool_buffer_floats(*R));
+    std::lock_guard<std::mutex> g(ctx_->lock());
+    cl_check(clEnqueueReadBuffer(ctx_->queue, tools_.get(), CL_TRUE,
+                                 size_t(it->second.offset) * sizeof(float), out.size() * sizeof(float),
+                                 out.data(), 0, nullptr, nullptr),
+             "read tool buffer");
+    return true;
+  }
+
+  void clear_tool_buffer(uint64_t id) override {
+    auto it = slots_.find(id);
+    if (it == slots_.end()) return;
+    std::lock_guard<std::mutex> g(ctx_->lock());
+    fill(tools_, 0.f, size_t(it->second.offset) * sizeof(float),
+         tool_buffer_floats(it->second.R) * sizeof(float), "clear tool buffer");
+    cl_check(clFinish(ctx_->queue), "clear tool buffer");
+  }
+
+  size_t bytes() const override {
+    size_t n = 0;
+    for (auto* b : {&hgt_, &G_, &C_, &W_, &S_, &di_, &df_, &vxy_, &vv_, &order_, &start_,
+                    &count_, &first_, &scratch_, &tools_})
+      n += b->bytes();
+    return n;
+  }
+
+ private:
+  // A buffer the state holds, or a stand-in where it holds a constant instead.
+  const ClBuffer& field(const ClBuffer& b) const { return b.get() ? b : dummy_; }
+  void fill(const ClBuffer& b, float value, size_t offset, size_t bytes, const char* what) {
+    cl_check(clEnqueueFillBuffer(ctx_->queue, b.get(), &value, sizeof(float), offset, bytes, 0, nullptr, nullptr),
+             what);
+  }
+  template <class T>
+  void upload(ClBuffer& buf, const std::vector<T>& v) {
+    const size_t bytes = std::max<size_t>(v.size() * sizeof(T), 4);
+    if (buf.bytes() < bytes) buf = ClBuffer(*ctx_, bytes + bytes / 2);
+    if (!v.empty())
+      cl_check(clEnqueueWriteBuffer(ctx_->queue, buf.get(), CL_TRUE, 0, v.size() * sizeof(T),
+                                    v.data(), 0, nullptr, nullptr),
+               "upload dabs");
+  }
+
+  std::shared_ptr<ClContext> ctx_;
+  int w_, h_;
+  ClBuffer hgt_, G_, C_, W_, S_;
+  ClBuffer di_, df_, vxy_, vv_, order_, start_, count_, first_, scratch_, dummy_;
+  PaperEffects fx_;
+  float const_h_ = 0.5f;
+  size_t launches_ = 0;
+  ClBuffer tools_;  // every blender and eraser buffer of this paper, allocated on first use
+  size_t tool_floats_ = 0;
+  std::map<uint64_t, ToolSlot> slots_;
+};
+
+}  // namespace
+
+std::unique_ptr<PaperState> new_cl_paper(const std::shared_ptr<ClContext>& ctx, int width,
+                                         int height) {
+  return std::make_unique<ClPaper>(ctx, width, height);
+}
+
+}  // namespace plb

@@ -1,0 +1,25 @@
+// The host reference back end: papers in double precision (model/reference.h) and visibility
+// on the host, one thread.
+#pragma once
+#include <memory>
+#include <string>
+
+#include "device/device.h"
+
+namespace plb {
+
+class ReferenceDevice final : public Device {
+ public:
+  explicit ReferenceDevice(const std::string& notice);
+  bool is_reference() const override { return true; }
+  std::unique_ptr<PaperState> new_paper(int width, int height) const override;
+  VisibilityResult compute_visibility(const VisibilityInput& in) const override;
+};
+
+// The host's physical memory (bytes), 8 GiB when unknown.
+uint64_t host_memory();
+
+// Visibility on the host in double precision (reference_visibility.cpp).
+VisibilityResult compute_visibility_host(const VisibilityInput& in);
+
+}  // namespace plb
