@@ -89,16 +89,20 @@ static inline void plb_cell_gather(__global const float* g, const int gw, const 
   }
 }
 
+/* The arguments both dab kernels begin with: the paper, the batch and its schedule (the host
+   sets them in one call, lib/device/opencl/cl_paper.cpp). */
+#define PLB_DAB_ARGS                                                                            \
+  __global float* restrict hgt, __global float* restrict G, __global float* restrict C,          \
+      __global float* restrict W, __global float* restrict S, const int width, const int height, \
+      __global const int* restrict dab_i, __global const float* restrict dab_f,                  \
+      __global const int* restrict vert_xy, __global const float* restrict vert_v,               \
+      __global const int* restrict lane_start, __global const int* restrict lane_count,          \
+      __global const int* restrict order
+
 __kernel __attribute__((reqd_work_group_size(PLB_LOCAL, 1, 1)))
-void plb_apply_dabs(__global float* restrict hgt, __global float* restrict G,
-                    __global float* restrict C, __global float* restrict W,
-                    __global float* restrict S, const int width, const int height,
-                    __global const int* restrict dab_i, __global const float* restrict dab_f,
-                    __global const int* restrict vert_xy, __global const float* restrict vert_v,
-                    __global const int* restrict lane_start, __global const int* restrict lane_count,
-                    __global const int* restrict order, __global float* restrict scratch,
-                    const int scratch_stride, const float Fs, const float Fv, const float wgt,
-                    __global float* restrict tools, const int lane_base) {
+void plb_apply_dabs(PLB_DAB_ARGS, __global float* restrict scratch, const int scratch_stride,
+                    const float Fs, const float Fv, const float wgt, __global float* restrict tools,
+                    const int lane_base) {
   const int lane = lane_base + get_group_id(0);
   const int lid = get_local_id(0);
   /* per work-group: ps (one per cell), then 12 per grain: L[4], B[4], E[4] */
@@ -222,13 +226,7 @@ void plb_apply_dabs(__global float* restrict hgt, __global float* restrict G,
  * Scratch per work-group: ps for K boxes, then 12 floats per grain for K boxes.
  */
 __kernel __attribute__((reqd_work_group_size(PLB_LOCAL, 1, 1)))
-void plb_apply_groups(__global float* restrict hgt, __global float* restrict G,
-                      __global float* restrict C, __global float* restrict W,
-                      __global float* restrict S, const int width, const int height,
-                      __global const int* restrict dab_i, __global const float* restrict dab_f,
-                      __global const int* restrict vert_xy, __global const float* restrict vert_v,
-                      __global const int* restrict lane_start, __global const int* restrict lane_count,
-                      __global const int* restrict order, __global const int* restrict segment_first,
+void plb_apply_groups(PLB_DAB_ARGS, __global const int* restrict segment_first,
                       __global float* restrict scratch, const int scratch_stride, const float Fs,
                       const float Fv, const float wgt, const int lane_base) {
   const int lane = lane_base + get_group_id(0);

@@ -49,12 +49,13 @@ class ReferenceState final : public PaperState {
   ReferencePaper ref_;
 };
 
-}  // namespace
-
+// The host's physical memory (bytes), 8 GiB when unknown.
 uint64_t host_memory() {
   long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGE_SIZE);
   return (pages > 0 && size > 0) ? uint64_t(pages) * uint64_t(size) : (uint64_t(8) << 30);
 }
+
+}  // namespace
 
 ReferenceDevice::ReferenceDevice(const std::string& notice_text) {
   name = "Host reference";

@@ -16,9 +16,6 @@ class ReferenceDevice final : public Device {
   VisibilityResult compute_visibility(const VisibilityInput& in) const override;
 };
 
-// The host's physical memory (bytes), 8 GiB when unknown.
-uint64_t host_memory();
-
 // Visibility on the host in double precision (reference_visibility.cpp).
 VisibilityResult compute_visibility_host(const VisibilityInput& in);
 
