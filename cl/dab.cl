@@ -66,7 +66,7 @@ static inline void plb_grain_scratch(__global const float* restrict hgt, __globa
       out[8 + k] = E4[k];
     }
   } else {
-    for (int k = 0; k < 12; ++k) out[k] = 0.0f;
+    for (int k = 0; k < PLB_GRAIN_FLOATS; ++k) out[k] = 0.0f;
   }
 }
 
@@ -82,11 +82,63 @@ static inline void plb_cell_gather(__global const float* g, const int gw, const 
     const int oy = ly - ((q == 0 || q == 2) ? 1 : 0);
     if (ox < 0 || oy < 0 || ox >= gw || oy >= gh) continue;
     const int k = (q == 0) ? 2 : (q == 1) ? 3 : (q == 2) ? 1 : 0;
-    __global const float* v = g + (size_t)(oy * gw + ox) * 12;
+    __global const float* v = g + (size_t)(oy * gw + ox) * PLB_GRAIN_FLOATS;
     *Lsum += v[k];
     *Bsum += v[4 + k];
     *Emax = max(*Emax, v[8 + k]);
   }
+}
+
+#if PLB_TOOLS
+/* A blender or eraser over the cell (x, y) with pressure ps: lead moves between the cell and the
+   cell's own entry of the tool's buffer (4.3.4). */
+static inline void plb_tool_cell(__global float* G, __global float* C, __global float* W,
+                                 __global float* tools, __global const int* di, __global const float* df,
+                                 const float ps, const int x, const int y, const int width) {
+  int e = (ps > 0.0f) ? plb_tool_entry(x - di[PLB_DI_BASEX], y - di[PLB_DI_BASEY],
+                                       di[PLB_DI_SHA], di[PLB_DI_SHB], di[PLB_DI_FLIP],
+                                       di[PLB_DI_BUFR])
+                      : -1;
+  if (e < 0) return;
+  size_t c = (size_t)y * width + x;
+  __global float* bp = tools + di[PLB_DI_BUF] + 3 * (size_t)e;
+  float paper[3] = {G[c], C[c], W[c]};
+  float buf[3] = {bp[0], bp[1], bp[2]};
+  plb_tool_transfer(ps, df[PLB_DF_LIFT], df[PLB_DF_DEPOSIT], df[PLB_DF_T], di[PLB_DI_KIND] == PLB_TOOL_ERASER,
+                    paper, buf);
+  G[c] = paper[0];
+  C[c] = paper[1];
+  W[c] = paper[2];
+  bp[0] = buf[0];
+  bp[1] = buf[1];
+  bp[2] = buf[2];
+}
+#endif
+
+/* The cell (lx, ly) of a dab's box at (bx0, by0) takes the deposit of its grains g (3.4.4) and
+   their damage (3.4.5). */
+static inline void plb_dab_cell(__global float* hgt, __global float* G, __global float* C,
+                                __global float* W, __global float* S, __global const float* g,
+                                const int gw, const int gh, const int lx, const int ly, const int bx0,
+                                const int by0, const int width, const float msat, const float gp,
+                                const float cp, const float wp) {
+  float Lsum = 0.0f, Bsum = 0.0f, Emax = 0.0f;
+  plb_cell_gather(g, gw, gh, lx, ly, &Lsum, &Bsum, &Emax);
+  if (Lsum > 0.0f || Bsum > 0.0f) {
+    size_t c = (size_t)(by0 + ly) * width + (bx0 + lx);
+    float gg = G[c], cl = C[c], wx = W[c], s = PLB_SREAD(c);
+    plb_cell_deposit(Lsum, Bsum, msat, gp, cp, wp, &gg, &cl, &wx, &s);
+    G[c] = gg;
+    C[c] = cl;
+    W[c] = wx;
+    PLB_SWRITE(c, s);
+  }
+#if PLB_DAMAGE
+  if (Emax > 0.0f) {
+    size_t c = (size_t)(by0 + ly) * width + (bx0 + lx);
+    hgt[c] = clamp(hgt[c] - Emax, 0.0f, 1.0f);
+  }
+#endif
 }
 
 /* The arguments both dab kernels begin with: the paper, the batch and its schedule (the host
@@ -152,7 +204,7 @@ void plb_apply_dabs(PLB_DAB_ARGS, __global float* restrict scratch, const int sc
       if (gi < garea) {
         const int lx = gi % gw, ly = gi / gw;
         plb_grain_scratch(hgt, sps, bw, lx, ly, (size_t)(by0 + ly) * width + (bx0 + lx), width, Fs, Fv,
-                          ba, da, wgt, sg + (size_t)gi * 12);
+                          ba, da, wgt, sg + (size_t)gi * PLB_GRAIN_FLOATS);
       }
     }
     barrier(CLK_GLOBAL_MEM_FENCE);
@@ -161,49 +213,12 @@ void plb_apply_dabs(PLB_DAB_ARGS, __global float* restrict scratch, const int sc
     for (int t = 0; t < trips; ++t) {
       int idx = t * PLB_LOCAL + lid;
 #if PLB_TOOLS
-      if (idx < area && kind != PLB_TOOL_PENCIL) {
-        float ps = sps[idx];
-        int x = bx0 + idx % bw, y = by0 + idx / bw;
-        int e = (ps > 0.0f) ? plb_tool_entry(x - di[PLB_DI_BASEX], y - di[PLB_DI_BASEY],
-                                             di[PLB_DI_SHA], di[PLB_DI_SHB], di[PLB_DI_FLIP],
-                                             di[PLB_DI_BUFR])
-                            : -1;
-        if (e >= 0) {
-          size_t c = (size_t)y * width + x;
-          __global float* bp = tools + di[PLB_DI_BUF] + 3 * (size_t)e;
-          float paper[3] = {G[c], C[c], W[c]};
-          float buf[3] = {bp[0], bp[1], bp[2]};
-          plb_tool_transfer(ps, df[PLB_DF_LIFT], df[PLB_DF_DEPOSIT], df[PLB_DF_T], kind == PLB_TOOL_ERASER,
-                            paper, buf);
-          G[c] = paper[0];
-          C[c] = paper[1];
-          W[c] = paper[2];
-          bp[0] = buf[0];
-          bp[1] = buf[1];
-          bp[2] = buf[2];
-        }
-      } else
+      if (idx < area && kind != PLB_TOOL_PENCIL)
+        plb_tool_cell(G, C, W, tools, di, df, sps[idx], bx0 + idx % bw, by0 + idx / bw, width);
+      else
 #endif
-      if (idx < area) {
-        int lx = idx % bw, ly = idx / bw;
-        float Lsum = 0.0f, Bsum = 0.0f, Emax = 0.0f;
-        plb_cell_gather(sg, gw, gh, lx, ly, &Lsum, &Bsum, &Emax);
-        if (Lsum > 0.0f || Bsum > 0.0f) {
-          size_t c = (size_t)(by0 + ly) * width + (bx0 + lx);
-          float gg = G[c], cl = C[c], wx = W[c], s = PLB_SREAD(c);
-          plb_cell_deposit(Lsum, Bsum, msat, gp, cp, wp, &gg, &cl, &wx, &s);
-          G[c] = gg;
-          C[c] = cl;
-          W[c] = wx;
-          PLB_SWRITE(c, s);
-        }
-#if PLB_DAMAGE
-        if (Emax > 0.0f) {
-          size_t c = (size_t)(by0 + ly) * width + (bx0 + lx);
-          hgt[c] = clamp(hgt[c] - Emax, 0.0f, 1.0f);
-        }
-#endif
-      }
+      if (idx < area)
+        plb_dab_cell(hgt, G, C, W, S, sg, gw, gh, idx % bw, idx / bw, bx0, by0, width, msat, gp, cp, wp);
     }
     /* no barrier here: the next dab's phase 0 writes only ps, and its barrier comes before
        anything reads what this phase wrote */
@@ -225,6 +240,68 @@ void plb_apply_dabs(PLB_DAB_ARGS, __global float* restrict scratch, const int sc
  * Blenders and erasers are never batched (the host runs batches with tools exactly).
  * Scratch per work-group: ps for K boxes, then 12 floats per grain for K boxes.
  */
+/* Work-item 0 of a group: its dabs (from order) and the prefix sums of their boxes' cells and
+   grains. */
+static inline void plb_group_boxes(__global const int* dab_i, __global const int* order, const int n,
+                                   __local int* dabs, __local int* pre, __local int* gpre) {
+  pre[0] = 0;
+  gpre[0] = 0;
+  for (int j = 0; j < n; ++j) {
+    const int d = order[j];
+    __global const int* di = dab_i + (size_t)d * PLB_DAB_INTS;
+    const int bw = di[PLB_DI_BX1] - di[PLB_DI_BX0], bh = di[PLB_DI_BY1] - di[PLB_DI_BY0];
+    const int area = (bw > 0 && bh > 0) ? bw * bh : 0;
+    const int garea = (bw > 1 && bh > 1) ? (bw - 1) * (bh - 1) : 0;
+    dabs[j] = d;
+    pre[j + 1] = pre[j] + area;
+    gpre[j + 1] = gpre[j] + garea;
+  }
+}
+
+/* The cell (x, y) takes the deposits (3.4.4) and the damage (3.4.5) of the group's n dabs. */
+static inline void plb_group_cell(__global float* hgt, __global float* G, __global float* C,
+                                  __global float* W, __global float* S, __global const int* dab_i,
+                                  __global const float* dab_f, __global const float* sg,
+                                  const int scratch_stride, __local const int* dabs, const int n,
+                                  const int x, const int y, const int width) {
+  const size_t c = (size_t)y * width + x;
+  float gg = 0.0f, cl = 0.0f, wx = 0.0f, s = 0.0f;
+  int loaded = 0;
+  float Emax = 0.0f;
+  for (int j = 0; j < n; ++j) {
+    __global const int* di = dab_i + (size_t)dabs[j] * PLB_DAB_INTS;
+    const int bx0 = di[PLB_DI_BX0], by0 = di[PLB_DI_BY0];
+    const int bw = di[PLB_DI_BX1] - bx0, bh = di[PLB_DI_BY1] - by0;
+    const int lx = x - bx0, ly = y - by0;
+    if (lx < 0 || ly < 0 || lx >= bw || ly >= bh) continue;
+    const int gw = bw - 1, gh = bh - 1;
+    float Lsum = 0.0f, Bsum = 0.0f;
+    plb_cell_gather(sg + (size_t)j * scratch_stride * PLB_GRAIN_FLOATS, gw, gh, lx, ly, &Lsum, &Bsum, &Emax);
+    if (Lsum > 0.0f || Bsum > 0.0f) {
+      if (!loaded) {
+        gg = G[c];
+        cl = C[c];
+        wx = W[c];
+        s = PLB_SREAD(c);
+        loaded = 1;
+      }
+      __global const float* df = dab_f + (size_t)dabs[j] * PLB_DAB_REALS;
+      /* the cell's own lead is gathered in dab order, so saturation sees every earlier
+         deposit of the group, exactly as plb_cell_deposit does */
+      plb_cell_deposit(Lsum, Bsum, df[PLB_DF_MSAT], df[PLB_DF_GP], df[PLB_DF_CP], df[PLB_DF_WP], &gg, &cl, &wx, &s);
+    }
+  }
+  if (loaded) {
+    G[c] = gg;
+    C[c] = cl;
+    W[c] = wx;
+    PLB_SWRITE(c, s);
+  }
+#if PLB_DAMAGE
+  if (Emax > 0.0f) hgt[c] = clamp(hgt[c] - Emax, 0.0f, 1.0f);
+#endif
+}
+
 __kernel __attribute__((reqd_work_group_size(PLB_LOCAL, 1, 1)))
 void plb_apply_groups(PLB_DAB_ARGS, __global const int* restrict segment_first,
                       __global float* restrict scratch, const int scratch_stride, const float Fs,
@@ -243,20 +320,7 @@ void plb_apply_groups(PLB_DAB_ARGS, __global const int* restrict segment_first,
     /* the group: from n0 to the next segment start */
     int n = 1;
     while (n0 + n < count && n < PLB_GROUP && !segment_first[first + n0 + n]) ++n;
-    if (lid == 0) {
-      pre[0] = 0;
-      gpre[0] = 0;
-      for (int j = 0; j < n; ++j) {
-        const int d = order[first + n0 + j];
-        __global const int* di = dab_i + (size_t)d * PLB_DAB_INTS;
-        const int bw = di[PLB_DI_BX1] - di[PLB_DI_BX0], bh = di[PLB_DI_BY1] - di[PLB_DI_BY0];
-        const int area = (bw > 0 && bh > 0) ? bw * bh : 0;
-        const int garea = (bw > 1 && bh > 1) ? (bw - 1) * (bh - 1) : 0;
-        dabs[j] = d;
-        pre[j + 1] = pre[j] + area;
-        gpre[j + 1] = gpre[j] + garea;
-      }
-    }
+    if (lid == 0) plb_group_boxes(dab_i, order + first + n0, n, dabs, pre, gpre);
     barrier(CLK_LOCAL_MEM_FENCE | CLK_GLOBAL_MEM_FENCE);
     const int total = pre[n], gtotal = gpre[n];
 
@@ -294,7 +358,7 @@ void plb_apply_groups(PLB_DAB_ARGS, __global const int* restrict segment_first,
         const int lx = gi % gw, ly = gi / gw;
         plb_grain_scratch(hgt, sps + j * scratch_stride, bw, lx, ly, (size_t)(by0 + ly) * width + (bx0 + lx), width,
                           Fs, Fv, df[PLB_DF_BA], df[PLB_DF_DA], wgt,
-                          sg + ((size_t)j * scratch_stride + (size_t)gi) * 12);
+                          sg + ((size_t)j * scratch_stride + (size_t)gi) * PLB_GRAIN_FLOATS);
       }
     }
     barrier(CLK_GLOBAL_MEM_FENCE);
@@ -314,43 +378,8 @@ void plb_apply_groups(PLB_DAB_ARGS, __global const int* restrict segment_first,
     for (int t = 0; t < (uarea + PLB_LOCAL - 1) / PLB_LOCAL; ++t) {
       const int idx = t * PLB_LOCAL + lid;
       if (idx >= uarea) continue;
-      const int x = ux0 + idx % uw, y = uy0 + idx / uw;
-      const size_t c = (size_t)y * width + x;
-      float gg = 0.0f, cl = 0.0f, wx = 0.0f, s = 0.0f;
-      int loaded = 0;
-      float Emax = 0.0f;
-      for (int j = 0; j < n; ++j) {
-        __global const int* di = dab_i + (size_t)dabs[j] * PLB_DAB_INTS;
-        const int bx0 = di[PLB_DI_BX0], by0 = di[PLB_DI_BY0];
-        const int bw = di[PLB_DI_BX1] - bx0, bh = di[PLB_DI_BY1] - by0;
-        const int lx = x - bx0, ly = y - by0;
-        if (lx < 0 || ly < 0 || lx >= bw || ly >= bh) continue;
-        const int gw = bw - 1, gh = bh - 1;
-        float Lsum = 0.0f, Bsum = 0.0f;
-        plb_cell_gather(sg + (size_t)j * scratch_stride * 12, gw, gh, lx, ly, &Lsum, &Bsum, &Emax);
-        if (Lsum > 0.0f || Bsum > 0.0f) {
-          if (!loaded) {
-            gg = G[c];
-            cl = C[c];
-            wx = W[c];
-            s = PLB_SREAD(c);
-            loaded = 1;
-          }
-          __global const float* df = dab_f + (size_t)dabs[j] * PLB_DAB_REALS;
-          /* the cell's own lead is gathered in dab order, so saturation sees every earlier
-             deposit of the group, exactly as plb_cell_deposit does */
-          plb_cell_deposit(Lsum, Bsum, df[PLB_DF_MSAT], df[PLB_DF_GP], df[PLB_DF_CP], df[PLB_DF_WP], &gg, &cl, &wx, &s);
-        }
-      }
-      if (loaded) {
-        G[c] = gg;
-        C[c] = cl;
-        W[c] = wx;
-        PLB_SWRITE(c, s);
-      }
-#if PLB_DAMAGE
-      if (Emax > 0.0f) hgt[c] = clamp(hgt[c] - Emax, 0.0f, 1.0f);
-#endif
+      plb_group_cell(hgt, G, C, W, S, dab_i, dab_f, sg, scratch_stride, dabs, n, ux0 + idx % uw, uy0 + idx / uw,
+                     width);
     }
     barrier(CLK_GLOBAL_MEM_FENCE);
     n0 += n;

@@ -42,8 +42,10 @@
 #define PLB_DAB_INTS 16
 #define PLB_DAB_REALS 12
 
-/* Scratch floats per cell of a lane's box (per dab of a group): ps, then 12 per grain. */
-#define PLB_SCRATCH_FLOATS 13
+/* Scratch floats per cell of a lane's box (per dab of a group): the pressure ps, then the
+   grain's L[4], B[4], E[4]. */
+#define PLB_GRAIN_FLOATS 12
+#define PLB_SCRATCH_FLOATS (1 + PLB_GRAIN_FLOATS)
 
 /* Visibility: the side of a raster tile (cells), the depth of empty cells, the shadow codes. */
 #define PLB_TILE 16
