@@ -101,7 +101,7 @@ static inline void plb_tool_cell(__global float* G, __global float* C, __global 
                       : -1;
   if (e < 0) return;
   size_t c = (size_t)y * width + x;
-  __global float* bp = tools + di[PLB_DI_BUF] + 3 * (size_t)e;
+  __global float* bp = tools + di[PLB_DI_BUF] + PLB_TOOL_ENTRY_FLOATS * (size_t)e;
   float paper[3] = {G[c], C[c], W[c]};
   float buf[3] = {bp[0], bp[1], bp[2]};
   plb_tool_transfer(ps, df[PLB_DF_LIFT], df[PLB_DF_DEPOSIT], df[PLB_DF_T], di[PLB_DI_KIND] == PLB_TOOL_ERASER,

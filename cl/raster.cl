@@ -12,7 +12,7 @@ static inline float plb_edge_fn(float ax, float ay, float bx, float by, float px
 
 /* One work-item per cell: the nearest triangle of the cell's tile list covering the cell
    centre; ties in depth go to the smaller face id, so the result does not depend on order.
-   tri: 9 floats per triangle (x, y, z per vertex; z = 1/depth in perspective, depth else). */
+   tri: PLB_TRIANGLE_FLOATS per triangle (x, y, z per vertex; z = 1/depth in perspective, depth else). */
 __kernel void plb_raster(__global const float* restrict tri, __global const int* restrict tri_face,
                          __global const int* restrict tile_start, __global const int* restrict tile_tris,
                          const int width, const int height, const int tiles_x, const int perspective,
@@ -25,7 +25,7 @@ __kernel void plb_raster(__global const float* restrict tri, __global const int*
   int best_face = -1;
   for (int k = tile_start[t]; k < tile_start[t + 1]; ++k) {
     const int i = tile_tris[k];
-    __global const float* v = tri + 9 * i;
+    __global const float* v = tri + PLB_TRIANGLE_FLOATS * i;
     const float w0 = plb_edge_fn(v[3], v[4], v[6], v[7], px, py);
     const float w1 = plb_edge_fn(v[6], v[7], v[0], v[1], px, py);
     const float w2 = plb_edge_fn(v[0], v[1], v[3], v[4], px, py);

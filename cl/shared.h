@@ -42,12 +42,17 @@
 #define PLB_DAB_INTS 16
 #define PLB_DAB_REALS 12
 
+/* Floats per entry of a blender's or eraser's buffer: G, C, W. */
+#define PLB_TOOL_ENTRY_FLOATS 3
+
 /* Scratch floats per cell of a lane's box (per dab of a group): the pressure ps, then the
    grain's L[4], B[4], E[4]. */
 #define PLB_GRAIN_FLOATS 12
 #define PLB_SCRATCH_FLOATS (1 + PLB_GRAIN_FLOATS)
 
-/* Visibility: the side of a raster tile (cells), the depth of empty cells, the shadow codes. */
+/* Visibility: floats per projected triangle (x, y, z of three vertices), the side of a raster
+   tile (cells), the depth of empty cells, the shadow codes. */
+#define PLB_TRIANGLE_FLOATS 9
 #define PLB_TILE 16
 #define PLB_FAR_DEPTH 3.0e38f
 #define PLB_SHADOW_LIT 0

@@ -18,7 +18,7 @@ Tiles bin(const ScreenTriangles& t, int width, int height) {
   const size_t nt = size_t(b.tiles_x) * size_t(b.tiles_y);
   std::vector<int32_t> count(nt + 1, 0);
   auto range = [&](size_t i, int& x0, int& x1, int& y0, int& y1) {
-    const float* v = &t.xyz[9 * i];
+    const float* v = &t.xyz[PLB_TRIANGLE_FLOATS * i];
     const double lx = std::min({v[0], v[3], v[6]}), hx = std::max({v[0], v[3], v[6]});
     const double ly = std::min({v[1], v[4], v[7]}), hy = std::max({v[1], v[4], v[7]});
     if (hx < 0 || hy < 0 || lx >= width || ly >= height) return false;

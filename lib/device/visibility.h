@@ -17,7 +17,7 @@ class Device;
 constexpr float kFarDepth = PLB_FAR_DEPTH;
 
 struct ScreenTriangles {
-  std::vector<float> xyz;     // 9 per triangle: x, y (cells), z (1/depth in perspective, depth else)
+  std::vector<float> xyz;     // PLB_TRIANGLE_FLOATS per triangle: x, y (cells), z (1/depth in perspective, depth else)
   std::vector<int32_t> face;  // the original polygon
   size_t size() const { return face.size(); }
 };

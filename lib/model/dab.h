@@ -1,6 +1,6 @@
 // Dabs: one placement of the tip (3.4). A batch holds raw dabs and the pencil states they use;
 // preparing it for a paper evaluates every tip (3.4.1) into the flat records that both the
-// host reference and the kernels read (cl/model.cl names the fields).
+// host reference and the kernels read (cl/shared.h names the fields).
 #pragma once
 #include <cstdint>
 #include <algorithm>
@@ -66,20 +66,20 @@ struct PreparedBatch {
 };
 
 // Returns a buffer of half-size newR holding the entries of `old` (half-size oldR) that overlap
-// it, centred; 3 values per entry. A shrinking footprint keeps what overlaps (4.3.2).
+// it, centred; PLB_TOOL_ENTRY_FLOATS values per entry. A shrinking footprint keeps what overlaps (4.3.2).
 template <class T>
 std::vector<T> relayout_tool_buffer(const T* old, int oldR, int newR) {
   const int ns = 2 * newR + 1, os = 2 * oldR + 1;
-  std::vector<T> out(size_t(ns) * size_t(ns) * 3, T(0));
+  std::vector<T> out(size_t(ns) * size_t(ns) * PLB_TOOL_ENTRY_FLOATS, T(0));
   for (int v = -std::min(oldR, newR); v <= std::min(oldR, newR); ++v)
     for (int u = -std::min(oldR, newR); u <= std::min(oldR, newR); ++u)
-      for (int k = 0; k < 3; ++k)
-        out[(size_t(v + newR) * ns + size_t(u + newR)) * 3 + k] =
-            old[(size_t(v + oldR) * os + size_t(u + oldR)) * 3 + k];
+      for (int k = 0; k < PLB_TOOL_ENTRY_FLOATS; ++k)
+        out[(size_t(v + newR) * ns + size_t(u + newR)) * PLB_TOOL_ENTRY_FLOATS + k] =
+            old[(size_t(v + oldR) * os + size_t(u + oldR)) * PLB_TOOL_ENTRY_FLOATS + k];
   return out;
 }
 // Returns the number of floats a buffer of half-size R takes.
-inline size_t tool_buffer_floats(int R) { return size_t(2 * R + 1) * size_t(2 * R + 1) * 3; }
+inline size_t tool_buffer_floats(int R) { return size_t(2 * R + 1) * size_t(2 * R + 1) * PLB_TOOL_ENTRY_FLOATS; }
 
 // Largest footprint box one dab may have (cells); larger tips are an error, not a slow crawl.
 constexpr int kMaxDabArea = 1 << 22;

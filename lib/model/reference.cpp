@@ -91,7 +91,7 @@ void ReferencePaper::apply(const PreparedBatch& b, const PaperConstants& k) {
                                  di[PLB_DI_SHB], di[PLB_DI_FLIP], R);
           if (e < 0) continue;
           size_t c = size_t(y) * width + size_t(x);
-          double* buf = &tools[size_t(di[PLB_DI_BUF]) + 3 * size_t(e)];
+          double* buf = &tools[size_t(di[PLB_DI_BUF]) + PLB_TOOL_ENTRY_FLOATS * size_t(e)];
           double paper[3] = {G[c], C[c], W[c]};
           plb_tool_transfer(p, double(df[PLB_DF_LIFT]), double(df[PLB_DF_DEPOSIT]),
                             double(df[PLB_DF_T]), di[PLB_DI_KIND] == PLB_TOOL_ERASER, paper, buf);

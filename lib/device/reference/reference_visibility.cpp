@@ -14,7 +14,7 @@ void raster_host(const ScreenTriangles& t, bool perspective, DepthBuffer& out) {
   out.face.assign(size_t(w) * size_t(h), -1);
   std::vector<double> best(size_t(w) * size_t(h), double(kFarDepth));
   for (size_t i = 0; i < t.size(); ++i) {
-    const float* v = &t.xyz[9 * i];
+    const float* v = &t.xyz[PLB_TRIANGLE_FLOATS * i];
     const double x0 = v[0], y0 = v[1], x1 = v[3], y1 = v[4], x2 = v[6], y2 = v[7];
     const int bx0 = int(std::max(0.0, std::floor(std::min({x0, x1, x2}) - 0.5)));
     const int by0 = int(std::max(0.0, std::floor(std::min({y0, y1, y2}) - 0.5)));
