@@ -12,7 +12,7 @@ namespace plb {
 // Slant is bounded so the stretch 1/cos(alpha) of the tip stays finite (at most 3.86).
 constexpr double kMaxSlantDeg = 75.0;
 
-// What a tool does to the paper (cl/model.cl uses the same numbers).
+// What a tool does to the paper (the kernels' PLB_TOOL_* of cl/shared.h).
 enum class ToolKind : int { Pencil = PLB_TOOL_PENCIL, Tortillon = PLB_TOOL_TORTILLON, Stump = PLB_TOOL_STUMP, Eraser = PLB_TOOL_ERASER };
 
 // The committed state of a pencil, blender or eraser: everything a dab needs.
