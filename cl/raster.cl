@@ -2,13 +2,8 @@
  * Visibility of a 3D model on the device (6.1.1): a depth and face-id buffer at the paper's
  * resolution, the visibility of sample points along the model's edges, and the shadow mask
  * from a shadow map. lib/device/reference/ has the host reference of each kernel and
- * lib/device/visibility.h describes the data. Built with cl/shared.h only.
+ * lib/device/visibility.h describes the data. Built after cl/shared.h and cl/triangle.h.
  */
-
-/* Twice the signed area of (a, b, p): the barycentric weight of the third vertex. */
-static inline float plb_edge_fn(float ax, float ay, float bx, float by, float px, float py) {
-  return (bx - ax) * (py - ay) - (by - ay) * (px - ax);
-}
 
 /* One work-item per cell: the nearest triangle of the cell's tile list covering the cell
    centre; ties in depth go to the smaller face id, so the result does not depend on order.
@@ -26,15 +21,9 @@ __kernel void plb_raster(__global const float* restrict tri, __global const int*
   for (int k = tile_start[t]; k < tile_start[t + 1]; ++k) {
     const int i = tile_tris[k];
     __global const float* v = tri + PLB_TRIANGLE_FLOATS * i;
-    const float w0 = plb_edge_fn(v[3], v[4], v[6], v[7], px, py);
-    const float w1 = plb_edge_fn(v[6], v[7], v[0], v[1], px, py);
-    const float w2 = plb_edge_fn(v[0], v[1], v[3], v[4], px, py);
-    const float area = w0 + w1 + w2;
-    if (area == 0.0f) continue;
-    const float l0 = w0 / area, l1 = w1 / area, l2 = w2 / area;
-    if (l0 < 0.0f || l1 < 0.0f || l2 < 0.0f) continue;
-    const float z = l0 * v[2] + l1 * v[5] + l2 * v[8];
-    const float d = perspective ? 1.0f / z : z;
+    float d;
+    if (!plb_triangle_depth(v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8], px, py, perspective, &d))
+      continue;
     const int f = tri_face[i];
     if (d < best || (d == best && f < best_face)) {
       best = d;

@@ -4,6 +4,7 @@ set(PLB_CL_SOURCES ${PROJECT_SOURCE_DIR}/cl/shared.h
                    ${PROJECT_SOURCE_DIR}/cl/model.cl
                    ${PROJECT_SOURCE_DIR}/cl/dab.cl
                    ${PROJECT_SOURCE_DIR}/cl/readback.cl
+                   ${PROJECT_SOURCE_DIR}/cl/triangle.h
                    ${PROJECT_SOURCE_DIR}/cl/raster.cl)
 string(REPLACE ";" "|" PLB_CL_SOURCES_ARG "${PLB_CL_SOURCES}")
 set(PLB_CL_EMBEDDED ${PROJECT_BINARY_DIR}/generated/cl_sources.cpp)

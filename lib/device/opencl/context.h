@@ -29,7 +29,7 @@ void cl_check(cl_int err, const char* what);
 // The files of cl/ a program is built from, in order.
 using ClFiles = std::vector<std::string>;
 inline const ClFiles kDabProgram{"shared.h", "model.cl", "dab.cl", "readback.cl"};
-inline const ClFiles kRasterProgram{"shared.h", "raster.cl"};
+inline const ClFiles kRasterProgram{"shared.h", "triangle.h", "raster.cl"};
 
 class ClContext {
  public:

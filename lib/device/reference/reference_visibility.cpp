@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include "device/reference/reference_device.h"
+#include "model/model_host.h"  // PLB_REAL = double for cl/triangle.h
+#include "../../../cl/triangle.h"
 
 namespace plb {
 
@@ -22,16 +24,9 @@ void raster_host(const ScreenTriangles& t, bool perspective, DepthBuffer& out) {
     const int by1 = int(std::min(double(h - 1), std::ceil(std::max({y0, y1, y2}))));
     for (int y = by0; y <= by1; ++y)
       for (int x = bx0; x <= bx1; ++x) {
-        const double px = x + 0.5, py = y + 0.5;
-        const double w0 = (x2 - x1) * (py - y1) - (y2 - y1) * (px - x1);
-        const double w1 = (x0 - x2) * (py - y2) - (y0 - y2) * (px - x2);
-        const double w2 = (x1 - x0) * (py - y0) - (y1 - y0) * (px - x0);
-        const double area = w0 + w1 + w2;
-        if (area == 0) continue;
-        const double l0 = w0 / area, l1 = w1 / area, l2 = w2 / area;
-        if (l0 < 0 || l1 < 0 || l2 < 0) continue;
-        const double z = l0 * v[2] + l1 * v[5] + l2 * v[8];
-        const double d = perspective ? 1 / z : z;
+        double d;
+        if (!plb_triangle_depth(x0, y0, v[2], x1, y1, v[5], x2, y2, v[8], x + 0.5, y + 0.5, perspective, &d))
+          continue;
         const size_t c = size_t(y) * size_t(w) + size_t(x);
         const int f = t.face[i];
         if (d < best[c] || (d == best[c] && f < out.face[c])) {
