@@ -1,5 +1,4 @@
 // Devices: the list, creation, references and properties.
-#include "device/opencl/opencl_device.h"
 #include "entry.h"
 
 using namespace plb;
@@ -59,9 +58,9 @@ PLB_API int64_t plbGetDeviceInt(PlbDevice d, const char* name) {
     if (n == "compute_units") return x.compute_units;
     if (n == "global_memory_mb") return int64_t(x.global_mem >> 20);
     if (n == "max_allocation_mb") return int64_t(x.max_alloc >> 20);
-    // the OpenCL device's own counters, until Device reports them itself
-    if (n == "program_builds") return x.cl() ? x.cl()->builds() : 0;
-    if (n == "last_build_us") return x.cl() ? int64_t(x.cl()->last_build_seconds() * 1e6) : 0;
+    // program builds: the OpenCL device's kernel cache (0 on the reference)
+    if (n == "program_builds") return x.program_builds();
+    if (n == "last_build_us") return int64_t(x.last_build_seconds() * 1e6);
     fail(PLB_ERROR_UNKNOWN_PARAMETER, "devices have no integer property '" + n + "'");
   }, d);
 }

@@ -13,7 +13,8 @@ function(plb_layer name)
   target_include_directories(plb_${name} PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
     $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
-    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/lib>)
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/lib>
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)  # cl/shared.h, cl/model.cl: host and kernels share them
   target_compile_definitions(plb_${name} PUBLIC CL_TARGET_OPENCL_VERSION=120)
   target_compile_options(plb_${name} PRIVATE ${PLB_WARNINGS})
   set_target_properties(plb_${name} PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)

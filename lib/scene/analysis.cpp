@@ -384,7 +384,7 @@ SceneAnalysis analyse_scene(const Device& device, const Mesh& mesh, const View& 
   const std::vector<Span> spans = sample_edges(mesh, view, in);
   in.shadows = opt.shadows;
   if (opt.shadows) shadow_input(mesh, view, L, in);
-  a.vis = compute_visibility(device, in);
+  a.vis = device.compute_visibility(in);
   visible_segments(mesh, spans, in, lightness, a);
   if (opt.shadows) shadow_segments(light, a);
   shaded_areas(mesh, view, light, a);
