@@ -33,28 +33,24 @@ struct PlbDeviceImpl : plb::Object {
   void* callback_user = nullptr;
 };
 
-// Each object keeps its device handle alive (released with the object).
-struct PlbPencilImpl : plb::Object {
-  static constexpr plb::Tag kTag = plb::Tag::Pencil;
-  PlbPencilImpl() : Object(kTag) {}
+// Each object keeps its device handle alive (released with the object) and has its own lock.
+template <plb::Tag T>
+struct PlbOwnedImpl : plb::Object {
+  static constexpr plb::Tag kTag = T;
+  PlbOwnedImpl() : Object(T) {}
   PlbDeviceImpl* owner = nullptr;
   std::mutex mutex;
+};
+
+struct PlbPencilImpl : PlbOwnedImpl<plb::Tag::Pencil> {
   plb::Pencil pencil;
 };
 
-struct PlbPaperImpl : plb::Object {
-  static constexpr plb::Tag kTag = plb::Tag::Paper;
-  PlbPaperImpl() : Object(kTag) {}
-  PlbDeviceImpl* owner = nullptr;
-  std::mutex mutex;
+struct PlbPaperImpl : PlbOwnedImpl<plb::Tag::Paper> {
   std::unique_ptr<plb::Paper> paper;
 };
 
-struct PlbBatchImpl : plb::Object {
-  static constexpr plb::Tag kTag = plb::Tag::Batch;
-  PlbBatchImpl() : Object(kTag) {}
-  PlbDeviceImpl* owner = nullptr;
-  std::mutex mutex;
+struct PlbBatchImpl : PlbOwnedImpl<plb::Tag::Batch> {
   plb::DabBatch batch;
 };
 

@@ -52,13 +52,15 @@ plb::View corner_view(const plb::Mesh& m, int size) {
   return plb::make_view(cam, m, size, size);
 }
 
-plb::View front_view(const plb::Mesh& m, int size, bool perspective = true) {
+// An explicit camera at (0, 0, 10) looking at the origin; ortho_height 0 frames the model.
+plb::View front_view(const plb::Mesh& m, int size, bool perspective = true, double ortho_height = 0) {
   plb::CameraSpec cam;
   cam.automatic = false;
   cam.perspective = perspective;
   cam.eye = {0, 0, 10};
   cam.target = {0, 0, 0};
   cam.fov = 40;
+  cam.ortho_height = ortho_height;
   return plb::make_view(cam, m, size, size);
 }
 
@@ -229,13 +231,7 @@ TEST_CASE("an edge half behind a wall is cut where the wall is", "[render3d][vis
   pm.box({-3, -0.1, -3}, {3, 0.1, -2.8});  // plank
   pm.box({-4, -2, 0}, {0, 2, 0.2});        // wall, its right side at x = 0
   const plb::Mesh m = plb::to_mesh(pm);
-  plb::CameraSpec cam;
-  cam.automatic = false;
-  cam.perspective = false;
-  cam.eye = {0, 0, 10};
-  cam.target = {0, 0, 0};
-  cam.ortho_height = 10;
-  const plb::View v = plb::make_view(cam, m, 200, 200);
+  const plb::View v = front_view(m, 200, false, 10);
   double wall_x, y, d;
   v.project({0, 0, 0.2}, wall_x, y, d);
   for (auto dev : {reference_device(), opencl_device()}) {
