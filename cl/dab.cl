@@ -121,13 +121,13 @@ static inline void plb_dab_cell(__global float* hgt, __global float* G, __global
                                 __global float* W, __global float* S, __global const float* g,
                                 const int gw, const int gh, const int lx, const int ly, const int bx0,
                                 const int by0, const int width, const float msat, const float gp,
-                                const float cp, const float wp) {
+                                const float cp, const float wp, const float Ft) {
   float Lsum = 0.0f, Bsum = 0.0f, Emax = 0.0f;
   plb_cell_gather(g, gw, gh, lx, ly, &Lsum, &Bsum, &Emax);
   if (Lsum > 0.0f || Bsum > 0.0f) {
     size_t c = (size_t)(by0 + ly) * width + (bx0 + lx);
     float gg = G[c], cl = C[c], wx = W[c], s = PLB_SREAD(c);
-    plb_cell_deposit(Lsum, Bsum, msat, gp, cp, wp, &gg, &cl, &wx, &s);
+    plb_cell_deposit(Lsum, Bsum, msat, gp, cp, wp, 1.0f / plb_capacity(PLB_HREAD(c), Ft), &gg, &cl, &wx, &s);
     G[c] = gg;
     C[c] = cl;
     W[c] = wx;
@@ -218,7 +218,8 @@ void plb_apply_dabs(PLB_DAB_ARGS, __global float* restrict scratch, const int sc
       else
 #endif
       if (idx < area)
-        plb_dab_cell(hgt, G, C, W, S, sg, gw, gh, idx % bw, idx / bw, bx0, by0, width, msat, gp, cp, wp);
+        plb_dab_cell(hgt, G, C, W, S, sg, gw, gh, idx % bw, idx / bw, bx0, by0, width, msat, gp, cp, wp,
+                     Fs + Fv);
     }
     /* no barrier here: the next dab's phase 0 writes only ps, and its barrier comes before
        anything reads what this phase wrote */
@@ -263,7 +264,8 @@ static inline void plb_group_cell(__global float* hgt, __global float* G, __glob
                                   __global float* W, __global float* S, __global const int* dab_i,
                                   __global const float* dab_f, __global const float* sg,
                                   const int scratch_stride, __local const int* dabs, const int n,
-                                  const int x, const int y, const int width) {
+                                  const int x, const int y, const int width, const float Ft) {
+  const float inv_cap = 1.0f / plb_capacity(PLB_HREAD((size_t)y * width + x), Ft);
   const size_t c = (size_t)y * width + x;
   float gg = 0.0f, cl = 0.0f, wx = 0.0f, s = 0.0f;
   int loaded = 0;
@@ -288,7 +290,8 @@ static inline void plb_group_cell(__global float* hgt, __global float* G, __glob
       __global const float* df = dab_f + (size_t)dabs[j] * PLB_DAB_REALS;
       /* the cell's own lead is gathered in dab order, so saturation sees every earlier
          deposit of the group, exactly as plb_cell_deposit does */
-      plb_cell_deposit(Lsum, Bsum, df[PLB_DF_MSAT], df[PLB_DF_GP], df[PLB_DF_CP], df[PLB_DF_WP], &gg, &cl, &wx, &s);
+      plb_cell_deposit(Lsum, Bsum, df[PLB_DF_MSAT], df[PLB_DF_GP], df[PLB_DF_CP], df[PLB_DF_WP], inv_cap, &gg, &cl,
+                       &wx, &s);
     }
   }
   if (loaded) {
@@ -379,7 +382,7 @@ void plb_apply_groups(PLB_DAB_ARGS, __global const int* restrict segment_first,
       const int idx = t * PLB_LOCAL + lid;
       if (idx >= uarea) continue;
       plb_group_cell(hgt, G, C, W, S, dab_i, dab_f, sg, scratch_stride, dabs, n, ux0 + idx % uw, uy0 + idx / uw,
-                     width);
+                     width, Fs + Fv);
     }
     barrier(CLK_GLOBAL_MEM_FENCE);
     n0 += n;

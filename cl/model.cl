@@ -96,8 +96,10 @@ PLB_INLINE void plb_grain(const PLB_REAL* h, const PLB_REAL* ps, PLB_REAL Fs, PL
   PLB_REAL hmin = PLB_FMIN(PLB_FMIN(h[0], h[1]), PLB_FMIN(h[2], h[3]));
   PLB_REAL span = hmax - hmin;
   PLB_REAL sum = h[0] + h[1] + h[2] + h[3];
-  /* eqs. 3.2-3.4: V_g = mean(h_max - h_k) */
-  PLB_REAL Tv = (span <= (PLB_REAL)PLB_FLAT_EPS) ? Fs : (hmax - (PLB_REAL)0.25 * sum) * Fv;
+  /* eqs. 3.2-3.4, read continuously: a grain holds the surface layer F_s of a flat grain plus
+     its volume V_g = mean(h_max - h_k) times F_v, so T_v goes smoothly to F_s as damage
+     flattens it, and T_v = F_t (eq. 3.18) for a grain of full volume */
+  PLB_REAL Tv = Fs + (hmax - (PLB_REAL)0.25 * sum) * Fv;
   PLB_REAL Pa = (PLB_REAL)0.25 * (ps[0] + ps[1] + ps[2] + ps[3]);
   /* eq. 3.7 with the clamp to h_min */
   PLB_REAL Dl = PLB_FMAX(hmin, hmax * ((PLB_REAL)1 - Pa));
@@ -114,17 +116,27 @@ PLB_INLINE void plb_grain(const PLB_REAL* h, const PLB_REAL* ps, PLB_REAL Fs, PL
 }
 
 /*
+ * The lead a cell can hold: F_t, the maximum amount of lead material (table 3.1), on the tooth's
+ * peaks, down to three quarters of it in its deepest valleys (h = 0), so dark tones keep the
+ * paper's grain.
+ */
+PLB_INLINE PLB_REAL plb_capacity(PLB_REAL h, PLB_REAL Ft) { return Ft * ((PLB_REAL)0.75 + (PLB_REAL)0.25 * h); }
+
+/*
  * The per-cell end of a dab (3.4.4 steps "paper grain is full" and 5): L and B are the sums over
  * the cell's touched grains. The saturation factor S shrinks by M^p when the lead already there
- * reaches the threshold (eq. 3.13), and the deposit is B*S split by the lead's composition
+ * reaches the threshold (eq. 3.13). The deposit is B*S, limited by the room the cell has left
+ * below its capacity (inv_cap = 1 / plb_capacity): a cell nears its capacity smoothly and never
+ * passes it, however many dabs and passes it takes. It is split by the lead's composition
  * (eq. 3.14). Returns through the pointers.
  */
 PLB_INLINE void plb_cell_deposit(PLB_REAL L, PLB_REAL B, PLB_REAL msat, PLB_REAL gp,
-                                 PLB_REAL cp, PLB_REAL wp, PLB_REAL* G, PLB_REAL* C,
+                                 PLB_REAL cp, PLB_REAL wp, PLB_REAL inv_cap, PLB_REAL* G, PLB_REAL* C,
                                  PLB_REAL* W, PLB_REAL* S) {
   PLB_REAL T = *G + *C + *W; /* eq. 3.15 */
   if (T >= L && L > (PLB_REAL)0) *S = PLB_FMAX(*S * msat, (PLB_REAL)PLB_SAT_FLOOR);
-  PLB_REAL dep = B * *S;
+  PLB_REAL room = PLB_FMAX((PLB_REAL)1 - T * inv_cap, (PLB_REAL)0);
+  PLB_REAL dep = B * *S * room;
   *G += gp * dep;
   *C += cp * dep;
   *W += wp * dep;

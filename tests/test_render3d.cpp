@@ -398,7 +398,7 @@ TEST_CASE("tone fidelity: each region's mean is near its target, darker targets 
     for (size_t i = 0; i + 1 < chart->entries.size(); ++i) gap = std::max(gap, chart->entries[i + 1].av - chart->entries[i].av);
     std::vector<float> I(size_t(W) * size_t(H));
     paper->read(PLB_FIELD_INTENSITY, I.data());
-    std::vector<std::pair<double, double>> tone;  // (target clamped to the chart, mean)
+    std::vector<std::pair<double, double>> tone;  // (target mapped onto the chart, mean)
     for (const auto& ar : an.areas) {
       if (ar.cells < 2000) continue;
       // the interior: cells whose 7x7 neighbourhood is inside the area (the tip's clipped
@@ -417,7 +417,7 @@ TEST_CASE("tone fidelity: each region's mean is near its target, darker targets 
         }
       if (n < 400) continue;
       const double mean = sum / double(n);
-      const double target = std::clamp(ar.target, chart->entries.front().av, chart->entries.back().av);
+      const double target = chart->tone_for(ar.target, scene.light.ambient);
       // Tolerance: half the chart's widest step (the nearest value is taken) plus 0.06 for the
       // region's own paper patch, shape and stroke directions against the chart's swatch.
       INFO(model << " area target " << ar.target << " mean " << mean << " gap " << gap);

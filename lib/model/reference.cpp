@@ -152,7 +152,7 @@ void ReferencePaper::apply(const PreparedBatch& b, const PaperConstants& k) {
             near_saturation[c] < 65535)
           near_saturation[c]++;
         plb_cell_deposit(L[l], B[l], double(df[PLB_DF_MSAT]), double(df[PLB_DF_GP]),
-                         double(df[PLB_DF_CP]), double(df[PLB_DF_WP]), &G[c], &C[c], &W[c], &S[c]);
+                         double(df[PLB_DF_CP]), double(df[PLB_DF_WP]), 1.0 / plb_capacity(h[c], k.Fs + k.Fv), &G[c], &C[c], &W[c], &S[c]);
         if (E[l] > 0) h[c] = std::min(std::max(h[c] - E[l], 0.0), 1.0);
       }
   }

@@ -67,6 +67,7 @@ const OutlineStyle& outline_style(OutlineMethod m);
 struct ShadingStyle {
   const char* grade;
   const char* tip;
+  double point;                // default point_size: line methods use a sharpened point
   double spacing;              // cells between strokes
   double slant;                // degrees
   MarkSpec::Kind mark;

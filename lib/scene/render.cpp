@@ -32,6 +32,7 @@ struct StepRun {
   std::vector<std::shared_ptr<Pencil>> outline_pencils;
   std::map<std::string, std::shared_ptr<Pencil>> shade_pencils;
   double dpi;
+  double ambient;  // the light's: lighting at or below it takes the chart's darkest tone
 };
 
 // One repetition's shading: every area with its chart entry, in batches of at most 2^18 dabs.
@@ -41,7 +42,7 @@ void shade(Paper& paper, StepRun& run, uint32_t seed, RenderReport& rep, const s
   DabBatch batch;
   for (size_t k = 0; k < areas.size(); ++k) {
     const ShadedArea& ar = areas[k];
-    const ToneEntry& e = chart.entries[chart.lookup(ar.target)];
+    const ToneEntry& e = chart.entries[chart.lookup(chart.tone_for(ar.target, run.ambient))];
     if (e.passes == 0) continue;
     auto& pen = run.shade_pencils[e.grade];
     if (!pen) pen = make_pencil(run.st.shading.pencil, e.grade);
@@ -76,7 +77,7 @@ void draw_steps(Paper& paper, const SceneSpec& scene, const SceneAnalysis& an,
   size_t unit = 0;
   for (size_t si = 0; si < scene.steps.size(); ++si) {
     const StepSpec& st = scene.steps[si];
-    StepRun run{st, an, charts[si].get(), {}, {}, dpi};
+    StepRun run{st, an, charts[si].get(), {}, {}, dpi, scene.light.ambient};
     for (const auto& p : st.outline.pencils) run.outline_pencils.push_back(make_pencil(p, ""));
     for (int rpt = 0; rpt < st.repeat; ++rpt, ++unit) {
       const std::string stage = "step " + std::to_string(si + 1) + (st.name.empty() ? "" : " (" + st.name + ")");

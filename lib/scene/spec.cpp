@@ -35,6 +35,7 @@ void apply_shading_defaults(ShadingSpec& s) {
   const ShadingStyle& style = shading_style(s.method);
   if (!s.pencil.is_set("grade")) s.pencil.set_string("grade", style.grade);
   if (!s.pencil.is_set("tip")) s.pencil.set_string("tip", style.tip);
+  if (!s.pencil.is_set("point_size")) s.pencil.set_float("point_size", style.point);
   if (s.spacing < 0) s.spacing = style.spacing;
 }
 

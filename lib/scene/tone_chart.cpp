@@ -205,6 +205,12 @@ size_t ToneChart::lookup(double target) const {
   return best;
 }
 
+double ToneChart::tone_for(double lighting, double ambient) const {
+  const double dark = entries.front().av, white = entries.back().av;
+  const double t = ambient < 1 ? std::clamp((lighting - ambient) / (1 - ambient), 0.0, 1.0) : 1.0;
+  return dark + (white - dark) * t;
+}
+
 std::shared_ptr<const ToneChart> tone_chart(const std::shared_ptr<Device>& device, const ParamSet& paper,
                                             const ShadingSpec& shading) {
   const std::string key = "tone chart|" + chart_key(paper, shading);
