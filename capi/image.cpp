@@ -1,10 +1,19 @@
 // Image files and image-based rendering (3.5.3, 4.4.2): tone, smudging, frottage.
 #include "core/image_io.h"
 #include "image/api_ops.h"
+#include "image/metrics.h"
 #include "entry.h"
 
 using namespace plb;
 using namespace plb::capi;
+
+namespace {
+void check_measured_size(int width, int height) {
+  if (width < 1 || height < 1 || int64_t(width) * int64_t(height) > (int64_t(1) << 28))
+    fail(PLB_ERROR_OUT_OF_RANGE, "the image to measure must have 1 to 2^28 pixels, not " + std::to_string(width) + "x" +
+                                     std::to_string(height));
+}
+}  // namespace
 
 extern "C" {
 
@@ -20,6 +29,42 @@ PLB_API PlbError plbWriteGreyImage(const char* path, int width, int height, cons
     if (!path || !*path || !values) fail(PLB_ERROR_INVALID_ARGUMENT, "path and values must not be NULL");
     if (width < 1 || height < 1) fail(PLB_ERROR_INVALID_ARGUMENT, "the image needs at least 1x1 pixels");
     write_grey(path, width, height, std::vector<float>(values, values + size_t(width) * size_t(height)));
+  });
+}
+
+PLB_API PlbError plbMeasureImage(const float* image, int width, int height, const float* reference,
+                                 PlbImageMetrics* m) {
+  return code("plbMeasureImage", [&] {
+    if (!image || !m) fail(PLB_ERROR_INVALID_ARGUMENT, "plbMeasureImage: image and metrics must not be NULL");
+    if (m->size < sizeof(PlbImageMetrics))
+      fail(PLB_ERROR_INVALID_ARGUMENT, "PlbImageMetrics.size is too small: set it to sizeof(PlbImageMetrics)");
+    check_measured_size(width, height);
+    const GreyView img{width, height, image};
+    const SpeckCount s = count_specks(img);
+    const size_t size = m->size;
+    *m = PlbImageMetrics{};
+    m->size = size;
+    m->specks = s.specks;
+    m->drawnMegapixels = double(s.drawn_pixels) * 1e-6;
+    m->specksPerMegapixel = s.per_megapixel;
+    const ToneError e = tone_error(img, reference ? GreyView{width, height, reference} : img);
+    m->p5 = e.out_p5, m->p95 = e.out_p95;
+    if (reference) {
+      m->toneError = e.mean, m->toneErrorMax = e.max;
+      m->referenceP5 = e.ref_p5, m->referenceP95 = e.ref_p95;
+    }
+  });
+}
+
+PLB_API PlbError plbMeasureAnisotropy(const float* image, int width, int height, int x0, int y0, int size,
+                                      double* ratio, double* strokeDegrees, double* secondRatio,
+                                      double* secondDegrees) {
+  return code("plbMeasureAnisotropy", [&] {
+    if (!image || !ratio || !strokeDegrees || !secondRatio || !secondDegrees)
+      fail(PLB_ERROR_INVALID_ARGUMENT, "plbMeasureAnisotropy: a NULL argument");
+    check_measured_size(width, height);
+    const Anisotropy a = anisotropy(GreyView{width, height, image}, x0, y0, size);
+    *ratio = a.ratio, *strokeDegrees = a.stroke_deg, *secondRatio = a.second_ratio, *secondDegrees = a.second_deg;
   });
 }
 

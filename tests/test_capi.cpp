@@ -592,3 +592,37 @@ TEST_CASE("plbGetFieldRange gives the ranges of the parameter and scene tables",
   CHECK(plbGetFieldRange(nullptr, "dpi", &lo, &hi) == PLB_ERROR_INVALID_ARGUMENT);
   CHECK(plbGetFieldRange("paper", "dpi", nullptr, &hi) == PLB_ERROR_INVALID_ARGUMENT);
 }
+
+TEST_CASE("plbMeasureImage and plbMeasureAnisotropy measure what the test drew", "[capi][metrics]") {
+  const int w = 128, h = 64;
+  std::vector<float> img(size_t(w) * h, 0.8f), ref(size_t(w) * h, 0.7f);
+  for (int k = 0; k < 4; ++k)
+    for (int y = 20; y < 23; ++y)
+      for (int x = 10 + 25 * k; x < 13 + 25 * k; ++x) img[size_t(y) * w + x] = 0.0f;  // 4 specks
+  PlbImageMetrics m{};
+  m.size = sizeof m;
+  REQUIRE(plbMeasureImage(img.data(), w, h, ref.data(), &m) == PLB_ERROR_NONE);
+  CHECK(m.specks == 4);
+  CHECK(m.drawnMegapixels == Approx(w * h * 1e-6));
+  CHECK(m.toneError == Approx(0.1).margin(0.01));  // the specks darken the blurred image a little
+  CHECK(m.referenceP95 == Approx(0.7).margin(1e-5));
+  PlbImageMetrics none{};
+  none.size = sizeof none;
+  REQUIRE(plbMeasureImage(img.data(), w, h, nullptr, &none) == PLB_ERROR_NONE);
+  CHECK(none.toneError == 0);
+  CHECK(none.p95 == Approx(m.p95));
+  PlbImageMetrics small{};
+  CHECK(plbMeasureImage(img.data(), w, h, nullptr, &small) == PLB_ERROR_INVALID_ARGUMENT);  // size unset
+  CHECK(plbMeasureImage(img.data(), 0, h, nullptr, &m) == PLB_ERROR_OUT_OF_RANGE);
+  CHECK(plbMeasureImage(nullptr, w, h, nullptr, &m) == PLB_ERROR_INVALID_ARGUMENT);
+  // vertical stripes: strokes at 90 degrees
+  std::vector<float> stripes(size_t(w) * h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) stripes[size_t(y) * w + x] = (x / 3) % 2 ? 0.9f : 0.4f;
+  double ratio = 0, deg = 0, r2 = 0, d2 = 0;
+  REQUIRE(plbMeasureAnisotropy(stripes.data(), w, h, 0, 0, 64, &ratio, &deg, &r2, &d2) == PLB_ERROR_NONE);
+  CHECK(ratio > 8);
+  CHECK(std::fabs(deg - 90) <= 5);
+  CHECK(plbMeasureAnisotropy(stripes.data(), w, h, 100, 0, 64, &ratio, &deg, &r2, &d2) == PLB_ERROR_OUT_OF_RANGE);
+  CHECK(plbMeasureAnisotropy(stripes.data(), w, h, 0, 0, 48, &ratio, &deg, &r2, &d2) == PLB_ERROR_OUT_OF_RANGE);
+}

@@ -82,6 +82,33 @@ PLB_API PlbError plbReadImageLuminance(const char* path, int* width, int* height
  */
 PLB_API PlbError plbWriteGreyImage(const char* path, int width, int height, const float* values);
 
+/* ---- measuring a drawing (docs/look.md) ------------------------------------------------- */
+
+/* What plbMeasureImage finds in an image of intensities (1 = white paper). */
+typedef struct PlbImageMetrics {
+  size_t size;                 /* sizeof(PlbImageMetrics), set by the caller */
+  size_t specks;               /* compact dark blobs with a light ring (docs/look.md) */
+  double drawnMegapixels;      /* pixels whose 5x5 mean is below 0.97, in millions */
+  double specksPerMegapixel;   /* specks per drawn megapixel (0 when nothing is drawn) */
+  double p5, p95;              /* 5th and 95th percentiles of the image blurred by sigma 3 px */
+  /* with a reference of the same size (else 0): */
+  double toneError, toneErrorMax;  /* mean and largest |blur(image) - blur(reference)| */
+  double referenceP5, referenceP95;
+} PlbImageMetrics;
+
+/* Measures width*height intensities; reference (may be NULL) is the image the drawing renders,
+   the same size. Errors go to the NULL device. */
+PLB_API PlbError plbMeasureImage(const float* image, int width, int height, const float* reference,
+                                 PlbImageMetrics* metrics);
+
+/* The direction strokes show in the size x size window at (x0, y0) (size a power of two from 8
+   to 1024, inside the image): the strongest directional bin of the window's power spectrum over
+   the mean bin (ratio; 1 for isotropic texture), the strokes' direction in degrees [0, 180) from
+   +x towards +y (rows grow downwards), and the strongest bin at least 30 degrees from it. */
+PLB_API PlbError plbMeasureAnisotropy(const float* image, int width, int height, int x0, int y0,
+                                      int size, double* ratio, double* strokeDegrees,
+                                      double* secondRatio, double* secondDegrees);
+
 /* Returns the table of every object's parameters (name, type, range, default, meaning) as
    Markdown, the text of docs/parameters.md. */
 PLB_API const char* plbGetParameterMarkdown(void);

@@ -172,6 +172,31 @@ inline GreyImage read_image(const std::string& path) {
 inline void write_image(const std::string& path, int width, int height, const std::vector<float>& values) {
   detail::check(plbWriteGreyImage(path.c_str(), width, height, values.data()), nullptr);
 }
+
+// What a drawing shows: specks, drawn area, blurred tone percentiles and, with a reference of
+// the same size, the blurred tone error (plbMeasureImage).
+inline PlbImageMetrics measure_image(const GreyImage& image, const GreyImage* reference = nullptr) {
+  PlbImageMetrics m{};
+  m.size = sizeof m;
+  if (reference && (reference->width != image.width || reference->height != image.height))
+    throw ApiError(ErrorCode::InvalidArgument, "the reference differs in size from the image");
+  detail::check(plbMeasureImage(image.pixels.data(), image.width, image.height,
+                                reference ? reference->pixels.data() : nullptr, &m),
+                nullptr);
+  return m;
+}
+
+// The direction strokes show in a window (plbMeasureAnisotropy).
+struct Anisotropy {
+  double ratio = 1, stroke_degrees = 0, second_ratio = 1, second_degrees = 0;
+};
+inline Anisotropy measure_anisotropy(const GreyImage& image, int x0, int y0, int size) {
+  Anisotropy a;
+  detail::check(plbMeasureAnisotropy(image.pixels.data(), image.width, image.height, x0, y0, size, &a.ratio,
+                                     &a.stroke_degrees, &a.second_ratio, &a.second_degrees),
+                nullptr);
+  return a;
+}
 // Writes the demo models as OBJ files into dir.
 inline void write_demo_models(const std::string& dir) { detail::check(plbWriteDemoModels(dir.c_str()), nullptr); }
 
