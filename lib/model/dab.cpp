@@ -81,6 +81,82 @@ void tool_rotation(double beta_deg, int32_t& flip, int32_t& a, int32_t& b) {
   a = int32_t(std::llround(-std::tan(r / 2) * 65536.0));
   b = int32_t(std::llround(std::sin(r) * 65536.0));
 }
+
+int64_t to_fixed(double v) { return int64_t(std::llround(v * PLB_FIXED_ONE)); }
+
+// The pencil's constants of one dab, written even for dabs that touch nothing.
+void write_pencil_constants(const PencilState& pen, const PaperGeometry& paper, float pressure,
+                            int32_t* di, float* df) {
+  df[PLB_DF_GP] = float(pen.graphite);
+  df[PLB_DF_CP] = float(pen.clay);
+  df[PLB_DF_WP] = float(pen.wax);
+  df[PLB_DF_BA] = float(pen.bite);
+  df[PLB_DF_DA] = float(pen.damage);
+  df[PLB_DF_MSAT] = float(std::pow(paper.M, double(pressure)));  // M^p, eq. 3.13
+  di[PLB_DI_KIND] = int32_t(pen.tool);
+  df[PLB_DF_LIFT] = float(pen.plr_lift);
+  df[PLB_DF_DEPOSIT] = float(pen.plr_deposit);
+  df[PLB_DF_T] = float(pen.t);
+}
+
+// Snaps the tip's vertices to fixed point into fx and writes the dab's cell box into di.
+// False when the dab changes nothing (far away or off the paper).
+bool write_cell_box(const PlacedTip& tip, const PaperGeometry& paper, std::vector<int64_t>& fx,
+                    int32_t* di) {
+  const size_t nv = tip.value.size();
+  // Far off the paper the fixed-point vertices could overflow: such dabs change nothing.
+  double lim = 4.0 * double(std::max(paper.width, paper.height)) + 1e5;
+  bool far = false;
+  for (size_t i = 0; i < 2 * nv; ++i) far |= !(std::fabs(tip.xy[i]) < lim);
+  if (far) return false;
+  fx.resize(2 * nv);
+  int64_t x0 = to_fixed(tip.xy[0]), x1 = x0, y0 = to_fixed(tip.xy[1]), y1 = y0;
+  for (size_t i = 0; i < nv; ++i) {
+    fx[2 * i] = to_fixed(tip.xy[2 * i]);
+    fx[2 * i + 1] = to_fixed(tip.xy[2 * i + 1]);
+    x0 = std::min(x0, fx[2 * i]);
+    x1 = std::max(x1, fx[2 * i]);
+    y0 = std::min(y0, fx[2 * i + 1]);
+    y1 = std::max(y1, fx[2 * i + 1]);
+  }
+  // Cells whose centre (i + 1/2) lies in the fixed-point bounds, grown by one cell (the other
+  // corners of touched grains), clipped to the paper. Computed from the snapped vertices, so
+  // the box holds every cell the exact inside test can accept.
+  const double one = PLB_FIXED_ONE, half = PLB_FIXED_ONE / 2;
+  double cx0 = std::ceil((double(x0) - half) / one) - 1;
+  double cx1 = std::floor((double(x1) - half) / one) + 2;
+  double cy0 = std::ceil((double(y0) - half) / one) - 1;
+  double cy1 = std::floor((double(y1) - half) / one) + 2;
+  cx0 = std::max(cx0, 0.0);
+  cy0 = std::max(cy0, 0.0);
+  cx1 = std::min(cx1, double(paper.width));
+  cy1 = std::min(cy1, double(paper.height));
+  if (cx0 >= cx1 || cy0 >= cy1) return false;  // entirely off the paper
+  if ((cx1 - cx0) * (cy1 - cy0) > double(kMaxDabArea))
+    fail(PLB_ERROR_OUT_OF_RANGE,
+         "a dab's tip covers more than 4M cells at this dpi; lower point_size or dpi");
+  di[PLB_DI_BX0] = int32_t(cx0);
+  di[PLB_DI_BY0] = int32_t(cy0);
+  di[PLB_DI_BX1] = int32_t(cx1);
+  di[PLB_DI_BY1] = int32_t(cy1);
+  return true;
+}
+
+// A blender's or eraser's dab: its buffer slot, placement and rotation, and its resource index.
+void write_tool(const RawDab& d, const PencilState& pen, double dpi, const ToolSlotFn& slots,
+                int& R, int32_t* di, std::vector<uint64_t>& resource_ids, int32_t& resource) {
+  if (!slots) fail(PLB_ERROR_INVALID_OPERATION, "blender dabs need a paper's tool buffers");
+  if (R < 0) R = tool_radius(pen, dpi);
+  ToolSlot slot = slots(pen.id, R);
+  di[PLB_DI_BUF] = slot.offset;
+  di[PLB_DI_BUFR] = slot.R;
+  di[PLB_DI_BASEX] = int32_t(std::floor(d.x));
+  di[PLB_DI_BASEY] = int32_t(std::floor(d.y));
+  tool_rotation(d.rotation, di[PLB_DI_FLIP], di[PLB_DI_SHA], di[PLB_DI_SHB]);
+  auto it = std::find(resource_ids.begin(), resource_ids.end(), pen.id);
+  resource = int32_t(it - resource_ids.begin());
+  if (it == resource_ids.end()) resource_ids.push_back(pen.id);
+}
 }  // namespace
 
 PreparedBatch prepare_batch(const DabBatch& batch, const PaperGeometry& paper, double weight,
@@ -99,61 +175,17 @@ PreparedBatch prepare_batch(const DabBatch& batch, const PaperGeometry& paper, d
     const PencilState& pen = batch.pencils[d.pencil];
     int32_t* di = &out.di[n * PLB_DAB_INTS];
     float* df = &out.df[n * PLB_DAB_REALS];
-    df[PLB_DF_GP] = float(pen.graphite);
-    df[PLB_DF_CP] = float(pen.clay);
-    df[PLB_DF_WP] = float(pen.wax);
-    df[PLB_DF_BA] = float(pen.bite);
-    df[PLB_DF_DA] = float(pen.damage);
-    df[PLB_DF_MSAT] = float(std::pow(paper.M, double(d.pressure)));  // M^p, eq. 3.13
-    di[PLB_DI_KIND] = int32_t(pen.tool);
-    df[PLB_DF_LIFT] = float(pen.plr_lift);
-    df[PLB_DF_DEPOSIT] = float(pen.plr_deposit);
-    df[PLB_DF_T] = float(pen.t);
+    write_pencil_constants(pen, paper, d.pressure, di, df);
     if (d.pressure <= 0.f) continue;  // pressure 0: no cell has ps > 0, nothing changes
     if (pen.zero_area) continue;  // a tip of zero area touches nothing (no slivers from rounding)
     PlacedTip tip = place_tip(pen, paper.dpi, d.x, d.y, d.pressure, d.slant, d.rotation, d.size,
                               d.coefficients);
+    if (!write_cell_box(tip, paper, fx, di)) continue;
     const size_t nv = tip.value.size();
-    // Far off the paper the fixed-point vertices could overflow: such dabs change nothing.
-    double lim = 4.0 * double(std::max(paper.width, paper.height)) + 1e5;
-    bool far = false;
-    for (size_t i = 0; i < 2 * nv; ++i) far |= !(std::fabs(tip.xy[i]) < lim);
-    if (far) continue;
-    auto fix = [](double v) { return int64_t(std::llround(v * PLB_FIXED_ONE)); };
-    fx.resize(2 * nv);
-    int64_t x0 = fix(tip.xy[0]), x1 = x0, y0 = fix(tip.xy[1]), y1 = y0;
-    for (size_t i = 0; i < nv; ++i) {
-      fx[2 * i] = fix(tip.xy[2 * i]);
-      fx[2 * i + 1] = fix(tip.xy[2 * i + 1]);
-      x0 = std::min(x0, fx[2 * i]);
-      x1 = std::max(x1, fx[2 * i]);
-      y0 = std::min(y0, fx[2 * i + 1]);
-      y1 = std::max(y1, fx[2 * i + 1]);
-    }
-    // Cells whose centre (i + 1/2) lies in the fixed-point bounds, grown by one cell (the other
-    // corners of touched grains), clipped to the paper. Computed from the snapped vertices, so
-    // the box holds every cell the exact inside test can accept.
-    const double one = PLB_FIXED_ONE, half = PLB_FIXED_ONE / 2;
-    double cx0 = std::ceil((double(x0) - half) / one) - 1;
-    double cx1 = std::floor((double(x1) - half) / one) + 2;
-    double cy0 = std::ceil((double(y0) - half) / one) - 1;
-    double cy1 = std::floor((double(y1) - half) / one) + 2;
-    cx0 = std::max(cx0, 0.0);
-    cy0 = std::max(cy0, 0.0);
-    cx1 = std::min(cx1, double(paper.width));
-    cy1 = std::min(cy1, double(paper.height));
-    if (cx0 >= cx1 || cy0 >= cy1) continue;  // entirely off the paper
-    if ((cx1 - cx0) * (cy1 - cy0) > double(kMaxDabArea))
-      fail(PLB_ERROR_OUT_OF_RANGE,
-           "a dab's tip covers more than 4M cells at this dpi; lower point_size or dpi");
-    di[PLB_DI_BX0] = int32_t(cx0);
-    di[PLB_DI_BY0] = int32_t(cy0);
-    di[PLB_DI_BX1] = int32_t(cx1);
-    di[PLB_DI_BY1] = int32_t(cy1);
     di[PLB_DI_VFIRST] = int32_t(out.vv.size());
     di[PLB_DI_NVERTS] = int32_t(nv);
-    di[PLB_DI_CX] = int32_t(fix(tip.cx));
-    di[PLB_DI_CY] = int32_t(fix(tip.cy));
+    di[PLB_DI_CX] = int32_t(to_fixed(tip.cx));
+    di[PLB_DI_CY] = int32_t(to_fixed(tip.cy));
     df[PLB_DF_CVAL] = float(tip.cvalue);
     for (size_t i = 0; i < nv; ++i) {
       out.vxy.push_back(int32_t(fx[2 * i]));
@@ -162,18 +194,8 @@ PreparedBatch prepare_batch(const DabBatch& batch, const PaperGeometry& paper, d
     }
     out.max_area = std::max(out.max_area, out.area(n));
     if (pen.is_tool()) {
-      if (!slots) fail(PLB_ERROR_INVALID_OPERATION, "blender dabs need a paper's tool buffers");
-      int& R = radius[size_t(d.pencil)];
-      if (R < 0) R = tool_radius(pen, paper.dpi);
-      ToolSlot slot = slots(pen.id, R);
-      di[PLB_DI_BUF] = slot.offset;
-      di[PLB_DI_BUFR] = slot.R;
-      di[PLB_DI_BASEX] = int32_t(std::floor(d.x));
-      di[PLB_DI_BASEY] = int32_t(std::floor(d.y));
-      tool_rotation(d.rotation, di[PLB_DI_FLIP], di[PLB_DI_SHA], di[PLB_DI_SHB]);
-      auto it = std::find(resource_ids.begin(), resource_ids.end(), pen.id);
-      out.resource[n] = int32_t(it - resource_ids.begin());
-      if (it == resource_ids.end()) resource_ids.push_back(pen.id);
+      write_tool(d, pen, paper.dpi, slots, radius[size_t(d.pencil)], di, resource_ids,
+                 out.resource[n]);
       out.any_tool = true;
     } else if (pen.damage > 0 && weight > 0) {
       out.any_damage = true;

@@ -54,107 +54,146 @@ void ReferencePaper::clear_tool_buffer(uint64_t id) {
   std::fill_n(tools.begin() + it->second.offset, tool_buffer_floats(it->second.R), 0.0);
 }
 
-void ReferencePaper::apply(const PreparedBatch& b, const PaperConstants& k) {
+namespace {
+// One dab's prepared record and box, as apply's steps read them.
+struct DabBox {
+  const int32_t* di;
+  const float* df;
+  int bx0, by0, bw, bh;
+};
+
+// Per-dab scratch over the dab's box, reused from dab to dab.
+struct DabScratch {
   std::vector<double> ps, L, B, E;
   std::vector<uint8_t> touched_cell;
+};
+
+// 3.4.2: pressure at every cell centre of the box
+void box_pressure(const PreparedBatch& b, const DabBox& d, std::vector<double>& ps) {
+  const int32_t* di = d.di;
+  const int32_t* vx = &b.vxy[2 * size_t(di[PLB_DI_VFIRST])];
+  const float* vv = &b.vv[size_t(di[PLB_DI_VFIRST])];
+  for (int j = 0; j < d.bh; ++j)
+    for (int i = 0; i < d.bw; ++i) {
+      int64_t px = int64_t(d.bx0 + i) * PLB_FIXED_ONE + PLB_FIXED_ONE / 2;
+      int64_t py = int64_t(d.by0 + j) * PLB_FIXED_ONE + PLB_FIXED_ONE / 2;
+      ps[size_t(j) * d.bw + i] = plb_tip_pressure(px, py, di[PLB_DI_CX], di[PLB_DI_CY],
+                                                  double(d.df[PLB_DF_CVAL]), vx, vv,
+                                                  di[PLB_DI_NVERTS]);
+    }
+}
+
+// A blender or eraser: cell by cell with its buffer (4.3.4)
+void apply_tool_dab(ReferencePaper& p, const DabBox& d, const std::vector<double>& ps) {
+  const int32_t* di = d.di;
+  const float* df = d.df;
+  const int R = di[PLB_DI_BUFR];
+  for (int j = 0; j < d.bh; ++j)
+    for (int i = 0; i < d.bw; ++i) {
+      double pr = ps[size_t(j) * d.bw + i];
+      if (!(pr > 0)) continue;
+      int x = d.bx0 + i, y = d.by0 + j;
+      int e = plb_tool_entry(x - di[PLB_DI_BASEX], y - di[PLB_DI_BASEY], di[PLB_DI_SHA],
+                             di[PLB_DI_SHB], di[PLB_DI_FLIP], R);
+      if (e < 0) continue;
+      size_t c = size_t(y) * p.width + size_t(x);
+      double* buf = &p.tools[size_t(di[PLB_DI_BUF]) + PLB_TOOL_ENTRY_FLOATS * size_t(e)];
+      double paper[3] = {p.G[c], p.C[c], p.W[c]};
+      plb_tool_transfer(pr, double(df[PLB_DF_LIFT]), double(df[PLB_DF_DEPOSIT]),
+                        double(df[PLB_DF_T]), di[PLB_DI_KIND] == PLB_TOOL_ERASER, paper, buf);
+      p.G[c] = paper[0];
+      p.C[c] = paper[1];
+      p.W[c] = paper[2];
+    }
+}
+
+// 3.4.3-3.4.5 per touched grain, scattered to its four corners
+void scatter_grains(ReferencePaper& p, const DabBox& d, const PaperConstants& k, DabScratch& s) {
+  const float* df = d.df;
+  const int bx0 = d.bx0, by0 = d.by0, bw = d.bw, bh = d.bh;
+  const int width = p.width;
+  for (int gy = by0 - 1; gy < by0 + bh; ++gy)
+    for (int gx = bx0 - 1; gx < bx0 + bw; ++gx) {
+      if (gx < 0 || gy < 0 || gx >= width - 1 || gy >= p.height - 1) continue;
+      const int kx[4] = {gx, gx, gx + 1, gx + 1};
+      const int ky[4] = {gy, gy + 1, gy + 1, gy};
+      double hh[4], pp[4];
+      int local[4];
+      bool touched = false;
+      for (int q = 0; q < 4; ++q) {
+        int lx = kx[q] - bx0, ly = ky[q] - by0;
+        bool in = lx >= 0 && ly >= 0 && lx < bw && ly < bh;
+        local[q] = in ? ly * bw + lx : -1;
+        pp[q] = in ? s.ps[size_t(local[q])] : 0.0;
+        hh[q] = p.h[size_t(ky[q]) * width + kx[q]];
+        touched |= pp[q] > 0;
+      }
+      if (!touched) continue;
+      double L4[4], B4[4], E4[4];
+      plb_grain(hh, pp, k.Fs, k.Fv, double(df[PLB_DF_BA]), double(df[PLB_DF_DA]), k.weight,
+                L4, B4, E4);
+      double hmax = std::max({hh[0], hh[1], hh[2], hh[3]});
+      double hmin = std::min({hh[0], hh[1], hh[2], hh[3]});
+      // Exactly equal heights (flat paper) decide the same way in float; only a span or sum
+      // that is not zero but close to the threshold is ambiguous.
+      const double span = hmax - hmin, sum = hh[0] + hh[1] + hh[2] + hh[3];
+      bool near = (span > 0 && std::fabs(span - PLB_FLAT_EPS) <= kHeightMargin) ||
+                  (sum > 0 && std::fabs(sum - PLB_SUM_EPS) <= kHeightMargin);
+      for (int q = 0; q < 4; ++q) {
+        // every corner of a grain lies inside the grown box by construction
+        if (local[q] < 0) continue;
+        size_t c = size_t(local[q]);
+        s.L[c] += L4[q];
+        s.B[c] += B4[q];
+        s.E[c] = std::max(s.E[c], E4[q]);
+        s.touched_cell[c] = 1;
+        if (near) p.near_flat[size_t(ky[q]) * width + kx[q]] = 1;
+      }
+    }
+}
+
+// per cell: saturation, deposit (3.4.4), damage (3.4.5)
+void deposit_cells(ReferencePaper& p, const DabBox& d, const DabScratch& s) {
+  const float* df = d.df;
+  for (int j = 0; j < d.bh; ++j)
+    for (int i = 0; i < d.bw; ++i) {
+      size_t l = size_t(j) * d.bw + i;
+      if (!s.touched_cell[l]) continue;
+      size_t c = size_t(d.by0 + j) * p.width + size_t(d.bx0 + i);
+      double T = p.G[c] + p.C[c] + p.W[c];
+      const double margin = p.near_saturation[c] ? kDivergedMargin : kLeadMargin;
+      if (s.L[l] > 0 && std::fabs(T - s.L[l]) <= margin * std::max({T, s.L[l], 1.0}) &&
+          p.near_saturation[c] < 65535)
+        p.near_saturation[c]++;
+      plb_cell_deposit(s.L[l], s.B[l], double(df[PLB_DF_MSAT]), double(df[PLB_DF_GP]),
+                       double(df[PLB_DF_CP]), double(df[PLB_DF_WP]), &p.G[c], &p.C[c], &p.W[c],
+                       &p.S[c]);
+      if (s.E[l] > 0) p.h[c] = std::min(std::max(p.h[c] - s.E[l], 0.0), 1.0);
+    }
+}
+}  // namespace
+
+void ReferencePaper::apply(const PreparedBatch& b, const PaperConstants& k) {
+  DabScratch s;
   for (size_t d = 0; d < b.count; ++d) {
     const int area = b.area(d);
     if (!area) continue;
     const int32_t* di = &b.di[d * PLB_DAB_INTS];
-    const float* df = &b.df[d * PLB_DAB_REALS];
     const int bx0 = di[PLB_DI_BX0], by0 = di[PLB_DI_BY0];
-    const int bw = di[PLB_DI_BX1] - bx0, bh = di[PLB_DI_BY1] - by0;
-    ps.assign(size_t(area), 0);
-    L.assign(size_t(area), 0);
-    B.assign(size_t(area), 0);
-    E.assign(size_t(area), 0);
-    touched_cell.assign(size_t(area), 0);
-    const int32_t* vx = &b.vxy[2 * size_t(di[PLB_DI_VFIRST])];
-    const float* vv = &b.vv[size_t(di[PLB_DI_VFIRST])];
-    // 3.4.2: pressure at every cell centre of the box
-    for (int j = 0; j < bh; ++j)
-      for (int i = 0; i < bw; ++i) {
-        int64_t px = int64_t(bx0 + i) * PLB_FIXED_ONE + PLB_FIXED_ONE / 2;
-        int64_t py = int64_t(by0 + j) * PLB_FIXED_ONE + PLB_FIXED_ONE / 2;
-        ps[size_t(j) * bw + i] = plb_tip_pressure(px, py, di[PLB_DI_CX], di[PLB_DI_CY],
-                                                  double(df[PLB_DF_CVAL]), vx, vv,
-                                                  di[PLB_DI_NVERTS]);
-      }
-    if (di[PLB_DI_KIND] != PLB_TOOL_PENCIL) {  // a blender or eraser: cell by cell with its buffer (4.3.4)
-      const int R = di[PLB_DI_BUFR];
-      for (int j = 0; j < bh; ++j)
-        for (int i = 0; i < bw; ++i) {
-          double p = ps[size_t(j) * bw + i];
-          if (!(p > 0)) continue;
-          int x = bx0 + i, y = by0 + j;
-          int e = plb_tool_entry(x - di[PLB_DI_BASEX], y - di[PLB_DI_BASEY], di[PLB_DI_SHA],
-                                 di[PLB_DI_SHB], di[PLB_DI_FLIP], R);
-          if (e < 0) continue;
-          size_t c = size_t(y) * width + size_t(x);
-          double* buf = &tools[size_t(di[PLB_DI_BUF]) + PLB_TOOL_ENTRY_FLOATS * size_t(e)];
-          double paper[3] = {G[c], C[c], W[c]};
-          plb_tool_transfer(p, double(df[PLB_DF_LIFT]), double(df[PLB_DF_DEPOSIT]),
-                            double(df[PLB_DF_T]), di[PLB_DI_KIND] == PLB_TOOL_ERASER, paper, buf);
-          G[c] = paper[0];
-          C[c] = paper[1];
-          W[c] = paper[2];
-        }
+    const DabBox box{di, &b.df[d * PLB_DAB_REALS], bx0, by0, di[PLB_DI_BX1] - bx0,
+                     di[PLB_DI_BY1] - by0};
+    s.ps.assign(size_t(area), 0);
+    s.L.assign(size_t(area), 0);
+    s.B.assign(size_t(area), 0);
+    s.E.assign(size_t(area), 0);
+    s.touched_cell.assign(size_t(area), 0);
+    box_pressure(b, box, s.ps);
+    if (di[PLB_DI_KIND] != PLB_TOOL_PENCIL) {
+      apply_tool_dab(*this, box, s.ps);
       continue;
     }
-    // 3.4.3-3.4.5 per touched grain, scattered to its four corners
-    for (int gy = by0 - 1; gy < by0 + bh; ++gy)
-      for (int gx = bx0 - 1; gx < bx0 + bw; ++gx) {
-        if (gx < 0 || gy < 0 || gx >= width - 1 || gy >= height - 1) continue;
-        const int kx[4] = {gx, gx, gx + 1, gx + 1};
-        const int ky[4] = {gy, gy + 1, gy + 1, gy};
-        double hh[4], pp[4];
-        int local[4];
-        bool touched = false;
-        for (int q = 0; q < 4; ++q) {
-          int lx = kx[q] - bx0, ly = ky[q] - by0;
-          bool in = lx >= 0 && ly >= 0 && lx < bw && ly < bh;
-          local[q] = in ? ly * bw + lx : -1;
-          pp[q] = in ? ps[size_t(local[q])] : 0.0;
-          hh[q] = h[size_t(ky[q]) * width + kx[q]];
-          touched |= pp[q] > 0;
-        }
-        if (!touched) continue;
-        double L4[4], B4[4], E4[4];
-        plb_grain(hh, pp, k.Fs, k.Fv, double(df[PLB_DF_BA]), double(df[PLB_DF_DA]), k.weight,
-                  L4, B4, E4);
-        double hmax = std::max({hh[0], hh[1], hh[2], hh[3]});
-        double hmin = std::min({hh[0], hh[1], hh[2], hh[3]});
-        // Exactly equal heights (flat paper) decide the same way in float; only a span or sum
-        // that is not zero but close to the threshold is ambiguous.
-        const double span = hmax - hmin, sum = hh[0] + hh[1] + hh[2] + hh[3];
-        bool near = (span > 0 && std::fabs(span - PLB_FLAT_EPS) <= kHeightMargin) ||
-                    (sum > 0 && std::fabs(sum - PLB_SUM_EPS) <= kHeightMargin);
-        for (int q = 0; q < 4; ++q) {
-          // every corner of a grain lies inside the grown box by construction
-          if (local[q] < 0) continue;
-          size_t c = size_t(local[q]);
-          L[c] += L4[q];
-          B[c] += B4[q];
-          E[c] = std::max(E[c], E4[q]);
-          touched_cell[c] = 1;
-          if (near) near_flat[size_t(ky[q]) * width + kx[q]] = 1;
-        }
-      }
-    // per cell: saturation, deposit (3.4.4), damage (3.4.5)
-    for (int j = 0; j < bh; ++j)
-      for (int i = 0; i < bw; ++i) {
-        size_t l = size_t(j) * bw + i;
-        if (!touched_cell[l]) continue;
-        size_t c = size_t(by0 + j) * width + size_t(bx0 + i);
-        double T = G[c] + C[c] + W[c];
-        const double margin = near_saturation[c] ? kDivergedMargin : kLeadMargin;
-        if (L[l] > 0 && std::fabs(T - L[l]) <= margin * std::max({T, L[l], 1.0}) &&
-            near_saturation[c] < 65535)
-          near_saturation[c]++;
-        plb_cell_deposit(L[l], B[l], double(df[PLB_DF_MSAT]), double(df[PLB_DF_GP]),
-                         double(df[PLB_DF_CP]), double(df[PLB_DF_WP]), &G[c], &C[c], &W[c], &S[c]);
-        if (E[l] > 0) h[c] = std::min(std::max(h[c] - E[l], 0.0), 1.0);
-      }
+    scatter_grains(*this, box, k, s);
+    deposit_cells(*this, box, s);
   }
 }
 

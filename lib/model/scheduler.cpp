@@ -26,18 +26,8 @@ struct Segment {
   int64_t area = 0;
   int level = 0;
 };
-}  // namespace
-
-size_t Schedule::max_lanes() const {
-  size_t m = 0;
-  for (const auto& l : launches) m = std::max(m, size_t(l.lanes));
-  return m;
-}
-
-Schedule schedule_dabs(const PreparedBatch& b, int seg_len, int max_lanes) {
-  seg_len = std::max(seg_len, 1);
-  max_lanes = std::max(max_lanes, 1);
-  // 1. segments of consecutive dabs that touch the paper
+// 1. segments of consecutive dabs that touch the paper
+std::vector<Segment> build_segments(const PreparedBatch& b, int seg_len) {
   std::vector<Segment> segs;
   for (size_t d = 0; d < b.count; ++d) {
     if (!b.area(d)) continue;
@@ -64,11 +54,16 @@ Schedule schedule_dabs(const PreparedBatch& b, int seg_len, int max_lanes) {
       int x = b.virtual_x0 + 32 * r;
       s.boxes.push_back(Box{x, 0, x + 1, 1});
     }
-  // 2. levels. A coarse grid remembers, per bucket, the boxes (clipped to the bucket) of the
-  // segments that drew there, with their levels; a new segment's level is one above the highest
-  // level among the entries that meet one of its dabs' boxes. An entry is dropped when a later
-  // entry of at least its level covers its box: whatever meets the old box meets the new one
-  // and gets a higher level from it. Union boxes can only add dependencies, never lose one.
+  return segs;
+}
+
+// 2. levels. A coarse grid remembers, per bucket, the boxes (clipped to the bucket) of the
+// segments that drew there, with their levels; a new segment's level is one above the highest
+// level among the entries that meet one of its dabs' boxes. An entry is dropped when a later
+// entry of at least its level covers its box: whatever meets the old box meets the new one
+// and gets a higher level from it. Union boxes can only add dependencies, never lose one.
+// Returns the highest level (-1 with no segments).
+int assign_levels(std::vector<Segment>& segs) {
   constexpr int kBucket = 16;
   struct Entry {
     int level;
@@ -107,8 +102,12 @@ Schedule schedule_dabs(const PreparedBatch& b, int seg_len, int max_lanes) {
       entries.push_back(Entry{level, m.second});
     }
   }
-  // 3. one launch per level; its segments packed into lanes (largest first onto the least
-  // loaded lane). Segments of a level share no cell, so the packing changes only the time.
+  return max_level;
+}
+
+// 3. one launch per level; its segments packed into lanes (largest first onto the least
+// loaded lane). Segments of a level share no cell, so the packing changes only the time.
+Schedule pack_launches(const std::vector<Segment>& segs, int max_level, int max_lanes) {
   std::vector<std::vector<size_t>> by_level(size_t(max_level + 1));
   for (size_t i = 0; i < segs.size(); ++i) by_level[size_t(segs[i].level)].push_back(i);
   Schedule out;
@@ -136,6 +135,21 @@ Schedule schedule_dabs(const PreparedBatch& b, int seg_len, int max_lanes) {
     }
   }
   return out;
+}
+}  // namespace
+
+size_t Schedule::max_lanes() const {
+  size_t m = 0;
+  for (const auto& l : launches) m = std::max(m, size_t(l.lanes));
+  return m;
+}
+
+Schedule schedule_dabs(const PreparedBatch& b, int seg_len, int max_lanes) {
+  seg_len = std::max(seg_len, 1);
+  max_lanes = std::max(max_lanes, 1);
+  std::vector<Segment> segs = build_segments(b, seg_len);
+  const int max_level = assign_levels(segs);
+  return pack_launches(segs, max_level, max_lanes);
 }
 
 }  // namespace plb

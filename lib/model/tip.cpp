@@ -69,13 +69,9 @@ ToolKind tool_kind(const std::string& t) {
   if (t == "eraser") return ToolKind::Eraser;
   return ToolKind::Pencil;
 }
-}  // namespace
 
-PencilState make_pencil_state(const ParamSet& params) {
-  PencilState s;
-  s.tool = tool_kind(params.get_string("tool"));
-  s.grade = grade_index(params.get_string("grade"));
-  if (s.grade < 0) fail(PLB_ERROR_OUT_OF_RANGE, "unknown grade " + params.get_string("grade"));
+// The tip polygon: the named or custom shape; tools default to their own.
+void set_tip_polygon(const ParamSet& params, PencilState& s) {
   std::string tip = params.get_string("tip");
   if (!params.is_set("tip") && s.is_tool())
     tip = s.tool == ToolKind::Tortillon ? "tortillon" : s.tool == ToolKind::Stump ? "stump" : "kneaded";
@@ -88,6 +84,10 @@ PencilState make_pencil_state(const ParamSet& params) {
   } else {
     s.polygon = canonical_tip(tip);
   }
+}
+
+// Zero-area flag and the main coefficient's location.
+void set_tip_centre(const ParamSet& params, PencilState& s) {
   const size_t nv = s.polygon.size() / 2;
   // The main coefficient sits at the centroid unless placed; a polygon of zero area has no
   // centroid, so the vertex mean stands in (such a tip deposits nothing anyway).
@@ -121,6 +121,17 @@ PencilState make_pencil_state(const ParamSet& params) {
     s.cx = loc[0];
     s.cy = loc[1];
   }
+}
+}  // namespace
+
+PencilState make_pencil_state(const ParamSet& params) {
+  PencilState s;
+  s.tool = tool_kind(params.get_string("tool"));
+  s.grade = grade_index(params.get_string("grade"));
+  if (s.grade < 0) fail(PLB_ERROR_OUT_OF_RANGE, "unknown grade " + params.get_string("grade"));
+  set_tip_polygon(params, s);
+  set_tip_centre(params, s);
+  const size_t nv = s.polygon.size() / 2;
   s.c = params.get_float("c");
   const auto& civ = params.get_floats("ci_vertices");
   if (!civ.empty() && civ.size() != nv)
