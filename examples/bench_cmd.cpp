@@ -232,43 +232,28 @@ void draw_plot(const std::vector<Row>& rows, const std::vector<std::string>& wor
   }
 }
 
-}  // namespace
+const std::vector<std::string> kWorkloads = {"hatching-200", "hatching-10k", "mass", "church-2048", "desk-2048", "image-1mp"};
+const std::string kScenes = "examples/scenes";
 
-int run_bench(const BenchOptions& o) {
-  const std::vector<std::string> all = {"hatching-200", "hatching-10k", "mass", "church-2048", "desk-2048", "image-1mp"};
-  std::vector<std::string> workloads = o.workloads.empty() ? all : o.workloads;
-  for (const auto& w : workloads)
-    if (std::find(all.begin(), all.end(), w) == all.end())
-      throw std::runtime_error("bench: unknown workload '" + w + "' (hatching-200, hatching-10k, mass, church-2048, desk-2048, image-1mp)");
-  std::vector<std::string> modes = o.modes;
-  modes.erase(std::remove(modes.begin(), modes.end(), "exact"), modes.end());
-  modes.insert(modes.begin(), "exact");  // every error is measured against exact
-  plumbago::Device dev(o.device.empty() ? "opencl" : o.device);
-  const std::string name = dev.string("name");
-  std::vector<std::pair<std::string, plumbago::Device>> devices = {{name, dev}};
-  if (o.reference) devices.push_back({"reference", plumbago::Device("reference")});
-  const std::string scenes = "examples/scenes";
-  auto run = [&](const std::string& w, const plumbago::Device& d, const std::string& mode) {
-    if (w == "hatching-200") return hatch200(d, mode, o.quick, o.seed);
-    if (w == "hatching-10k") return hatching10k(d, mode, o.quick, o.seed);
-    if (w == "mass") return mass(d, mode, o.quick, o.seed);
-    if (w == "church-2048") return scene(d, mode, o.quick, scenes, "church");
-    if (w == "desk-2048") return scene(d, mode, o.quick, scenes, "desk");
-    return image(d, mode, o.quick, o.seed);
-  };
-  // Warm-up: every workload and mode once, small, so the timed runs find every kernel variant
-  // built (PoCL compiles each set of effect defines and each local size once per process).
-  for (const auto& w : workloads)
-    for (const auto& d : devices)
-      for (const auto& mode : (d.first == "reference" ? std::vector<std::string>{"exact"} : modes))
-        if (d.first != "reference") {
-          if (w == "hatching-200") hatch200(d.second, mode, true, o.seed);
-          else if (w == "hatching-10k") hatching10k(d.second, mode, true, o.seed);
-          else if (w == "mass") mass(d.second, mode, true, o.seed);
-          else if (w == "church-2048") scene(d.second, mode, true, scenes, "church");
-          else if (w == "desk-2048") scene(d.second, mode, true, scenes, "desk");
-          else image(d.second, mode, true, o.seed);
-        }
+using DeviceList = std::vector<std::pair<std::string, plumbago::Device>>;
+
+Result run_workload(const std::string& w, const plumbago::Device& d, const std::string& mode, bool quick, unsigned seed) {
+  if (w == "hatching-200") return hatch200(d, mode, quick, seed);
+  if (w == "hatching-10k") return hatching10k(d, mode, quick, seed);
+  if (w == "mass") return mass(d, mode, quick, seed);
+  if (w == "church-2048") return scene(d, mode, quick, kScenes, "church");
+  if (w == "desk-2048") return scene(d, mode, quick, kScenes, "desk");
+  return image(d, mode, quick, seed);
+}
+
+// The reference runs exact only.
+std::vector<std::string> device_modes(const std::string& device, const std::vector<std::string>& modes) {
+  return device == "reference" ? std::vector<std::string>{"exact"} : modes;
+}
+
+// The workloads x modes table; errors against the first (exact) run of each workload.
+std::vector<Row> run_table(const BenchOptions& o, const std::vector<std::string>& workloads,
+                           const std::vector<std::string>& modes, const DeviceList& devices, const std::string& name) {
   std::vector<Row> rows;
   std::printf("plumbago bench%s on %s; errors are intensity differences from exact on the same device\n",
               o.quick ? " --quick" : "", name.c_str());
@@ -277,10 +262,10 @@ int run_bench(const BenchOptions& o) {
   for (const auto& w : workloads) {
     std::vector<float> exact;
     for (const auto& d : devices)
-      for (const auto& mode : (d.first == "reference" ? std::vector<std::string>{"exact"} : modes)) {
+      for (const auto& mode : device_modes(d.first, modes)) {
         Row row;
         row.workload = w, row.mode = mode, row.device = d.first == "reference" ? "reference" : "device";
-        row.r = run(w, d.second, mode);
+        row.r = run_workload(w, d.second, mode, o.quick, o.seed);
         if (exact.empty()) exact = row.r.I;
         compare(row, exact);
         std::printf("%-13s %-11s %-10s %9.3f %10.4g %11.4g %8.1f %9.5f %9.5f %7s\n", w.c_str(), mode.c_str(),
@@ -298,48 +283,79 @@ int run_bench(const BenchOptions& o) {
       }
     if (tref > 0 && texact > 0) std::printf("%-13s exact on the device: %.2fx the reference's speed\n", w.c_str(), tref / texact);
   }
-  // how cost grows: with paper area (the same 1,000 strokes) and with dabs (the same paper)
+  return rows;
+}
+
+// How cost grows: with paper area (the same 1,000 strokes) and with dabs (the same paper).
+nlohmann::json run_scaling(const BenchOptions& o, const plumbago::Device& dev, const std::string& name) {
   nlohmann::json scaling = nlohmann::json::array();
-  if (o.scaling) {
-    std::printf("\nscaling (exact on %s): time of commit + apply + read-back\n", name.c_str());
-    std::printf("%-28s %10s %12s %10s %12s\n", "case", "paper", "dabs", "time s", "us per dab");
-    plumbago::Pencil pen(dev);
-    pen.set("grade", std::string("2B")).commit();
-    auto measure = [&](const std::string& label, int side, int strokes) {
-      plumbago::Batch b(dev);
-      const int per_row = std::max(1, side / 100);
-      for (int m = 0; m < strokes / 100; ++m) hatch_region(b, pen, (m % per_row) * 100, ((m / per_row) % per_row) * 100, m + 1);
-      auto t0 = Clock::now();
-      auto p = paper(dev, side, side, "exact", o.seed);
-      p.apply(b);
-      auto I = p.read(plumbago::Field::Intensity);
-      const double s = since(t0);
-      std::printf("%-28s %5dx%-5d %12zu %10.3f %12.3f\n", label.c_str(), side, side, b.size(), s, 1e6 * s / double(b.size()));
-      scaling.push_back({{"case", label}, {"paper", side}, {"strokes", strokes}, {"dabs", b.size()}, {"seconds", s}});
-    };
-    for (int side : o.quick ? std::vector<int>{512, 1024} : std::vector<int>{512, 1024, 2048, 4096})
-      measure("1,000 strokes, paper grows", side, 1000);
-    for (int strokes : o.quick ? std::vector<int>{1000, 10000} : std::vector<int>{1000, 10000, 100000})
-      measure(std::to_string(strokes) + " strokes on 2048x2048", 2048, strokes);
-  }
-  if (!o.json.empty()) {
-    nlohmann::json j = {{"device", name}, {"quick", o.quick}, {"rows", nlohmann::json::array()}, {"scaling", scaling}};
-    for (const auto& r : rows)
-      j["rows"].push_back({{"workload", r.workload},
-                           {"mode", r.mode},
-                           {"device", r.device},
-                           {"seconds", r.r.seconds},
-                           {"dabs", r.r.dabs},
-                           {"dabs_per_second", r.r.dabs / r.r.seconds},
-                           {"grains", r.r.grains},
-                           {"grains_per_second", r.r.grains / r.r.seconds},
-                           {"memory_mb", r.r.bytes / (1024.0 * 1024.0)},
-                           {"error_mean", r.err_mean},
-                           {"error_max", r.err_max},
-                           {"psnr", std::isinf(r.psnr) ? nlohmann::json(nullptr) : nlohmann::json(r.psnr)}});
-    std::ofstream f(o.json);
-    if (!f || !(f << j.dump(2) << "\n")) throw std::runtime_error("bench: cannot write " + o.json);
-  }
+  std::printf("\nscaling (exact on %s): time of commit + apply + read-back\n", name.c_str());
+  std::printf("%-28s %10s %12s %10s %12s\n", "case", "paper", "dabs", "time s", "us per dab");
+  plumbago::Pencil pen(dev);
+  pen.set("grade", std::string("2B")).commit();
+  auto measure = [&](const std::string& label, int side, int strokes) {
+    plumbago::Batch b(dev);
+    const int per_row = std::max(1, side / 100);
+    for (int m = 0; m < strokes / 100; ++m) hatch_region(b, pen, (m % per_row) * 100, ((m / per_row) % per_row) * 100, m + 1);
+    auto t0 = Clock::now();
+    auto p = paper(dev, side, side, "exact", o.seed);
+    p.apply(b);
+    auto I = p.read(plumbago::Field::Intensity);
+    const double s = since(t0);
+    std::printf("%-28s %5dx%-5d %12zu %10.3f %12.3f\n", label.c_str(), side, side, b.size(), s, 1e6 * s / double(b.size()));
+    scaling.push_back({{"case", label}, {"paper", side}, {"strokes", strokes}, {"dabs", b.size()}, {"seconds", s}});
+  };
+  for (int side : o.quick ? std::vector<int>{512, 1024} : std::vector<int>{512, 1024, 2048, 4096})
+    measure("1,000 strokes, paper grows", side, 1000);
+  for (int strokes : o.quick ? std::vector<int>{1000, 10000} : std::vector<int>{1000, 10000, 100000})
+    measure(std::to_string(strokes) + " strokes on 2048x2048", 2048, strokes);
+  return scaling;
+}
+
+void write_json(const BenchOptions& o, const std::string& name, const std::vector<Row>& rows,
+                const nlohmann::json& scaling) {
+  nlohmann::json j = {{"device", name}, {"quick", o.quick}, {"rows", nlohmann::json::array()}, {"scaling", scaling}};
+  for (const auto& r : rows)
+    j["rows"].push_back({{"workload", r.workload},
+                         {"mode", r.mode},
+                         {"device", r.device},
+                         {"seconds", r.r.seconds},
+                         {"dabs", r.r.dabs},
+                         {"dabs_per_second", r.r.dabs / r.r.seconds},
+                         {"grains", r.r.grains},
+                         {"grains_per_second", r.r.grains / r.r.seconds},
+                         {"memory_mb", r.r.bytes / (1024.0 * 1024.0)},
+                         {"error_mean", r.err_mean},
+                         {"error_max", r.err_max},
+                         {"psnr", std::isinf(r.psnr) ? nlohmann::json(nullptr) : nlohmann::json(r.psnr)}});
+  std::ofstream f(o.json);
+  if (!f || !(f << j.dump(2) << "\n")) throw std::runtime_error("bench: cannot write " + o.json);
+}
+
+}  // namespace
+
+int run_bench(const BenchOptions& o) {
+  std::vector<std::string> workloads = o.workloads.empty() ? kWorkloads : o.workloads;
+  for (const auto& w : workloads)
+    if (std::find(kWorkloads.begin(), kWorkloads.end(), w) == kWorkloads.end())
+      throw std::runtime_error("bench: unknown workload '" + w + "' (hatching-200, hatching-10k, mass, church-2048, desk-2048, image-1mp)");
+  std::vector<std::string> modes = o.modes;
+  modes.erase(std::remove(modes.begin(), modes.end(), "exact"), modes.end());
+  modes.insert(modes.begin(), "exact");  // every error is measured against exact
+  plumbago::Device dev(o.device.empty() ? "opencl" : o.device);
+  const std::string name = dev.string("name");
+  DeviceList devices = {{name, dev}};
+  if (o.reference) devices.push_back({"reference", plumbago::Device("reference")});
+  // Warm-up: every workload and mode once, small, so the timed runs find every kernel variant
+  // built (PoCL compiles each set of effect defines and each local size once per process).
+  for (const auto& w : workloads)
+    for (const auto& d : devices)
+      for (const auto& mode : device_modes(d.first, modes))
+        if (d.first != "reference") run_workload(w, d.second, mode, true, o.seed);
+  const std::vector<Row> rows = run_table(o, workloads, modes, devices, name);
+  nlohmann::json scaling = nlohmann::json::array();
+  if (o.scaling) scaling = run_scaling(o, dev, name);
+  if (!o.json.empty()) write_json(o, name, rows, scaling);
   if (!o.plot.empty()) draw_plot(rows, workloads, o.plot);
   return 0;
 }

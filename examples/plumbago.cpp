@@ -8,7 +8,9 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -68,69 +70,154 @@ static CLI::Range library_range(const std::string& object, const std::string& na
   return CLI::Range(r.min, r.max);
 }
 
-int main(int argc, char** argv) {
-  CLI::App app{"plumbago: graphite pencil drawing on OpenCL devices (Sousa 1999)"};
-  app.require_subcommand(1);
-  Common c;
+namespace {
 
+// A subcommand: its CLI11 app (set when chosen) and what running it does; the options it
+// declared live in state that the run function shares.
+struct Command {
+  CLI::App* sub;
+  std::function<int()> run;
+};
+
+Command render_command(CLI::App& app) {
   auto* render = app.add_subcommand("render", "draw a 3D model in pencil: a scene file (JSON) or an OBJ model");
-  Common cr;
-  add_common(render, cr, "drawing.png");
-  plbcli::RenderOptions ro;
+  struct State {
+    Common cr;
+    plbcli::RenderOptions ro;
+    bool seed_set = false;
+  };
+  auto st = std::make_shared<State>();
+  add_common(render, st->cr, "drawing.png");
+  plbcli::RenderOptions& ro = st->ro;
   render->add_option("input", ro.input, "scene file (.json, docs/scenes.md) or model (.obj)")->required();
   render->add_option("--frames", ro.frames, "folder that gets one image per drawing step");
   render->add_option("--size", ro.size, "longest side of the paper in cells (default: the scene's, else 1024)")->check(library_range("scene", "paper.size"));
   render->add_option("--dpi", ro.dpi, "paper resolution in cells per inch (default: the scene's, else 150)")->check(library_range("paper", "dpi"));
   render->add_option("--report", ro.report, "also write the render report (counts, times) as JSON");
   render->add_flag("-q,--quiet", ro.quiet, "no progress bar or summary");
-  bool render_seed_set = false;
-  render->callback([&]() { render_seed_set = render->count("--seed") > 0; });
+  render->callback([st, render]() { st->seed_set = render->count("--seed") > 0; });
+  return {render, [st]() {
+            plumbago::Device dev = open_device(st->cr.device);
+            st->ro.output = st->cr.output;
+            if (st->seed_set) st->ro.seed = st->cr.seed;
+            plbcli::run_render(dev, st->ro);
+            return 0;
+          }};
+}
 
+Command chart_command(CLI::App& app) {
   auto* chart = app.add_subcommand("chart", "print a scene step's tone value chart and draw it (fig. 6.8)");
-  Common cc;
-  add_common(chart, cc, "chart.png");
-  std::string chart_scene;
-  int chart_step = 0;
-  chart->add_option("scene", chart_scene, "scene file (.json) or model (.obj, the default scene)")->required();
-  chart->add_option("--step", chart_step, "the step (0-based) whose shading the chart serves")->capture_default_str()->check(CLI::Range(0, 1000));
+  struct State {
+    Common cc;
+    std::string scene;
+    int step = 0;
+  };
+  auto st = std::make_shared<State>();
+  add_common(chart, st->cc, "chart.png");
+  chart->add_option("scene", st->scene, "scene file (.json) or model (.obj, the default scene)")->required();
+  chart->add_option("--step", st->step, "the step (0-based) whose shading the chart serves")->capture_default_str()->check(CLI::Range(0, 1000));
+  return {chart, [st]() {
+            plumbago::Device dev = open_device(st->cc.device);
+            plbcli::run_chart(dev, st->scene, st->step, st->cc.output);
+            return 0;
+          }};
+}
 
+Command models_command(CLI::App& app) {
   auto* models = app.add_subcommand("models", "write the demo models (cube, parallelepipeds, church, desk, chair) as OBJ");
-  std::string models_dir = ".";
-  models->add_option("-o,--output", models_dir, "folder")->capture_default_str();
+  auto dir = std::make_shared<std::string>(".");
+  models->add_option("-o,--output", *dir, "folder")->capture_default_str();
+  return {models, [dir]() {
+            plumbago::write_demo_models(*dir);
+            std::fprintf(stderr, "models: wrote the demo models into %s\n", dir->c_str());
+            return 0;
+          }};
+}
 
+Command swatch_command(CLI::App& app) {
   auto* swatch = app.add_subcommand("swatch", "render the swatch sheet of the thesis's experiments");
-  add_common(swatch, c, "swatch.png");
-  plbcli::SwatchOptions so;
+  struct State {
+    Common c;
+    plbcli::SwatchOptions so;
+  };
+  auto st = std::make_shared<State>();
+  add_common(swatch, st->c, "swatch.png");
+  plbcli::SwatchOptions& so = st->so;
   swatch->add_option("--dpi", so.dpi, "paper resolution (cells per inch)")->capture_default_str()->check(library_range("paper", "dpi"));
   swatch->add_option("--size", so.size, "side of one swatch in cells")->capture_default_str()->check(CLI::Range(8, 400));
   swatch->add_flag("-q,--quiet", so.quiet, "no progress messages");
+  return {swatch, [st]() {
+            plumbago::Device dev = open_device(st->c.device);
+            plbcli::SwatchOptions& so = st->so;
+            so.output = st->c.output;
+            so.seed = st->c.seed;
+            auto t0 = std::chrono::steady_clock::now();
+            long dabs = plbcli::render_swatch_sheet(dev, so);
+            double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            std::fprintf(stderr, "swatch: wrote %s (%ld dabs, %.2f s on %s)\n", so.output.c_str(), dabs, s,
+                         dev.string("name").c_str());
+            return 0;
+          }};
+}
 
-  auto* devices = app.add_subcommand("devices", "list the devices --device can choose");
-  Common cd;
-  add_common(devices, cd, "-");
+// devices and params: text to the output (stdout by default).
+Command text_command(CLI::App& app, const char* name, const char* help, std::string (*text)()) {
+  auto* sub = app.add_subcommand(name, help);
+  auto c = std::make_shared<Common>();
+  add_common(sub, *c, "-");
+  return {sub, [c, text]() {
+            emit(c->output, text());
+            return 0;
+          }};
+}
 
-  auto* params = app.add_subcommand("params", "print every parameter with its range and default");
-  Common cp;
-  add_common(params, cp, "-");
+std::string parameters_text() { return plumbago::parameter_markdown(); }
 
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream ss(text);
+  for (std::string item; std::getline(ss, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+Command bench_command(CLI::App& app) {
   auto* bench_cmd = app.add_subcommand("bench", "what accuracy costs in time: workloads x modes, with the reference (docs/accuracy.md)");
-  Common cb;
-  add_common(bench_cmd, cb, "-");
-  plbcli::BenchOptions bo;
-  std::string bench_modes = "exact,batched:8,batched:32", bench_workloads;
-  bench_cmd->add_option("--modes", bench_modes, "accuracy modes, comma-separated (exact is always run)")->capture_default_str();
-  bench_cmd->add_option("--workloads", bench_workloads,
+  struct State {
+    Common cb;
+    plbcli::BenchOptions bo;
+    std::string modes = "exact,batched:8,batched:32", workloads;
+  };
+  auto st = std::make_shared<State>();
+  add_common(bench_cmd, st->cb, "-");
+  plbcli::BenchOptions& bo = st->bo;
+  bench_cmd->add_option("--modes", st->modes, "accuracy modes, comma-separated (exact is always run)")->capture_default_str();
+  bench_cmd->add_option("--workloads", st->workloads,
                         "comma-separated subset of hatching-200, hatching-10k, mass, church-2048, desk-2048, image-1mp");
   bench_cmd->add_flag("--quick", bo.quick, "small versions of every workload (a smoke run)");
   bench_cmd->add_flag("!--no-reference", bo.reference, "skip the host reference");
   bench_cmd->add_flag("!--no-scaling", bo.scaling, "skip the scaling runs");
   bench_cmd->add_option("--json", bo.json, "also write the results as JSON");
   bench_cmd->add_option("--plot", bo.plot, "draw error against time (PNG)");
+  return {bench_cmd, [st]() {
+            plbcli::BenchOptions& bo = st->bo;
+            bo.device = st->cb.device;
+            bo.seed = st->cb.seed;
+            bo.modes = split_list(st->modes);
+            bo.workloads = split_list(st->workloads);
+            return plbcli::run_bench(bo);
+          }};
+}
 
+Command image_command(CLI::App& app) {
   auto* image = app.add_subcommand("image", "render an image in pencil: tone, then smudging and lifting (4.4.2)");
-  Common ci;
-  add_common(image, ci, "pencil.png");
-  plbcli::ImageOptions io;
+  struct State {
+    Common ci;
+    plbcli::ImageOptions io;
+  };
+  auto st = std::make_shared<State>();
+  add_common(image, st->ci, "pencil.png");
+  plbcli::ImageOptions& io = st->io;
   image->add_option("input", io.input, "reference image (any format OpenImageIO reads)");
   image->add_option("--grade", io.grade, "pencil grade of the first stage")->capture_default_str();
   image->add_option("--pressure", io.pressure, "extra pressure pa (p = (1 - i) pa)")->capture_default_str()->check(CLI::Range(0.f, 10.f));
@@ -154,28 +241,105 @@ int main(int argc, char** argv) {
   image->add_option("--strokes", io.strokes, "JSON file of scripted tool strokes (docs/strokes.md)");
   image->add_option("--max-megapixels", io.max_megapixels, "refuse larger images")->capture_default_str()->check(CLI::Range(0.001, 1024.0));
   image->add_flag("-q,--quiet", io.quiet, "no progress messages");
+  return {image, [st]() {
+            plumbago::Device dev = open_device(st->ci.device);
+            st->io.output = st->ci.output;
+            st->io.seed = st->ci.seed;
+            plbcli::run_image(dev, st->io);
+            return 0;
+          }};
+}
 
-  auto* draw = app.add_subcommand("draw", "replay a stroke file (strokes and marks, docs/strokes.md)");
+struct DrawState {
   Common cdr;
-  add_common(draw, cdr, "drawing.png");
-  std::string draw_file, draw_texture = "semi-rough";
-  int draw_w = 512, draw_h = 512;
-  float draw_dpi = 150;
-  draw->add_option("file", draw_file, "the stroke file (JSON)")->required();
-  draw->add_option("--width", draw_w, "paper width in cells (the file's \"paper\" overrides)")->capture_default_str()->check(CLI::Range(1, 1 << 20));
-  draw->add_option("--height", draw_h, "paper height in cells")->capture_default_str()->check(CLI::Range(1, 1 << 20));
-  draw->add_option("--dpi", draw_dpi, "paper resolution")->capture_default_str()->check(library_range("paper", "dpi"));
-  draw->add_option("--texture", draw_texture, "paper texture")->capture_default_str()->check(CLI::IsMember({"flat", "smooth", "semi-rough", "rough"}));
+  std::string file, texture = "semi-rough";
+  int w = 512, h = 512;
+  float dpi = 150;
+};
 
+// The stroke file's "paper" object, if any, sets the paper; options are the defaults.
+void read_draw_paper(DrawState& d) {
+  std::ifstream f(d.file);
+  if (!f) throw std::runtime_error("cannot read stroke file '" + d.file + "'");
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(f);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw std::runtime_error("'" + d.file + "' is not valid JSON: " + e.what());
+  }
+  if (doc.is_object() && doc.contains("paper")) {
+    const auto& p = doc["paper"];
+    try {
+      d.w = p.value("width", d.w);
+      d.h = p.value("height", d.h);
+      d.dpi = p.value("dpi", d.dpi);
+      d.texture = p.value("texture", d.texture);
+    } catch (const nlohmann::json::exception& e) {
+      throw std::runtime_error(d.file + ": paper: " + e.what());
+    }
+  }
+}
+
+Command draw_command(CLI::App& app) {
+  auto* draw = app.add_subcommand("draw", "replay a stroke file (strokes and marks, docs/strokes.md)");
+  auto st = std::make_shared<DrawState>();
+  add_common(draw, st->cdr, "drawing.png");
+  draw->add_option("file", st->file, "the stroke file (JSON)")->required();
+  draw->add_option("--width", st->w, "paper width in cells (the file's \"paper\" overrides)")->capture_default_str()->check(CLI::Range(1, 1 << 20));
+  draw->add_option("--height", st->h, "paper height in cells")->capture_default_str()->check(CLI::Range(1, 1 << 20));
+  draw->add_option("--dpi", st->dpi, "paper resolution")->capture_default_str()->check(library_range("paper", "dpi"));
+  draw->add_option("--texture", st->texture, "paper texture")->capture_default_str()->check(CLI::IsMember({"flat", "smooth", "semi-rough", "rough"}));
+  return {draw, [st]() {
+            plumbago::Device dev = open_device(st->cdr.device);
+            read_draw_paper(*st);
+            plumbago::Paper paper(dev, st->w, st->h);
+            paper.set("texture", st->texture).set("dpi", st->dpi).set("seed", int(st->cdr.seed & 0x7fffffff)).commit();
+            auto t0 = std::chrono::steady_clock::now();
+            long n = plbcli::apply_stroke_file(dev, paper, st->file);
+            double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            paper.save(st->cdr.output);
+            std::fprintf(stderr, "draw: wrote %s (%ld dabs, %.3f s)\n", st->cdr.output.c_str(), n, s);
+            return 0;
+          }};
+}
+
+Command testimage_command(CLI::App& app) {
   auto* testimage = app.add_subcommand("testimage", "write a test image: a hatched or shaded sphere, or a ramp");
-  Common ct;
-  add_common(testimage, ct, "sphere.png");
-  std::string test_kind = "sphere";
-  int test_size = 256;
-  testimage->add_option("kind", test_kind, "sphere (lit and shaded), hatched-sphere (pen-and-ink style) or ramp")
+  struct State {
+    Common ct;
+    std::string kind = "sphere";
+    int size = 256;
+  };
+  auto st = std::make_shared<State>();
+  add_common(testimage, st->ct, "sphere.png");
+  testimage->add_option("kind", st->kind, "sphere (lit and shaded), hatched-sphere (pen-and-ink style) or ramp")
       ->capture_default_str()
       ->check(CLI::IsMember({"sphere", "hatched-sphere", "ramp"}));
-  testimage->add_option("--size", test_size, "side in pixels")->capture_default_str()->check(CLI::Range(2, 8192));
+  testimage->add_option("--size", st->size, "side in pixels")->capture_default_str()->check(CLI::Range(2, 8192));
+  return {testimage, [st]() {
+            plbcli::write_test_image(st->kind, st->size, st->ct.output);
+            return 0;
+          }};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"plumbago: graphite pencil drawing on OpenCL devices (Sousa 1999)"};
+  app.require_subcommand(1);
+  // in this order in the help
+  const std::vector<Command> commands = {
+      render_command(app),
+      chart_command(app),
+      models_command(app),
+      swatch_command(app),
+      text_command(app, "devices", "list the devices --device can choose", devices_text),
+      text_command(app, "params", "print every parameter with its range and default", parameters_text),
+      bench_command(app),
+      image_command(app),
+      draw_command(app),
+      testimage_command(app),
+  };
 
   try {
     app.parse(argc, argv);
@@ -189,80 +353,8 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (*render) {
-      plumbago::Device dev = open_device(cr.device);
-      ro.output = cr.output;
-      if (render_seed_set) ro.seed = cr.seed;
-      plbcli::run_render(dev, ro);
-    } else if (*chart) {
-      plumbago::Device dev = open_device(cc.device);
-      plbcli::run_chart(dev, chart_scene, chart_step, cc.output);
-    } else if (*models) {
-      plumbago::write_demo_models(models_dir);
-      std::fprintf(stderr, "models: wrote the demo models into %s\n", models_dir.c_str());
-    } else if (*swatch) {
-      plumbago::Device dev = open_device(c.device);
-      so.output = c.output;
-      so.seed = c.seed;
-      auto t0 = std::chrono::steady_clock::now();
-      long dabs = plbcli::render_swatch_sheet(dev, so);
-      double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      std::fprintf(stderr, "swatch: wrote %s (%ld dabs, %.2f s on %s)\n", so.output.c_str(), dabs, s,
-                   dev.string("name").c_str());
-    } else if (*devices) {
-      emit(cd.output, devices_text());
-    } else if (*params) {
-      emit(cp.output, plumbago::parameter_markdown());
-    } else if (*image) {
-      plumbago::Device dev = open_device(ci.device);
-      io.output = ci.output;
-      io.seed = ci.seed;
-      plbcli::run_image(dev, io);
-    } else if (*draw) {
-      plumbago::Device dev = open_device(cdr.device);
-      // the file's "paper" object, if any, sets the paper; options are the defaults
-      std::ifstream f(draw_file);
-      if (!f) throw std::runtime_error("cannot read stroke file '" + draw_file + "'");
-      nlohmann::json doc;
-      try {
-        doc = nlohmann::json::parse(f);
-      } catch (const nlohmann::json::parse_error& e) {
-        throw std::runtime_error("'" + draw_file + "' is not valid JSON: " + e.what());
-      }
-      if (doc.is_object() && doc.contains("paper")) {
-        const auto& p = doc["paper"];
-        try {
-          draw_w = p.value("width", draw_w);
-          draw_h = p.value("height", draw_h);
-          draw_dpi = p.value("dpi", draw_dpi);
-          draw_texture = p.value("texture", draw_texture);
-        } catch (const nlohmann::json::exception& e) {
-          throw std::runtime_error(draw_file + ": paper: " + e.what());
-        }
-      }
-      plumbago::Paper paper(dev, draw_w, draw_h);
-      paper.set("texture", draw_texture).set("dpi", draw_dpi).set("seed", int(cdr.seed & 0x7fffffff)).commit();
-      auto t0 = std::chrono::steady_clock::now();
-      long n = plbcli::apply_stroke_file(dev, paper, draw_file);
-      double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      paper.save(cdr.output);
-      std::fprintf(stderr, "draw: wrote %s (%ld dabs, %.3f s)\n", cdr.output.c_str(), n, s);
-    } else if (*testimage) {
-      plbcli::write_test_image(test_kind, test_size, ct.output);
-    } else if (*bench_cmd) {
-      auto split = [](const std::string& text) {
-        std::vector<std::string> out;
-        std::stringstream ss(text);
-        for (std::string item; std::getline(ss, item, ',');)
-          if (!item.empty()) out.push_back(item);
-        return out;
-      };
-      bo.device = cb.device;
-      bo.seed = cb.seed;
-      bo.modes = split(bench_modes);
-      bo.workloads = split(bench_workloads);
-      return plbcli::run_bench(bo);
-    }
+    for (const Command& cmd : commands)
+      if (*cmd.sub) return cmd.run();
   } catch (const plumbago::ApiError& e) {
     std::fprintf(stderr, "plumbago: error %d: %s\n", int(e.code()), e.what());
     return 1;
