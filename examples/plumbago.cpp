@@ -79,28 +79,37 @@ struct Command {
   std::function<int()> run;
 };
 
+// A subcommand's common options and its own, kept alive by its run function.
+template <class Options>
+struct OptionState {
+  Common c;
+  Options o;
+};
+
+template <class Options>
+std::shared_ptr<OptionState<Options>> option_state(CLI::App* sub, const std::string& default_output) {
+  auto st = std::make_shared<OptionState<Options>>();
+  add_common(sub, st->c, default_output);
+  return st;
+}
+
 Command render_command(CLI::App& app) {
   auto* render = app.add_subcommand("render", "draw a 3D model in pencil: a scene file (JSON) or an OBJ model");
-  struct State {
-    Common cr;
-    plbcli::RenderOptions ro;
-    bool seed_set = false;
-  };
-  auto st = std::make_shared<State>();
-  add_common(render, st->cr, "drawing.png");
-  plbcli::RenderOptions& ro = st->ro;
+  auto st = option_state<plbcli::RenderOptions>(render, "drawing.png");
+  auto seed_set = std::make_shared<bool>(false);
+  plbcli::RenderOptions& ro = st->o;
   render->add_option("input", ro.input, "scene file (.json, docs/scenes.md) or model (.obj)")->required();
   render->add_option("--frames", ro.frames, "folder that gets one image per drawing step");
   render->add_option("--size", ro.size, "longest side of the paper in cells (default: the scene's, else 1024)")->check(library_range("scene", "paper.size"));
   render->add_option("--dpi", ro.dpi, "paper resolution in cells per inch (default: the scene's, else 150)")->check(library_range("paper", "dpi"));
   render->add_option("--report", ro.report, "also write the render report (counts, times) as JSON");
   render->add_flag("-q,--quiet", ro.quiet, "no progress bar or summary");
-  render->callback([st, render]() { st->seed_set = render->count("--seed") > 0; });
-  return {render, [st]() {
-            plumbago::Device dev = open_device(st->cr.device);
-            st->ro.output = st->cr.output;
-            if (st->seed_set) st->ro.seed = st->cr.seed;
-            plbcli::run_render(dev, st->ro);
+  render->callback([seed_set, render]() { *seed_set = render->count("--seed") > 0; });
+  return {render, [st, seed_set]() {
+            plumbago::Device dev = open_device(st->c.device);
+            st->o.output = st->c.output;
+            if (*seed_set) st->o.seed = st->c.seed;
+            plbcli::run_render(dev, st->o);
             return 0;
           }};
 }
@@ -136,19 +145,14 @@ Command models_command(CLI::App& app) {
 
 Command swatch_command(CLI::App& app) {
   auto* swatch = app.add_subcommand("swatch", "render the swatch sheet of the thesis's experiments");
-  struct State {
-    Common c;
-    plbcli::SwatchOptions so;
-  };
-  auto st = std::make_shared<State>();
-  add_common(swatch, st->c, "swatch.png");
-  plbcli::SwatchOptions& so = st->so;
+  auto st = option_state<plbcli::SwatchOptions>(swatch, "swatch.png");
+  plbcli::SwatchOptions& so = st->o;
   swatch->add_option("--dpi", so.dpi, "paper resolution (cells per inch)")->capture_default_str()->check(library_range("paper", "dpi"));
   swatch->add_option("--size", so.size, "side of one swatch in cells")->capture_default_str()->check(CLI::Range(8, 400));
   swatch->add_flag("-q,--quiet", so.quiet, "no progress messages");
   return {swatch, [st]() {
             plumbago::Device dev = open_device(st->c.device);
-            plbcli::SwatchOptions& so = st->so;
+            plbcli::SwatchOptions& so = st->o;
             so.output = st->c.output;
             so.seed = st->c.seed;
             auto t0 = std::chrono::steady_clock::now();
@@ -211,13 +215,8 @@ Command bench_command(CLI::App& app) {
 
 Command image_command(CLI::App& app) {
   auto* image = app.add_subcommand("image", "render an image in pencil: tone, then smudging and lifting (4.4.2)");
-  struct State {
-    Common ci;
-    plbcli::ImageOptions io;
-  };
-  auto st = std::make_shared<State>();
-  add_common(image, st->ci, "pencil.png");
-  plbcli::ImageOptions& io = st->io;
+  auto st = option_state<plbcli::ImageOptions>(image, "pencil.png");
+  plbcli::ImageOptions& io = st->o;
   image->add_option("input", io.input, "reference image (any format OpenImageIO reads)");
   image->add_option("--grade", io.grade, "pencil grade of the first stage")->capture_default_str();
   image->add_option("--pressure", io.pressure, "extra pressure pa (p = (1 - i) pa)")->capture_default_str()->check(CLI::Range(0.f, 10.f));
@@ -242,10 +241,10 @@ Command image_command(CLI::App& app) {
   image->add_option("--max-megapixels", io.max_megapixels, "refuse larger images")->capture_default_str()->check(CLI::Range(0.001, 1024.0));
   image->add_flag("-q,--quiet", io.quiet, "no progress messages");
   return {image, [st]() {
-            plumbago::Device dev = open_device(st->ci.device);
-            st->io.output = st->ci.output;
-            st->io.seed = st->ci.seed;
-            plbcli::run_image(dev, st->io);
+            plumbago::Device dev = open_device(st->c.device);
+            st->o.output = st->c.output;
+            st->o.seed = st->c.seed;
+            plbcli::run_image(dev, st->o);
             return 0;
           }};
 }
