@@ -127,7 +127,7 @@ static inline void plb_dab_cell(__global float* hgt, __global float* G, __global
   if (Lsum > 0.0f || Bsum > 0.0f) {
     size_t c = (size_t)(by0 + ly) * width + (bx0 + lx);
     float gg = G[c], cl = C[c], wx = W[c], s = PLB_SREAD(c);
-    plb_cell_deposit(Lsum, Bsum, msat, gp, cp, wp, 1.0f / plb_capacity(PLB_HREAD(c), Ft), &gg, &cl, &wx, &s);
+    plb_cell_deposit(Lsum, Bsum, msat, gp, cp, wp, 1.0f / Ft, &gg, &cl, &wx, &s);
     G[c] = gg;
     C[c] = cl;
     W[c] = wx;
@@ -265,7 +265,7 @@ static inline void plb_group_cell(__global float* hgt, __global float* G, __glob
                                   __global const float* dab_f, __global const float* sg,
                                   const int scratch_stride, __local const int* dabs, const int n,
                                   const int x, const int y, const int width, const float Ft) {
-  const float inv_cap = 1.0f / plb_capacity(PLB_HREAD((size_t)y * width + x), Ft);
+  const float inv_ft = 1.0f / Ft;
   const size_t c = (size_t)y * width + x;
   float gg = 0.0f, cl = 0.0f, wx = 0.0f, s = 0.0f;
   int loaded = 0;
@@ -290,7 +290,7 @@ static inline void plb_group_cell(__global float* hgt, __global float* G, __glob
       __global const float* df = dab_f + (size_t)dabs[j] * PLB_DAB_REALS;
       /* the cell's own lead is gathered in dab order, so saturation sees every earlier
          deposit of the group, exactly as plb_cell_deposit does */
-      plb_cell_deposit(Lsum, Bsum, df[PLB_DF_MSAT], df[PLB_DF_GP], df[PLB_DF_CP], df[PLB_DF_WP], inv_cap, &gg, &cl,
+      plb_cell_deposit(Lsum, Bsum, df[PLB_DF_MSAT], df[PLB_DF_GP], df[PLB_DF_CP], df[PLB_DF_WP], inv_ft, &gg, &cl,
                        &wx, &s);
     }
   }

@@ -106,7 +106,9 @@ PLB_INLINE void plb_grain(const PLB_REAL* h, const PLB_REAL* ps, PLB_REAL Fs, PL
   /* eqs. 3.8-3.10: the fraction of the grain's height span above the depth plane */
   PLB_REAL frac = (span > (PLB_REAL)0) ? (hmax - Dl) / span : (PLB_REAL)1;
   frac = PLB_FMIN(PLB_FMAX(frac, (PLB_REAL)0), (PLB_REAL)1);
-  PLB_REAL Bv = Tv * frac * ba; /* eq. 3.11 */
+  /* eqs. 3.8-3.11: the surface layer is bitten as hard as the lead presses (P_a), the volume by
+     the depth fraction, so a flat or flattened grain takes a layer that grows with pressure */
+  PLB_REAL Bv = (Fs * Pa + (Tv - Fs) * frac) * ba;
   for (int k = 0; k < 4; ++k) {
     PLB_REAL Dk = (sum <= (PLB_REAL)PLB_SUM_EPS) ? (PLB_REAL)0.25 : h[k] / sum; /* eq. 3.6 */
     L[k] = Dk * Tv;  /* eq. 3.5 */
@@ -116,26 +118,19 @@ PLB_INLINE void plb_grain(const PLB_REAL* h, const PLB_REAL* ps, PLB_REAL Fs, PL
 }
 
 /*
- * The lead a cell can hold: F_t, the maximum amount of lead material (table 3.1), on the tooth's
- * peaks, down to three quarters of it in its deepest valleys (h = 0), so dark tones keep the
- * paper's grain.
- */
-PLB_INLINE PLB_REAL plb_capacity(PLB_REAL h, PLB_REAL Ft) { return Ft * ((PLB_REAL)0.75 + (PLB_REAL)0.25 * h); }
-
-/*
  * The per-cell end of a dab (3.4.4 steps "paper grain is full" and 5): L and B are the sums over
  * the cell's touched grains. The saturation factor S shrinks by M^p when the lead already there
  * reaches the threshold (eq. 3.13). The deposit is B*S, limited by the room the cell has left
- * below its capacity (inv_cap = 1 / plb_capacity): a cell nears its capacity smoothly and never
- * passes it, however many dabs and passes it takes. It is split by the lead's composition
- * (eq. 3.14). Returns through the pointers.
+ * below F_t, the maximum amount of lead material (table 3.1; inv_ft = 1/F_t): a cell nears this
+ * capacity smoothly and never passes it, however many dabs and passes it takes. It is split by
+ * the lead's composition (eq. 3.14). Returns through the pointers.
  */
 PLB_INLINE void plb_cell_deposit(PLB_REAL L, PLB_REAL B, PLB_REAL msat, PLB_REAL gp,
-                                 PLB_REAL cp, PLB_REAL wp, PLB_REAL inv_cap, PLB_REAL* G, PLB_REAL* C,
+                                 PLB_REAL cp, PLB_REAL wp, PLB_REAL inv_ft, PLB_REAL* G, PLB_REAL* C,
                                  PLB_REAL* W, PLB_REAL* S) {
   PLB_REAL T = *G + *C + *W; /* eq. 3.15 */
   if (T >= L && L > (PLB_REAL)0) *S = PLB_FMAX(*S * msat, (PLB_REAL)PLB_SAT_FLOOR);
-  PLB_REAL room = PLB_FMAX((PLB_REAL)1 - T * inv_cap, (PLB_REAL)0);
+  PLB_REAL room = PLB_FMAX((PLB_REAL)1 - T * inv_ft, (PLB_REAL)0);
   PLB_REAL dep = B * *S * room;
   *G += gp * dep;
   *C += cp * dep;

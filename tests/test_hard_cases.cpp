@@ -40,23 +40,30 @@ std::vector<std::vector<float>> all_fields(plb::Paper& p) {
 }
 }  // namespace
 
-TEST_CASE("flat paper takes F_s per grain, spread evenly (T_v = F_s, D_k = 1/4)", "[hard]") {
+TEST_CASE("flat paper takes a surface layer F_s P_a per grain, spread evenly (D_k = 1/4)", "[hard]") {
   for (auto& dev : devices()) {
     INFO(dev->kind);
     PaperSpec s;
     s.texture = "flat";
     s.weight = 1.0;  // damage on: flat grains have D_l = h_min, nothing above it, no damage
-    auto paper = make_paper(dev, s);
     auto pen = pencil_state("6B", "broad", 1.0);
-    plb::DabBatch b;
-    add_dab(b, pen, 0, 16, 16, 0.8f);
-    paper->apply(b);
-    auto G = field(*paper, PLB_FIELD_GRAPHITE);
-    auto h = field(*paper, PLB_FIELD_HEIGHT);
-    // The centre cell has all four grains touched: G = 4 * (1/4) * F_s * ba * G_p (S = 1).
-    const double expect = 500.0 * pen.bite * pen.graphite;
-    CHECK(G[16 * 32 + 16] == Approx(expect).epsilon(1e-5));  // float rounding of four terms
-    for (float v : h) REQUIRE(v == 0.5f);                  // flat heights are never damaged
+    const auto centre_lead = [&](float pressure, std::vector<float>* heights) {
+      auto paper = make_paper(dev, s);
+      plb::DabBatch b;
+      add_dab(b, pen, 0, 16, 16, pressure);
+      paper->apply(b);
+      if (heights) *heights = field(*paper, PLB_FIELD_HEIGHT);
+      return double(field(*paper, PLB_FIELD_GRAPHITE)[16 * 32 + 16]);
+    };
+    std::vector<float> h;
+    const double firm = centre_lead(0.8f, &h), light = centre_lead(0.4f, nullptr);
+    // The centre cell's four grains each give (1/4) F_s P_a ba G_p (S = 1, an empty cell): the
+    // layer is linear in the pressure (P_a is) and at most the full layer at the dab's pressure.
+    CHECK(firm / light == Approx(2.0).epsilon(1e-5));  // float rounding of four terms
+    const double full = 500.0 * 0.8 * pen.bite * pen.graphite;
+    CHECK(firm <= full * (1 + 1e-6));
+    CHECK(firm >= 0.5 * full);
+    for (float v : h) REQUIRE(v == 0.5f);  // flat heights are never damaged
   }
 }
 

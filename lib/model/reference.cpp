@@ -166,7 +166,7 @@ void deposit_cells(ReferencePaper& p, const DabBox& d, const DabScratch& s, doub
           p.near_saturation[c] < 65535)
         p.near_saturation[c]++;
       plb_cell_deposit(s.L[l], s.B[l], double(df[PLB_DF_MSAT]), double(df[PLB_DF_GP]),
-                       double(df[PLB_DF_CP]), double(df[PLB_DF_WP]), 1.0 / plb_capacity(p.h[c], Ft), &p.G[c],
+                       double(df[PLB_DF_CP]), double(df[PLB_DF_WP]), 1.0 / Ft, &p.G[c],
                        &p.C[c], &p.W[c], &p.S[c]);
       if (s.E[l] > 0) p.h[c] = std::min(std::max(p.h[c] - s.E[l], 0.0), 1.0);
     }
