@@ -141,8 +141,9 @@ Anisotropy anisotropy(const GreyView& img, int x0, int y0, int size) {
   std::vector<std::complex<double>> a(n * n), line(n);
   for (size_t y = 0; y < n; ++y)
     for (size_t x = 0; x < n; ++x) {
-      const double hann = (0.5 - 0.5 * std::cos(2 * kPi * (double(x) + 0.5) / double(n))) *
-                          (0.5 - 0.5 * std::cos(2 * kPi * (double(y) + 0.5) / double(n)));
+      // a radial Hann window: a separable one leaks the strong low frequencies along the axes
+      const double r = std::hypot(double(x) + 0.5 - 0.5 * double(n), double(y) + 0.5 - 0.5 * double(n)) / (0.5 * double(n));
+      const double hann = r < 1 ? 0.5 + 0.5 * std::cos(kPi * r) : 0.0;
       a[y * n + x] = (img.at(x0 + int(x), y0 + int(y)) - mean) * hann;
     }
   for (size_t y = 0; y < n; ++y) {
@@ -155,8 +156,10 @@ Anisotropy anisotropy(const GreyView& img, int x0, int y0, int size) {
     fft(line);
     for (size_t y = 0; y < n; ++y) a[y * n + x] = line[y];
   }
+  // mean power per frequency sample in each bin: the frequency lattice puts more samples on the
+  // axes and diagonals than between them, which would read as a direction in plain noise
   constexpr int kBins = 36;
-  double bins[kBins] = {};
+  double bins[kBins] = {}, samples[kBins] = {};
   const double rmin = 2, rmax = double(n) / 2;  // wavelengths from size/2 down to 2 pixels
   for (size_t v = 0; v < n; ++v)
     for (size_t u = 0; u < n; ++u) {
@@ -165,8 +168,11 @@ Anisotropy anisotropy(const GreyView& img, int x0, int y0, int size) {
       if (r < rmin || r >= rmax) continue;
       double ang = std::atan2(fv, fu) * 180 / kPi;  // frequency direction
       ang = std::fmod(ang + 360.0, 180.0);
-      bins[std::min(kBins - 1, int(ang / (180.0 / kBins)))] += std::norm(a[v * n + u]);
+      const int b = std::min(kBins - 1, int(ang / (180.0 / kBins)));
+      bins[b] += std::norm(a[v * n + u]);
+      samples[b] += 1;
     }
+  for (int i = 0; i < kBins; ++i) bins[i] = samples[i] > 0 ? bins[i] / samples[i] : 0;
   double total = 0;
   int best = 0;
   for (int i = 0; i < kBins; ++i) total += bins[i], best = bins[i] > bins[best] ? i : best;

@@ -34,9 +34,9 @@ struct SpeckCount {
 
 SpeckCount count_specks(const GreyView& img, const SpeckOptions& opt = {});
 
-// Directional energy of a window's power spectrum (mean removed, Hann window), in 5-degree
-// bins over 180 degrees for wavelengths of 2 to size/2 pixels. ratio: the strongest bin over
-// the mean bin (1 for isotropic texture). stroke_deg: the direction of the strokes that make
+// Directional energy of a window's power spectrum (mean removed, a radial Hann window):
+// the mean power per frequency sample in 5-degree bins over 180 degrees for wavelengths of 2 to
+// size/2 pixels. ratio: the strongest bin over the mean bin (1 for isotropic texture). stroke_deg: the direction of the strokes that make
 // the strongest bin (perpendicular to its frequency), in [0, 180), measured from +x towards +y
 // (image rows grow downwards). second_*: the strongest bin at least 30 degrees from the first.
 struct Anisotropy {

@@ -24,11 +24,11 @@ struct Preset {
 // valleys (fig. 3.7) and fibres on top.
 Preset preset_of(const std::string& name) {
   if (name == "smooth")
-    return {0.55, 0.90, {0.30, 0.25, 0.15, 0.10, 0.05, 0.00, 0.00}, 0.004, 0.5, 14};
+    return {0.55, 0.90, {0.30, 0.25, 0.15, 0.10, 0.05, 0.00, 0.00}, 0.004, 0.2, 14};
   if (name == "semi-rough")
-    return {0.25, 1.00, {0.30, 0.25, 0.15, 0.10, 0.10, 0.05, 0.05}, 0.010, 0.8, 20};
+    return {0.25, 1.00, {0.30, 0.25, 0.15, 0.10, 0.10, 0.05, 0.05}, 0.010, 0.3, 20};
   if (name == "rough")
-    return {0.00, 1.00, {0.25, 0.20, 0.15, 0.15, 0.15, 0.10, 0.10}, 0.016, 1.0, 28};
+    return {0.00, 1.00, {0.25, 0.20, 0.15, 0.15, 0.15, 0.10, 0.10}, 0.016, 0.4, 28};
   fail(PLB_ERROR_OUT_OF_RANGE, "unknown paper texture '" + name +
                                    "' (flat, smooth, semi-rough, rough or image)");
 }
