@@ -1,5 +1,5 @@
 // plumbago: the command-line program. Subcommands: render, chart, models, swatch, image, draw,
-// testimage, devices, params, bench.
+// testimage, inspect, devices, params, bench.
 // Wrong arguments print the usage and exit with code 2.
 #include <CLI/CLI.hpp>
 
@@ -17,6 +17,7 @@
 #include "plumbago/plumbago.hpp"
 #include "bench_cmd.h"
 #include "image_cmd.h"
+#include "inspect_cmd.h"
 #include "render_cmd.h"
 #include "swatch.h"
 
@@ -302,6 +303,29 @@ Command draw_command(CLI::App& app) {
           }};
 }
 
+Command inspect_command(CLI::App& app) {
+  auto* inspect = app.add_subcommand("inspect", "measure a drawing: specks, tone against a reference, stroke direction");
+  auto st = std::make_shared<plbcli::InspectOptions>();
+  inspect->add_option("image", st->image, "the drawing (any format OpenImageIO reads)")->required();
+  inspect->add_option("--reference", st->reference, "the image it renders: blurred tone error and percentiles");
+  inspect->add_option("--window", st->windows, "x,y,size: the strokes' direction in a window (size a power of two)")
+      ->check(CLI::Validator(
+          [](std::string& w) {
+            int x, y, size;
+            try {
+              plbcli::parse_window(w, x, y, size);
+            } catch (const std::invalid_argument& e) {
+              return std::string(e.what());
+            }
+            return std::string();
+          },
+          "x,y,size"));
+  return {inspect, [st]() {
+            plbcli::run_inspect(*st);
+            return 0;
+          }};
+}
+
 Command testimage_command(CLI::App& app) {
   auto* testimage = app.add_subcommand("testimage", "write a test image: a hatched or shaded sphere, or a ramp");
   struct State {
@@ -338,6 +362,7 @@ int main(int argc, char** argv) {
       image_command(app),
       draw_command(app),
       testimage_command(app),
+      inspect_command(app),
   };
 
   try {
