@@ -24,6 +24,8 @@ plb_test(test_render3d test_render3d.cpp)
 plb_test(test_scene test_scene.cpp)
 plb_test(test_accuracy test_accuracy.cpp)
 plb_test(test_metrics test_metrics.cpp)
+plb_test(test_look test_look.cpp)
+target_compile_definitions(test_look PRIVATE PLB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # stability under every mode: the core hard cases again, with each paper in an approximate mode
 foreach(mode batched:8 batched:64)
   string(REPLACE ":" "_" tag ${mode})

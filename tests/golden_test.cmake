@@ -1,5 +1,7 @@
 # Renders stay byte-identical across refactors: every output below is compared with the image
-# stored in tests/golden/ (made before the library was reorganised into layers, issue 15).
+# stored in tests/golden/. They were made before the library was reorganised into layers (issue
+# 15) and held through it; the new reading of the deposit (issue 10) stored them again. A change
+# that means to alter drawings stores them again with -DUPDATE=ON and says so.
 # -DCLI=<plumbago> -DSRC=<source root> -DWORK=<scratch folder> [-DUPDATE=ON to store new images]
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})

@@ -53,7 +53,6 @@ struct Swatch {
   Paper paper;
   ShadedArea area;
   std::vector<float> I;
-  float darkest_cell = 1;
 
   Swatch(const std::shared_ptr<Device>& device, const ParamSet& params, double tip_radius)
       : S(int(std::clamp(std::ceil(6 * tip_radius), 64.0, 256.0))), inner(int(std::ceil(tip_radius)) + 1),
@@ -78,7 +77,6 @@ struct Swatch {
         sum += v.back();
       }
     std::sort(v.begin(), v.end());
-    darkest_cell = v.front();
     e.av = sum / double(v.size());
     e.vmin = v[v.size() / 20];
     e.vmax = v[v.size() - 1 - v.size() / 20];
@@ -88,9 +86,7 @@ struct Swatch {
 using Pencils = std::map<std::string, std::shared_ptr<Pencil>>;
 
 // Candidates: series of passes laid one at a time on a clean swatch, each pass measured
-// (6.3.1: darker values take more passes). A pass that leaves black specks in the deep
-// valleys of the tooth (the model's deposit has no cap per cell, so they saturate long
-// before the rest) ends its series: a light tone with black specks is no value of a chart.
+// (6.3.1: darker values take more passes).
 void series(Swatch& sw, const ShadingSpec& shading, Pencils& pencils, const std::string& grade, double p,
             std::vector<ToneEntry>& candidates) {
   ToneEntry e;
@@ -105,7 +101,6 @@ void series(Swatch& sw, const ShadingSpec& shading, Pencils& pencils, const std:
     shade_area_dabs(b, sw.area, shading, e, *pen, 1.0, sw.r, 0x51a7c4u, np - 1);
     sw.paper.apply(b);
     sw.measure(e);
-    if (e.av > 0.7 && sw.darkest_cell < 0.05) break;
     candidates.push_back(e);
   }
 }

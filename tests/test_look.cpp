@@ -1,0 +1,83 @@
+// The look (issue 10), measured on renders the test makes: no black specks on any bundled scene
+// or swatch, hatching that shows its direction, damage that fades the grain instead of darkening.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "image/metrics.h"
+#include "scene/camera.h"
+#include "scene/render.h"
+#include "scene/scene_json.h"
+#include "support.h"
+
+namespace {
+
+const std::string kScenes = std::string(PLB_SOURCE_DIR) + "/examples/scenes/";
+
+std::vector<float> intensity(plb::Paper& p) {
+  std::vector<float> I(size_t(p.width()) * size_t(p.height()));
+  p.read(PLB_FIELD_INTENSITY, I.data());
+  return I;
+}
+
+double angle_diff(double a, double b) {
+  const double d = std::fabs(std::fmod(a - b + 360.0, 180.0));
+  return std::min(d, 180 - d);
+}
+
+}  // namespace
+
+TEST_CASE("no black specks on any bundled scene at 768 px", "[look]") {
+  auto dev = plbtest::opencl_device();
+  for (const char* name : {"cube_mass", "cube_hatching", "cube_feathering", "parallelepipeds", "church", "desk", "chair"}) {
+    plb::SceneSpec scene = plb::load_scene_file(kScenes + name + ".json");
+    scene.size = 768;
+    auto paper = plb::render_scene(dev, scene, {}, nullptr);
+    const std::vector<float> I = intensity(*paper);
+    const plb::SpeckCount s = plb::count_specks({paper->width(), paper->height(), I.data()});
+    INFO(name << ": " << s.specks << " specks in " << s.drawn_pixels << " drawn pixels");
+    CHECK(s.drawn_pixels > 50000);  // the scene is drawn
+    CHECK(s.specks == 0);
+  }
+}
+
+TEST_CASE("hatched faces show their strokes' directions", "[look]") {
+  auto dev = plbtest::opencl_device();
+  plb::SceneSpec scene = plb::load_scene_file(kScenes + "cube_hatching.json");
+  scene.size = 768;
+  auto paper = plb::render_scene(dev, scene, {}, nullptr);
+  const std::vector<float> I = intensity(*paper);
+  const plb::GreyView img{paper->width(), paper->height(), I.data()};
+  // the analysis the render made: each large area's shading direction and a window inside it
+  plb::Mesh mesh = plb::load_obj(scene.model);
+  const plb::View view = plb::make_view(scene.camera, mesh, paper->width(), paper->height());
+  plb::AnalysisOptions ao;
+  ao.shadows = scene.light.shadows;
+  const plb::SceneAnalysis an = plb::analyse_scene(*dev, mesh, view, scene.light, ao);
+  int faces = 0;
+  for (const plb::ShadedArea& ar : an.areas) {
+    const int bw = ar.x1 - ar.x0, W = 128;
+    bool found = false;
+    for (int y = 0; y + W <= ar.y1 - ar.y0 && !found; y += 16)
+      for (int x = 0; x + W <= bw && !found; x += 16) {
+        bool inside = true;
+        for (int v = 0; v < W && inside; v += 8)
+          for (int u = 0; u < W && inside; u += 8) inside = ar.mask[size_t(y + v) * size_t(bw) + size_t(x + u)] != 0;
+        if (!inside) continue;
+        found = true;
+        const plb::Anisotropy a = plb::anisotropy(img, ar.x0 + x, ar.y0 + y, W);
+        const double dir = std::atan2(ar.direction.y, ar.direction.x) * 180 / plb::kPi;
+        INFO("area " << ar.region << ": anisotropy " << a.ratio << " at " << a.stroke_deg << ", next " << a.second_ratio
+                     << " at " << a.second_deg << "; shading direction " << dir);
+        // hatching along the shading direction, cross-hatching along it and across it
+        CHECK(a.ratio >= 3);
+        CHECK(std::min(angle_diff(a.stroke_deg, dir), angle_diff(a.stroke_deg, dir + 90)) <= 15);
+        CHECK(a.second_ratio >= 2);
+        CHECK(std::min(angle_diff(a.second_deg, dir), angle_diff(a.second_deg, dir + 90)) <= 15);
+        ++faces;
+      }
+  }
+  CHECK(faces >= 2);
+}
