@@ -12,13 +12,13 @@ struct ImageOptions {
   std::string first_stage;  // also write the first stage here
   std::string paper_from;   // frottage: heights from this image
   std::string strokes;      // scripted tool strokes (JSON)
-  std::string grade = "2B", blender = "stump";
-  float pressure = 0.7f;    // the user's extra pressure pa
+  std::string grade = "6B", blender = "stump";  // a soft lead reaches the dark end
+  float pressure = 4.f;     // pa: the gain of p = (now - i) pa on the tone still missing
   float tooth = 0.7f;       // share of the paper's own tooth in the heights (0: h = i exactly)
-  int passes = 3;           // first-stage passes of the one-cell pencil
+  int passes = 16;          // first-stage passes of the one-cell pencil
   std::string texture = "semi-rough";  // the tooth's preset
   float dpi = 150.f;
-  float blend_width_mm = 2.f, erase_width_mm = 3.f;
+  float blend_width_mm = 1.f, erase_width_mm = 3.f;
   bool smudge = true, erase = true, quiet = false;
   double max_megapixels = 64;
   unsigned seed = 1;

@@ -220,7 +220,7 @@ Command image_command(CLI::App& app) {
   plbcli::ImageOptions& io = st->o;
   image->add_option("input", io.input, "reference image (any format OpenImageIO reads)");
   image->add_option("--grade", io.grade, "pencil grade of the first stage")->capture_default_str();
-  image->add_option("--pressure", io.pressure, "extra pressure pa (p = (1 - i) pa)")->capture_default_str()->check(CLI::Range(0.f, 10.f));
+  image->add_option("--pressure", io.pressure, "extra pressure pa: each pass presses p = (tone now - i) pa")->capture_default_str()->check(CLI::Range(0.f, 10.f));
   image->add_option("--dpi", io.dpi, "paper resolution")->capture_default_str()->check(library_range("paper", "dpi"));
   image->add_option("--tooth", io.tooth, "share of the paper's tooth in the heights, h = (1 - a) i + a tooth (0: h = i)")
       ->capture_default_str()

@@ -626,3 +626,82 @@ TEST_CASE("plbMeasureImage and plbMeasureAnisotropy measure what the test drew",
   CHECK(plbMeasureAnisotropy(stripes.data(), w, h, 100, 0, 64, &ratio, &deg, &r2, &d2) == PLB_ERROR_OUT_OF_RANGE);
   CHECK(plbMeasureAnisotropy(stripes.data(), w, h, 0, 0, 48, &ratio, &deg, &r2, &d2) == PLB_ERROR_OUT_OF_RANGE);
 }
+
+namespace {
+// A photograph-like test image: a lit backdrop, a shaded ball, a dark box, a bright window and
+// grain, spanning 0.25 to 0.95: a 6B's one-cell point saturates near 0.26 (docs/look.md), so
+// darker photographs keep a lighter dark end than this test asks.
+std::vector<float> still_life(int w, int h) {
+  std::vector<float> img(size_t(w) * h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      double v = 0.35 + 0.4 * double(x) / w;                                    // backdrop
+      const double bx = x - 0.35 * w, by = y - 0.5 * h, br = 0.28 * h;        // ball
+      if (bx * bx + by * by < br * br) v = 0.25 + 0.6 * std::max(0.0, -(bx + by) / (1.5 * br) + 0.5);
+      if (x > 0.65 * w && x < 0.85 * w && y > 0.55 * h) v = 0.25;             // box
+      if (x > 0.7 * w && y < 0.3 * h) v = 0.95;                                // window
+      v += 0.04 * (double((x * 7919 + y * 104729) % 101) / 100.0 - 0.5);      // grain
+      img[size_t(y) * w + x] = float(std::clamp(v, 0.0, 1.0));
+    }
+  return img;
+}
+
+PlbPencil tool_pencil(PlbDevice dev, const char* kind, float width_mm) {
+  PlbPencil t = plbNewPencil(dev);
+  plbSetPencilString(t, "tool", kind);
+  plbSetPencilFloat(t, "width_mm", width_mm);
+  REQUIRE(plbCommitPencil(t) == PLB_ERROR_NONE);
+  return t;
+}
+}  // namespace
+
+TEST_CASE("image pipeline: a photograph's tones come through; the eraser lifts only highlights", "[image]") {
+  Fixture f;
+  const int w = 192, h = 128;
+  const std::vector<float> img = still_life(w, h);
+  // the first stage as `plumbago image` draws it: 6B, 16 passes of p = (now - i) * 4
+  const auto first = [&](PlbPaper p) {
+    std::vector<float> hgt(img.size());
+    REQUIRE(plbReadPaperField(p, PLB_FIELD_HEIGHT, hgt.data(), hgt.size()) == PLB_ERROR_NONE);
+    for (size_t i = 0; i < hgt.size(); ++i) hgt[i] = 0.3f * img[i] + 0.7f * hgt[i];
+    REQUIRE(plbSetPaperHeights(p, hgt.data(), hgt.size()) == PLB_ERROR_NONE);
+    PlbPencil pen = plbNewPencil(f.dev);
+    plbSetPencilString(pen, "grade", "6B");
+    plbCommitPencil(pen);
+    for (int k = 0; k < 16; ++k) REQUIRE(plbDrawImageTone(p, pen, img.data(), img.size(), 4.f) == PLB_ERROR_NONE);
+    plbReleasePencil(pen);
+  };
+  PlbPencil stump = tool_pencil(f.dev, "stump", 1.f), eraser = tool_pencil(f.dev, "eraser", 3.f);
+  std::vector<float> I(img.size()), with(img.size()), without(img.size());
+  for (int erase = 0; erase < 2; ++erase) {
+    PlbPaper p = plbNewPaper(f.dev, w, h);
+    plbSetPaperString(p, "texture", "semi-rough");
+    plbSetPaperFloat(p, "weight", 0.f);
+    REQUIRE(plbCommitPaper(p) == PLB_ERROR_NONE);
+    first(p);
+    PlbSmudgeOptions so;
+    plbDefaultSmudgeOptions(&so);
+    REQUIRE(plbSmudgeImage(p, stump, erase ? eraser : nullptr, img.data(), img.size(), &so) == PLB_ERROR_NONE);
+    plbReadPaperField(p, PLB_FIELD_GRAPHITE, (erase ? with : without).data(), img.size());
+    if (erase) plbReadPaperField(p, PLB_FIELD_INTENSITY, I.data(), I.size());
+    plbReleasePaper(p);
+  }
+  PlbImageMetrics m{};
+  m.size = sizeof m;
+  REQUIRE(plbMeasureImage(I.data(), w, h, img.data(), &m) == PLB_ERROR_NONE);
+  INFO("tone error " << m.toneError << ", p5 " << m.p5 << " (" << m.referenceP5 << "), p95 " << m.p95 << " ("
+                     << m.referenceP95 << ")");
+  CHECK(m.toneError <= 0.06);
+  CHECK(std::fabs(m.p5 - m.referenceP5) <= 0.1);
+  CHECK(std::fabs(m.p95 - m.referenceP95) <= 0.1);
+  // the eraser's own lift: the same drawing smudged with and without it (blender dabs come first)
+  size_t lifted = 0;
+  for (size_t c = 0; c < img.size(); ++c)
+    if (with[c] < without[c] - 1e-3f) {
+      ++lifted;
+      REQUIRE(img[c] >= 0.8f);
+    }
+  CHECK(lifted > 0);  // the window is lifted
+  plbReleasePencil(stump);
+  plbReleasePencil(eraser);
+}

@@ -278,7 +278,7 @@ typedef struct PlbSmudgeOptions {
   float spacing;        /* cells between blender stroke seeds (default 6) */
   float length;         /* cells of one blender stroke along the isophote (default 24) */
   float blendPressure;  /* blender pressure = intensity * this (default 0.3; 4.4.2: p = i) */
-  float highlight;      /* the eraser works where the intensity is at least this (0.95) */
+  float highlight;      /* the eraser lifts only where its whole footprint is this light (0.85) */
   float erasePressure;  /* eraser pressure = intensity * this (default 0.6) */
   uint32_t seed;        /* jitter of the stroke seeds (default 1) */
 } PlbSmudgeOptions;
@@ -286,10 +286,13 @@ typedef struct PlbSmudgeOptions {
 /* Fills options with the defaults (and its size field). */
 PLB_API void plbDefaultSmudgeOptions(PlbSmudgeOptions* options);
 /*
- * First stage: draws an image's tone with a one-cell point of the pencil (its grade, c and c_i):
- * at each cell p = (1 - i) * extraPressure, scan line by scan line. intensity holds
- * width*height values in [0,1] (row 0 at the top). Set the paper's heights first
- * (plbSetPaperHeights with the same image gives the thesis's h = i).
+ * First stage, one pass: draws an image's tone with a one-cell point of the pencil (its grade, c
+ * and c_i): at each cell p = (now - i) * extraPressure, scan line by scan line, where now is the
+ * paper's intensity before the pass (blurred over one cell). On white paper this is the
+ * thesis's p = (1 - i) pa; each further pass presses as hard as the tone is still too light, so
+ * passes converge on the image's tone. intensity holds width*height values in [0,1] (row 0 at
+ * the top). Set the paper's heights first (plbSetPaperHeights with the same image gives the
+ * thesis's h = i).
  */
 PLB_API PlbError plbDrawImageTone(PlbPaper paper, PlbPencil pencil, const float* intensity,
                                   size_t count, float extraPressure);

@@ -7,6 +7,7 @@
 #include "core/errors.h"
 #include "core/image_io.h"
 #include "image/image_pipeline.h"
+#include "image/metrics.h"
 #include "strokes/stroke_json.h"
 
 namespace plb {
@@ -147,7 +148,11 @@ void draw_image_tone(Paper& p, const PencilState& pen, uint64_t version, const f
   auto img = intensity_of(p, intensity, count);
   DabBatch batch;
   auto one = one_cell_pencil(pen, p.committed().get_float("dpi"));
-  image_tone_dabs(batch, one, img, p.width(), p.height(), extra, version);
+  // the tone the paper has now, blurred over the grain (sigma 1 cell): what is still missing
+  std::vector<float> now(img.size());
+  p.read(PLB_FIELD_INTENSITY, now.data());
+  now = gaussian_blur(GreyView{p.width(), p.height(), now.data()}, 1.0);
+  image_tone_dabs(batch, one, img, now, p.width(), p.height(), extra, version);
   p.apply(batch);
 }
 
@@ -170,6 +175,7 @@ void smudge_image(Paper& p, const PencilState& blender, const PencilState* erase
   if (eraser && eraser->tool != ToolKind::Eraser)
     fail(PLB_ERROR_INVALID_ARGUMENT, "plbSmudgeImage: the eraser must be an eraser");
   auto img = intensity_of(p, intensity, count);
+  if (eraser) opt.eraser_reach = tool_radius(*eraser, p.committed().get_float("dpi"));
   DabBatch batch;
   image_smudge_dabs(batch, blender, eraser, img, p.width(), p.height(), opt, version);
   p.apply(batch);

@@ -121,20 +121,44 @@ PencilState one_cell_pencil(const PencilState& pencil, double dpi) {
 }
 
 void image_tone_dabs(DabBatch& batch, const PencilState& one_cell, const std::vector<float>& img,
-                     int w, int h, double pa, uint64_t version) {
+                     const std::vector<float>& now, int w, int h, double pa, uint64_t version) {
   check_image_size(w, h);
   std::vector<float> rec;
   rec.reserve(size_t(w) * 5);
   for (int y = 0; y < h; ++y) {
     rec.clear();
     for (int x = 0; x < w; ++x) {
-      double i = std::clamp(double(img[size_t(y) * w + x]), 0.0, 1.0);
-      float p = float(std::clamp((1.0 - i) * pa, 0.0, 1.0));  // 3.5.3: p = (1 - i) pa
+      const size_t c = size_t(y) * w + x;
+      const double i = std::clamp(double(img[c]), 0.0, 1.0);
+      // 3.5.3's p = (1 - i) pa, applied to the tone still missing: on white paper (now = 1) it
+      // is the thesis's law; later passes press as hard as the cell is still too light
+      const float p = float(std::clamp((double(now[c]) - i) * pa, 0.0, 1.0));
       rec.insert(rec.end(), {float(x) + 0.5f, float(y) + 0.5f, p, 0.f, 0.f});
     }
     batch.add(one_cell, version, rec.data(), size_t(w), 5);
   }
 }
+
+namespace {
+// The darkest value within r cells (a square), so a footprint of reach r centred on a cell
+// where this is light covers only light cells.
+std::vector<float> darkest_within(const std::vector<float>& img, int w, int h, int r) {
+  std::vector<float> tmp(img.size()), out(img.size());
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      float m = 1;
+      for (int i = std::max(0, x - r); i <= std::min(w - 1, x + r); ++i) m = std::min(m, img[size_t(y) * w + i]);
+      tmp[size_t(y) * w + x] = m;
+    }
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      float m = 1;
+      for (int j = std::max(0, y - r); j <= std::min(h - 1, y + r); ++j) m = std::min(m, tmp[size_t(j) * w + x]);
+      out[size_t(y) * w + x] = m;
+    }
+  return out;
+}
+}  // namespace
 
 void image_smudge_dabs(DabBatch& batch, const PencilState& blender, const PencilState* eraser,
                        const std::vector<float>& img, int w, int h, const SmudgeOptions& opt,
@@ -159,13 +183,15 @@ void image_smudge_dabs(DabBatch& batch, const PencilState& blender, const Pencil
       if (!rec.empty()) batch.add(blender, version, rec.data(), rec.size() / 5, 5);
     }
   if (!eraser) return;
-  // eraser strokes: denser seeds, only inside the highlights
+  // eraser strokes: denser seeds, only where the whole footprint lies in the highlights, so the
+  // eraser lifts no lead from a cell whose reference is darker than `highlight`
+  const Structure light(darkest_within(img, w, h, std::max(opt.eraser_reach, 0)), w, h);
   const double es = std::max(1.0, opt.spacing / 2);
   for (double y = es / 2; y < h; y += es)
     for (double x = es / 2; x < w; x += es, ++k) {
-      if (s.value(x, y) < opt.highlight) continue;
+      if (light.value(x, y) < opt.highlight) continue;
       rec.clear();
-      streamline(s, x, y, opt.length / 2, fallback, rec, opt.erase_pressure, opt.highlight);
+      streamline(light, x, y, opt.length / 2, fallback, rec, opt.erase_pressure, opt.highlight);
       if (!rec.empty()) batch.add(*eraser, version, rec.data(), rec.size() / 5, 5);
     }
 }

@@ -15,17 +15,20 @@ namespace plb {
 // point with size equal to one pixel", 4.4.2).
 PencilState one_cell_pencil(const PencilState& pencil, double dpi);
 
-// Appends the first stage: at each cell a dab of the one-cell pencil with
-// p = (1 - i) * extra_pressure (clamped to [0,1]), in scan-line order.
+// Appends one pass of the first stage: at each cell a dab of the one-cell pencil with
+// p = (now - i) * extra_pressure (clamped to [0,1]), in scan-line order, where `now` is the
+// paper's tone before the pass (1 on white paper: the thesis's p = (1 - i) pa).
 void image_tone_dabs(DabBatch& batch, const PencilState& one_cell, const std::vector<float>& intensity,
-                     int width, int height, double extra_pressure, uint64_t version);
+                     const std::vector<float>& now, int width, int height, double extra_pressure,
+                     uint64_t version);
 
 struct SmudgeOptions {
   double spacing = 6;         // cells between stroke seeds
   double length = 24;         // cells of a blender stroke (along the isophote, both ways)
   double blend_pressure = 0.3;  // blender pressure = i * this (4.4.2: p = i)
-  double highlight = 0.95;    // the eraser works where the reference is at least this light
+  double highlight = 0.85;    // the eraser works where its whole footprint is at least this light
   double erase_pressure = 0.6;  // eraser pressure = i * this
+  int eraser_reach = 0;       // cells the eraser's footprint reaches from its centre
   uint32_t seed = 1;
 };
 

@@ -54,16 +54,14 @@ void DabBatch::clear() {
   pencil_versions.clear();
 }
 
-namespace {
-
-// The buffer half-size of a tool: its polygon's reach at full pressure, plus room for the
-// shears' rounding (up to about 1.5 cells).
 int tool_radius(const PencilState& pen, double dpi) {
   double r = 0;
   for (size_t i = 0; i < pen.polygon.size() / 2; ++i)
     r = std::max(r, std::hypot(pen.polygon[2 * i], pen.polygon[2 * i + 1]));
   return int(std::ceil(r * tip_scale_cells(pen, dpi, 1.0))) + 3;
 }
+
+namespace {
 
 // Rotation by beta as (half turn?, shear a, shear b) in 16.16 fixed point (Paeth's three shears:
 // x -= tan(beta/2) y, y += sin(beta) x, x -= tan(beta/2) y), with beta brought into [-90, 90].

@@ -88,4 +88,8 @@ constexpr int kMaxDabArea = 1 << 22;
 PreparedBatch prepare_batch(const DabBatch& batch, const PaperGeometry& paper, double weight,
                             size_t first, size_t last, const ToolSlotFn& slots = nullptr);
 
+// The buffer half-size of a tool in cells: its polygon's reach at full pressure, plus room for
+// the shears' rounding (up to about 1.5 cells).
+int tool_radius(const PencilState& pen, double dpi);
+
 }  // namespace plb
