@@ -10,6 +10,7 @@
 #include "scene/camera.h"
 #include "scene/render.h"
 #include "scene/scene_json.h"
+#include "scene/tone_chart.h"
 #include "support.h"
 
 namespace {
@@ -56,7 +57,7 @@ TEST_CASE("hatched faces show their strokes' directions", "[look]") {
   plb::AnalysisOptions ao;
   ao.shadows = scene.light.shadows;
   const plb::SceneAnalysis an = plb::analyse_scene(*dev, mesh, view, scene.light, ao);
-  int faces = 0;
+  int faces = 0, crossed = 0;
   for (const plb::ShadedArea& ar : an.areas) {
     const int bw = ar.x1 - ar.x0, W = 128;
     bool found = false;
@@ -71,13 +72,65 @@ TEST_CASE("hatched faces show their strokes' directions", "[look]") {
         const double dir = std::atan2(ar.direction.y, ar.direction.x) * 180 / plb::kPi;
         INFO("area " << ar.region << ": anisotropy " << a.ratio << " at " << a.stroke_deg << ", next " << a.second_ratio
                      << " at " << a.second_deg << "; shading direction " << dir);
-        // hatching along the shading direction, cross-hatching along it and across it
+        // hatching along the shading direction; where the tone asks for the cross-hatching step
+        // too, a second direction across it
         CHECK(a.ratio >= 3);
         CHECK(std::min(angle_diff(a.stroke_deg, dir), angle_diff(a.stroke_deg, dir + 90)) <= 15);
-        CHECK(a.second_ratio >= 2);
-        CHECK(std::min(angle_diff(a.second_deg, dir), angle_diff(a.second_deg, dir + 90)) <= 15);
+        if (a.second_ratio >= 2 && std::min(angle_diff(a.second_deg, dir), angle_diff(a.second_deg, dir + 90)) <= 15)
+          ++crossed;
         ++faces;
       }
   }
   CHECK(faces >= 2);
+  CHECK(crossed >= 1);  // the darker faces are cross-hatched
+}
+
+TEST_CASE("after every step, each region's tone is near its target, darker targets darker", "[look][tone]") {
+  auto dev = plbtest::opencl_device();
+  for (const char* name : {"cube_mass", "parallelepipeds", "church"}) {
+    plb::SceneSpec scene = plb::load_scene_file(kScenes + name + ".json");
+    scene.size = 512;
+    auto paper = plb::render_scene(dev, scene, {}, nullptr);
+    const std::vector<float> I = intensity(*paper);
+    plb::Mesh mesh = plb::load_obj(scene.model);
+    const plb::View view = plb::make_view(scene.camera, mesh, paper->width(), paper->height());
+    plb::AnalysisOptions ao;
+    ao.crease_angle = scene.crease_angle, ao.coplanar_angle = scene.coplanar_angle, ao.shadows = scene.light.shadows;
+    const plb::SceneAnalysis an = plb::analyse_scene(*dev, mesh, view, scene.light, ao);
+    // the scene's tonal range: the darkest value of any step's chart, and the paper's white
+    double dark = 1, white = 1, gap = 0;
+    for (plb::StepSpec st : scene.steps) {
+      plb::apply_method_defaults(st);
+      if (st.shading.method == plb::ShadingMethod::None) continue;
+      const auto chart = plb::tone_chart(dev, paper->committed(), st.shading);
+      dark = std::min(dark, chart->entries.front().av), white = chart->entries.back().av;
+      for (size_t i = 0; i + 1 < chart->entries.size(); ++i) gap = std::max(gap, chart->entries[i + 1].av - chart->entries[i].av);
+    }
+    std::vector<std::pair<double, double>> tone;
+    for (const plb::ShadedArea& ar : an.areas) {
+      if (ar.cells < 3000) continue;
+      // the interior: cells 6 or more cells inside the area, where the shading and not the
+      // outline strokes along its border decide the tone
+      const int bw = ar.x1 - ar.x0, bh = ar.y1 - ar.y0, r = 6;
+      double sum = 0;
+      size_t n = 0;
+      for (int y = r; y < bh - r; ++y)
+        for (int x = r; x < bw - r; ++x) {
+          bool inside = true;
+          for (int dy = -r; dy <= r && inside; dy += r)
+            for (int dx = -r; dx <= r && inside; dx += r) inside = ar.mask[size_t(y + dy) * size_t(bw) + size_t(x + dx)] != 0;
+          if (inside) sum += I[size_t(ar.y0 + y) * size_t(paper->width()) + size_t(ar.x0 + x)], ++n;
+        }
+      if (n < 500) continue;
+      const double mean = sum / double(n), target = plb::tonal_target(ar.target, scene.light.ambient, dark, white);
+      INFO(name << " area " << ar.region << (ar.shadow ? " (shadow)" : "") << ": target " << target << ", achieved " << mean
+                << ", chart step " << gap);
+      CHECK(std::fabs(mean - target) <= 0.5 * gap + 0.06);
+      tone.push_back({target, mean});
+    }
+    REQUIRE(tone.size() >= 2);
+    for (const auto& a : tone)
+      for (const auto& b : tone)
+        if (a.first < b.first - gap) CHECK(a.second < b.second);
+  }
 }

@@ -32,24 +32,55 @@ struct StepRun {
   std::vector<std::shared_ptr<Pencil>> outline_pencils;
   std::map<std::string, std::shared_ptr<Pencil>> shade_pencils;
   double dpi;
-  double ambient;  // the light's: lighting at or below it takes the chart's darkest tone
+  double ambient;  // the light's: lighting at or below it takes the scene's darkest tone
+  double dark;     // the darkest tone of every step's chart: one tonal range for all steps
 };
 
-// One repetition's shading: every area with its chart entry, in batches of at most 2^18 dabs.
+// The mean tone of each area as the paper has it now.
+std::vector<double> area_tones(Paper& paper, const std::vector<ShadedArea>& areas) {
+  std::vector<float> I(size_t(paper.width()) * size_t(paper.height()));
+  paper.read(PLB_FIELD_INTENSITY, I.data());
+  std::vector<double> tone(areas.size(), 1.0);
+  for (size_t k = 0; k < areas.size(); ++k) {
+    const ShadedArea& ar = areas[k];
+    const int bw = ar.x1 - ar.x0;
+    double sum = 0;
+    size_t n = 0;
+    for (int y = ar.y0; y < ar.y1; ++y)
+      for (int x = ar.x0; x < ar.x1; ++x)
+        if (ar.mask[size_t(y - ar.y0) * size_t(bw) + size_t(x - ar.x0)]) sum += I[size_t(y) * size_t(paper.width()) + size_t(x)], ++n;
+    if (n) tone[k] = sum / double(n);
+  }
+  return tone;
+}
+
+// The chart entry that takes an area from the tone it has to its target. Lead laid over lead
+// lets through about the product of what each layer lets through, so the layer wanted on white
+// paper is white * target / now; an area already at or below its target takes nothing.
+const ToneEntry* planned_entry(const ToneChart& chart, double target, double now) {
+  const double white = chart.entries.back().av;
+  if (now <= target + 0.005) return nullptr;
+  return &chart.entries[chart.lookup(white * target / std::max(now, 1e-6))];
+}
+
+// One repetition's shading: every area with the chart entry that brings it to its target after
+// what earlier steps laid down, in batches of at most 2^18 dabs.
 void shade(Paper& paper, StepRun& run, uint32_t seed, RenderReport& rep, const std::function<void(double)>& done) {
   const ToneChart& chart = *run.chart;
   const std::vector<ShadedArea>& areas = run.an.areas;
+  const std::vector<double> now = area_tones(paper, areas);
   DabBatch batch;
   for (size_t k = 0; k < areas.size(); ++k) {
     const ShadedArea& ar = areas[k];
-    const ToneEntry& e = chart.entries[chart.lookup(chart.tone_for(ar.target, run.ambient))];
-    if (e.passes == 0) continue;
-    auto& pen = run.shade_pencils[e.grade];
-    if (!pen) pen = make_pencil(run.st.shading.pencil, e.grade);
-    const double r = shading_tip_radius(pen->state(), run.dpi, run.st.shading.method);
-    rep.shading_dabs += shade_area_dabs(batch, ar, run.st.shading, e, *pen, run.st.pressure_scale, r,
-                                        hash4(seed, uint32_t(ar.region), ar.shadow ? 1u : 0u, 911));
-    if (batch.dabs.size() >= (size_t(1) << 18) || k + 1 == areas.size()) {
+    const ToneEntry* e = planned_entry(chart, tonal_target(ar.target, run.ambient, run.dark, chart.entries.back().av), now[k]);
+    if (e && e->passes > 0) {
+      auto& pen = run.shade_pencils[e->grade];
+      if (!pen) pen = make_pencil(run.st.shading.pencil, e->grade);
+      const double r = shading_tip_radius(pen->state(), run.dpi, run.st.shading.method);
+      rep.shading_dabs += shade_area_dabs(batch, ar, run.st.shading, *e, *pen, run.st.pressure_scale, r,
+                                          hash4(seed, uint32_t(ar.region), ar.shadow ? 1u : 0u, 911));
+    }
+    if (!batch.dabs.empty() && (batch.dabs.size() >= (size_t(1) << 18) || k + 1 == areas.size())) {
       apply(paper, batch, rep);
       done(double(k + 1) / double(areas.size()));
     }
@@ -75,9 +106,12 @@ void draw_steps(Paper& paper, const SceneSpec& scene, const SceneAnalysis& an,
   size_t units = 0;
   for (const auto& st : scene.steps) units += size_t(st.repeat);
   size_t unit = 0;
+  double dark = 1;
+  for (const auto& c : charts)
+    if (c) dark = std::min(dark, c->entries.front().av);
   for (size_t si = 0; si < scene.steps.size(); ++si) {
     const StepSpec& st = scene.steps[si];
-    StepRun run{st, an, charts[si].get(), {}, {}, dpi, scene.light.ambient};
+    StepRun run{st, an, charts[si].get(), {}, {}, dpi, scene.light.ambient, dark};
     for (const auto& p : st.outline.pencils) run.outline_pencils.push_back(make_pencil(p, ""));
     for (int rpt = 0; rpt < st.repeat; ++rpt, ++unit) {
       const std::string stage = "step " + std::to_string(si + 1) + (st.name.empty() ? "" : " (" + st.name + ")");

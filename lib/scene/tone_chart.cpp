@@ -200,10 +200,13 @@ size_t ToneChart::lookup(double target) const {
   return best;
 }
 
-double ToneChart::tone_for(double lighting, double ambient) const {
-  const double dark = entries.front().av, white = entries.back().av;
+double tonal_target(double lighting, double ambient, double dark, double white) {
   const double t = ambient < 1 ? std::clamp((lighting - ambient) / (1 - ambient), 0.0, 1.0) : 1.0;
   return dark + (white - dark) * t;
+}
+
+double ToneChart::tone_for(double lighting, double ambient) const {
+  return tonal_target(lighting, ambient, entries.front().av, entries.back().av);
 }
 
 std::shared_ptr<const ToneChart> tone_chart(const std::shared_ptr<Device>& device, const ParamSet& paper,

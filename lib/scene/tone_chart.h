@@ -23,11 +23,14 @@ struct ToneChart {
   std::vector<float> image;        // the swatches side by side (fig. 6.8), swatch x (n * swatch)
   // Returns the entry whose av is nearest to the target (targets beyond the ends clamp).
   size_t lookup(double target) const;
-  // The tone a lighting value asks of this chart: lighting from `ambient` (shade) to 1 (fully
-  // lit) maps linearly onto the chart's range, from its darkest entry to the paper's white, so
-  // shadows take the darkest values and lit faces stay light, as illustrators keep them.
+  // tonal_target with this chart's darkest entry and white.
   double tone_for(double lighting, double ambient) const;
 };
+
+// The tone a lighting value asks for: lighting from `ambient` (shade) to 1 (fully lit) maps
+// linearly onto [dark, white], so shadows take the darkest values and lit faces stay light, as
+// illustrators keep them.
+double tonal_target(double lighting, double ambient, double dark, double white);
 
 // Builds (or returns from the device's bounded result cache) the chart of a shading method on
 // this paper (its parameters) with these pencils, by simulating swatches. The shading's
