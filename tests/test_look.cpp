@@ -134,3 +134,41 @@ TEST_CASE("after every step, each region's tone is near its target, darker targe
         if (a.first < b.first - gap) CHECK(a.second < b.second);
   }
 }
+
+TEST_CASE("damage fades the grain; it never darkens a patch (fig. 3.27)", "[look][damage]") {
+  auto dev = plbtest::opencl_device();
+  const int n = 96;
+  const plb::PencilState firm = plbtest::pencil_state("8H", "broad");
+  std::vector<std::vector<float>> tone, height;
+  for (double weight : {0.0, 0.5}) {
+    plbtest::PaperSpec spec;
+    spec.width = spec.height = n;
+    spec.texture = "rough";
+    spec.weight = weight;
+    auto paper = plbtest::make_paper(dev, spec);
+    // four firm passes of 8H back and forth, rows two cells apart, a dab every cell
+    plb::DabBatch b;
+    for (int pass = 0; pass < 4; ++pass)
+      for (int y = 4; y < n - 4; y += 2)
+        for (int x = 4; x < n - 4; ++x) plbtest::add_dab(b, firm, 0, float(pass % 2 ? n - 1 - x : x), float(y), 0.9f);
+    paper->apply(b);
+    tone.push_back(plb::gaussian_blur({n, n, intensity(*paper).data()}, 3));
+    height.push_back(plbtest::field(*paper, PLB_FIELD_HEIGHT));
+  }
+  // the damaged paper is nowhere darker than the undamaged one after the same passes (blurred,
+  // inside the drawn square), and its grain is flatter
+  double worst = 0;
+  for (int y = 12; y < n - 12; ++y)
+    for (int x = 12; x < n - 12; ++x)
+      worst = std::max(worst, double(tone[0][size_t(y) * n + x] - tone[1][size_t(y) * n + x]));
+  INFO("the damaged swatch is darker by at most " << worst);
+  CHECK(worst <= 0.02);
+  const auto spread = [&](const std::vector<float>& h) {
+    double m = 0, v = 0;
+    for (float x : h) m += x;
+    m /= double(h.size());
+    for (float x : h) v += (x - m) * (x - m);
+    return std::sqrt(v / double(h.size()));
+  };
+  CHECK(spread(height[1]) < 0.8 * spread(height[0]));
+}
