@@ -639,7 +639,7 @@ std::vector<float> still_life(int w, int h) {
       const double bx = x - 0.35 * w, by = y - 0.5 * h, br = 0.28 * h;        // ball
       if (bx * bx + by * by < br * br) v = 0.25 + 0.6 * std::max(0.0, -(bx + by) / (1.5 * br) + 0.5);
       if (x > 0.65 * w && x < 0.85 * w && y > 0.55 * h) v = 0.25;             // box
-      if (x > 0.7 * w && y < 0.3 * h) v = 0.95;                                // window
+      if (x > 0.7 * w && y < 0.3 * h) v = 0.99;                                // window
       v += 0.04 * (double((x * 7919 + y * 104729) % 101) / 100.0 - 0.5);      // grain
       img[size_t(y) * w + x] = float(std::clamp(v, 0.0, 1.0));
     }

@@ -278,7 +278,7 @@ typedef struct PlbSmudgeOptions {
   float spacing;        /* cells between blender stroke seeds (default 6) */
   float length;         /* cells of one blender stroke along the isophote (default 24) */
   float blendPressure;  /* blender pressure = intensity * this (default 0.3; 4.4.2: p = i) */
-  float highlight;      /* the eraser lifts only where its whole footprint is this light (0.85) */
+  float highlight;      /* the eraser lifts only where its whole footprint is this light (0.95) */
   float erasePressure;  /* eraser pressure = intensity * this (default 0.6) */
   uint32_t seed;        /* jitter of the stroke seeds (default 1) */
 } PlbSmudgeOptions;

@@ -26,7 +26,7 @@ struct SmudgeOptions {
   double spacing = 6;         // cells between stroke seeds
   double length = 24;         // cells of a blender stroke (along the isophote, both ways)
   double blend_pressure = 0.3;  // blender pressure = i * this (4.4.2: p = i)
-  double highlight = 0.85;    // the eraser works where its whole footprint is at least this light
+  double highlight = 0.95;    // the eraser works where its whole footprint is at least this light
   double erase_pressure = 0.6;  // eraser pressure = i * this
   int eraser_reach = 0;       // cells the eraser's footprint reaches from its centre
   uint32_t seed = 1;
