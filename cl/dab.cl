@@ -121,13 +121,13 @@ static inline void plb_dab_cell(__global float* hgt, __global float* G, __global
                                 __global float* W, __global float* S, __global const float* g,
                                 const int gw, const int gh, const int lx, const int ly, const int bx0,
                                 const int by0, const int width, const float msat, const float gp,
-                                const float cp, const float wp, const float Ft) {
+                                const float cp, const float wp, const float inv_ft) {
   float Lsum = 0.0f, Bsum = 0.0f, Emax = 0.0f;
   plb_cell_gather(g, gw, gh, lx, ly, &Lsum, &Bsum, &Emax);
   if (Lsum > 0.0f || Bsum > 0.0f) {
     size_t c = (size_t)(by0 + ly) * width + (bx0 + lx);
     float gg = G[c], cl = C[c], wx = W[c], s = PLB_SREAD(c);
-    plb_cell_deposit(Lsum, Bsum, msat, gp, cp, wp, 1.0f / Ft, &gg, &cl, &wx, &s);
+    plb_cell_deposit(Lsum, Bsum, msat, gp, cp, wp, inv_ft, &gg, &cl, &wx, &s);
     G[c] = gg;
     C[c] = cl;
     W[c] = wx;
@@ -155,6 +155,7 @@ __kernel __attribute__((reqd_work_group_size(PLB_LOCAL, 1, 1)))
 void plb_apply_dabs(PLB_DAB_ARGS, __global float* restrict scratch, const int scratch_stride,
                     const float Fs, const float Fv, const float wgt, __global float* restrict tools,
                     const int lane_base) {
+  const float inv_ft = 1.0f / (Fs + Fv); /* 1/F_t: the cells' capacity (plb_cell_deposit) */
   const int lane = lane_base + get_group_id(0);
   const int lid = get_local_id(0);
   /* per work-group: ps (one per cell), then 12 per grain: L[4], B[4], E[4] */
@@ -219,7 +220,7 @@ void plb_apply_dabs(PLB_DAB_ARGS, __global float* restrict scratch, const int sc
 #endif
       if (idx < area)
         plb_dab_cell(hgt, G, C, W, S, sg, gw, gh, idx % bw, idx / bw, bx0, by0, width, msat, gp, cp, wp,
-                     Fs + Fv);
+                     inv_ft);
     }
     /* no barrier here: the next dab's phase 0 writes only ps, and its barrier comes before
        anything reads what this phase wrote */
@@ -264,8 +265,7 @@ static inline void plb_group_cell(__global float* hgt, __global float* G, __glob
                                   __global float* W, __global float* S, __global const int* dab_i,
                                   __global const float* dab_f, __global const float* sg,
                                   const int scratch_stride, __local const int* dabs, const int n,
-                                  const int x, const int y, const int width, const float Ft) {
-  const float inv_ft = 1.0f / Ft;
+                                  const int x, const int y, const int width, const float inv_ft) {
   const size_t c = (size_t)y * width + x;
   float gg = 0.0f, cl = 0.0f, wx = 0.0f, s = 0.0f;
   int loaded = 0;
@@ -309,6 +309,7 @@ __kernel __attribute__((reqd_work_group_size(PLB_LOCAL, 1, 1)))
 void plb_apply_groups(PLB_DAB_ARGS, __global const int* restrict segment_first,
                       __global float* restrict scratch, const int scratch_stride, const float Fs,
                       const float Fv, const float wgt, const int lane_base) {
+  const float inv_ft = 1.0f / (Fs + Fv); /* 1/F_t: the cells' capacity (plb_cell_deposit) */
   const int lane = lane_base + get_group_id(0);
   const int lid = get_local_id(0);
   __global float* sps = scratch + (size_t)get_group_id(0) * PLB_SCRATCH_FLOATS * (size_t)PLB_GROUP * (size_t)scratch_stride;
@@ -382,7 +383,7 @@ void plb_apply_groups(PLB_DAB_ARGS, __global const int* restrict segment_first,
       const int idx = t * PLB_LOCAL + lid;
       if (idx >= uarea) continue;
       plb_group_cell(hgt, G, C, W, S, dab_i, dab_f, sg, scratch_stride, dabs, n, ux0 + idx % uw, uy0 + idx / uw,
-                     width, Fs + Fv);
+                     width, inv_ft);
     }
     barrier(CLK_GLOBAL_MEM_FENCE);
     n0 += n;

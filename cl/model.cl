@@ -10,8 +10,6 @@
 #ifndef PLB_COMMON_CL
 #define PLB_COMMON_CL
 
-/* A grain whose heights span no more than this is flat (step 2 of docs/model.md, eq. 3.3). */
-#define PLB_FLAT_EPS 1e-6
 /* Heights summing to no more than this distribute lead evenly, D_k = 1/4 (eq. 3.6). */
 #define PLB_SUM_EPS 1e-6
 /* Floor of the saturation factor S: it stays positive and a normal float however many

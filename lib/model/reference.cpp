@@ -132,13 +132,10 @@ void scatter_grains(ReferencePaper& p, const DabBox& d, const PaperConstants& k,
       double L4[4], B4[4], E4[4];
       plb_grain(hh, pp, k.Fs, k.Fv, double(df[PLB_DF_BA]), double(df[PLB_DF_DA]), k.weight,
                 L4, B4, E4);
-      double hmax = std::max({hh[0], hh[1], hh[2], hh[3]});
-      double hmin = std::min({hh[0], hh[1], hh[2], hh[3]});
-      // Exactly equal heights (flat paper) decide the same way in float; only a span or sum
-      // that is not zero but close to the threshold is ambiguous.
-      const double span = hmax - hmin, sum = hh[0] + hh[1] + hh[2] + hh[3];
-      bool near = (span > 0 && std::fabs(span - PLB_FLAT_EPS) <= kHeightMargin) ||
-                  (sum > 0 && std::fabs(sum - PLB_SUM_EPS) <= kHeightMargin);
+      // Heights summing to exactly zero decide the same way in float; only a sum that is not
+      // zero but close to the threshold of eq. 3.6 is ambiguous (T_v is continuous in the span).
+      const double sum = hh[0] + hh[1] + hh[2] + hh[3];
+      const bool near = sum > 0 && std::fabs(sum - PLB_SUM_EPS) <= kHeightMargin;
       for (int q = 0; q < 4; ++q) {
         // every corner of a grain lies inside the grown box by construction
         if (local[q] < 0) continue;
@@ -154,6 +151,7 @@ void scatter_grains(ReferencePaper& p, const DabBox& d, const PaperConstants& k,
 
 // per cell: saturation, deposit (3.4.4), damage (3.4.5)
 void deposit_cells(ReferencePaper& p, const DabBox& d, const DabScratch& s, double Ft) {
+  const double inv_ft = 1.0 / Ft;
   const float* df = d.df;
   for (int j = 0; j < d.bh; ++j)
     for (int i = 0; i < d.bw; ++i) {
@@ -166,7 +164,7 @@ void deposit_cells(ReferencePaper& p, const DabBox& d, const DabScratch& s, doub
           p.near_saturation[c] < 65535)
         p.near_saturation[c]++;
       plb_cell_deposit(s.L[l], s.B[l], double(df[PLB_DF_MSAT]), double(df[PLB_DF_GP]),
-                       double(df[PLB_DF_CP]), double(df[PLB_DF_WP]), 1.0 / Ft, &p.G[c],
+                       double(df[PLB_DF_CP]), double(df[PLB_DF_WP]), inv_ft, &p.G[c],
                        &p.C[c], &p.W[c], &p.S[c]);
       if (s.E[l] > 0) p.h[c] = std::min(std::max(p.h[c] - s.E[l], 0.0), 1.0);
     }

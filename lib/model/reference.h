@@ -32,7 +32,7 @@ class ReferencePaper {
   std::vector<double> h, G, C, W, S;
   // Threshold decisions taken within rounding distance of the threshold, where float and double
   // may branch differently, so the device tests compare those cells more loosely:
-  // near_flat marks cells next to a flat-grain or zero-height-sum decision; near_saturation
+  // near_flat marks cells next to a zero-height-sum decision (eq. 3.6); near_saturation
   // counts the saturation tests (T >= L) that were close. Once a cell's lead may have diverged,
   // "close" widens from 1e-4 to 5% relative, the most one flip (one factor M^p) moves it.
   std::vector<uint8_t> near_flat;
