@@ -11,6 +11,12 @@ using namespace plb::capi;
 
 namespace {
 
+// What the last report filled on this thread points into.
+ReportBuffers& report_buffers() {
+  static thread_local ReportBuffers b;
+  return b;
+}
+
 void render_into(PlbDeviceImpl& dev, SceneSpec scene, const PlbRenderOptions* opt, PlbPaper* out,
                      PlbRenderReport* report) {
   if (!out) fail(PLB_ERROR_INVALID_ARGUMENT, "outPaper must not be NULL");
@@ -25,7 +31,7 @@ void render_into(PlbDeviceImpl& dev, SceneSpec scene, const PlbRenderOptions* op
   auto impl = std::make_unique<PlbPaperImpl>();
   impl->paper = render_scene(dev.device, scene, cb, &rep);
   *out = publish(std::move(impl), &dev);
-  if (report) export_report(rep, *report, text_buffer<Text::Notices>());
+  if (report) export_report(rep, *report, report_buffers());
 }
 
 }  // namespace

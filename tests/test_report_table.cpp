@@ -28,6 +28,7 @@ std::string ctypes_name() {
   if (std::is_same_v<T, uint64_t>) return "c_uint64";
   if (std::is_same_v<T, double>) return "c_double";
   if (std::is_same_v<T, const char*>) return "c_char_p";
+  if (std::is_same_v<T, const PlbAreaTone*>) return "POINTER(AreaTone)";
   return "?";
 }
 
@@ -71,7 +72,7 @@ TEST_CASE("the Python RenderReport Structure lists the table's fields") {
   REQUIRE(close != std::string::npos);
   const std::string list = text.substr(open, close - open);
   std::vector<std::pair<std::string, std::string>> py;
-  const std::regex row(R"re(\("(\w+)", ctypes\.(\w+)\))re");
+  const std::regex row(R"re(\("(\w+)", ctypes\.(\w+|POINTER\(\w+\))\))re");
   for (auto it = std::sregex_iterator(list.begin(), list.end(), row); it != std::sregex_iterator(); ++it)
     py.emplace_back((*it)[1], (*it)[2]);
   std::vector<std::pair<std::string, std::string>> want = {{"size", "c_size_t"}};
@@ -83,12 +84,19 @@ TEST_CASE("the JSON form has every key of the table and survives the C struct") 
   plb::RenderReport r;
   r.width = 3, r.visible_edges = 7, r.total_seconds = 1.5, r.device_bytes = 9;
   r.notices = {"one", "two"};
+  r.area_tones = {{3, false, 120, 0.5, 0.52}, {3, true, 40, 0.3, 0.29}};
+  r.area_tone_count = 2;
   PlbRenderReport c{};
   c.size = sizeof c;
-  std::string notices;
-  plb::export_report(r, c, notices);
+  plb::ReportBuffers buffers;
+  plb::export_report(r, c, buffers);
   CHECK(c.size == sizeof c);
   CHECK(std::string(c.notices) == "one\ntwo\n");
+  REQUIRE(c.areaToneCount == 2);
+  CHECK(c.areaTones[1].region == 3);
+  CHECK(c.areaTones[1].shadow == 1);
+  CHECK(c.areaTones[1].cells == 40);
+  CHECK(c.areaTones[0].achieved == 0.52);
   CHECK(plb::report_json(plb::import_report(c)) == plb::report_json(r));
   const auto j = nlohmann::json::parse(plb::report_json(r));
   for (const Field& f : table()) {
@@ -99,4 +107,7 @@ TEST_CASE("the JSON form has every key of the table and survives the C struct") 
   }
   CHECK(j["visible_edges"] == 7);
   CHECK(j["seconds"]["total"] == 1.5);
+  CHECK(j["area_tones"].size() == 2);
+  CHECK(j["area_tones"][1]["shadow"] == true);
+  CHECK(j["area_tones"][0]["target"] == 0.5);
 }

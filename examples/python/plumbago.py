@@ -40,6 +40,13 @@ class RenderOptions(ctypes.Structure):
                 ("progressUserPtr", ctypes.c_void_p)]
 
 
+class AreaTone(ctypes.Structure):
+    """PlbAreaTone: one shaded area's target and achieved mean tone."""
+
+    _fields_ = [("region", ctypes.c_int), ("shadow", ctypes.c_int), ("cells", ctypes.c_uint64),
+                ("target", ctypes.c_double), ("achieved", ctypes.c_double)]
+
+
 class RenderReport(ctypes.Structure):
     """PlbRenderReport."""
 
@@ -67,6 +74,8 @@ class RenderReport(ctypes.Structure):
         ("notices", ctypes.c_char_p),
         ("grains", ctypes.c_uint64),
         ("deviceBytes", ctypes.c_uint64),
+        ("areaTones", ctypes.POINTER(AreaTone)),
+        ("areaToneCount", ctypes.c_uint64),
     ]
 
 
@@ -293,6 +302,9 @@ def render(device, path, size=0, dpi=0.0, seed=-1, frames=None, progress=None):
     paper.device, paper._h = device, h.value
     paper.width, paper.height = rep.width, rep.height
     paper._batch = _lib.plbNewBatch(device._h)
-    report = {name: getattr(rep, name) for name, _ in RenderReport._fields_ if name not in ("size", "notices")}
+    skip = ("size", "notices", "areaTones")
+    report = {name: getattr(rep, name) for name, _ in RenderReport._fields_ if name not in skip}
     report["notices"] = (rep.notices or b"").decode()
+    report["areaTones"] = [{name: getattr(rep.areaTones[i], name) for name, _ in AreaTone._fields_}
+                           for i in range(rep.areaToneCount)]
     return paper, report

@@ -326,6 +326,17 @@ typedef struct PlbRenderOptions {
   void* progressUserPtr;
 } PlbRenderOptions;
 
+/* One shaded area of a render (a region of the model as seen, or the part of one in cast
+   shadow) and its tone: the target the lighting asks for on the scene's tonal range, and the
+   mean tone the drawing reached after every step (0 black, 1 white). */
+typedef struct PlbAreaTone {
+  int region;       /* the region's index */
+  int shadow;       /* 1: the region's part in cast shadow */
+  uint64_t cells;   /* paper cells of the area */
+  double target;    /* target mean tone */
+  double achieved;  /* mean tone after every step */
+} PlbAreaTone;
+
 /* What a render found and did, and the time of each stage. */
 typedef struct PlbRenderReport {
   size_t size;  /* sizeof(PlbRenderReport) */
@@ -338,6 +349,10 @@ typedef struct PlbRenderReport {
                            the next render on this thread */
   uint64_t grains;      /* grain updates of all dabs (the grains of their grown boxes) */
   uint64_t deviceBytes; /* memory the paper holds on its device at the end */
+  const PlbAreaTone* areaTones; /* per shaded area, target and achieved tone (areaToneCount of
+                                   them; none when no step shades); valid until the next render
+                                   on this thread */
+  uint64_t areaToneCount;
 } PlbRenderReport;
 
 /* Fills options with the defaults (and its size field). */

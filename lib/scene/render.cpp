@@ -36,20 +36,35 @@ struct StepRun {
   double dark;     // the darkest tone of every step's chart: one tonal range for all steps
 };
 
-// The mean tone of each area as the paper has it now.
+// The mean tone of each area as the paper has it now, over its interior: the cells 6 cells or
+// more inside it (the 3x3 points 6 cells apart around a cell all in the area), where the shading
+// and not the outline along the border decides the tone. An area too thin for an interior of 64
+// cells is measured over all its cells.
 std::vector<double> area_tones(Paper& paper, const std::vector<ShadedArea>& areas) {
   std::vector<float> I(size_t(paper.width()) * size_t(paper.height()));
   paper.read(PLB_FIELD_INTENSITY, I.data());
+  constexpr int r = 6;
   std::vector<double> tone(areas.size(), 1.0);
   for (size_t k = 0; k < areas.size(); ++k) {
     const ShadedArea& ar = areas[k];
-    const int bw = ar.x1 - ar.x0;
-    double sum = 0;
-    size_t n = 0;
-    for (int y = ar.y0; y < ar.y1; ++y)
-      for (int x = ar.x0; x < ar.x1; ++x)
-        if (ar.mask[size_t(y - ar.y0) * size_t(bw) + size_t(x - ar.x0)]) sum += I[size_t(y) * size_t(paper.width()) + size_t(x)], ++n;
-    if (n) tone[k] = sum / double(n);
+    const int bw = ar.x1 - ar.x0, bh = ar.y1 - ar.y0;
+    const auto in = [&](int x, int y) {
+      return x >= 0 && y >= 0 && x < bw && y < bh && ar.mask[size_t(y) * size_t(bw) + size_t(x)] != 0;
+    };
+    double all = 0, inner = 0;
+    size_t n_all = 0, n_inner = 0;
+    for (int y = 0; y < bh; ++y)
+      for (int x = 0; x < bw; ++x) {
+        if (!in(x, y)) continue;
+        const double v = I[size_t(ar.y0 + y) * size_t(paper.width()) + size_t(ar.x0 + x)];
+        all += v, ++n_all;
+        bool interior = true;
+        for (int dy = -r; dy <= r && interior; dy += r)
+          for (int dx = -r; dx <= r && interior; dx += r) interior = in(x + dx, y + dy);
+        if (interior) inner += v, ++n_inner;
+      }
+    if (n_inner >= 64) tone[k] = inner / double(n_inner);
+    else if (n_all) tone[k] = all / double(n_all);
   }
   return tone;
 }
@@ -99,6 +114,33 @@ std::vector<std::shared_ptr<const ToneChart>> step_charts(const std::shared_ptr<
   return charts;
 }
 
+// The scene's one tonal range: from the darkest tone of every step's chart to the paper's white
+// (shades false when no step shades).
+struct TonalRange {
+  double dark = 1, white = 1;
+  bool shades = false;
+};
+TonalRange tonal_range(const std::vector<std::shared_ptr<const ToneChart>>& charts) {
+  TonalRange r;
+  for (const auto& c : charts)
+    if (c) r.dark = std::min(r.dark, c->entries.front().av), r.white = c->entries.back().av, r.shades = true;
+  return r;
+}
+
+// Each area's target on the scene's tonal range beside the tone the drawing reached.
+std::vector<AreaTone> area_report(Paper& paper, const SceneSpec& scene, const SceneAnalysis& an,
+                                  const std::vector<std::shared_ptr<const ToneChart>>& charts) {
+  const TonalRange range = tonal_range(charts);
+  if (!range.shades) return {};
+  const std::vector<double> now = area_tones(paper, an.areas);
+  std::vector<AreaTone> out;
+  for (size_t k = 0; k < an.areas.size(); ++k) {
+    const ShadedArea& ar = an.areas[k];
+    out.push_back({ar.region, ar.shadow, ar.cells, tonal_target(ar.target, scene.light.ambient, range.dark, range.white), now[k]});
+  }
+  return out;
+}
+
 void draw_steps(Paper& paper, const SceneSpec& scene, const SceneAnalysis& an,
                 const std::vector<std::shared_ptr<const ToneChart>>& charts, const RenderCallbacks& cb,
                 const Progress& progress, RenderReport& rep) {
@@ -106,9 +148,7 @@ void draw_steps(Paper& paper, const SceneSpec& scene, const SceneAnalysis& an,
   size_t units = 0;
   for (const auto& st : scene.steps) units += size_t(st.repeat);
   size_t unit = 0;
-  double dark = 1;
-  for (const auto& c : charts)
-    if (c) dark = std::min(dark, c->entries.front().av);
+  const double dark = tonal_range(charts).dark;
   for (size_t si = 0; si < scene.steps.size(); ++si) {
     const StepSpec& st = scene.steps[si];
     StepRun run{st, an, charts[si].get(), {}, {}, dpi, scene.light.ambient, dark};
@@ -182,6 +222,8 @@ std::unique_ptr<Paper> render_scene(const std::shared_ptr<Device>& device, const
   const auto charts = step_charts(device, scene, paper->committed(), progress);
   rep.chart_seconds = seconds_since(tc);
   draw_steps(*paper, scene, an, charts, cb, progress, rep);
+  rep.area_tones = area_report(*paper, scene, an, charts);
+  rep.area_tone_count = rep.area_tones.size();
   rep.total_seconds = seconds_since(t0);
   rep.device_bytes = paper->bytes();
   if (report) *report = rep;

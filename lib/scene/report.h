@@ -34,9 +34,26 @@
   X(notices, notices, std::vector<std::string>, const char*, "notices",                             \
     "what was ignored or repaired in the model, one per line")                                       \
   X(grains, grains, double, uint64_t, "grains", "grain updates of every dab applied")                \
-  X(deviceBytes, device_bytes, size_t, uint64_t, "device_bytes", "memory the paper holds at the end")
+  X(deviceBytes, device_bytes, size_t, uint64_t, "device_bytes", "memory the paper holds at the end")   \
+  X(areaTones, area_tones, std::vector<AreaTone>, const PlbAreaTone*, "area_tones",                    \
+    "per shaded area: region, shadow, cells, target and achieved mean tone")                           \
+  X(areaToneCount, area_tone_count, size_t, uint64_t, "area_tone_count", "shaded areas in area_tones")
 
 namespace plb {
+
+// One shaded area's tones (PlbAreaTone).
+struct AreaTone {
+  int region = 0;
+  bool shadow = false;
+  size_t cells = 0;
+  double target = 1, achieved = 1;
+};
+
+// What a C report points into: its notices and its area tones.
+struct ReportBuffers {
+  std::string notices;
+  std::vector<PlbAreaTone> areas;
+};
 
 struct RenderReport {
 #define PLB_REPORT_MEMBER(c, cxx, cxx_type, c_type, json, meaning) cxx_type cxx{};
@@ -46,8 +63,8 @@ struct RenderReport {
 
 // The report as JSON (keys from the table), indented by `indent` (< 0: one line).
 std::string report_json(const RenderReport& r, int indent = 2);
-// Fills a caller's PlbRenderReport (its size is kept); notices points into `notices`.
-void export_report(const RenderReport& r, PlbRenderReport& out, std::string& notices);
+// Fills a caller's PlbRenderReport (its size is kept); notices and areaTones point into `buffers`.
+void export_report(const RenderReport& r, PlbRenderReport& out, ReportBuffers& buffers);
 // The reverse: a report from a PlbRenderReport (notices split at newlines).
 RenderReport import_report(const PlbRenderReport& in);
 
