@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -77,6 +78,18 @@ void run_render(const plumbago::Device& dev, const RenderOptions& o) {
                  (unsigned long long)rep.visibleEdges, (unsigned long long)rep.outlineDabs,
                  (unsigned long long)rep.shadingDabs, rep.visibilitySeconds, rep.chartSeconds, rep.outlineSeconds,
                  rep.shadingSeconds, rep.totalSeconds, dev.string("name").c_str());
+  if (!o.quiet && rep.areaToneCount) {
+    // how near the drawing came to the tones the lighting asks for (per area in --report)
+    double worst = 0, sum = 0;
+    uint64_t cells = 0;
+    for (uint64_t i = 0; i < rep.areaToneCount; ++i) {
+      const PlbAreaTone& a = rep.areaTones[i];
+      if (a.cells >= 1000) worst = std::fmax(worst, std::fabs(a.achieved - a.target));  // thin areas are outline
+      sum += double(a.cells) * std::fabs(a.achieved - a.target), cells += a.cells;
+    }
+    std::fprintf(stderr, "render: tone of %llu areas against their targets: mean difference %.3f, largest %.3f (areas of 1000 cells or more)\n",
+                 (unsigned long long)rep.areaToneCount, cells ? sum / double(cells) : 0.0, worst);
+  }
   if (!o.report.empty()) {
     // the library's report, with what only the command line knows
     nlohmann::json j = nlohmann::json::parse(rep.json());

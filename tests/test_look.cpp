@@ -90,27 +90,35 @@ TEST_CASE("after every step, each region's tone is near its target, darker targe
   for (const char* name : {"cube_mass", "parallelepipeds", "church"}) {
     plb::SceneSpec scene = plb::load_scene_file(kScenes + name + ".json");
     scene.size = 512;
-    auto paper = plb::render_scene(dev, scene, {}, nullptr);
+    plb::RenderReport rep;
+    auto paper = plb::render_scene(dev, scene, {}, &rep);
+    // the largest chart step of the scene's charts: targets further apart than it must keep
+    // their order
+    double gap = 0;
+    for (plb::StepSpec st : scene.steps) {
+      plb::apply_method_defaults(st);
+      if (st.shading.method == plb::ShadingMethod::None) continue;
+      const auto chart = plb::tone_chart(dev, paper->committed(), st.shading);
+      for (size_t i = 0; i + 1 < chart->entries.size(); ++i) gap = std::max(gap, chart->entries[i + 1].av - chart->entries[i].av);
+    }
+    REQUIRE(rep.area_tone_count == rep.areas);
+    // the report's achieved tone is the area's interior (6 cells inside its border), so the
+    // outline along the border does not count; an independent mean over the same interior
+    // checks that figure
     const std::vector<float> I = intensity(*paper);
     plb::Mesh mesh = plb::load_obj(scene.model);
     const plb::View view = plb::make_view(scene.camera, mesh, paper->width(), paper->height());
     plb::AnalysisOptions ao;
     ao.crease_angle = scene.crease_angle, ao.coplanar_angle = scene.coplanar_angle, ao.shadows = scene.light.shadows;
     const plb::SceneAnalysis an = plb::analyse_scene(*dev, mesh, view, scene.light, ao);
-    // the scene's tonal range: the darkest value of any step's chart, and the paper's white
-    double dark = 1, white = 1, gap = 0;
-    for (plb::StepSpec st : scene.steps) {
-      plb::apply_method_defaults(st);
-      if (st.shading.method == plb::ShadingMethod::None) continue;
-      const auto chart = plb::tone_chart(dev, paper->committed(), st.shading);
-      dark = std::min(dark, chart->entries.front().av), white = chart->entries.back().av;
-      for (size_t i = 0; i + 1 < chart->entries.size(); ++i) gap = std::max(gap, chart->entries[i + 1].av - chart->entries[i].av);
-    }
-    std::vector<std::pair<double, double>> tone;
-    for (const plb::ShadedArea& ar : an.areas) {
+    REQUIRE(an.areas.size() == rep.area_tones.size());
+    size_t checked = 0;
+    for (size_t k = 0; k < an.areas.size(); ++k) {
+      const plb::ShadedArea& ar = an.areas[k];
+      const plb::AreaTone& t = rep.area_tones[k];
+      CHECK(t.region == ar.region);
+      CHECK(t.shadow == ar.shadow);
       if (ar.cells < 3000) continue;
-      // the interior: cells 6 or more cells inside the area, where the shading and not the
-      // outline strokes along its border decide the tone
       const int bw = ar.x1 - ar.x0, bh = ar.y1 - ar.y0, r = 6;
       double sum = 0;
       size_t n = 0;
@@ -121,17 +129,18 @@ TEST_CASE("after every step, each region's tone is near its target, darker targe
             for (int dx = -r; dx <= r && inside; dx += r) inside = ar.mask[size_t(y + dy) * size_t(bw) + size_t(x + dx)] != 0;
           if (inside) sum += I[size_t(ar.y0 + y) * size_t(paper->width()) + size_t(ar.x0 + x)], ++n;
         }
-      if (n < 500) continue;
-      const double mean = sum / double(n), target = plb::tonal_target(ar.target, scene.light.ambient, dark, white);
-      INFO(name << " area " << ar.region << (ar.shadow ? " (shadow)" : "") << ": target " << target << ", achieved " << mean
-                << ", chart step " << gap);
-      CHECK(std::fabs(mean - target) <= 0.5 * gap + 0.06);
-      tone.push_back({target, mean});
+      REQUIRE(n >= 64);
+      INFO(name << " area " << ar.region << (ar.shadow ? " (shadow)" : "") << ": target " << t.target << ", achieved "
+                << t.achieved << ", chart step " << gap);
+      CHECK(std::fabs(sum / double(n) - t.achieved) <= 1e-6);  // float sums in another order
+      // the issue's target: within 0.04 of the target after every step
+      CHECK(std::fabs(t.achieved - t.target) <= 0.04);
+      ++checked;
     }
-    REQUIRE(tone.size() >= 2);
-    for (const auto& a : tone)
-      for (const auto& b : tone)
-        if (a.first < b.first - gap) CHECK(a.second < b.second);
+    REQUIRE(checked >= 2);
+    for (const auto& a : rep.area_tones)
+      for (const auto& b : rep.area_tones)
+        if (a.cells >= 3000 && b.cells >= 3000 && a.target < b.target - gap) CHECK(a.achieved < b.achieved);
   }
 }
 

@@ -75,7 +75,7 @@ std::vector<double> area_tones(Paper& paper, const std::vector<ShadedArea>& area
 const ToneEntry* planned_entry(const ToneChart& chart, double target, double now) {
   const double white = chart.entries.back().av;
   if (now <= target + 0.005) return nullptr;
-  return &chart.entries[chart.lookup(white * target / std::max(now, 1e-6))];
+  return &chart.nearest(white * target / std::max(now, 1e-6));
 }
 
 // One repetition's shading: every area with the chart entry that brings it to its target after

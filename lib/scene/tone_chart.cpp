@@ -122,6 +122,9 @@ std::vector<ToneEntry> candidates(Swatch& sw, const ShadingSpec& shading, Pencil
                      [](const std::string& x, const std::string& y) { return grade_index(x) > grade_index(y); });
     grades.erase(std::unique(grades.begin(), grades.end()), grades.end());
     for (const auto& g : grades) series(sw, shading, pencils, g, cs.pressure, out);
+    // the light end: the hardest grade held more lightly, as an artist lays the lightest values
+    // (the palette only; the chart's entries keep one pressure)
+    for (double f : {0.5, 0.25}) series(sw, shading, pencils, grades.back(), cs.pressure * f, out);
   }
   if (out.empty()) fail(PLB_ERROR_INVALID_OPERATION, "the chart's pencils leave no tone on this paper");
   return out;
@@ -182,8 +185,16 @@ std::shared_ptr<const ToneChart> build_chart(const std::shared_ptr<Device>& devi
   const int n = shading.chart.size - 1;  // simulated entries; the last one is the white of the paper
   const double top = std::min(0.92, white.av - 0.02);
   const std::vector<ToneEntry> cands = candidates(sw, shading, pencils, n, top);
-  chart->entries = pick_entries(cands, white.av, n, top, shading.chart.approach == ChartApproach::Single);
+  const bool single = shading.chart.approach == ChartApproach::Single;
+  std::vector<ToneEntry> one_pressure;  // a chart of grades shows its one pressure
+  for (const auto& c : cands)
+    if (single || c.pressure == shading.chart.pressure) one_pressure.push_back(c);
+  chart->entries = pick_entries(one_pressure, white.av, n, top, single);
   chart->entries.push_back(white);
+  chart->palette = cands;
+  chart->palette.push_back(white);
+  std::stable_sort(chart->palette.begin(), chart->palette.end(),
+                   [](const ToneEntry& a, const ToneEntry& b) { return a.av < b.av; });
   chart_image(*chart, sw, shading, pencils, n, float(white.av));
   return chart;
 }
@@ -198,6 +209,14 @@ size_t ToneChart::lookup(double target) const {
     if (e < err) err = e, best = i;
   }
   return best;
+}
+
+const ToneEntry& ToneChart::nearest(double target) const {
+  const std::vector<ToneEntry>& from = palette.empty() ? entries : palette;
+  size_t best = 0;
+  for (size_t i = 1; i < from.size(); ++i)
+    if (std::fabs(from[i].av - target) < std::fabs(from[best].av - target)) best = i;
+  return from[best];
 }
 
 double tonal_target(double lighting, double ambient, double dark, double white) {

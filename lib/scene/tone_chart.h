@@ -21,8 +21,15 @@ struct ToneChart {
   std::vector<ToneEntry> entries;  // darkest first; the last is the white of the paper
   int swatch = 0;                  // swatch side (cells)
   std::vector<float> image;        // the swatches side by side (fig. 6.8), swatch x (n * swatch)
+  // Every swatch measured while the chart was built (each series' passes, and for a chart of
+  // grades the hardest grade at lighter pressures too), lightest last, the white of the paper
+  // included: the planning of a drawing picks from these, which are finer than the chart's
+  // entries (the chart shows `size` of them, as fig. 6.8 does).
+  std::vector<ToneEntry> palette;
   // Returns the entry whose av is nearest to the target (targets beyond the ends clamp).
   size_t lookup(double target) const;
+  // The palette's swatch whose av is nearest to the target.
+  const ToneEntry& nearest(double target) const;
   // tonal_target with this chart's darkest entry and white.
   double tone_for(double lighting, double ambient) const;
 };
