@@ -111,3 +111,15 @@ TEST_CASE("the JSON form has every key of the table and survives the C struct") 
   CHECK(j["area_tones"][1]["shadow"] == true);
   CHECK(j["area_tones"][0]["target"] == 0.5);
 }
+
+TEST_CASE("docs/scenes.md lists every key of the report with the table's meaning") {
+  std::ifstream in(PLB_SOURCE_DIR "/docs/scenes.md");
+  REQUIRE(in);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+#define PLB_REPORT_DOC(c, cxx, cxx_type, c_type, json, meaning) \
+  CHECK(text.find(std::string("| `") + json + "` | " + meaning + " |") != std::string::npos);
+  PLB_RENDER_REPORT_FIELDS(PLB_REPORT_DOC)
+#undef PLB_REPORT_DOC
+}
