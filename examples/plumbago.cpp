@@ -134,7 +134,7 @@ Command chart_command(CLI::App& app) {
 }
 
 Command models_command(CLI::App& app) {
-  auto* models = app.add_subcommand("models", "write the demo models (cube, parallelepipeds, church, desk, chair) as OBJ");
+  auto* models = app.add_subcommand("models", "write the demo models (cube, parallelepipeds, church, desk, chair, sphere) as OBJ");
   auto dir = std::make_shared<std::string>(".");
   models->add_option("-o,--output", *dir, "folder")->capture_default_str();
   return {models, [dir]() {

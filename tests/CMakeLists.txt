@@ -128,3 +128,5 @@ target_compile_options(test_wrapper PRIVATE ${PLB_WARNINGS})
 add_test(NAME test_wrapper COMMAND test_wrapper)
 set_tests_properties(test_wrapper PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} ENVIRONMENT
   "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/test_wrapper;PLUMBAGO_DEVICE=")
+plb_test(test_smooth test_smooth.cpp)
+target_compile_definitions(test_smooth PRIVATE PLB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

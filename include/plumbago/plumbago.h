@@ -365,7 +365,7 @@ PLB_API const char* plbGetRenderReportJSON(const PlbRenderReport* report);
  */
 PLB_API PlbError plbMakeToneChart(PlbDevice device, const char* scenePath, int step,
                                   const char* imagePath, const char** outTable);
-/* Writes the demo models (cube, parallelepipeds, church, desk, chair) as OBJ files into dir. */
+/* Writes the demo models (cube, parallelepipeds, church, desk, chair, sphere) as OBJ files into dir. */
 PLB_API PlbError plbWriteDemoModels(const char* dir);
 
 #ifdef __cplusplus

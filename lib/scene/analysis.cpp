@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <numeric>
 #include <unordered_map>
 
@@ -135,11 +136,34 @@ std::vector<std::vector<Vec2>> shadow_outlines(const VisibilityResult& vis, cons
   return out;
 }
 
-// Regions (faces joined across coplanar edges) and the kind of every edge.
+// The file's normal of face f at vertex v (zero when the file has none).
+Vec3 file_normal(const Face& f, int v) {
+  if (f.vn.empty()) return {};
+  for (size_t i = 0; i < f.v.size(); ++i)
+    if (f.v[i] == v) return f.vn[i];
+  return {};
+}
+
+// Whether the surface is smooth across the edge between f and g (g's normal oriented as f's):
+// the file's normals where both faces have them at both ends (shared normals: smooth, split
+// normals: a hard edge), else a dihedral angle below the crease angle.
+bool smooth_edge(const Edge& E, const Face& f, const Face& g, bool g_flipped, double c, double cos_crease) {
+  if (!f.vn.empty() && !g.vn.empty()) {
+    for (int v : {E.a, E.b}) {
+      const Vec3 nf = file_normal(f, v), ng = file_normal(g, v) * (g_flipped ? -1.0 : 1.0);
+      if (dot(nf, ng) < 0.999) return false;
+    }
+    return true;
+  }
+  return c >= cos_crease;
+}
+
+// Regions (faces joined across coplanar or smooth edges) and the kind of every edge.
 void classify_edges(const Mesh& mesh, const View& view, const AnalysisOptions& opt, SceneAnalysis& a) {
   const size_t nf = mesh.faces.size();
   const double cos_coplanar = std::cos(opt.coplanar_angle * kPi / 180), cos_crease = std::cos(opt.crease_angle * kPi / 180);
   UnionFind uf(nf);
+  std::vector<int> curved;  // faces joined across a smooth edge that is not coplanar
   a.edge_kind.assign(mesh.edges.size(), EdgeKind::Polygon);
   for (size_t e = 0; e < mesh.edges.size(); ++e) {
     const Edge& E = mesh.edges[e];
@@ -153,13 +177,16 @@ void classify_edges(const Mesh& mesh, const View& view, const AnalysisOptions& o
     }
     const Face &f = mesh.faces[size_t(E.faces[0])], &g = mesh.faces[size_t(E.faces[1])];
     // orient g consistently with f: neighbours walk a shared edge in opposite directions
-    const Vec3 ng = edge_direction(f, E.a, E.b) == edge_direction(g, E.a, E.b) ? g.normal * -1.0 : g.normal;
+    const bool flipped = edge_direction(f, E.a, E.b) == edge_direction(g, E.a, E.b);
+    const Vec3 ng = flipped ? g.normal * -1.0 : g.normal;
     const double c = dot(f.normal, ng);
     const Vec3 mid = (mesh.positions[size_t(E.a)] + mesh.positions[size_t(E.b)]) * 0.5;
     const Vec3 V = view.to_viewer(mid);
-    if (c >= cos_coplanar) uf.join(E.faces[0], E.faces[1]);
+    const bool smooth = f.area > 0 && g.area > 0 && smooth_edge(E, f, g, flipped, c, cos_crease);
+    if (c >= cos_coplanar || smooth) uf.join(E.faces[0], E.faces[1]);
+    if (smooth && c < cos_coplanar) curved.push_back(E.faces[0]);
     if ((dot(f.normal, V) > 0) != (dot(ng, V) > 0) && c < cos_coplanar) a.edge_kind[e] = EdgeKind::Silhouette;
-    else if (c < cos_crease) a.edge_kind[e] = EdgeKind::Crease;
+    else if (!smooth && c < cos_crease) a.edge_kind[e] = EdgeKind::Crease;
   }
   a.region_of_face.assign(nf, -1);
   std::vector<int> region_id(nf, -1);
@@ -169,7 +196,89 @@ void classify_edges(const Mesh& mesh, const View& view, const AnalysisOptions& o
     if (region_id[size_t(r)] < 0) region_id[size_t(r)] = a.regions++;
     a.region_of_face[f] = region_id[size_t(r)];
   }
+  a.smooth_region.assign(size_t(a.regions), 0);
+  for (int f : curved)
+    if (a.region_of_face[size_t(f)] >= 0) a.smooth_region[size_t(a.region_of_face[size_t(f)])] = 1;
 }
+
+// The normal of each corner of the faces of smooth regions, oriented as the face: the file's
+// normal, or the area-weighted mean of the normals of the region's faces at the vertex.
+std::vector<std::vector<Vec3>> corner_normals(const Mesh& mesh, const SceneAnalysis& a) {
+  const size_t nf = mesh.faces.size();
+  std::vector<std::vector<int>> at(mesh.positions.size());
+  for (size_t f = 0; f < nf; ++f)
+    if (a.region_of_face[f] >= 0 && a.smooth_region[size_t(a.region_of_face[f])])
+      for (int v : mesh.faces[f].v) at[size_t(v)].push_back(int(f));
+  std::vector<std::vector<Vec3>> out(nf);
+  for (size_t f = 0; f < nf; ++f) {
+    const Face& F = mesh.faces[f];
+    if (a.region_of_face[f] < 0 || !a.smooth_region[size_t(a.region_of_face[f])]) continue;
+    for (size_t i = 0; i < F.v.size(); ++i) {
+      Vec3 n;
+      if (!F.vn.empty()) {
+        n = F.vn[i];
+      } else {
+        for (int g : at[size_t(F.v[i])]) {
+          const Face& G = mesh.faces[size_t(g)];
+          if (a.region_of_face[size_t(g)] != a.region_of_face[f]) continue;
+          n = n + G.normal * (G.area * (dot(G.normal, F.normal) >= 0 ? 1.0 : -1.0));
+        }
+      }
+      if (dot(n, F.normal) < 0) n = n * -1.0;
+      out[f].push_back(length(n) > 0 ? normalized(n) : F.normal);
+    }
+  }
+  return out;
+}
+
+// The lighting of a cell of a smooth face: the corner normals interpolated at the point the
+// cell sees (barycentric in the face's triangle that holds it), turned towards the viewer.
+struct SmoothLighting {
+  const Mesh& mesh;
+  const View& view;
+  const LightSpec& light;
+  Vec3 L;
+  std::vector<std::vector<Vec3>> corners;
+  std::vector<std::vector<int>> tris;  // per face, its triangles
+
+  SmoothLighting(const Mesh& m, const View& v, const LightSpec& l, Vec3 to_light, const SceneAnalysis& a)
+      : mesh(m), view(v), light(l), L(to_light), corners(corner_normals(m, a)), tris(m.faces.size()) {
+    for (size_t t = 0; t < m.triangles.size(); ++t) tris[size_t(m.triangles[t].face)].push_back(int(t));
+  }
+
+  double at(int f, Vec3 P) const {
+    const Face& F = mesh.faces[size_t(f)];
+    double best = -1e300, b[3] = {1, 0, 0};
+    int tbest = -1;
+    for (int t : tris[size_t(f)]) {
+      const Triangle& T = mesh.triangles[size_t(t)];
+      const Vec3 A = mesh.positions[size_t(T.v[0])], e1 = mesh.positions[size_t(T.v[1])] - A,
+                 e2 = mesh.positions[size_t(T.v[2])] - A, q = P - A;
+      const double d11 = dot(e1, e1), d12 = dot(e1, e2), d22 = dot(e2, e2), q1 = dot(q, e1), q2 = dot(q, e2);
+      const double den = d11 * d22 - d12 * d12;
+      if (!(den > 0)) continue;
+      const double v = (d22 * q1 - d12 * q2) / den, w = (d11 * q2 - d12 * q1) / den, u = 1 - v - w;
+      const double inside = std::min({u, v, w});
+      if (inside > best) best = inside, tbest = t, b[0] = u, b[1] = v, b[2] = w;
+    }
+    Vec3 n = F.normal;
+    if (tbest >= 0) {
+      const Triangle& T = mesh.triangles[size_t(tbest)];
+      double sum = 0;
+      for (double& x : b) sum += (x = std::max(x, 0.0));
+      n = {};
+      for (int k = 0; k < 3; ++k) {
+        size_t i = 0;
+        while (i + 1 < F.v.size() && F.v[i] != T.v[size_t(k)]) ++i;
+        n = n + corners[size_t(f)][i] * (b[k] / std::max(sum, 1e-300));
+      }
+      n = length(n) > 0 ? normalized(n) : F.normal;
+    }
+    const Vec3 V = view.to_viewer(P);
+    if (dot(F.normal, V) < 0) n = n * -1.0;  // two-sided, as the face is lit
+    return phong(n, L, V, light);
+  }
+};
 
 // The lit Phong value of every face.
 void light_faces(const Mesh& mesh, const View& view, const LightSpec& light, Vec3 L, SceneAnalysis& a) {
@@ -235,9 +344,41 @@ void shadow_input(const Mesh& mesh, const View& view, Vec3 L, VisibilityInput& i
   for (const Face& f : mesh.faces) in.normals.insert(in.normals.end(), {float(f.normal.x), float(f.normal.y), float(f.normal.z)});
 }
 
+// The silhouette of a smooth region runs along edges whose front face is seen edge-on: it may
+// cover no cell, and the rim lies just behind the cells inside it, so the device's test (the
+// edge's own faces near the sample, or depth within tolerance) loses runs of the rim and the
+// line comes out beaded. A silhouette sample of a smooth region is also visible where a cell
+// next to it shows the background, or the same region at about the sample's depth (within 10
+// times the edge tolerance: the surface meets its rim tangentially).
+void rescue_silhouettes(const Mesh& mesh, const std::vector<Span>& spans, const VisibilityInput& in, SceneAnalysis& a) {
+  const int w = a.vis.buf.width, h = a.vis.buf.height;
+  for (const Span& s : spans) {
+    if (a.edge_kind[s.edge] != EdgeKind::Silhouette) continue;
+    const int region = a.region_of_face[size_t(mesh.edges[s.edge].faces[0])];
+    if (region < 0 || !a.smooth_region[size_t(region)]) continue;
+    for (size_t i = s.first; i < s.first + s.count; ++i) {
+      if (a.vis.sample_visible[i]) continue;
+      const double x = in.samples[3 * i], y = in.samples[3 * i + 1], d = in.samples[3 * i + 2];
+      const int ix = int(std::floor(x)), iy = int(std::floor(y));
+      if (!(x >= 0 && y >= 0 && ix < w && iy < h)) continue;
+      bool seen = false;
+      for (int dy = -1; dy <= 1 && !seen; ++dy)
+        for (int dx = -1; dx <= 1 && !seen; ++dx) {
+          const int cx = ix + dx, cy = iy + dy;
+          if (cx < 0 || cy < 0 || cx >= w || cy >= h) continue;
+          const size_t c = size_t(cy) * size_t(w) + size_t(cx);
+          const int f = a.vis.buf.face[c];
+          seen = f < 0 || (a.region_of_face[size_t(f)] == region && std::fabs(d - a.vis.buf.depth[c]) <= 10 * in.edge_tol);
+        }
+      if (seen) a.vis.sample_visible[i] = 1;
+    }
+  }
+}
+
 // Visible runs of samples become segments.
 void visible_segments(const Mesh& mesh, const std::vector<Span>& spans, const VisibilityInput& in,
                       const std::vector<double>& lightness, SceneAnalysis& a) {
+  rescue_silhouettes(mesh, spans, in, a);
   std::vector<uint8_t> edge_seen(mesh.edges.size(), 0);
   for (const Span& s : spans) {
     const Edge& E = mesh.edges[s.edge];
@@ -289,19 +430,29 @@ struct Acc {
   int x0 = 1 << 30, y0 = 1 << 30, x1 = -1, y1 = -1;
   size_t n = 0;
   double sx = 0, sy = 0;
-  Vec3 s3;
+  Vec3 s3, sn;  // sums of the cells' points and their faces' normals (towards the viewer)
   int face = -1;
 };
 
+// A smooth region's cells facing away from the light or in cast shadow stay with its lit cells
+// (their lighting the ambient's in cast shadow): the interpolated lighting falls to the ambient
+// across the terminator without a border, and the shadow map's acne near the terminator makes
+// no specks of another area.
 size_t area_slot(const SceneAnalysis& a, size_t c, int f) {
   const uint8_t s = a.vis.shadow[c];
-  return size_t(a.region_of_face[size_t(f)]) * 2 + (s == kCastShadow || s == kFacingAway ? 1 : 0);
+  const int r = a.region_of_face[size_t(f)];
+  if (a.smooth_region[size_t(r)]) return size_t(r) * 2;
+  return size_t(r) * 2 + (s == kCastShadow || s == kFacingAway ? 1 : 0);
 }
 
-std::vector<Acc> gather_cells(const View& view, SceneAnalysis& a, size_t nf) {
+std::vector<Acc> gather_cells(const Mesh& mesh, const View& view, SceneAnalysis& a) {
+  const size_t nf = mesh.faces.size();
   const int w = view.width, h = view.height;
   std::vector<Acc> acc(size_t(a.regions) * 2);
   std::vector<uint8_t> face_seen(nf, 0);
+  std::vector<Vec3> fn(nf);
+  for (size_t f = 0; f < nf; ++f)
+    if (mesh.faces[f].area > 0) fn[f] = front_normal(mesh, mesh.faces[f], view);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       const size_t c = size_t(y) * size_t(w) + size_t(x);
@@ -313,6 +464,7 @@ std::vector<Acc> gather_cells(const View& view, SceneAnalysis& a, size_t nf) {
       ++q.n;
       q.sx += x + 0.5, q.sy += y + 0.5;
       q.s3 = q.s3 + view.unproject(x + 0.5, y + 0.5, a.vis.buf.depth[c]);
+      q.sn = q.sn + fn[size_t(f)];
       if (q.face < 0) q.face = f;
     }
   for (uint8_t s : face_seen) a.visible_faces += s;
@@ -329,9 +481,10 @@ Vec2 shading_direction(const View& view, Vec3 c3, Vec3 n) {
   return ok && l > 0.05 * scale ? Vec2{dx / l, dy / l} : Vec2{std::sqrt(0.5), std::sqrt(0.5)};
 }
 
-// The shaded areas: a region's lit cells and its shadowed cells, with their masks.
-void shaded_areas(const Mesh& mesh, const View& view, const LightSpec& light, SceneAnalysis& a) {
-  const std::vector<Acc> acc = gather_cells(view, a, mesh.faces.size());
+// The shaded areas: a region's lit cells and its shadowed cells, with their masks; smooth
+// regions' lit areas with the lighting of every cell.
+void shaded_areas(const Mesh& mesh, const View& view, const LightSpec& light, Vec3 L, SceneAnalysis& a) {
+  const std::vector<Acc> acc = gather_cells(mesh, view, a);
   std::vector<uint8_t> region_seen(size_t(a.regions), 0);
   std::vector<int> area_of(acc.size(), -1);
   for (size_t k = 0; k < acc.size(); ++k) {
@@ -346,13 +499,18 @@ void shaded_areas(const Mesh& mesh, const View& view, const LightSpec& light, Sc
     ar.mask.assign(size_t(ar.x1 - ar.x0) * size_t(ar.y1 - ar.y0), 0);
     ar.centre = {q.sx / double(q.n), q.sy / double(q.n)};
     const Face& f = mesh.faces[size_t(q.face)];
-    ar.target = ar.shadow ? light.ambient : a.face_tone[size_t(q.face)];
-    ar.direction = shading_direction(view, q.s3 * (1.0 / double(q.n)), front_normal(mesh, f, view));
+    ar.target = ar.darkest = ar.shadow ? light.ambient : a.face_tone[size_t(q.face)];
+    const bool smooth = a.smooth_region[size_t(ar.region)] && !ar.shadow;
+    // a smooth area's strokes follow its mean normal, a flat one's its face's
+    const Vec3 n = smooth && length(q.sn) > 0 ? normalized(q.sn) : front_normal(mesh, f, view);
+    ar.direction = shading_direction(view, q.s3 * (1.0 / double(q.n)), n);
+    if (smooth) ar.lighting.assign(ar.mask.size(), 0.f);
     area_of[k] = int(a.areas.size());
     a.areas.push_back(std::move(ar));
   }
   for (uint8_t s : region_seen) a.visible_regions += s;
   const int w = view.width, h = view.height;
+  std::unique_ptr<SmoothLighting> lit;  // made for the first smooth cell
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       const size_t c = size_t(y) * size_t(w) + size_t(x);
@@ -361,9 +519,24 @@ void shaded_areas(const Mesh& mesh, const View& view, const LightSpec& light, Sc
       const int k = area_of[area_slot(a, c, f)];
       if (k < 0) continue;
       ShadedArea& ar = a.areas[size_t(k)];
-      ar.mask[size_t(y - ar.y0) * size_t(ar.x1 - ar.x0) + size_t(x - ar.x0)] = 1;
+      const size_t m = size_t(y - ar.y0) * size_t(ar.x1 - ar.x0) + size_t(x - ar.x0);
+      ar.mask[m] = 1;
       ++ar.cells;
+      if (!ar.lighting.empty()) {
+        if (!lit) lit = std::make_unique<SmoothLighting>(mesh, view, light, L, a);
+        ar.lighting[m] = a.vis.shadow[c] == kCastShadow
+                             ? float(light.ambient)
+                             : float(lit->at(f, view.unproject(x + 0.5, y + 0.5, a.vis.buf.depth[c])));
+      }
     }
+  for (ShadedArea& ar : a.areas) {
+    if (ar.lighting.empty() || ar.cells == 0) continue;
+    double sum = 0, low = 1e300;
+    for (size_t m = 0; m < ar.mask.size(); ++m)
+      if (ar.mask[m]) sum += ar.lighting[m], low = std::min(low, double(ar.lighting[m]));
+    ar.target = sum / double(ar.cells);
+    ar.darkest = low;
+  }
 }
 
 }  // namespace
@@ -387,7 +560,7 @@ SceneAnalysis analyse_scene(const Device& device, const Mesh& mesh, const View& 
   a.vis = device.compute_visibility(in);
   visible_segments(mesh, spans, in, lightness, a);
   if (opt.shadows) shadow_segments(light, a);
-  shaded_areas(mesh, view, light, a);
+  shaded_areas(mesh, view, light, L, a);
   a.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return a;
 }

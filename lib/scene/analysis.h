@@ -1,5 +1,5 @@
-// What the camera sees (6.1): regions of merged coplanar faces, classified edges and their
-// visible segments, shadows, and the shaded areas with their target tones.
+// What the camera sees (6.1): regions of merged coplanar faces or smooth surfaces, classified
+// edges and their visible segments, shadows, and the shaded areas with their target tones.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -19,7 +19,10 @@ struct VisibleSegment {
   int edge = -1;      // index into Mesh::edges (-1 for shadow outlines)
 };
 
-// The cells of one region (merged coplanar faces), lit or in shadow, with their target tone.
+// The cells of one region (merged coplanar faces, or a smooth surface: faces joined across
+// edges below the crease angle or with shared normals in the file), lit or in shadow, with
+// their target tone. A smooth region is one area: its cells facing away from the light and in
+// cast shadow are in it, their lighting falling continuously to the ambient.
 struct ShadedArea {
   int region = 0;
   bool shadow = false;
@@ -28,7 +31,11 @@ struct ShadedArea {
   size_t cells = 0;
   Vec2 centre;                          // mean of the cells' centres
   Vec2 direction;                       // shading direction: the projected normal (unit)
-  double target = 1;                    // target tone (Phong, flat shaded)
+  double target = 1;                    // target lighting (Phong): the mean over the cells
+  double darkest = 1;                   // the lowest lighting of a cell (= target when flat)
+  // Per cell of the mask, the lighting of a smooth region (Phong of the normal interpolated
+  // from the vertex normals, Gouraud-like; the ambient in cast shadow); empty for flat regions.
+  std::vector<float> lighting;
 };
 
 struct SceneAnalysis {
@@ -36,6 +43,7 @@ struct SceneAnalysis {
   VisibilityResult vis;
   std::vector<int> region_of_face;   // -1 for degenerate faces
   int regions = 0;
+  std::vector<uint8_t> smooth_region;  // per region: faces joined across smooth (non-coplanar) edges
   std::vector<EdgeKind> edge_kind;   // per Mesh::edges entry
   std::vector<VisibleSegment> segments;  // visible parts of edges, then shadow outlines
   std::vector<ShadedArea> areas;

@@ -1,6 +1,10 @@
 #include "scene/demo_models.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "core/errors.h"
+#include "core/geometry.h"
 
 namespace plb {
 
@@ -57,6 +61,25 @@ void PolyModel::pyramid(Vec3 lo, Vec3 hi, double apex_y) {
   for (int i = 0; i < 4; ++i) polygons.push_back({b + i, apex, b + (i + 1) % 4});
 }
 
+void PolyModel::sphere(Vec3 c, double r, int segments, int rings) {
+  segments = std::max(segments, 3), rings = std::max(rings, 2);
+  const int top = vertex(c + Vec3{0, r, 0});
+  const int first = int(positions.size());
+  for (int j = 1; j < rings; ++j) {
+    const double th = kPi * double(j) / rings;
+    for (int i = 0; i < segments; ++i) {
+      const double ph = 2 * kPi * double(i) / segments;
+      vertex(c + Vec3{r * std::sin(th) * std::cos(ph), r * std::cos(th), -r * std::sin(th) * std::sin(ph)});
+    }
+  }
+  const int bottom = vertex(c + Vec3{0, -r, 0});
+  const auto at = [&](int j, int i) { return first + (j - 1) * segments + (i % segments); };  // ring j = 1 .. rings - 1
+  for (int i = 0; i < segments; ++i) polygons.push_back({top, at(1, i), at(1, i + 1)});
+  for (int j = 1; j + 1 < rings; ++j)
+    for (int i = 0; i < segments; ++i) polygons.push_back({at(j, i), at(j + 1, i), at(j + 1, i + 1), at(j, i + 1)});
+  for (int i = 0; i < segments; ++i) polygons.push_back({at(rings - 1, i), bottom, at(rings - 1, i + 1)});
+}
+
 void PolyModel::ground(double x0, double z0, double x1, double z1, double y) {
   const int b = int(positions.size());
   vertex({x0, y, z0});
@@ -67,7 +90,7 @@ void PolyModel::ground(double x0, double z0, double x1, double z1, double y) {
 }
 
 const std::vector<std::string>& demo_model_names() {
-  static const std::vector<std::string> n = {"cube", "parallelepipeds", "church", "desk", "chair"};
+  static const std::vector<std::string> n = {"cube", "parallelepipeds", "church", "desk", "chair", "sphere"};
   return n;
 }
 
@@ -112,8 +135,10 @@ PolyModel demo_model(const std::string& name) {
     for (int k = 0; k < 3; ++k) m.box({-0.18, 0.62 + 0.13 * k, -0.215}, {0.18, 0.68 + 0.13 * k, -0.185});  // slats
     m.box({-0.18, 0.12, -0.19}, {0.18, 0.15, -0.17});          // stretchers
     m.box({-0.18, 0.12, 0.19}, {0.18, 0.15, 0.21});
+  } else if (name == "sphere") {
+    m.sphere({0, 0, 0}, 1.0, 40, 26);                          // 1040 faces: a smooth surface
   } else {
-    fail(PLB_ERROR_INVALID_ARGUMENT, "no demo model '" + name + "' (cube, parallelepipeds, church, desk, chair)");
+    fail(PLB_ERROR_INVALID_ARGUMENT, "no demo model '" + name + "' (cube, parallelepipeds, church, desk, chair, sphere)");
   }
   return m;
 }

@@ -1,6 +1,6 @@
 // The bundled demo models, built by code (no third-party models): the cube of the tone studies
 // (fig. 6.10), parallelepipeds (fig. 6.12a), a church-like building (figs. 6.5, 6.17b), a desk
-// (fig. 6.17a) and a chair (fig. 6.20). `plumbago models` writes them as OBJ.
+// (fig. 6.17a), a chair (fig. 6.20) and a sphere (a smooth surface). `plumbago models` writes them as OBJ.
 #pragma once
 #include <string>
 #include <vector>
@@ -19,6 +19,9 @@ struct PolyModel {
   void gable(Vec3 lo, Vec3 hi, double eave, double ridge);
   // Appends a square pyramid on the rectangle [lo, hi] at height lo.y with its apex at `apex_y`.
   void pyramid(Vec3 lo, Vec3 hi, double apex_y);
+  // Appends a UV sphere: `segments` around the axis (y), `rings` from pole to pole; quads
+  // between rings, triangles at the poles.
+  void sphere(Vec3 centre, double radius, int segments, int rings);
   // Appends a quad facing +y.
   void ground(double x0, double z0, double x1, double z1, double y);
   int vertex(Vec3 p);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <unordered_map>
 
 #include "core/geometry.h"
 #include "core/random.h"
@@ -16,8 +18,10 @@ Vec2 rotate(Vec2 d, double deg) {
   return {c * d.x - s * d.y, s * d.x + c * d.y};
 }
 
-// The character of a method's outline strokes (table 6.1) at pressure p.
-void outline_character(Character& ch, const OutlineSpec& o, const VisibleSegment& s, double p) {
+// The character of a method's outline strokes (table 6.1) at pressure p, along a chain whose
+// points lie at arc lengths `at`.
+void outline_character(Character& ch, const OutlineSpec& o, const OutlineChain& c, const std::vector<double>& at,
+                       double p) {
   const OutlineStyle& style = outline_style(o.method);
   ch.rotation = Curve::constant(90);  // perpendicular with the path (table 6.1)
   if (o.method != OutlineMethod::Accented) {
@@ -27,11 +31,11 @@ void outline_character(Character& ch, const OutlineSpec& o, const VisibleSegment
     ch.pressure.wave = 4;
     ch.pressure.value = p * 0.75;
     ch.pressure.amplitude = 0.25 * p;
-    ch.pressure.wavelength = 0.5;
-  } else {  // p(t) = 1 - e(t), scaled by the step
+    ch.pressure.wavelength = std::min(0.5, 60 / at.back());  // a wave every 60 cells at most
+  } else {  // p(t) = 1 - e(t), scaled by the step, at every point of the chain
     ch.pressure.kind = Curve::Kind::Linear;
-    ch.pressure.knots = {{0.0, std::clamp((1 - s.ea) * p / 0.8, 0.05, 1.0)},
-                         {1.0, std::clamp((1 - s.eb) * p / 0.8, 0.05, 1.0)}};
+    for (size_t i = 0; i < c.points.size(); ++i)
+      ch.pressure.knots.push_back({at[i] / at.back(), std::clamp((1 - c.light[i]) * p / 0.8, 0.05, 1.0)});
   }
   ch.pressure.noise = style.pressure_noise;
   ch.coefficients = Curve::constant(style.coefficients);
@@ -42,16 +46,30 @@ void outline_character(Character& ch, const OutlineSpec& o, const VisibleSegment
   ch.slant = Curve::constant(style.slant);
 }
 
-// The stroke's ends: the segment's, or for sketchy strokes past the ends and offset sideways.
-std::vector<Vec2> outline_points(const OutlineSpec& o, const VisibleSegment& s, double len, uint32_t sd) {
-  if (o.method != OutlineMethod::Sketchy) return {s.a, s.b};
-  const double dx = s.b.x - s.a.x, dy = s.b.y - s.a.y;
-  const Vec2 t{dx / len, dy / len}, nrm{-t.y, t.x};
-  const double o1 = o.overshoot * len * (0.5 + unit_hash(sd, 1, 0, 0)) + 1;
-  const double o2 = o.overshoot * len * (0.5 + unit_hash(sd, 2, 0, 0)) + 1;
+// The stroke's points: the chain's, or for sketchy strokes past the ends and offset sideways
+// (by an offset that drifts from one end's to the other's). Overshoots scale with the chain's
+// first and last pieces, as they did with a segment, at most 40 cells.
+std::vector<Vec2> outline_points(const OutlineSpec& o, const OutlineChain& c, const std::vector<double>& at, uint32_t sd) {
+  if (o.method != OutlineMethod::Sketchy) return c.points;
+  const size_t n = c.points.size();
+  const double len = at.back();
   const double f1 = o.offset * (2 * unit_hash(sd, 3, 0, 0) - 1), f2 = o.offset * (2 * unit_hash(sd, 4, 0, 0) - 1);
-  return {{s.a.x - t.x * o1 + nrm.x * f1, s.a.y - t.y * o1 + nrm.y * f1},
-          {s.b.x + t.x * o2 + nrm.x * f2, s.b.y + t.y * o2 + nrm.y * f2}};
+  std::vector<Vec2> out;
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2 p = c.points[i == 0 ? 0 : i - 1], q = c.points[i + 1 < n ? i + 1 : n - 1];
+    const double l = std::max(std::hypot(q.x - p.x, q.y - p.y), 1e-12);
+    const Vec2 nrm{-(q.y - p.y) / l, (q.x - p.x) / l};
+    const double f = f1 + (f2 - f1) * at[i] / len;
+    out.push_back({c.points[i].x + nrm.x * f, c.points[i].y + nrm.y * f});
+  }
+  const auto extend = [&](Vec2 end, Vec2 before, double piece, double h) {
+    const double l = std::max(std::hypot(end.x - before.x, end.y - before.y), 1e-12);
+    const double e = std::min(o.overshoot * piece * (0.5 + h) + 1, 40.0);
+    return Vec2{end.x + (end.x - before.x) / l * e, end.y + (end.y - before.y) / l * e};
+  };
+  out.insert(out.begin(), extend(out[0], out[1], at[1], unit_hash(sd, 1, 0, 0)));
+  out.push_back(extend(out.back(), out[out.size() - 2], at[n - 1] - at[n - 2], unit_hash(sd, 2, 0, 0)));
+  return out;
 }
 
 // A pass's mark across the area, its strokes along sd (the shading direction turned).
@@ -107,25 +125,101 @@ double shading_tip_radius(const PencilState& s, double dpi, ShadingMethod method
   return tip_radius_cells(s, dpi, shading_style(method).slant);
 }
 
+std::vector<OutlineChain> outline_chains(const std::vector<VisibleSegment>& segments, unsigned edges) {
+  // ends within 3 cells (visibility trims an edge's ends by a cell or two where it meets hidden
+  // ones); turns below 60 degrees
+  const double tol = 3, cos_turn = 0.5;
+  std::vector<size_t> use;
+  for (size_t i = 0; i < segments.size(); ++i) {
+    const VisibleSegment& s = segments[i];
+    if ((edges & edge_bit(s.kind)) && std::hypot(s.b.x - s.a.x, s.b.y - s.a.y) > 1e-9) use.push_back(i);
+  }
+  // the segments' ends in a grid of buckets of tol cells
+  std::unordered_map<int64_t, std::vector<size_t>> grid;  // bucket -> 2 * (index into use) + end
+  const auto bucket = [&](double x, double y) {
+    return (int64_t(std::floor(y / tol)) << 32) ^ int64_t(uint32_t(int32_t(std::floor(x / tol))));
+  };
+  const auto end_of = [&](size_t e) { const VisibleSegment& s = segments[use[e / 2]]; return e % 2 ? s.b : s.a; };
+  for (size_t e = 0; e < 2 * use.size(); ++e) grid[bucket(end_of(e).x, end_of(e).y)].push_back(e);
+  std::vector<uint8_t> used(use.size(), 0);
+  std::vector<OutlineChain> out;
+  for (size_t u0 = 0; u0 < use.size(); ++u0) {
+    if (used[u0]) continue;
+    used[u0] = 1;
+    const VisibleSegment& s0 = segments[use[u0]];
+    std::vector<Vec2> pts{s0.a, s0.b};
+    std::vector<double> light{s0.ea, s0.eb};
+    EdgeKind kind_front = s0.kind, kind_back = s0.kind;
+    size_t count = 1, first = use[u0];
+    for (int side = 0; side < 2; ++side) {
+      for (;;) {
+        const Vec2 p = side == 0 ? pts.back() : pts.front(), q = side == 0 ? pts[pts.size() - 2] : pts[1];
+        const EdgeKind kind = side == 0 ? kind_back : kind_front;
+        const double dl = std::max(std::hypot(p.x - q.x, p.y - q.y), 1e-12);
+        const Vec2 dir{(p.x - q.x) / dl, (p.y - q.y) / dl};
+        size_t best = SIZE_MAX;
+        double best_cos = -2;
+        for (int by = -1; by <= 1; ++by)
+          for (int bx = -1; bx <= 1; ++bx) {
+            const auto it = grid.find(bucket(p.x + tol * bx, p.y + tol * by));
+            if (it == grid.end()) continue;
+            for (size_t e : it->second) {
+              if (used[e / 2]) continue;
+              const Vec2 m = end_of(e), far = end_of(e ^ 1);
+              if (std::hypot(m.x - p.x, m.y - p.y) > tol) continue;
+              const double fl = std::max(std::hypot(far.x - m.x, far.y - m.y), 1e-12);
+              const double c = (dir.x * (far.x - m.x) + dir.y * (far.y - m.y)) / fl;
+              const bool both_silhouettes = kind == EdgeKind::Silhouette && segments[use[e / 2]].kind == EdgeKind::Silhouette;
+              if ((c >= cos_turn || both_silhouettes) && c > best_cos) best_cos = c, best = e;
+            }
+          }
+        if (best == SIZE_MAX) break;
+        used[best / 2] = 1;
+        ++count;
+        const VisibleSegment& g = segments[use[best / 2]];
+        first = std::min(first, use[best / 2]);
+        const Vec2 far = end_of(best ^ 1);
+        const double e_far = best % 2 ? g.ea : g.eb;
+        if (side == 0) pts.push_back(far), light.push_back(e_far), kind_back = g.kind;
+        else pts.insert(pts.begin(), far), light.insert(light.begin(), e_far), kind_front = g.kind;
+      }
+    }
+    // slightly simplified: points within a third of a cell of the line through their neighbours go
+    OutlineChain ch;
+    ch.segments = count, ch.first = first;
+    for (size_t i = 0; i < pts.size(); ++i) {
+      if (i > 0 && i + 1 < pts.size()) {
+        const Vec2 a = ch.points.back(), b = pts[i + 1];
+        const double l = std::hypot(b.x - a.x, b.y - a.y);
+        if (l > 1e-9 && std::fabs((pts[i].x - a.x) * (b.y - a.y) - (pts[i].y - a.y) * (b.x - a.x)) / l < 1.0 / 3) continue;
+      }
+      ch.points.push_back(pts[i]), ch.light.push_back(light[i]);
+    }
+    out.push_back(std::move(ch));
+  }
+  return out;
+}
+
 size_t outline_dabs(DabBatch& batch, const std::vector<VisibleSegment>& segments, const OutlineSpec& o,
                     const std::vector<std::shared_ptr<Pencil>>& pencils, double pressure_scale, uint32_t seed) {
   if (o.method == OutlineMethod::None || pencils.empty()) return 0;
   size_t total = 0;
-  for (size_t i = 0; i < segments.size(); ++i) {
-    const VisibleSegment& s = segments[i];
-    if (!(o.edges & edge_bit(s.kind))) continue;
-    const double dx = s.b.x - s.a.x, dy = s.b.y - s.a.y, len = std::hypot(dx, dy);
+  for (const OutlineChain& ch : outline_chains(segments, o.edges)) {
+    std::vector<double> at{0};  // arc length at each point
+    for (size_t i = 1; i < ch.points.size(); ++i)
+      at.push_back(at.back() + std::hypot(ch.points[i].x - ch.points[i - 1].x, ch.points[i].y - ch.points[i - 1].y));
+    const double len = at.back();
     if (len < 1e-9) continue;
     const int strokes = o.method == OutlineMethod::Sketchy ? o.sketch_strokes : 1;
     for (int k = 0; k < strokes; ++k) {
-      const uint32_t sd = hash4(seed, uint32_t(i), uint32_t(k), 811);
+      const uint32_t sd = hash4(seed, uint32_t(ch.first), uint32_t(k), 811);
       DrawItem item;
       StrokeSpec& st = item.stroke;
       st.path = PathKind::Polyline;
       st.spacing = 1;
       st.seed = sd;
-      st.points = outline_points(o, s, len, sd);
-      outline_character(st.character, o, s, std::clamp(o.pressure * pressure_scale, 0.0, 1.0));
+      st.points = outline_points(o, ch, at, sd);
+      outline_character(st.character, o, ch, at, std::clamp(o.pressure * pressure_scale, 0.0, 1.0));
       const Pencil& pen = *pencils[size_t(k) % pencils.size()];
       total += add_draw_item(batch, item, pen.state(), pen.version());
     }
@@ -133,9 +227,53 @@ size_t outline_dabs(DabBatch& batch, const std::vector<VisibleSegment>& segments
   return total;
 }
 
+std::vector<float> tone_pressure(const ShadedArea& area, const ToneEntry& entry, double white, double now,
+                                 const std::function<double(double)>& tone_of_lighting) {
+  if (area.lighting.empty()) return {};
+  const int bw = area.x1 - area.x0, bh = area.y1 - area.y0;
+  // the entry's transmittance at pressure scales 0, 0.2, .., 1, as the chart measured it
+  std::vector<double> ps{0}, lt{0};
+  for (size_t k = 0; k < entry.scaled_av.size(); ++k)
+    ps.push_back(0.2 * double(k + 1)), lt.push_back(std::log(std::clamp(entry.scaled_av[k] / white, 1e-6, 1.0)));
+  ps.push_back(1), lt.push_back(std::log(std::clamp(entry.av / white, 1e-6, 1.0)));
+  for (size_t k = 1; k < lt.size(); ++k) lt[k] = std::min(lt[k], lt[k - 1]);  // monotone
+  const auto scale_for = [&](double ln_need) {  // the lowest scale that lets through no more than need
+    if (ln_need >= 0) return 0.0;
+    for (size_t k = 1; k < lt.size(); ++k)
+      if (lt[k] <= ln_need) {
+        const double d = lt[k - 1] - lt[k];
+        return d > 1e-12 ? ps[k - 1] + (ps[k] - ps[k - 1]) * (lt[k - 1] - ln_need) / d : ps[k];
+      }
+    return 1.0;
+  };
+  std::vector<float> s(area.mask.size(), -1.f);
+  std::vector<size_t> front;
+  for (size_t m = 0; m < s.size(); ++m)
+    if (area.mask[m]) {
+      const double need = std::clamp(tone_of_lighting(area.lighting[m]) / std::max(now, 1e-6), 1e-6, 1.0);
+      s[m] = float(scale_for(std::log(need)));
+      front.push_back(m);
+    }
+  // the rest of the box from its nearest masked cells, ring by ring
+  while (!front.empty()) {
+    std::vector<size_t> next;
+    for (size_t m : front) {
+      const int x = int(m % size_t(bw)), y = int(m / size_t(bw));
+      for (int k = 0; k < 4; ++k) {
+        const int nx = x + (k == 0) - (k == 1), ny = y + (k == 2) - (k == 3);
+        if (nx < 0 || ny < 0 || nx >= bw || ny >= bh) continue;
+        const size_t n = size_t(ny) * size_t(bw) + size_t(nx);
+        if (s[n] < 0) s[n] = s[m], next.push_back(n);
+      }
+    }
+    front.swap(next);
+  }
+  return s;
+}
+
 size_t shade_area_dabs(DabBatch& batch, const ShadedArea& area, const ShadingSpec& s, const ToneEntry& entry,
                        const Pencil& pencil, double pressure_scale, double tip_radius, uint32_t seed,
-                       int first_pass) {
+                       int first_pass, const std::vector<float>* cell_pressure) {
   if (s.method == ShadingMethod::None || entry.passes <= 0 || area.cells == 0) return 0;
   const ShadingStyle& style = shading_style(s.method);
   size_t total = 0;
@@ -153,7 +291,16 @@ size_t shade_area_dabs(DabBatch& batch, const ShadedArea& area, const ShadingSpe
     ch.coefficients = Curve::constant(style.coefficients);
     ch.waviness = Curve::constant(style.waviness);
     ch.waviness.noise = 0.2;
+    const size_t before = batch.dabs.size();
     total += add_draw_item(batch, item, pencil.state(), pencil.version());
+    if (cell_pressure && cell_pressure->size() == area.mask.size()) {
+      const int bw = area.x1 - area.x0, bh = area.y1 - area.y0;
+      for (size_t d = before; d < batch.dabs.size(); ++d) {
+        RawDab& r = batch.dabs[d];
+        const int x = std::clamp(int(std::floor(r.x)) - area.x0, 0, bw - 1), y = std::clamp(int(std::floor(r.y)) - area.y0, 0, bh - 1);
+        r.pressure *= (*cell_pressure)[size_t(y) * size_t(bw) + size_t(x)];
+      }
+    }
   }
   return total;
 }

@@ -2,6 +2,7 @@
 // marks of one area (6.3.2).
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,13 +19,33 @@ namespace plb {
 std::shared_ptr<Pencil> make_pencil(const ParamSet& base, const std::string& grade);
 // Half the tip's largest extent in cells, stretched by the slant of the method's marks.
 double shading_tip_radius(const PencilState& pencil, double dpi, ShadingMethod method);
-// Appends the outline strokes of the segments whose kind the step draws.
+// A chain of visible segments that meet end to end (within 3 cells, turning by less than 60
+// degrees, or any turn between silhouette segments): one stroke along the chain.
+struct OutlineChain {
+  std::vector<Vec2> points;     // along the chain, slightly simplified
+  std::vector<double> light;    // lightness at each point (accented outlines)
+  size_t segments = 0;          // the segments it joins
+  size_t first = 0;             // index of its first segment (seeds)
+};
+// Chains the segments whose kind is in `edges` (edge_bit mask).
+std::vector<OutlineChain> outline_chains(const std::vector<VisibleSegment>& segments, unsigned edges);
+// Appends the outline strokes of the segments whose kind the step draws: one stroke per chain
+// (sketchy: sketch_strokes per chain).
 size_t outline_dabs(DabBatch& batch, const std::vector<VisibleSegment>& segments, const OutlineSpec& o,
                     const std::vector<std::shared_ptr<Pencil>>& pencils, double pressure_scale, uint32_t seed);
 // Appends the shading of one area with a chart entry: entry.passes layers of the method's mark.
 // Layers first_pass .. entry.passes - 1 only, when first_pass > 0 (the chart adds them one by one).
+// With `cell_pressure` (aligned with the area's mask), each dab's pressure is scaled by the
+// value of the cell under it: the tone follows a smooth region's lighting.
 size_t shade_area_dabs(DabBatch& batch, const ShadedArea& area, const ShadingSpec& s, const ToneEntry& entry,
                        const Pencil& pencil, double pressure_scale, double tip_radius, uint32_t seed,
-                       int first_pass = 0);
+                       int first_pass = 0, const std::vector<float>* cell_pressure = nullptr);
+// The pressure scale per cell of a smooth area (empty for a flat one) laid with `entry` (the
+// layer its darkest cell needs): a cell whose tone should be t on paper of tone `now` needs
+// the transmittance t / now; the scale is read off what the chart measured of the entry at
+// lower pressures (entry.scaled_av), interpolated in log transmittance. Cells outside the mask
+// take the nearest cell's value (dabs at the mask's rim).
+std::vector<float> tone_pressure(const ShadedArea& area, const ToneEntry& entry, double white, double now,
+                                 const std::function<double(double)>& tone_of_lighting);
 
 }  // namespace plb

@@ -139,10 +139,19 @@ void Mesh::finish() {
     Face& f = faces[fi];
     // drop repeated consecutive vertices left by welding
     std::vector<int> v;
-    for (int i : f.v)
-      if (v.empty() || v.back() != i) v.push_back(i);
-    while (v.size() > 1 && v.front() == v.back()) v.pop_back();
+    std::vector<Vec3> vn;
+    const bool normals = f.vn.size() == f.v.size();
+    for (size_t k = 0; k < f.v.size(); ++k)
+      if (v.empty() || v.back() != f.v[k]) {
+        v.push_back(f.v[k]);
+        if (normals) vn.push_back(f.vn[k]);
+      }
+    while (v.size() > 1 && v.front() == v.back()) {
+      v.pop_back();
+      if (normals) vn.pop_back();
+    }
     f.v = v;
+    f.vn = vn;
     Vec3 nn;
     for (size_t i = 0; i < v.size(); ++i) {
       const Vec3 &a = positions[size_t(v[i])], &b = positions[size_t(v[(i + 1) % v.size()])];
@@ -217,7 +226,14 @@ Mesh load_obj(const std::string& path) {
                                                ": vertex index " + std::to_string(idx) + " is outside 0.." +
                                                std::to_string(nv == 0 ? 0 : nv - 1));
         face.v.push_back(idx);
+        // the file's normal at this corner, when it has a usable one
+        const int ni = s.mesh.indices[k].normal_index;
+        if (ni >= 0 && size_t(3 * ni + 2) < attrib.normals.size()) {
+          const Vec3 n{attrib.normals[3 * size_t(ni)], attrib.normals[3 * size_t(ni) + 1], attrib.normals[3 * size_t(ni) + 2]};
+          if (std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z) && length(n) > 1e-12) face.vn.push_back(normalized(n));
+        }
       }
+      if (face.vn.size() != face.v.size()) face.vn.clear();  // all corners or none
       if (f < s.mesh.material_ids.size()) face.material = s.mesh.material_ids[f];
       m.faces.push_back(std::move(face));
     }

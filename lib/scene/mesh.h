@@ -19,6 +19,7 @@ struct Face {
   double offset = 0;    // plane: dot(normal, p) = offset
   double area = 0;
   int material = -1;
+  std::vector<Vec3> vn; // the file's vertex normals, one per vertex (empty: none in the file)
 };
 
 // An edge of the original polygons (triangulation diagonals are not edges).

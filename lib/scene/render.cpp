@@ -72,13 +72,18 @@ void shade(Paper& paper, StepRun& run, uint32_t seed, RenderReport& rep, const s
   DabBatch batch;
   for (size_t k = 0; k < areas.size(); ++k) {
     const ShadedArea& ar = areas[k];
-    const ToneEntry* e = planned_entry(chart, tonal_target(ar.target, run.ambient, run.dark, chart.entries.back().av), now[k]);
+    const double white = chart.entries.back().av;
+    const auto tone = [&](double lighting) { return tonal_target(lighting, run.ambient, run.dark, white); };
+    // a smooth area: the layer its darkest cell needs, pressed per cell as its lighting asks
+    const ToneEntry* e = planned_entry(chart, tone(ar.darkest), now[k]);
     if (e && e->passes > 0) {
       auto& pen = run.shade_pencils[e->grade];
       if (!pen) pen = make_pencil(run.st.shading.pencil, e->grade);
       const double r = shading_tip_radius(pen->state(), run.dpi, run.st.shading.method);
+      const std::vector<float> cell_pressure = tone_pressure(ar, *e, white, now[k], tone);
       rep.shading_dabs += shade_area_dabs(batch, ar, run.st.shading, *e, *pen, run.st.pressure_scale, r,
-                                          hash4(seed, uint32_t(ar.region), ar.shadow ? 1u : 0u, 911));
+                                          hash4(seed, uint32_t(ar.region), ar.shadow ? 1u : 0u, 911), 0,
+                                          cell_pressure.empty() ? nullptr : &cell_pressure);
     }
     if (!batch.dabs.empty() && (batch.dabs.size() >= (size_t(1) << 18) || k + 1 == areas.size())) {
       apply(paper, batch, rep);

@@ -183,6 +183,18 @@ std::shared_ptr<const ToneChart> build_chart(const std::shared_ptr<Device>& devi
   const double top = std::min(0.92, white.av - 0.02);
   const std::vector<ToneEntry> cands = candidates(sw, shading, pencils, n, top);
   chart->entries = pick_entries(cands, white.av, n, top, shading.chart.approach == ChartApproach::Single);
+  // each entry at lower pressures, for the tone of a smooth region's cells
+  for (ToneEntry& e : chart->entries) {
+    for (int k = 1; k <= 4; ++k) {
+      sw.paper.clear();
+      DabBatch b;
+      shade_area_dabs(b, sw.area, shading, e, *pencils[e.grade], 0.2 * k, sw.r, 0x51a7c4u);
+      sw.paper.apply(b);
+      ToneEntry m;
+      sw.measure(m);
+      e.scaled_av.push_back(m.av);
+    }
+  }
   chart->entries.push_back(white);
   chart_image(*chart, sw, shading, pencils, n, float(white.av));
   return chart;

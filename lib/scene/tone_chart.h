@@ -15,6 +15,9 @@ struct ToneEntry {
   std::string grade;                       // empty: the white of the paper
   double pressure = 0;
   int passes = 0;
+  // The mean intensity of the entry laid with its pressure scaled by 0.2, 0.4, 0.6 and 0.8 (the
+  // pressure a smooth region's lighter cells take); empty for the white of the paper.
+  std::vector<double> scaled_av;
 };
 
 struct ToneChart {
