@@ -190,6 +190,18 @@ std::shared_ptr<const ToneChart> build_chart(const std::shared_ptr<Device>& devi
   for (const auto& c : cands)
     if (single || c.pressure == shading.chart.pressure) one_pressure.push_back(c);
   chart->entries = pick_entries(one_pressure, white.av, n, top, single);
+  // each entry at lower pressures, for the tone of a smooth region's cells
+  for (ToneEntry& e : chart->entries) {
+    for (int k = 1; k <= 4; ++k) {
+      sw.paper.clear();
+      DabBatch b;
+      shade_area_dabs(b, sw.area, shading, e, *pencils[e.grade], 0.2 * k, sw.r, 0x51a7c4u);
+      sw.paper.apply(b);
+      ToneEntry m;
+      sw.measure(m);
+      e.scaled_av.push_back(m.av);
+    }
+  }
   chart->entries.push_back(white);
   chart->palette = cands;
   chart->palette.push_back(white);
