@@ -112,11 +112,11 @@ void shade(Paper& paper, StepRun& run, uint32_t seed, RenderReport& rep, const s
 
 // The tone value chart of every step that shades.
 std::vector<std::shared_ptr<const ToneChart>> step_charts(const std::shared_ptr<Device>& device, const SceneSpec& scene,
-                                                          const ParamSet& paper, const Progress& progress) {
+                                                          const ParamSet& paper, bool smooth, const Progress& progress) {
   std::vector<std::shared_ptr<const ToneChart>> charts(scene.steps.size());
   for (size_t i = 0; i < scene.steps.size(); ++i)
     if (scene.steps[i].shading.method != ShadingMethod::None) {
-      charts[i] = tone_chart(device, paper, scene.steps[i].shading);
+      charts[i] = tone_chart(device, paper, scene.steps[i].shading, smooth);
       progress("tone value charts", 0.05 + 0.1 * double(i + 1) / double(scene.steps.size()));
     }
   return charts;
@@ -227,7 +227,10 @@ std::unique_ptr<Paper> render_scene(const std::shared_ptr<Device>& device, const
   rep.visible_edges = an.visible_edges, rep.segments = an.segments.size(), rep.areas = an.areas.size();
   progress("tone value charts", 0.05);
   const auto tc = std::chrono::steady_clock::now();
-  const auto charts = step_charts(device, scene, paper->committed(), progress);
+  // the pressure scales of the charts only where a smooth area will use them
+  bool smooth = false;
+  for (const ShadedArea& ar : an.areas) smooth = smooth || !ar.lighting.empty();
+  const auto charts = step_charts(device, scene, paper->committed(), smooth, progress);
   rep.chart_seconds = seconds_since(tc);
   draw_steps(*paper, scene, an, charts, cb, progress, rep);
   rep.area_tones = area_report(*paper, scene, an, charts);

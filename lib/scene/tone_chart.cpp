@@ -172,7 +172,7 @@ void chart_image(ToneChart& chart, Swatch& sw, const ShadingSpec& shading, Penci
 }
 
 std::shared_ptr<const ToneChart> build_chart(const std::shared_ptr<Device>& device, const ParamSet& paper,
-                                             const ShadingSpec& shading) {
+                                             const ShadingSpec& shading, bool pressure_scales) {
   auto chart = std::make_shared<ToneChart>();
   const double r = shading_tip_radius(make_pencil(shading.pencil, "")->state(), paper.get_float("dpi"), shading.method);
   Swatch sw(device, paper, r);
@@ -192,6 +192,7 @@ std::shared_ptr<const ToneChart> build_chart(const std::shared_ptr<Device>& devi
   chart->entries = pick_entries(one_pressure, white.av, n, top, single);
   // each entry at lower pressures, for the tone of a smooth region's cells
   for (ToneEntry& e : chart->entries) {
+    if (!pressure_scales) break;
     for (int k = 1; k <= 4; ++k) {
       sw.paper.clear();
       DabBatch b;
@@ -241,10 +242,11 @@ double ToneChart::tone_for(double lighting, double ambient) const {
 }
 
 std::shared_ptr<const ToneChart> tone_chart(const std::shared_ptr<Device>& device, const ParamSet& paper,
-                                            const ShadingSpec& shading) {
-  const std::string key = "tone chart|" + chart_key(paper, shading);
+                                            const ShadingSpec& shading, bool pressure_scales) {
+  const std::string key = std::string(pressure_scales ? "tone chart, pressure scales|" : "tone chart|") +
+                          chart_key(paper, shading);
   if (auto hit = device->results().find<ToneChart>(key)) return hit;
-  auto chart = build_chart(device, paper, shading);
+  auto chart = build_chart(device, paper, shading, pressure_scales);
   device->results().insert<ToneChart>(key, chart);
   return chart;
 }

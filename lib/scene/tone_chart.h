@@ -45,7 +45,9 @@ double tonal_target(double lighting, double ambient, double dark, double white);
 // Builds (or returns from the device's bounded result cache) the chart of a shading method on
 // this paper (its parameters) with these pencils, by simulating swatches. The shading's
 // method defaults must be applied (apply_method_defaults).
+// With `pressure_scales`, each entry is also measured at lighter pressures (scaled_av), which
+// only the smooth areas of a scene use: a scene without them does not pay for those swatches.
 std::shared_ptr<const ToneChart> tone_chart(const std::shared_ptr<Device>& device, const ParamSet& paper,
-                                            const ShadingSpec& shading);
+                                            const ShadingSpec& shading, bool pressure_scales = false);
 
 }  // namespace plb
