@@ -80,6 +80,31 @@ PLB_API PlbError plbDrawImageTone(PlbPaper h, PlbPencil hp, const float* intensi
   }, hp);
 }
 
+PLB_API void plbDefaultImageToneOptions(PlbImageToneOptions* o) {
+  if (o) *o = default_image_tone_options();
+  else record_error(nullptr, PLB_ERROR_INVALID_ARGUMENT, "plbDefaultImageToneOptions: options is NULL");
+}
+
+PLB_API PlbError plbDrawImage(PlbPaper h, PlbPencil hp, PlbPencil hd, const float* intensity, size_t count,
+                              PlbImageToneOptions* options) {
+  return paper_call("plbDrawImage", h, [&](Paper& p, PlbPencilImpl& pen, PlbPencilImpl* dark, auto&&...) {
+    // each pencil's state copied under its own lock, one at a time (they may be the same handle)
+    PencilState ps, ds;
+    uint64_t version = 0, dark_version = 0;
+    {
+      std::lock_guard<std::mutex> gp(pen.mutex);
+      ps = pen.pencil.state();
+      version = pen.pencil.version();
+    }
+    if (dark) {
+      std::lock_guard<std::mutex> gd(dark->mutex);
+      ds = dark->pencil.state();
+      dark_version = dark->pencil.version();
+    }
+    draw_image(p, ps, version, dark ? &ds : nullptr, dark_version, intensity, count, options);
+  }, hp, maybe(hd));
+}
+
 PLB_API PlbError plbSmudgeImage(PlbPaper h, PlbPencil hb, PlbPencil he, const float* intensity, size_t count,
                                 const PlbSmudgeOptions* options) {
   return paper_call("plbSmudgeImage", h, [&](Paper& p, PlbPencilImpl& blender, PlbPencilImpl* eraser, auto&&...) {

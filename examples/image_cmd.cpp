@@ -1,5 +1,6 @@
 #include "image_cmd.h"
 #include "swatch.h"
+#include "still_life.h"
 
 #include <nlohmann/json.hpp>
 
@@ -64,8 +65,21 @@ void run_image(const plumbago::Device& dev, const ImageOptions& opt) {
       paper.set_heights(hgt);
     }
     auto t0 = Clock::now();
-    for (int pass = 0; pass < opt.passes; ++pass) paper.draw_image_tone(pencil, ref.pixels, opt.pressure);
+    // calibrated on swatches of this paper; a softer grade layered where the pencil cannot reach
+    plumbago::Pencil dark(dev);
+    const bool layered = opt.dark_grade != "none";
+    if (layered) dark.set("grade", opt.dark_grade).commit();
+    PlbImageToneOptions to = plumbago::default_image_tone_options();
+    to.extraPressure = opt.pressure;
+    to.passes = opt.passes;
+    to.tooth = opt.paper_from.empty() ? opt.tooth : 1.f;
+    to.calibrate = opt.calibrate ? 1 : 0;
+    paper.draw_image(pencil, layered ? &dark : nullptr, ref.pixels, &to);
     say("first stage (tone, one-cell pencil)", since(t0));
+    if (!opt.quiet)
+      std::fprintf(stderr, "image: the %s alone reaches %.3f on this paper%s%s (darkest %.3f)\n", opt.grade.c_str(),
+                   to.darkestPencil, to.darkLayer ? ", layered with " : "",
+                   to.darkLayer ? opt.dark_grade.c_str() : "", to.darkest);
     if (!opt.first_stage.empty()) paper.save(opt.first_stage);
     if (opt.smudge) {
       auto blender = tool(dev, opt.blender, opt.blend_width_mm);
@@ -138,6 +152,11 @@ long apply_stroke_file(const plumbago::Device& dev, plumbago::Paper& paper, cons
 }
 
 void write_test_image(const std::string& kind, int size, const std::string& path) {
+  if (kind == "still-life" || kind == "dark-still-life") {  // the image tests' still life, 3:2
+    const int w = size, h = std::max(2, size * 2 / 3);
+    plumbago::write_image(path, w, h, still_life(w, h, kind == "dark-still-life"));
+    return;
+  }
   std::vector<float> img(size_t(size) * size_t(size));
   const double c = size / 2.0, r = size * 0.32;
   const double lx = -0.45, ly = -0.55, lz = 0.70;  // light from the upper left, towards the viewer

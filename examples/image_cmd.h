@@ -13,6 +13,8 @@ struct ImageOptions {
   std::string paper_from;   // frottage: heights from this image
   std::string strokes;      // scripted tool strokes (JSON)
   std::string grade = "6B", blender = "stump";  // a soft lead reaches the dark end
+  std::string dark_grade = "8B";  // layered into darks the grade cannot reach ("none": never)
+  bool calibrate = true;          // targets calibrated on swatches of the paper
   float pressure = 4.f;     // pa: the gain of p = (now - i) pa on the tone still missing
   float tooth = 0.7f;       // share of the paper's own tooth in the heights (0: h = i exactly)
   int passes = 16;          // first-stage passes of the one-cell pencil
@@ -28,7 +30,8 @@ struct ImageOptions {
 void run_image(const plumbago::Device& dev, const ImageOptions& opt);
 
 // Writes a test image of `size` pixels: "sphere" (a lit sphere and its shadow),
-// "hatched-sphere" (the same in pen-and-ink hatching) or "ramp" (black to white, left to right).
+// "hatched-sphere" (the same in pen-and-ink hatching), "ramp" (black to white, left to right), or
+// "still-life" / "dark-still-life" (the image tests' still lifes, size wide and 2/3 as high).
 void write_test_image(const std::string& kind, int size, const std::string& path);
 
 // Applies the strokes and marks of a JSON stroke file (docs/strokes.md) to the paper, item by

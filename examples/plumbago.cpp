@@ -220,6 +220,8 @@ Command image_command(CLI::App& app) {
   plbcli::ImageOptions& io = st->o;
   image->add_option("input", io.input, "reference image (any format OpenImageIO reads)");
   image->add_option("--grade", io.grade, "pencil grade of the first stage")->capture_default_str();
+  image->add_option("--dark-grade", io.dark_grade, "softer grade layered into the darks the grade cannot reach (none: never)")->capture_default_str();
+  image->add_flag("!--no-calibrate", io.calibrate, "press for the image's tones as they are, not for tones calibrated on swatches");
   image->add_option("--pressure", io.pressure, "extra pressure pa: each pass presses p = (tone now - i) pa")->capture_default_str()->check(CLI::Range(0.f, 10.f));
   image->add_option("--dpi", io.dpi, "paper resolution")->capture_default_str()->check(library_range("paper", "dpi"));
   image->add_option("--tooth", io.tooth, "share of the paper's tooth in the heights, h = (1 - a) i + a tooth (0: h = i)")
@@ -335,9 +337,9 @@ Command testimage_command(CLI::App& app) {
   };
   auto st = std::make_shared<State>();
   add_common(testimage, st->ct, "sphere.png");
-  testimage->add_option("kind", st->kind, "sphere (lit and shaded), hatched-sphere (pen-and-ink style) or ramp")
+  testimage->add_option("kind", st->kind, "sphere (lit and shaded), hatched-sphere (pen-and-ink style), ramp, or the image tests' still-life and dark-still-life (3:2, --size wide)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"sphere", "hatched-sphere", "ramp"}));
+      ->check(CLI::IsMember({"sphere", "hatched-sphere", "ramp", "still-life", "dark-still-life"}));
   testimage->add_option("--size", st->size, "side in pixels")->capture_default_str()->check(CLI::Range(2, 8192));
   return {testimage, [st]() {
             plbcli::write_test_image(st->kind, st->size, st->ct.output);

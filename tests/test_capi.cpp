@@ -10,6 +10,7 @@
 
 #include "plumbago/plumbago.h"
 #include "plumbago/plumbago.hpp"
+#include "../examples/still_life.h"
 
 namespace {
 // Returns and clears the pending error, checking it is `want`.
@@ -628,24 +629,6 @@ TEST_CASE("plbMeasureImage and plbMeasureAnisotropy measure what the test drew",
 }
 
 namespace {
-// A photograph-like test image: a lit backdrop, a shaded ball, a dark box, a bright window and
-// grain, spanning 0.25 to 0.95: a 6B's one-cell point saturates near 0.26 (docs/look.md), so
-// darker photographs keep a lighter dark end than this test asks.
-std::vector<float> still_life(int w, int h) {
-  std::vector<float> img(size_t(w) * h);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      double v = 0.35 + 0.4 * double(x) / w;                                    // backdrop
-      const double bx = x - 0.35 * w, by = y - 0.5 * h, br = 0.28 * h;        // ball
-      if (bx * bx + by * by < br * br) v = 0.25 + 0.6 * std::max(0.0, -(bx + by) / (1.5 * br) + 0.5);
-      if (x > 0.65 * w && x < 0.85 * w && y > 0.55 * h) v = 0.25;             // box
-      if (x > 0.7 * w && y < 0.3 * h) v = 0.99;                                // window
-      v += 0.04 * (double((x * 7919 + y * 104729) % 101) / 100.0 - 0.5);      // grain
-      img[size_t(y) * w + x] = float(std::clamp(v, 0.0, 1.0));
-    }
-  return img;
-}
-
 PlbPencil tool_pencil(PlbDevice dev, const char* kind, float width_mm) {
   PlbPencil t = plbNewPencil(dev);
   plbSetPencilString(t, "tool", kind);
@@ -653,55 +636,119 @@ PlbPencil tool_pencil(PlbDevice dev, const char* kind, float width_mm) {
   REQUIRE(plbCommitPencil(t) == PLB_ERROR_NONE);
   return t;
 }
+
+// The pipeline as `plumbago image` runs it (6B, an 8B layered into the darks it cannot reach,
+// calibrated on swatches; stump and eraser), on the still life at w x h; returns the drawing and
+// the graphite with and without the eraser.
+struct PipelineRun {
+  std::vector<float> I, with, without;
+  PlbImageToneOptions tone{};
+};
+PipelineRun run_pipeline(PlbDevice dev, const std::vector<float>& img, int w, int h) {
+  PipelineRun r;
+  r.I.resize(img.size());
+  r.with.resize(img.size());
+  r.without.resize(img.size());
+  PlbPencil pen = plbNewPencil(dev), dark = plbNewPencil(dev);
+  plbSetPencilString(pen, "grade", "6B");
+  REQUIRE(plbCommitPencil(pen) == PLB_ERROR_NONE);
+  plbSetPencilString(dark, "grade", "8B");
+  REQUIRE(plbCommitPencil(dark) == PLB_ERROR_NONE);
+  PlbPencil stump = tool_pencil(dev, "stump", 1.f), eraser = tool_pencil(dev, "eraser", 3.f);
+  for (int erase = 0; erase < 2; ++erase) {
+    PlbPaper p = plbNewPaper(dev, w, h);
+    plbSetPaperString(p, "texture", "semi-rough");
+    plbSetPaperFloat(p, "weight", 0.f);
+    REQUIRE(plbCommitPaper(p) == PLB_ERROR_NONE);
+    std::vector<float> hgt(img.size());
+    REQUIRE(plbReadPaperField(p, PLB_FIELD_HEIGHT, hgt.data(), hgt.size()) == PLB_ERROR_NONE);
+    for (size_t i = 0; i < hgt.size(); ++i) hgt[i] = 0.3f * img[i] + 0.7f * hgt[i];
+    REQUIRE(plbSetPaperHeights(p, hgt.data(), hgt.size()) == PLB_ERROR_NONE);
+    plbDefaultImageToneOptions(&r.tone);
+    REQUIRE(plbDrawImage(p, pen, dark, img.data(), img.size(), &r.tone) == PLB_ERROR_NONE);
+    PlbSmudgeOptions so;
+    plbDefaultSmudgeOptions(&so);
+    REQUIRE(plbSmudgeImage(p, stump, erase ? eraser : nullptr, img.data(), img.size(), &so) == PLB_ERROR_NONE);
+    plbReadPaperField(p, PLB_FIELD_GRAPHITE, (erase ? r.with : r.without).data(), img.size());
+    if (erase) plbReadPaperField(p, PLB_FIELD_INTENSITY, r.I.data(), r.I.size());
+    plbReleasePaper(p);
+  }
+  for (PlbPencil t : {pen, dark, stump, eraser}) plbReleasePencil(t);
+  return r;
+}
+
+// The issue's targets (issue 10, item 7): blurred tone error at most 0.06, the 5th and 95th
+// percentiles of the blurred drawing within 0.1 of the input's, and the eraser lifting only
+// cells whose input is at least 0.8.
+void check_photograph(const PipelineRun& r, const std::vector<float>& img, int w, int h) {
+  PlbImageMetrics m{};
+  m.size = sizeof m;
+  REQUIRE(plbMeasureImage(r.I.data(), w, h, img.data(), &m) == PLB_ERROR_NONE);
+  INFO("tone error " << m.toneError << ", p5 " << m.p5 << " (" << m.referenceP5 << "), p95 " << m.p95 << " ("
+                     << m.referenceP95 << "); the 6B reaches " << r.tone.darkestPencil << ", with the 8B "
+                     << r.tone.darkest);
+  CHECK(m.toneError <= 0.06);
+  CHECK(std::fabs(m.p5 - m.referenceP5) <= 0.1);
+  CHECK(std::fabs(m.p95 - m.referenceP95) <= 0.1);
+  // the eraser's own lift: the same drawing smudged with and without it (blender dabs come
+  // first); 1e-3 lpu-relative is far below a visible change and above rounding
+  size_t lifted = 0, lead_in_window = 0;
+  for (size_t c = 0; c < img.size(); ++c) {
+    if (r.with[c] < r.without[c] - 1e-3f) {
+      ++lifted;
+      REQUIRE(img[c] >= 0.8f);
+    }
+    if (img[c] >= 0.97f && r.without[c] > 1e-3f) ++lead_in_window;
+  }
+  // the window is lifted wherever lead came into it (calibrated, a 0.99 window takes almost none)
+  if (lead_in_window > 50) CHECK(lifted > 0);
+}
 }  // namespace
 
 TEST_CASE("image pipeline: a photograph's tones come through; the eraser lifts only highlights", "[image]") {
   Fixture f;
   const int w = 192, h = 128;
-  const std::vector<float> img = still_life(w, h);
-  // the first stage as `plumbago image` draws it: 6B, 16 passes of p = (now - i) * 4
-  const auto first = [&](PlbPaper p) {
-    std::vector<float> hgt(img.size());
-    REQUIRE(plbReadPaperField(p, PLB_FIELD_HEIGHT, hgt.data(), hgt.size()) == PLB_ERROR_NONE);
-    for (size_t i = 0; i < hgt.size(); ++i) hgt[i] = 0.3f * img[i] + 0.7f * hgt[i];
-    REQUIRE(plbSetPaperHeights(p, hgt.data(), hgt.size()) == PLB_ERROR_NONE);
-    PlbPencil pen = plbNewPencil(f.dev);
-    plbSetPencilString(pen, "grade", "6B");
-    plbCommitPencil(pen);
-    for (int k = 0; k < 16; ++k) REQUIRE(plbDrawImageTone(p, pen, img.data(), img.size(), 4.f) == PLB_ERROR_NONE);
-    plbReleasePencil(pen);
-  };
-  PlbPencil stump = tool_pencil(f.dev, "stump", 1.f), eraser = tool_pencil(f.dev, "eraser", 3.f);
-  std::vector<float> I(img.size()), with(img.size()), without(img.size());
-  for (int erase = 0; erase < 2; ++erase) {
-    PlbPaper p = plbNewPaper(f.dev, w, h);
-    plbSetPaperString(p, "texture", "semi-rough");
-    plbSetPaperFloat(p, "weight", 0.f);
-    REQUIRE(plbCommitPaper(p) == PLB_ERROR_NONE);
-    first(p);
-    PlbSmudgeOptions so;
-    plbDefaultSmudgeOptions(&so);
-    REQUIRE(plbSmudgeImage(p, stump, erase ? eraser : nullptr, img.data(), img.size(), &so) == PLB_ERROR_NONE);
-    plbReadPaperField(p, PLB_FIELD_GRAPHITE, (erase ? with : without).data(), img.size());
-    if (erase) plbReadPaperField(p, PLB_FIELD_INTENSITY, I.data(), I.size());
-    plbReleasePaper(p);
-  }
-  PlbImageMetrics m{};
-  m.size = sizeof m;
-  REQUIRE(plbMeasureImage(I.data(), w, h, img.data(), &m) == PLB_ERROR_NONE);
-  INFO("tone error " << m.toneError << ", p5 " << m.p5 << " (" << m.referenceP5 << "), p95 " << m.p95 << " ("
-                     << m.referenceP95 << ")");
-  CHECK(m.toneError <= 0.06);
-  CHECK(std::fabs(m.p5 - m.referenceP5) <= 0.1);
-  CHECK(std::fabs(m.p95 - m.referenceP95) <= 0.1);
-  // the eraser's own lift: the same drawing smudged with and without it (blender dabs come first)
-  size_t lifted = 0;
-  for (size_t c = 0; c < img.size(); ++c)
-    if (with[c] < without[c] - 1e-3f) {
-      ++lifted;
-      REQUIRE(img[c] >= 0.8f);
-    }
-  CHECK(lifted > 0);  // the window is lifted
+  const std::vector<float> img = plbcli::still_life(w, h);
+  const PipelineRun r = run_pipeline(f.dev, img, w, h);
+  check_photograph(r, img, w, h);
+}
+
+TEST_CASE("image pipeline: a dark photograph's dark end reaches dark (a softer lead layered)", "[image]") {
+  Fixture f;
+  const int w = 192, h = 128;
+  const std::vector<float> img = plbcli::still_life(w, h, true);
+  const PipelineRun r = run_pipeline(f.dev, img, w, h);
+  // the input is darker than the 6B alone reaches (0.26 on this paper), so the 8B is layered
+  // and reaches darker than the 6B by at least 0.03 (measured 0.06: 0.265 against 0.201)
+  CHECK(r.tone.darkLayer == 1);
+  CHECK(r.tone.darkest < r.tone.darkestPencil - 0.03f);
+  check_photograph(r, img, w, h);
+}
+
+TEST_CASE("image pipeline: the calibrated first stage refuses bad options and tools", "[image]") {
+  Fixture f;
+  const int w = 16, h = 16;
+  std::vector<float> img(size_t(w) * h, 0.5f);
+  PlbPaper p = plbNewPaper(f.dev, w, h);
+  REQUIRE(plbCommitPaper(p) == PLB_ERROR_NONE);
+  PlbPencil pen = plbNewPencil(f.dev);
+  REQUIRE(plbCommitPencil(pen) == PLB_ERROR_NONE);
+  PlbPencil stump = tool_pencil(f.dev, "stump", 1.f);
+  PlbImageToneOptions o;
+  plbDefaultImageToneOptions(&o);
+  o.passes = 0;
+  CHECK(plbDrawImage(p, pen, nullptr, img.data(), img.size(), &o) == PLB_ERROR_OUT_OF_RANGE);
+  plbDefaultImageToneOptions(&o);
+  o.tooth = 2.f;
+  CHECK(plbDrawImage(p, pen, nullptr, img.data(), img.size(), &o) == PLB_ERROR_OUT_OF_RANGE);
+  plbDefaultImageToneOptions(&o);
+  o.size = 4;
+  CHECK(plbDrawImage(p, pen, nullptr, img.data(), img.size(), &o) == PLB_ERROR_INVALID_ARGUMENT);
+  CHECK(plbDrawImage(p, pen, stump, img.data(), img.size(), nullptr) == PLB_ERROR_INVALID_ARGUMENT);
+  CHECK(plbDrawImage(p, pen, nullptr, img.data(), img.size() - 1, nullptr) == PLB_ERROR_INVALID_ARGUMENT);
+  img[3] = 1.5f;
+  CHECK(plbDrawImage(p, pen, nullptr, img.data(), img.size(), nullptr) == PLB_ERROR_OUT_OF_RANGE);
   plbReleasePencil(stump);
-  plbReleasePencil(eraser);
+  plbReleasePencil(pen);
+  plbReleasePaper(p);
 }

@@ -296,6 +296,35 @@ PLB_API void plbDefaultSmudgeOptions(PlbSmudgeOptions* options);
  */
 PLB_API PlbError plbDrawImageTone(PlbPaper paper, PlbPencil pencil, const float* intensity,
                                   size_t count, float extraPressure);
+/* Options of plbDrawImage (the calibrated first stage). Set size to sizeof(PlbImageToneOptions)
+   and start from plbDefaultImageToneOptions(), so that later versions can add fields. */
+typedef struct PlbImageToneOptions {
+  size_t size;          /* sizeof(PlbImageToneOptions) */
+  float extraPressure;  /* pa of p = (now - t) pa, as plbDrawImageTone (default 4) */
+  int passes;           /* passes of each pencil, 1 to 1000 (default 16) */
+  float tooth;          /* share a of the paper's tooth in the heights the caller set,
+                           h = (1 - a) i + a tooth; the swatches are made the same way (0.7) */
+  int calibrate;        /* nonzero (default): targets calibrated on swatches; 0: t = i */
+  /* filled by plbDrawImage: */
+  float darkestPencil;  /* the darkest tone the pencil alone reaches on this paper */
+  float darkest;        /* the darkest tone reached with the dark layer */
+  int darkLayer;        /* 1 when the softer pencil was layered into the darks */
+} PlbImageToneOptions;
+
+/* Fills options with the defaults (and its size field). */
+PLB_API void plbDefaultImageToneOptions(PlbImageToneOptions* options);
+/*
+ * The whole first stage, calibrated on the paper: a row of swatches of this paper (its
+ * parameters and a tooth like its own, heights mixed by options->tooth) is drawn with the same
+ * pencils and passes for targets 0, 1/16, ..., 1 and measured; each cell then presses for the
+ * target t whose swatch reached the image's tone i (passes of p = (now - t) pa, as
+ * plbDrawImageTone). Where the image is darker than the pencil alone reaches, darkPencil (a
+ * softer grade; may be NULL) is layered first into those darks, and the calibration includes
+ * it. Set the paper's heights first. options may be NULL for the defaults; its last three
+ * fields report what was reached.
+ */
+PLB_API PlbError plbDrawImage(PlbPaper paper, PlbPencil pencil, PlbPencil darkPencil, const float* intensity,
+                              size_t count, PlbImageToneOptions* options);
 /*
  * Second stage: blender strokes along the isophotes of the image (pressure i * blendPressure),
  * then, if eraser is not NULL, eraser strokes where the image is lightest. blender must be a

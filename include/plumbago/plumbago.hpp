@@ -334,6 +334,13 @@ class Paper : public detail::Handle<PlbPaper, plbRetainPaper, plbReleasePaper> {
   Paper& draw_image_tone(const Pencil& pencil, const std::vector<float>& intensity, float extra_pressure = 0.7f) {
     return done(plbDrawImageTone(h_, pencil.get(), intensity.data(), intensity.size(), extra_pressure));
   }
+  // The calibrated first stage (see plbDrawImage); dark may be null; options (may be null) get
+  // what was reached.
+  Paper& draw_image(const Pencil& pencil, const Pencil* dark, const std::vector<float>& intensity,
+                    PlbImageToneOptions* options = nullptr) {
+    return done(plbDrawImage(h_, pencil.get(), dark ? dark->get() : nullptr, intensity.data(), intensity.size(),
+                             options));
+  }
   // Second stage (see plbSmudgeImage); eraser may be null.
   Paper& smudge_image(const Pencil& blender, const Pencil* eraser, const std::vector<float>& intensity,
                       const PlbSmudgeOptions* options = nullptr) {
@@ -358,6 +365,13 @@ class Paper : public detail::Handle<PlbPaper, plbRetainPaper, plbReleasePaper> {
 inline PlbSmudgeOptions default_smudge_options() {
   PlbSmudgeOptions o;
   plbDefaultSmudgeOptions(&o);
+  return o;
+}
+
+// The calibrated first stage's defaults.
+inline PlbImageToneOptions default_image_tone_options() {
+  PlbImageToneOptions o;
+  plbDefaultImageToneOptions(&o);
   return o;
 }
 

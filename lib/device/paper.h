@@ -66,6 +66,8 @@ class Paper {
     double dabs = 0, grains = 0, seconds = 0, launches = 0;
   };
   const ApplyStats& last_apply() const { return last_; }
+  // The device the paper lives on (a swatch of the same paper is made on it).
+  const std::shared_ptr<Device>& device() const { return device_; }
 
  private:
   PaperConstants constants() const;

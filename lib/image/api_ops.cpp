@@ -8,6 +8,7 @@
 #include "core/image_io.h"
 #include "image/image_pipeline.h"
 #include "image/metrics.h"
+#include "image/tone_calibration.h"
 #include "strokes/stroke_json.h"
 
 namespace plb {
@@ -154,6 +155,42 @@ void draw_image_tone(Paper& p, const PencilState& pen, uint64_t version, const f
   now = gaussian_blur(GreyView{p.width(), p.height(), now.data()}, 1.0);
   image_tone_dabs(batch, one, img, now, p.width(), p.height(), extra, version);
   p.apply(batch);
+}
+
+void draw_image(Paper& p, const PencilState& pen, uint64_t version, const PencilState* dark, uint64_t dark_version,
+                const float* intensity, size_t count, PlbImageToneOptions* options) {
+  require_committed(p);
+  ImageToneOptions opt;
+  if (options) {
+    if (options->size < sizeof(PlbImageToneOptions))
+      fail(PLB_ERROR_INVALID_ARGUMENT,
+           "PlbImageToneOptions.size is too small: start from plbDefaultImageToneOptions");
+    opt.extra_pressure = options->extraPressure;
+    opt.passes = options->passes;
+    opt.tooth = options->tooth;
+    opt.calibrate = options->calibrate != 0;
+  }
+  if (pen.is_tool() || (dark && dark->is_tool()))
+    fail(PLB_ERROR_INVALID_ARGUMENT, "plbDrawImage: the first stage needs pencils, not a blender or eraser");
+  auto img = intensity_of(p, intensity, count);
+  const ImageToneReport r = draw_image_calibrated(p, pen, version, dark, dark_version, img, opt);
+  if (options) {
+    options->darkestPencil = float(r.darkest_pencil);
+    options->darkest = float(r.darkest);
+    options->darkLayer = r.dark_layer ? 1 : 0;
+  }
+}
+
+PlbImageToneOptions default_image_tone_options() {
+  ImageToneOptions d;
+  PlbImageToneOptions o{};
+  o.size = sizeof(PlbImageToneOptions);
+  o.extraPressure = float(d.extra_pressure);
+  o.passes = d.passes;
+  o.tooth = float(d.tooth);
+  o.calibrate = d.calibrate ? 1 : 0;
+  o.darkestPencil = o.darkest = 1.f;
+  return o;
 }
 
 void smudge_image(Paper& p, const PencilState& blender, const PencilState* eraser, uint64_t version,

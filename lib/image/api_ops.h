@@ -46,6 +46,10 @@ void add_stroke_json(DabBatch& batch, const char* json, const PencilState& pen, 
 // The two stages of image-based rendering and frottage, applied to the paper.
 void draw_image_tone(Paper& p, const PencilState& pen, uint64_t version, const float* intensity,
                      size_t count, float extra_pressure);
+// The calibrated first stage (plbDrawImage); options may be null, and get what was reached.
+void draw_image(Paper& p, const PencilState& pen, uint64_t version, const PencilState* dark, uint64_t dark_version,
+                const float* intensity, size_t count, PlbImageToneOptions* options);
+PlbImageToneOptions default_image_tone_options();
 void smudge_image(Paper& p, const PencilState& blender, const PencilState* eraser, uint64_t version,
                   const float* intensity, size_t count, const PlbSmudgeOptions* options);
 void rub_paper(Paper& p, const PencilState& pen, uint64_t version, float pressure);

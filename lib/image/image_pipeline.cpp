@@ -133,9 +133,10 @@ void image_tone_dabs(DabBatch& batch, const PencilState& one_cell, const std::ve
       // 3.5.3's p = (1 - i) pa, applied to the tone still missing: on white paper (now = 1) it
       // is the thesis's law; later passes press as hard as the cell is still too light
       const float p = float(std::clamp((double(now[c]) - i) * pa, 0.0, 1.0));
-      rec.insert(rec.end(), {float(x) + 0.5f, float(y) + 0.5f, p, 0.f, 0.f});
+      // a dab of no pressure touches nothing (and changes no saturation): left out
+      if (p > 0.f) rec.insert(rec.end(), {float(x) + 0.5f, float(y) + 0.5f, p, 0.f, 0.f});
     }
-    batch.add(one_cell, version, rec.data(), size_t(w), 5);
+    if (!rec.empty()) batch.add(one_cell, version, rec.data(), rec.size() / 5, 5);
   }
 }
 
