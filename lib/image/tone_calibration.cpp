@@ -61,7 +61,8 @@ void draw_tone_layers(Paper& p, const PencilState& pencil, uint64_t version, con
     return;
   }
   // the softer lead into the darks, the pencil elsewhere: a target of 1 presses nowhere. (The
-  // pencil over the softer lead's darks added less than 0.01 and half again the time.)
+  // pencil drawn over the softer lead's darks too reached 0.187 instead of 0.201, at twice the
+  // first stage's time on a dark photograph.)
   std::vector<float> dt(t.size()), pt(t.size());
   bool any = false;
   for (size_t c = 0; c < t.size(); ++c) {
