@@ -1,8 +1,10 @@
 // The look (issue 10), measured on renders the test makes: no black specks on any bundled scene
-// or swatch, hatching that shows its direction, damage that fades the grain instead of darkening.
+// or swatch, hatching that shows its direction, mass shading that shows none, damage that fades
+// the grain instead of darkening.
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -28,6 +30,46 @@ double angle_diff(double a, double b) {
   return std::min(d, 180 - d);
 }
 
+// The first W x W window (on a 16-cell grid, from the top left) that lies inside the area, its
+// mask sampled every 8 cells; false where there is none.
+bool window_inside(const plb::ShadedArea& ar, int W, int& wx, int& wy) {
+  const int bw = ar.x1 - ar.x0;
+  for (int y = 0; y + W <= ar.y1 - ar.y0; y += 16)
+    for (int x = 0; x + W <= bw; x += 16) {
+      bool inside = true;
+      for (int v = 0; v < W && inside; v += 8)
+        for (int u = 0; u < W && inside; u += 8) inside = ar.mask[size_t(y + v) * size_t(bw) + size_t(x + u)] != 0;
+      if (inside) {
+        wx = ar.x0 + x, wy = ar.y0 + y;
+        return true;
+      }
+    }
+  return false;
+}
+
+// A scene rendered at 768 px, its intensity, and the analysis the render made (each area's
+// shading direction and mask).
+struct Rendered {
+  std::unique_ptr<plb::Paper> paper;
+  std::vector<float> I;
+  plb::SceneAnalysis an;
+  plb::GreyView img() const { return {paper->width(), paper->height(), I.data()}; }
+};
+
+Rendered render_768(const std::shared_ptr<plb::Device>& dev, const char* name) {
+  plb::SceneSpec scene = plb::load_scene_file(kScenes + name + ".json");
+  scene.size = 768;
+  Rendered r;
+  r.paper = plb::render_scene(dev, scene, {}, nullptr);
+  r.I = intensity(*r.paper);
+  plb::Mesh mesh = plb::load_obj(scene.model);
+  const plb::View view = plb::make_view(scene.camera, mesh, r.paper->width(), r.paper->height());
+  plb::AnalysisOptions ao;
+  ao.crease_angle = scene.crease_angle, ao.coplanar_angle = scene.coplanar_angle, ao.shadows = scene.light.shadows;
+  r.an = plb::analyse_scene(*dev, mesh, view, scene.light, ao);
+  return r;
+}
+
 }  // namespace
 
 TEST_CASE("no black specks on any bundled scene at 768 px", "[look]") {
@@ -46,43 +88,43 @@ TEST_CASE("no black specks on any bundled scene at 768 px", "[look]") {
 
 TEST_CASE("hatched faces show their strokes' directions", "[look]") {
   auto dev = plbtest::opencl_device();
-  plb::SceneSpec scene = plb::load_scene_file(kScenes + "cube_hatching.json");
-  scene.size = 768;
-  auto paper = plb::render_scene(dev, scene, {}, nullptr);
-  const std::vector<float> I = intensity(*paper);
-  const plb::GreyView img{paper->width(), paper->height(), I.data()};
-  // the analysis the render made: each large area's shading direction and a window inside it
-  plb::Mesh mesh = plb::load_obj(scene.model);
-  const plb::View view = plb::make_view(scene.camera, mesh, paper->width(), paper->height());
-  plb::AnalysisOptions ao;
-  ao.shadows = scene.light.shadows;
-  const plb::SceneAnalysis an = plb::analyse_scene(*dev, mesh, view, scene.light, ao);
+  const Rendered r = render_768(dev, "cube_hatching");
   int faces = 0, crossed = 0;
-  for (const plb::ShadedArea& ar : an.areas) {
-    const int bw = ar.x1 - ar.x0, W = 128;
-    bool found = false;
-    for (int y = 0; y + W <= ar.y1 - ar.y0 && !found; y += 16)
-      for (int x = 0; x + W <= bw && !found; x += 16) {
-        bool inside = true;
-        for (int v = 0; v < W && inside; v += 8)
-          for (int u = 0; u < W && inside; u += 8) inside = ar.mask[size_t(y + v) * size_t(bw) + size_t(x + u)] != 0;
-        if (!inside) continue;
-        found = true;
-        const plb::Anisotropy a = plb::anisotropy(img, ar.x0 + x, ar.y0 + y, W);
-        const double dir = std::atan2(ar.direction.y, ar.direction.x) * 180 / plb::kPi;
-        INFO("area " << ar.region << ": anisotropy " << a.ratio << " at " << a.stroke_deg << ", next " << a.second_ratio
-                     << " at " << a.second_deg << "; shading direction " << dir);
-        // hatching along the shading direction; where the tone asks for the cross-hatching step
-        // too, a second direction across it
-        CHECK(a.ratio >= 3);
-        CHECK(std::min(angle_diff(a.stroke_deg, dir), angle_diff(a.stroke_deg, dir + 90)) <= 15);
-        if (a.second_ratio >= 2 && std::min(angle_diff(a.second_deg, dir), angle_diff(a.second_deg, dir + 90)) <= 15)
-          ++crossed;
-        ++faces;
-      }
+  for (const plb::ShadedArea& ar : r.an.areas) {
+    int x, y;
+    if (!window_inside(ar, 128, x, y)) continue;
+    const plb::Anisotropy a = plb::anisotropy(r.img(), x, y, 128);
+    const double dir = std::atan2(ar.direction.y, ar.direction.x) * 180 / plb::kPi;
+    INFO("area " << ar.region << ": anisotropy " << a.ratio << " at " << a.stroke_deg << ", next " << a.second_ratio
+                 << " at " << a.second_deg << "; shading direction " << dir);
+    // hatching along the shading direction; where the tone asks for the cross-hatching step
+    // too, a second direction across it
+    CHECK(a.ratio >= 3);
+    CHECK(std::min(angle_diff(a.stroke_deg, dir), angle_diff(a.stroke_deg, dir + 90)) <= 15);
+    if (a.second_ratio >= 2 && std::min(angle_diff(a.second_deg, dir), angle_diff(a.second_deg, dir + 90)) <= 15)
+      ++crossed;
+    ++faces;
   }
   CHECK(faces >= 2);
   CHECK(crossed >= 1);  // the darker faces are cross-hatched
+}
+
+TEST_CASE("mass shading has no direction", "[look]") {
+  // Mass is an even tone: inside each face, no direction stands out of the power spectrum more
+  // than the paper's own grain lets it (white noise gives about 1.2 in a 128-px window, the
+  // semi-rough paper's heights 1.3-1.6; hatching gives 3 and more).
+  auto dev = plbtest::opencl_device();
+  const Rendered r = render_768(dev, "cube_mass");
+  int faces = 0;
+  for (const plb::ShadedArea& ar : r.an.areas) {
+    int x, y;
+    if (!window_inside(ar, 128, x, y)) continue;
+    const plb::Anisotropy a = plb::anisotropy(r.img(), x, y, 128);
+    INFO("area " << ar.region << ", window " << x << "," << y << ": anisotropy " << a.ratio << " at " << a.stroke_deg);
+    CHECK(a.ratio <= 1.6);
+    ++faces;
+  }
+  CHECK(faces >= 3);  // the cube's three visible faces
 }
 
 TEST_CASE("after every step, each region's tone is near its target, darker targets darker", "[look][tone]") {

@@ -54,6 +54,11 @@ std::vector<Vec2> outline_points(const OutlineSpec& o, const VisibleSegment& s, 
           {s.b.x + t.x * o2 + nrm.x * f2, s.b.y + t.y * o2 + nrm.y * f2}};
 }
 
+// The stroke lightens the pressure by 1 - 0.3 fd (C_fd, docs/strokes.md). Shading pressed
+// evenly (finger distance 0, mass) keeps the mean of the loose hand (0.55) that the line methods
+// use, so a chart's pressure means the same lead for every method and only the unevenness goes.
+double even_hand_scale(const ShadingStyle& style) { return (1 - 0.3 * 0.55) / (1 - 0.3 * style.finger); }
+
 // A pass's mark across the area, its strokes along sd (the shading direction turned).
 MarkSpec area_mark(const ShadedArea& area, const ShadingSpec& s, Vec2 sd, double tip_radius) {
   const ShadingStyle& style = shading_style(s.method);
@@ -74,7 +79,13 @@ MarkSpec area_mark(const ShadedArea& area, const ShadingSpec& s, Vec2 sd, double
   m.kind = style.mark;
   m.path = {{c.x + pd.x * (tmin - margin), c.y + pd.y * (tmin - margin)}, {c.x + pd.x * (tmax + margin), c.y + pd.y * (tmax + margin)}};
   const double plen = tmax - tmin + 2 * margin;
-  m.extent = smax - smin + 2 * margin;
+  // A zigzag's consecutive legs meet at its turns: at a fraction u along a leg, the gaps between
+  // legs are 2u and 2(1 - u) times the spacing, which would pair the legs up into stripes near
+  // the area's border. Its legs span three times the area's extent, so that the area lies in
+  // their middle third, where the gaps stay within 2/3 and 4/3 of the spacing; the rest is
+  // clipped before it reaches the paper.
+  const double reach = style.mark == MarkSpec::Kind::Zigzag ? 3 : 1;
+  m.extent = reach * (smax - smin) + 2 * margin;
   m.d = std::clamp(s.spacing / plen, 1e-4, 1.0);
   m.l = style.l;
   m.t1 = 1.0, m.t2 = 0.0;
@@ -146,10 +157,10 @@ size_t shade_area_dabs(DabBatch& batch, const ShadedArea& area, const ShadingSpe
     m = area_mark(area, s, rotate(area.direction, style.turns[size_t(pass % 8)]), tip_radius);
     m.seed = hash4(seed, uint32_t(pass), 0, 821);
     Character& ch = m.character;
-    ch.pressure = Curve::constant(std::clamp(entry.pressure * pressure_scale, 0.0, 1.0));
+    ch.pressure = Curve::constant(std::clamp(entry.pressure * pressure_scale, 0.0, 1.0) * even_hand_scale(style));
     ch.slant = Curve::constant(style.slant);
     ch.rotation = Curve::constant(90);
-    ch.finger = Curve::constant(0.55);
+    ch.finger = Curve::constant(style.finger);
     ch.coefficients = Curve::constant(style.coefficients);
     ch.waviness = Curve::constant(style.waviness);
     ch.waviness.noise = 0.2;

@@ -16,13 +16,15 @@ constexpr OutlineStyle kOutlineStyles[] = {
 
 // Indexed by ShadingMethod: mass within +-45 degrees; hatching within +-5 degrees; cross-hatching
 // in two directions at right angles; feathering within +-15 degrees. Mass is laid with the lead's
-// full width; the line methods with a sharpened point (docs/model.md, "Strokes that show").
+// full width; the line methods with a sharpened point (docs/model.md, "Strokes that show"). Mass
+// is an even tone without direction: its legs are exactly parallel (no noise) and pressed evenly
+// (no looseness); the line methods keep both, which is what makes their strokes show.
 constexpr ShadingStyle kShadingStyles[] = {
-    {"2B", "typical", 1.0, 2.5, 35, MarkSpec::Kind::Zigzag, {0, 40, -40, 20, -20, 10, -10, 30}, 1.0, 0.03, 0.85, 0.3},
-    {"HB", "typical", 0.3, 5, 50, MarkSpec::Kind::Hatching, {0, 4, -4, 2, -2, 5, -5, 1}, 1.0, 0.06, 0.9, 0.3},
-    {"HB", "typical", 0.3, 5, 50, MarkSpec::Kind::Hatching, {0, 90, 3, 87, -3, 93, 1, 91}, 1.0, 0.06, 0.9, 0.3},
-    {"2B", "broad", 0.5, 4, 30, MarkSpec::Kind::Feathering, {0, 15, -15, 8, -8, 12, -12, 4}, 0.85, 0.06, 0.75, 0.5},
-    {"HB", "typical", 1.0, 5, 30, MarkSpec::Kind::Hatching, {0, 15, -15, 8, -8, 12, -12, 4}, 1.0, 0.06, 0.9, 0.3},  // none
+    {"2B", "typical", 1.0, 2.5, 35, MarkSpec::Kind::Zigzag, {0, 40, -40, 20, -20, 10, -10, 30}, 1.0, 0.0, 0.85, 0.3, 0.0},
+    {"HB", "typical", 0.3, 5, 50, MarkSpec::Kind::Hatching, {0, 4, -4, 2, -2, 5, -5, 1}, 1.0, 0.06, 0.9, 0.3, 0.55},
+    {"HB", "typical", 0.3, 5, 50, MarkSpec::Kind::Hatching, {0, 90, 3, 87, -3, 93, 1, 91}, 1.0, 0.06, 0.9, 0.3, 0.55},
+    {"2B", "broad", 0.5, 4, 30, MarkSpec::Kind::Feathering, {0, 15, -15, 8, -8, 12, -12, 4}, 0.85, 0.06, 0.75, 0.5, 0.55},
+    {"HB", "typical", 1.0, 5, 30, MarkSpec::Kind::Hatching, {0, 15, -15, 8, -8, 12, -12, 4}, 1.0, 0.06, 0.9, 0.3, 0.55},  // none
 };
 
 static_assert(std::size(kOutlineStyles) == MethodNames<OutlineMethod>::names.size());

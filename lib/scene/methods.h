@@ -73,6 +73,7 @@ struct ShadingStyle {
   MarkSpec::Kind mark;
   std::array<double, 8> turns;  // the layers' directions, turned from the shading direction
   double l, noise, coefficients, waviness;
+  double finger;               // C_fd: looseness, which makes the pressure uneven along a stroke
 };
 const ShadingStyle& shading_style(ShadingMethod m);
 
