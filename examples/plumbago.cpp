@@ -151,6 +151,7 @@ Command swatch_command(CLI::App& app) {
   swatch->add_option("--dpi", so.dpi, "paper resolution (cells per inch)")->capture_default_str()->check(library_range("paper", "dpi"));
   swatch->add_option("--size", so.size, "side of one swatch in cells")->capture_default_str()->check(CLI::Range(8, 400));
   swatch->add_flag("-q,--quiet", so.quiet, "no progress messages");
+  swatch->add_flag("!--no-labels", so.labels, "the patches alone, without text (for plumbago inspect)");
   return {swatch, [st]() {
             plumbago::Device dev = open_device(st->c.device);
             plbcli::SwatchOptions& so = st->o;

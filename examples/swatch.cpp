@@ -18,6 +18,7 @@ constexpr int kGradeCount = 19;
 // A white sheet that paper renderings are pasted into.
 struct Sheet {
   int width, height;
+  bool labels = true;
   std::vector<float> px;
   Sheet(int w, int h) : width(w), height(h), px(size_t(w) * size_t(h), 1.f) {}
   void paste(const std::vector<float>& img, int iw, int ih, int sx, int sy, int x, int y, int w, int h) {
@@ -28,7 +29,9 @@ struct Sheet {
         px[size_t(dy) * width + dx] = img[size_t(iy) * iw + ix];
       }
   }
-  void text(int x, int y, const std::string& s, int scale = 1) { draw_text(px, width, height, x, y, s, scale); }
+  void text(int x, int y, const std::string& s, int scale = 1) {
+    if (labels) draw_text(px, width, height, x, y, s, scale);
+  }
   void save(const std::string& path) const { plumbago::write_image(path, width, height, px); }
 };
 
@@ -83,7 +86,9 @@ struct SwatchSheet {
   SwatchSheet(const plumbago::Device& d, const SwatchOptions& o)
       : dev(d), opt(o), S(o.size), cellw(S + gap), cellh(S + label + gap), gridw(kGradeCount * cellw),
         sheet_w(left + gridw + gap), block_h(top + 3 * cellh), ey(top + 3 * block_h), big(2 * S),
-        sheet(sheet_w, 3 * block_h + extra_height() + top) {}
+        sheet(sheet_w, 3 * block_h + extra_height() + top) {
+    sheet.labels = o.labels;
+  }
   int extra_height() const {
     return top + 2 * (2 * S + label + gap) + gap + top + 2 * S + label + gap + 2 * (top + 2 * S + label + gap);
   }

@@ -13,6 +13,7 @@ struct SwatchOptions {
   float dpi = 100;
   int size = 40;  // swatch side in cells
   bool quiet = false;
+  bool labels = true;  // false: the patches alone, for measuring them (the speck metric sees glyphs)
 };
 
 // Renders the sheet and writes it; returns the number of dabs drawn. Throws on failure.

@@ -141,4 +141,11 @@ if(NOT last_out MATCHES "specks +[0-9]+" OR NOT last_out MATCHES "tone error +me
   message(FATAL_ERROR "inspect does not print its measures:\n${last_out}")
 endif()
 run(2 inspect ${WORK}/sheet.png --window 1,2)
+# the swatch sheet's patches (issue 10: no speck on them; labels off, as glyphs are compact dark
+# marks the speck measure would count)
+run(0 swatch -o ${WORK}/patches.png --no-labels --quiet)
+run(0 inspect ${WORK}/patches.png)
+if(NOT last_out MATCHES "specks +0 ")
+  message(FATAL_ERROR "the swatch sheet's patches have specks:\n${last_out}")
+endif()
 run(1 inspect ${WORK}/no-such-image.png)

@@ -74,7 +74,7 @@ Rendered render_768(const std::shared_ptr<plb::Device>& dev, const char* name) {
 
 TEST_CASE("no black specks on any bundled scene at 768 px", "[look]") {
   auto dev = plbtest::opencl_device();
-  for (const char* name : {"cube_mass", "cube_hatching", "cube_feathering", "parallelepipeds", "church", "desk", "chair"}) {
+  for (const char* name : {"cube_mass", "cube_hatching", "cube_feathering", "parallelepipeds", "church", "desk", "chair", "sphere"}) {
     plb::SceneSpec scene = plb::load_scene_file(kScenes + name + ".json");
     scene.size = 768;
     auto paper = plb::render_scene(dev, scene, {}, nullptr);

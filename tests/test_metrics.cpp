@@ -52,6 +52,16 @@ TEST_CASE("specks: compact dark blobs with a light ring, nothing else", "[metric
   CHECK(s.specks == 5);
   CHECK(s.drawn_pixels == size_t(200 * 100));  // 0.8 everywhere is drawn (below 0.97)
   CHECK(s.per_megapixel == Approx(5e6 / (200 * 100)));
+  // a dark grain on the edge of a dark patch next to white paper: its ring is lighter on average
+  // (0.3 above, white below: about 0.58, 0.43 lighter than the grain, which the mean alone would
+  // call a speck), but most of it is within 0.2 of the grain: the patch it belongs to
+  Img edge(100, 60, 1.0f);
+  edge.fill(10, 10, 60, 30, 0.3f);
+  edge.fill(30, 28, 32, 30, 0.15f);
+  // and a true speck on a mid tone beside white paper still counts
+  edge.fill(10, 40, 60, 50, 0.65f);
+  edge.fill(30, 47, 33, 50, 0.1f);
+  CHECK(plb::count_specks(edge.view()).specks == 1);
   Img white(64, 64, 1.0f);
   CHECK(plb::count_specks(white.view()).drawn_pixels == 0);
   CHECK(plb::count_specks(white.view()).per_megapixel == 0);

@@ -79,7 +79,7 @@ bool is_speck(const GreyView& img, const Blob& b, const SpeckOptions& opt) {
       for (int dx = -r; dx <= r; ++dx) near[size_t(y + dy) * size_t(bw) + size_t(x + dx)] = 1;
   }
   double ring = 0;
-  size_t n = 0;
+  size_t n = 0, alike = 0;
   for (int y = 0; y < bh; ++y)
     for (int x = 0; x < bw; ++x) {
       const int ix = x + b.x0 - r, iy = y + b.y0 - r;
@@ -87,8 +87,11 @@ bool is_speck(const GreyView& img, const Blob& b, const SpeckOptions& opt) {
       const float v = img.at(ix, iy);
       if (v < opt.dark) continue;
       ring += v, ++n;
+      alike += v - inside < 0.5 * opt.contrast;
     }
-  return n > 0 && ring / double(n) - inside > opt.contrast;
+  // lighter all round: a dark grain on the edge of a dark patch next to white paper has a ring
+  // lighter on average, but a part of it as dark as the grain (the patch it belongs to)
+  return n > 0 && ring / double(n) - inside > opt.contrast && double(alike) <= opt.alike * double(n);
 }
 
 void fft(std::vector<std::complex<double>>& a) {

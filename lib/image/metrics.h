@@ -23,6 +23,9 @@ struct SpeckOptions {
   int max_extent = 14;
   int ring = 4;
   double contrast = 0.4;
+  // the largest share of the ring within contrast / 2 of the blob: more, and the blob is the
+  // edge of a dark area rather than a speck in a lighter one
+  double alike = 0.25;
   float drawn = 0.97f;
 };
 
