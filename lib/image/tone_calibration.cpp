@@ -13,6 +13,8 @@ namespace {
 // A cell counts as dark (gets the softer layer) when its target is below what the pencil alone
 // reaches plus this margin: near its darkest the pencil converges slowly.
 constexpr double kDarkMargin = 0.03;
+// The band above it in which the softer layer fades out (docs/model.md, "Photographs").
+constexpr double kBlend = 0.12;
 // Swatch patches: side in cells, and the border left out of the measure (the one-cell blur of
 // the tone law and the neighbouring patch reach 2 cells in).
 constexpr int kPatch = 20, kBorder = 4;
@@ -63,11 +65,15 @@ void draw_tone_layers(Paper& p, const PencilState& pencil, uint64_t version, con
   // the softer lead into the darks, the pencil elsewhere: a target of 1 presses nowhere. (The
   // pencil drawn over the softer lead's darks too reached 0.187 instead of 0.201, at twice the
   // first stage's time on a dark photograph.)
+  // Between the two a band of kBlend hands over: the softer lead's target fades from the cell's
+  // to white across it while the pencil presses on what is still missing, so the change of
+  // lead leaves no contour where the image crosses dark_below.
   std::vector<float> dt(t.size()), pt(t.size());
   bool any = false;
   for (size_t c = 0; c < t.size(); ++c) {
     const bool d = t[c] < dark_below;
-    dt[c] = d ? t[c] : 1.f;
+    const double s = std::clamp((t[c] - dark_below) / kBlend, 0.0, 1.0);
+    dt[c] = d ? t[c] : float(t[c] + (1.0 - t[c]) * s * s * (3 - 2 * s));
     pt[c] = d ? 1.f : t[c];
     any = any || d;
   }
