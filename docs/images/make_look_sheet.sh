@@ -10,20 +10,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 h=360 gap=12  # panel height, white between panels
 
-width() { oiiotool --info "$1" | sed -E 's/.*: *([0-9]+) x *([0-9]+).*/\1/'; }
-
-# Images side by side (all $h high) with $gap white between them, into $1.
-row() {
-  local dst=$1 total=0 x=0 args=()
-  shift
-  for p in "$@"; do total=$((total + $(width "$p") + gap)); done
-  # oiiotool's --paste puts the image below the top of the stack onto the top one
-  oiiotool --create "$((total - gap))x$h" 1 --fill:color=1 "$((total - gap))x$h" -d uint8 -o "$dst"
-  for p in "$@"; do
-    oiiotool "$p" "$dst" --paste "+$x+0" -d uint8 -o "$dst"
-    x=$((x + $(width "$p") + gap))
-  done
-}
+. "$(dirname "$0")/panels.sh"
 
 "$after" testimage still-life --size 384 -o "$work/still_life.png"
 for who in before after; do
@@ -39,7 +26,7 @@ for who in before after; do
   "$cli" image "$work/still_life.png" -q -o "$work/$who-photo.png"
   oiiotool "$work/$who-photo.png" --ch 0 --resize "0x$h" -o "$work/$who-photo-p.png"
   panels+=("$work/$who-swatch-p.png" "$work/$who-photo-p.png")
-  row "$work/$who-row.png" "${panels[@]}"
+  row "$work/$who-row.png" "$h" "$gap" "${panels[@]}"
 done
 w=$(width "$work/after-row.png")
 wb=$(width "$work/before-row.png")
