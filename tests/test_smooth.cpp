@@ -205,3 +205,33 @@ TEST_CASE("a smooth sphere's silhouette is drawn as long strokes, darker than it
               shade / n, n);
   CHECK(line / n <= shade / n);
 }
+
+TEST_CASE("a file's vertex normals decide smooth and hard edges", "[smooth]") {
+  // two quads folded along x = 0 by `fold` degrees; vn either shared along the fold (one
+  // normal per fold vertex, the mean of the faces') or split (each face its own)
+  const auto regions = [](double fold, bool shared) {
+    const double t = fold * plb::kPi / 180;
+    std::FILE* f = std::fopen("vn_fold.obj", "w");
+    REQUIRE(f);
+    std::fprintf(f, "v -1 0 0\nv 0 0 0\nv 0 1 0\nv -1 1 0\nv %f 0 %f\nv %f 1 %f\n", std::cos(t), std::sin(t), std::cos(t),
+                 std::sin(t));
+    // normals: 1 left face, 2 right face, 3 their mean (the fold)
+    std::fprintf(f, "vn 0 0 1\nvn %f 0 %f\nvn %f 0 %f\n", -std::sin(t), std::cos(t), -std::sin(t / 2), std::cos(t / 2));
+    const int fold_left = shared ? 3 : 1, fold_right = shared ? 3 : 2;
+    std::fprintf(f, "f 1//1 2//%d 3//%d 4//1\nf 2//%d 5//2 6//2 3//%d\n", fold_left, fold_left, fold_right, fold_right);
+    std::fclose(f);
+    plb::SceneSpec scene;
+    scene.model = "vn_fold.obj";
+    scene.camera.azimuth = 10, scene.camera.elevation = 20;
+    plb::Mesh mesh = plb::load_obj(scene.model);
+    const plb::View view = plb::make_view(scene.camera, mesh, 256, 256);
+    auto dev = plbtest::opencl_device();
+    const plb::SceneAnalysis an = plb::analyse_scene(*dev, mesh, view, scene.light, plb::AnalysisOptions{});
+    return std::make_pair(an.regions, an.regions == 1 && an.smooth_region[0] != 0);
+  };
+  // shared normals: one smooth region, even across a 50-degree fold (above the crease angle)
+  CHECK(regions(10, true) == std::make_pair(1, true));
+  CHECK(regions(50, true) == std::make_pair(1, true));
+  // split normals: a hard edge, even at a 10-degree fold (below the crease angle)
+  CHECK(regions(10, false).first == 2);
+}
