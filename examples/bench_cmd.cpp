@@ -10,6 +10,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <sys/resource.h>
+
 #include "font.h"
 #include "image_cmd.h"
 #include "plumbago/plumbago.hpp"
@@ -166,6 +168,8 @@ struct Row {
   std::string workload, mode, device;
   Result r;
   double err_mean = 0, err_max = 0, psnr = INFINITY;
+  double blur_mean = 0, blur_max = 0;  // the same, after a blur of sigma 3 cells: what the eye sees
+  double cpu = 0;                      // process CPU seconds over wall seconds during the run
 };
 
 void compare(Row& row, const std::vector<float>& exact) {
@@ -177,6 +181,18 @@ void compare(Row& row, const std::vector<float>& exact) {
   const double n = double(std::max<size_t>(exact.size(), 1));
   row.err_mean = s / n, row.err_max = mx;
   row.psnr = s2 > 0 ? 10 * std::log10(1.0 / (s2 / n)) : INFINITY;
+  plumbago::GreyImage a, b;
+  a.width = b.width = row.r.width, a.height = b.height = row.r.height;
+  a.pixels = row.r.I, b.pixels = exact;
+  const PlbImageMetrics m = plumbago::measure_image(a, &b);
+  row.blur_mean = m.toneError, row.blur_max = m.toneErrorMax;
+}
+
+// CPU seconds of this process so far (user + system, every thread).
+double cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
 // Error against time, one panel per workload (docs/images/accuracy.png).
@@ -257,21 +273,25 @@ std::vector<Row> run_table(const BenchOptions& o, const std::vector<std::string>
   std::vector<Row> rows;
   std::printf("plumbago bench%s on %s; errors are intensity differences from exact on the same device\n",
               o.quick ? " --quick" : "", name.c_str());
-  std::printf("%-13s %-11s %-10s %9s %10s %11s %8s %9s %9s %7s\n", "workload", "mode", "device", "time s",
-              "dabs/s", "grains/s", "MiB", "err mean", "err max", "PSNR");
+  std::printf("%-13s %-11s %-10s %9s %6s %10s %11s %8s %9s %9s %7s %9s %9s\n", "workload", "mode", "device", "time s",
+              "cpu/s", "dabs/s", "grains/s", "MiB", "err mean", "err max", "PSNR", "blur mean", "blur max");
   for (const auto& w : workloads) {
     std::vector<float> exact;
     for (const auto& d : devices)
       for (const auto& mode : device_modes(d.first, modes)) {
         Row row;
         row.workload = w, row.mode = mode, row.device = d.first == "reference" ? "reference" : "device";
+        const double c0 = cpu_seconds();
+        const auto t0 = Clock::now();
         row.r = run_workload(w, d.second, mode, o.quick, o.seed);
+        row.cpu = (cpu_seconds() - c0) / std::max(since(t0), 1e-9);
         if (exact.empty()) exact = row.r.I;
         compare(row, exact);
-        std::printf("%-13s %-11s %-10s %9.3f %10.4g %11.4g %8.1f %9.5f %9.5f %7s\n", w.c_str(), mode.c_str(),
-                    row.device.c_str(), row.r.seconds, row.r.dabs / row.r.seconds, row.r.grains / row.r.seconds,
-                    row.r.bytes / (1024.0 * 1024.0), row.err_mean, row.err_max,
-                    std::isinf(row.psnr) ? "inf" : std::to_string(int(std::lround(row.psnr))).c_str());
+        std::printf("%-13s %-11s %-10s %9.3f %6.2f %10.4g %11.4g %8.1f %9.5f %9.5f %7s %9.5f %9.5f\n", w.c_str(),
+                    mode.c_str(), row.device.c_str(), row.r.seconds, row.cpu, row.r.dabs / row.r.seconds,
+                    row.r.grains / row.r.seconds, row.r.bytes / (1024.0 * 1024.0), row.err_mean, row.err_max,
+                    std::isinf(row.psnr) ? "inf" : std::to_string(int(std::lround(row.psnr))).c_str(), row.blur_mean,
+                    row.blur_max);
         std::fflush(stdout);
         rows.push_back(std::move(row));
       }
@@ -327,6 +347,9 @@ void write_json(const BenchOptions& o, const std::string& name, const std::vecto
                          {"memory_mb", r.r.bytes / (1024.0 * 1024.0)},
                          {"error_mean", r.err_mean},
                          {"error_max", r.err_max},
+                         {"blurred_error_mean", r.blur_mean},
+                         {"blurred_error_max", r.blur_max},
+                         {"cpu_per_wall", r.cpu},
                          {"psnr", std::isinf(r.psnr) ? nlohmann::json(nullptr) : nlohmann::json(r.psnr)}});
   std::ofstream f(o.json);
   if (!f || !(f << j.dump(2) << "\n")) throw std::runtime_error("bench: cannot write " + o.json);

@@ -1,5 +1,6 @@
 // Accuracy modes (docs/accuracy.md): every mode is deterministic, batched:1 is exact to the bit,
-// and batched:K is a real approximation whose error does not shrink as K grows.
+// batched:K is a real approximation whose error does not shrink as K grows, and sparse:K thins
+// strokes with an error that grows with K.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -7,6 +8,8 @@
 #include <utility>
 
 #include "core/errors.h"
+#include "device/paper.h"
+#include "image/metrics.h"
 #include "scene/demo_models.h"
 #include "strokes/markmaking.h"
 #include "scene/render.h"
@@ -64,7 +67,7 @@ TEST_CASE("batched:1 equals exact, bit for bit, in every field", "[accuracy]") {
 
 TEST_CASE("every mode is deterministic", "[accuracy]") {
   const plb::DabBatch b = hatching(96);
-  for (const char* mode : {"exact", "batched:4", "batched:16", "batched:64"}) {
+  for (const char* mode : {"exact", "batched:4", "batched:16", "batched:64", "sparse:2", "sparse:8"}) {
     INFO(mode);
     const auto x = run(mode, b, 96), y = run(mode, b, 96);
     CHECK(std::memcmp(x.data(), y.data(), x.size() * 4) == 0);
@@ -108,7 +111,8 @@ TEST_CASE("on paper that takes no damage, batched:K gathers to exactly the exact
 
 TEST_CASE("accuracy modes are validated", "[accuracy]") {
   auto p = make_paper(opencl_device(), {16, 16, "flat", 1, 100, 0.3, 500, 2000, 0.98});
-  for (const char* bad : {"batched", "batched:0", "batched:65", "batched:x", "fast", "batched:-1"}) {
+  for (const char* bad : {"batched", "batched:0", "batched:65", "batched:x", "fast", "batched:-1", "sparse", "sparse:0",
+                          "sparse:17", "sparse:2x"}) {
     p->pending.set_string("accuracy", bad);
     try {
       p->commit();
@@ -119,6 +123,67 @@ TEST_CASE("accuracy modes are validated", "[accuracy]") {
   }
   p->pending.set_string("accuracy", "batched:8");
   CHECK_NOTHROW(p->commit());
+  p->pending.set_string("accuracy", "sparse:16");
+  CHECK_NOTHROW(p->commit());
+}
+
+TEST_CASE("sparse:K keeps every K-th dab of a stroke; each stands for those it replaces", "[accuracy][sparse]") {
+  plb::DabBatch b;
+  const plb::PencilState pen = pencil_state("2B", "typical", 1.0, 1.0, 0.6);
+  plb::PencilState stump = pen;
+  stump.tool = plb::ToolKind::Stump;
+  const float one[5] = {0, 0, 0.5f, 0, 0};
+  for (int i = 0; i < 10; ++i) {  // a stroke of 10 dabs one cell apart
+    float r[5] = {10.f + float(i), 10.f, 0.5f, 0, 0};
+    b.add(pen, 1, r, 1, 5);
+  }
+  for (int i = 0; i < 3; ++i) {  // a jump: a new stroke of 3
+    float r[5] = {60.f + float(i), 40.f, 0.5f, 0, 0};
+    b.add(pen, 1, r, 1, 5);
+  }
+  for (int i = 0; i < 3; ++i) b.add(stump, 2, one, 1, 5);  // a blender: all kept
+  std::vector<int> n;
+  const plb::DabBatch t = plb::thin_strokes(b, 4, n);
+  // 10 -> dabs 0, 4, 8 (standing for 4, 4, 2); 3 -> 1 (3); the stump's 3 stay
+  REQUIRE(t.dabs.size() == 7);
+  CHECK(n == std::vector<int>{4, 4, 2, 3, 1, 1, 1});
+  CHECK(t.dabs[1].x == 14.f);
+  CHECK(t.dabs[3].x == 60.f);
+  size_t total = 0;
+  for (int k : n) total += size_t(k);
+  CHECK(total == b.dabs.size());
+}
+
+TEST_CASE("sparse:K trades error for time: the tone holds at K = 2, the device agrees with the reference",
+          "[accuracy][sparse]") {
+  const plb::DabBatch b = hatching(96);
+  const auto exact = run("exact", b, 96);
+  double last = 0;
+  for (int K : {2, 4, 8}) {
+    const auto r = run("sparse:" + std::to_string(K), b, 96);
+    const std::vector<float> be = plb::gaussian_blur({96, 96, exact.data()}, 3.0), br = plb::gaussian_blur({96, 96, r.data()}, 3.0);
+    const double err = mean_abs(br, be);
+    INFO("K = " << K << " blurred mean |dI| = " << err);
+    CHECK(err > 0);              // a real approximation
+    CHECK(err >= last * 0.999);  // that gets worse as K grows
+    // docs/accuracy.md: sparse:2 keeps the blurred tone within 0.02 of exact on overlapping
+    // hatching (0.007 on the bench's hatching-10k); sparse:8 stays a drawing of the same strokes
+    if (K == 2) CHECK(err <= 0.02);
+    CHECK(err < 0.15);
+    for (float v : r) REQUIRE((v >= 0 && v <= 1));
+    last = err;
+  }
+  // both back ends thin the batch the same way, so they agree as in exact mode
+  auto ref = make_paper(reference_device(), {96, 96, "semi-rough", 1, 100, 0.3, 500, 2000, 0.98});
+  ref->pending.set_string("accuracy", "sparse:4");
+  ref->commit();
+  ref->apply(b);
+  const auto rr = field(*ref, PLB_FIELD_INTENSITY), dr = run("sparse:4", b, 96);
+  double worst = 0;
+  for (size_t i = 0; i < rr.size(); ++i) worst = std::max(worst, std::fabs(double(rr[i]) - double(dr[i])));
+  // float device against the double reference: test_device_vs_reference allows 1e-4 on intensity;
+  // this short batch stays within 1e-5
+  CHECK(worst <= 1e-5);
 }
 
 // ---- effects: only what the paper and the batch need --------------------------------------

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 
 #include "core/errors.h"
 #include "model/paper_texture.h"
@@ -34,16 +35,52 @@ Paper::Paper(std::shared_ptr<Device> device, int width, int height)
                                      std::to_string(kMaxPaperSide) + " cells per side");
 }
 
-int accuracy_group(const std::string& mode) {
-  if (mode == "exact") return 1;
-  if (mode.rfind("batched:", 0) == 0) {
-    const std::string k = mode.substr(8);
+AccuracyMode accuracy_mode(const std::string& mode) {
+  const auto k_of = [&](size_t at, int hi) {
+    const std::string k = mode.substr(at);
     if (!k.empty() && k.size() <= 2 && k.find_first_not_of("0123456789") == std::string::npos) {
       const int v = std::stoi(k);
-      if (v >= 1 && v <= 64) return v;
+      if (v >= 1 && v <= hi) return v;
+    }
+    return 0;
+  };
+  AccuracyMode m;
+  if (mode == "exact") return m;
+  if (mode.rfind("batched:", 0) == 0 && (m.group = k_of(8, 64)) > 0) return m;
+  m.group = 1;
+  if (mode.rfind("sparse:", 0) == 0 && (m.sparse = k_of(7, 16)) > 0) return m;
+  fail(PLB_ERROR_OUT_OF_RANGE,
+       "accuracy '" + mode + "' is not exact, batched:K with K in 1..64 or sparse:K with K in 1..16");
+}
+
+DabBatch thin_strokes(const DabBatch& batch, int K, std::vector<int>& stands_for) {
+  DabBatch out;
+  out.pencils = batch.pencils;
+  out.pencil_versions = batch.pencil_versions;
+  stands_for.clear();
+  size_t run = 0;  // position in the current run of one pencil's dabs
+  for (size_t i = 0; i < batch.dabs.size(); ++i) {
+    const RawDab& d = batch.dabs[i];
+    const bool tool = batch.pencils[size_t(d.pencil)].is_tool();
+    const bool continues = i > 0 && !tool && batch.dabs[i - 1].pencil == d.pencil &&
+                           std::hypot(d.x - batch.dabs[i - 1].x, d.y - batch.dabs[i - 1].y) <= 4.f;
+    run = continues ? run + 1 : 0;
+    if (tool || run % size_t(K) == 0) {
+      out.dabs.push_back(d);
+      stands_for.push_back(1);
+    } else {
+      ++stands_for.back();  // the kept dab before stands for this one too
     }
   }
-  fail(PLB_ERROR_OUT_OF_RANGE, "accuracy '" + mode + "' is not exact or batched:K with K in 1..64");
+  return out;
+}
+
+void stand_for(PreparedBatch& b, size_t d, int n) {
+  if (n <= 1) return;
+  float* df = &b.df[d * PLB_DAB_REALS];
+  df[PLB_DF_BA] *= float(n);
+  df[PLB_DF_DA] *= float(n);
+  df[PLB_DF_MSAT] = std::pow(df[PLB_DF_MSAT], float(n));
 }
 
 PaperEffects effects_of(const ParamSet& p, const std::string& texture) {
@@ -57,7 +94,7 @@ PaperEffects effects_of(const ParamSet& p, const std::string& texture) {
 }
 
 void Paper::commit() {
-  accuracy_group(pending.get_string("accuracy"));  // validated before anything changes
+  accuracy_mode(pending.get_string("accuracy"));  // validated before anything changes
   const bool remake = !state_ || pending.get_string("texture") != committed_.get_string("texture") ||
                       pending.get_int("seed") != committed_.get_int("seed") ||
                       pending.get_string("height_image") != committed_.get_string("height_image");
@@ -93,12 +130,17 @@ PaperConstants Paper::constants() const {
   k.Fs = committed_.get_float("Fs");
   k.Fv = committed_.get_float("Fv");
   k.weight = committed_.get_float("weight");
-  k.group = accuracy_group(committed_.get_string("accuracy"));
+  k.group = accuracy_mode(committed_.get_string("accuracy")).group;
   return k;
 }
 
-void Paper::apply(const DabBatch& batch) {
+void Paper::apply(const DabBatch& all) {
   if (!state_) fail(PLB_ERROR_INVALID_OPERATION, "commit the paper before applying dabs");
+  const int sparse = accuracy_mode(committed_.get_string("accuracy")).sparse;
+  std::vector<int> stands;
+  DabBatch thinned;
+  if (sparse > 1) thinned = thin_strokes(all, sparse, stands);
+  const DabBatch& batch = sparse > 1 ? thinned : all;
   PaperGeometry g;
   g.width = width_;
   g.height = height_;
@@ -108,10 +150,13 @@ void Paper::apply(const DabBatch& batch) {
   constexpr size_t kChunk = size_t(1) << 18;  // dabs prepared and scheduled together
   // Prepare every chunk before changing the paper, so an invalid dab leaves it unchanged.
   std::vector<PreparedBatch> chunks;
-  for (size_t first = 0; first < batch.dabs.size(); first += kChunk)
+  for (size_t first = 0; first < batch.dabs.size(); first += kChunk) {
     chunks.push_back(prepare_batch(batch, g, k.weight, first,
                                    std::min(batch.dabs.size(), first + kChunk),
                                    [this](uint64_t id, int R) { return state_->tool_slot(id, R); }));
+    if (sparse > 1)
+      for (size_t d = 0; d < chunks.back().count; ++d) stand_for(chunks.back(), d, stands[first + d]);
+  }
   ApplyStats st;
   for (const auto& c : chunks)
     for (size_t d = 0; d < c.count; ++d) {

@@ -30,9 +30,23 @@ class Pencil {
   uint64_t version_ = 0;
 };
 
-// Returns the group size of an accuracy mode ("exact" = 1, "batched:K" = K); throws
-// PLB_ERROR_OUT_OF_RANGE for anything else.
-int accuracy_group(const std::string& mode);
+// An accuracy mode (docs/accuracy.md): "exact"; "batched:K", groups of K dabs that read the
+// paper as it was before the group (devices; the reference runs exact); "sparse:K", every K-th
+// dab of a pencil stroke, each laying the bite, damage and saturation of the K it stands for.
+struct AccuracyMode {
+  int group = 1;   // batched:K
+  int sparse = 1;  // sparse:K
+};
+// Parses a mode; throws PLB_ERROR_OUT_OF_RANGE for anything else.
+AccuracyMode accuracy_mode(const std::string& mode);
+
+// sparse:K on a batch: the dabs kept (every K-th of each run of consecutive dabs of one pencil,
+// each within 4 cells of the one before; blenders and erasers all) and, per kept dab, how many
+// dabs it stands for.
+DabBatch thin_strokes(const DabBatch& batch, int K, std::vector<int>& stands_for);
+// Scales a prepared dab to stand for n dabs: its bite and damage n times, its saturation
+// factor M^p to the power n.
+void stand_for(PreparedBatch& b, size_t d, int n);
 
 // Largest paper side accepted (cells); fixed-point tip vertices stay far from overflow.
 constexpr int kMaxPaperSide = 1 << 20;

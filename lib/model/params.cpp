@@ -77,7 +77,9 @@ const std::vector<ParamSpec>& param_table() {
       {"paper", "accuracy", ParamType::String, 0, 0, 0, "exact", nullptr, 0, 0,
        "exact: dabs in order (only dabs whose grown boxes do not meet run together); batched:K "
        "(K = 1..64): groups of K consecutive dabs read the paper as it was before the group and "
-       "their deposits are gathered in order (docs/accuracy.md). The host reference is always exact."},
+       "their deposits are gathered in order (devices; the host reference runs them exact); sparse:K "
+       "(K = 1..16): every K-th dab of a pencil stroke, laying the bite, damage and saturation of the "
+       "K it stands for (docs/accuracy.md)."},
       {"paper", "effects", ParamType::String, 0, 0, 0, "auto", "auto|all", 0, 0,
        "auto: devices hold only the buffers and compile only the effects this paper and each "
        "batch use (no heights buffer for flat paper that takes no damage, no saturation buffer "
