@@ -14,6 +14,7 @@
 
 #include "font.h"
 #include "image_cmd.h"
+#include "swatch.h"
 #include "plumbago/plumbago.hpp"
 
 namespace plbcli {
@@ -206,7 +207,7 @@ void draw_plot(const std::vector<Row>& rows, const std::vector<std::string>& wor
       for (int dx = -r; dx <= r; ++dx)
         if (x + dx >= 0 && y + dy >= 0 && x + dx < W && y + dy < H) img[size_t(y + dy) * W + size_t(x + dx)] = ink;
   };
-  draw_text(img, W, H, 10, 8, "MEAN ABS ERROR AGAINST EXACT (Y) AND TIME / EXACT TIME (X)", 2, 0.f);
+  draw_text(img, W, H, 10, 8, "MEAN ERROR OF THE BLURRED TONE (SIGMA 3) AGAINST EXACT (Y), TIME / EXACT TIME (X)", 2, 0.f);
   for (size_t k = 0; k < workloads.size(); ++k) {
     const int ox = int(k % size_t(cols)) * pw, oy = 30 + int(k / size_t(cols)) * ph;
     const int x0 = ox + 50, x1 = ox + pw - 20, y0 = oy + ph - 40, y1 = oy + 30;  // axes box
@@ -216,7 +217,7 @@ void draw_plot(const std::vector<Row>& rows, const std::vector<std::string>& wor
         if (r.mode == "exact" && r.device != "reference") texact = r.r.seconds;
       }
     for (const auto& r : rows)
-      if (r.workload == workloads[k] && texact > 0) tmax = std::max(tmax, r.r.seconds / texact), emax = std::max(emax, r.err_mean);
+      if (r.workload == workloads[k] && texact > 0) tmax = std::max(tmax, r.r.seconds / texact), emax = std::max(emax, r.blur_mean);
     tmax = std::max(1.0, std::ceil(tmax * 1.15 * 2) / 2);
     emax = emax > 0 ? emax * 1.2 : 0.01;
     draw_text(img, W, H, ox + 50, oy + 8, workloads[k], 2, 0.f);
@@ -235,7 +236,7 @@ void draw_plot(const std::vector<Row>& rows, const std::vector<std::string>& wor
     for (const auto& r : rows) {
       if (r.workload != workloads[k] || texact <= 0) continue;
       const int x = x0 + int(double(x1 - x0) * (r.r.seconds / texact / tmax));
-      const int y = y0 - int(double(y0 - y1) * (r.err_mean / emax));
+      const int y = y0 - int(double(y0 - y1) * (r.blur_mean / emax));
       const bool ref = r.device == "reference";
       dot(x, y, ref ? 4 : 3, ref ? 0.45f : 0.f);
       draw_text(img, W, H, std::min(x + 6, x1 - 60), y - 10, ref ? "REFERENCE" : r.mode, 1, 0.f);
@@ -332,9 +333,51 @@ nlohmann::json run_scaling(const BenchOptions& o, const plumbago::Device& dev, c
   return scaling;
 }
 
+// The figures the engine is held to (docs/accuracy.md): a 4096² paper's commit, the swatch
+// sheet, every bundled scene at 768 px and the church at 2048 px, whole, on the device.
+nlohmann::json run_figures(const plumbago::Device& dev, const std::string& name, unsigned seed) {
+  nlohmann::json f;
+  std::printf("\nfigures (exact on %s)\n", name.c_str());
+  auto t0 = Clock::now();
+  {
+    plumbago::Paper p(dev, 4096, 4096);
+    p.set("texture", std::string("semi-rough")).set("seed", int(seed & 0x7fffffff)).commit();
+  }
+  f["commit_4096_seconds"] = since(t0);
+  std::printf("%-34s %8.3f s\n", "paper 4096x4096 commit (semi-rough)", f["commit_4096_seconds"].get<double>());
+  SwatchOptions so;
+  so.output = "plumbago-bench-swatch.png";
+  so.quiet = true;
+  so.seed = seed;
+  t0 = Clock::now();
+  render_swatch_sheet(dev, so);
+  f["swatch_seconds"] = since(t0);
+  std::remove(so.output.c_str());
+  std::printf("%-34s %8.3f s\n", "swatch sheet (plumbago swatch)", f["swatch_seconds"].get<double>());
+  for (const char* sc : {"church", "cube_mass", "cube_hatching", "cube_feathering", "parallelepipeds", "desk", "chair", "sphere"})
+    for (int size : {768, 2048}) {
+      if (size == 2048 && std::string(sc) != "church") continue;
+      std::ifstream in(kScenes + "/" + sc + ".json");
+      if (!in) throw std::runtime_error("bench: cannot read the scene '" + std::string(sc) + "' (run from the repository root)");
+      nlohmann::json j = nlohmann::json::parse(in);
+      j["paper"]["size"] = size;
+      plumbago::RenderReport rep;
+      const double c0 = cpu_seconds();
+      t0 = Clock::now();
+      plumbago::render_scene_json(dev, j.dump(), kScenes, nullptr, &rep);
+      const double wall = since(t0), cpu = (cpu_seconds() - c0) / std::max(wall, 1e-9);
+      const std::string key = std::string(sc) + "_" + std::to_string(size);
+      f["scenes"][key] = {{"seconds", rep.totalSeconds}, {"shading_seconds", rep.shadingSeconds}, {"cpu_per_wall", cpu}};
+      std::printf("%-34s %8.3f s (shading %.3f s, cpu/wall %.2f)\n", (std::string(sc) + " at " + std::to_string(size)).c_str(),
+                  rep.totalSeconds, rep.shadingSeconds, cpu);
+    }
+  return f;
+}
+
 void write_json(const BenchOptions& o, const std::string& name, const std::vector<Row>& rows,
-                const nlohmann::json& scaling) {
-  nlohmann::json j = {{"device", name}, {"quick", o.quick}, {"rows", nlohmann::json::array()}, {"scaling", scaling}};
+                const nlohmann::json& scaling, const nlohmann::json& figures) {
+  nlohmann::json j = {{"device", name}, {"quick", o.quick}, {"rows", nlohmann::json::array()}, {"scaling", scaling},
+                      {"figures", figures}};
   for (const auto& r : rows)
     j["rows"].push_back({{"workload", r.workload},
                          {"mode", r.mode},
@@ -377,8 +420,9 @@ int run_bench(const BenchOptions& o) {
         if (d.first != "reference") run_workload(w, d.second, mode, true, o.seed);
   const std::vector<Row> rows = run_table(o, workloads, modes, devices, name);
   nlohmann::json scaling = nlohmann::json::array();
-  if (o.scaling) scaling = run_scaling(o, dev, name);
-  if (!o.json.empty()) write_json(o, name, rows, scaling);
+  if (o.scaling && !o.quick) scaling = run_scaling(o, dev, name);  // --quick: the figures, not the curves
+  const nlohmann::json figures = o.figures ? run_figures(dev, name, o.seed) : nlohmann::json::object();
+  if (!o.json.empty()) write_json(o, name, rows, scaling, figures);
   if (!o.plot.empty()) draw_plot(rows, workloads, o.plot);
   return 0;
 }

@@ -8,11 +8,12 @@ namespace plbcli {
 
 struct BenchOptions {
   std::string device;                // the device under test ("" = opencl)
-  std::vector<std::string> modes{"exact", "batched:8", "batched:32"};
+  std::vector<std::string> modes{"exact", "sparse:2", "sparse:4", "sparse:16"};
   std::vector<std::string> workloads;  // empty = all
   bool reference = true;             // also time the host reference
   bool scaling = true;               // paper 512..4096 and strokes 1,000..100,000
   bool quick = false;                // smaller workloads (a smoke run)
+  bool figures = true;               // commit 4096², swatch sheet, scenes at 768 and church at 2048
   std::string json;                  // write the results here too
   std::string plot;                  // draw error against time here (PNG)
   unsigned seed = 1;

@@ -192,7 +192,7 @@ Command bench_command(CLI::App& app) {
   struct State {
     Common cb;
     plbcli::BenchOptions bo;
-    std::string modes = "exact,batched:8,batched:32", workloads;
+    std::string modes = "exact,sparse:2,sparse:4,sparse:16", workloads;
   };
   auto st = std::make_shared<State>();
   add_common(bench_cmd, st->cb, "-");
@@ -203,6 +203,7 @@ Command bench_command(CLI::App& app) {
   bench_cmd->add_flag("--quick", bo.quick, "small versions of every workload (a smoke run)");
   bench_cmd->add_flag("!--no-reference", bo.reference, "skip the host reference");
   bench_cmd->add_flag("!--no-scaling", bo.scaling, "skip the scaling runs");
+  bench_cmd->add_flag("!--no-figures", bo.figures, "skip the figures (4096² commit, swatch sheet, scenes at 768, church at 2048)");
   bench_cmd->add_option("--json", bo.json, "also write the results as JSON");
   bench_cmd->add_option("--plot", bo.plot, "draw error against time (PNG)");
   return {bench_cmd, [st]() {

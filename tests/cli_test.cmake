@@ -120,13 +120,13 @@ run(2 render)
 run(2 render ${WORK}/cube.obj --size 2)
 
 # the accuracy benchmark, as a smoke run: a table, its JSON and the plot
-run(0 bench --quick --workloads hatching-200,image-1mp --modes batched:4 --no-scaling --json ${WORK}/bench.json
+run(0 bench --quick --workloads hatching-200,image-1mp --modes sparse:4 --no-scaling --no-figures --json ${WORK}/bench.json
     --plot ${WORK}/bench.png)
-if(NOT last_out MATCHES "batched:4" OR NOT last_out MATCHES "reference")
+if(NOT last_out MATCHES "sparse:4" OR NOT last_out MATCHES "reference")
   message(FATAL_ERROR "bench printed no table:\n${last_out}")
 endif()
 file(READ ${WORK}/bench.json bench)
-foreach(key "\"error_mean\"" "\"grains_per_second\"" "\"psnr\"" "\"memory_mb\"")
+foreach(key "\"error_mean\"" "\"grains_per_second\"" "\"psnr\"" "\"memory_mb\"" "\"blurred_error_mean\"" "\"cpu_per_wall\"")
   if(NOT bench MATCHES "${key}")
     message(FATAL_ERROR "bench.json lacks ${key}:\n${bench}")
   endif()
