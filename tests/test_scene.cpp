@@ -143,3 +143,24 @@ TEST_CASE("tone charts: the device's cache is bounded and returns the same chart
   CHECK(dev->results().size() == cap);
   CHECK(plb::tone_chart(dev, paper, spec(0)) != first);  // the first was dropped and built again
 }
+
+TEST_CASE("a chart whose pencils reach fewer values than asked is a shorter chart", "[scene][chart]") {
+  // one grade, one pass: at most three distinct swatches (the grade at its pressure, and the two
+  // lighter hands of the palette) for 11 entries asked; the chart's image has one swatch per
+  // entry it holds (issue 12: the image loop read past the entries)
+  auto dev = plb::Device::open("reference");
+  plb::ParamSet paper("paper");
+  paper.set_float("dpi", 100);
+  plb::StepSpec st;
+  st.shading.method = plb::ShadingMethod::Mass;
+  st.shading.chart.approach = plb::ChartApproach::Grades;
+  st.shading.chart.grades = {"HB"};
+  st.shading.chart.size = 11;
+  st.shading.chart.max_passes = 1;
+  plb::apply_method_defaults(st);
+  const auto chart = plb::tone_chart(dev, paper, st.shading);
+  REQUIRE(chart->entries.size() >= 2);
+  CHECK(chart->entries.size() < 11);
+  CHECK(chart->image.size() == size_t(chart->swatch) * size_t(chart->swatch) * chart->entries.size());
+  for (size_t i = 0; i + 1 < chart->entries.size(); ++i) CHECK(chart->entries[i].av < chart->entries[i + 1].av);
+}

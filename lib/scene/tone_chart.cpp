@@ -155,8 +155,10 @@ std::vector<ToneEntry> pick_entries(const std::vector<ToneEntry>& candidates, do
 }
 
 // The chart as an image: each entry's swatch again, side by side (fig. 6.8).
-void chart_image(ToneChart& chart, Swatch& sw, const ShadingSpec& shading, Pencils& pencils, int n, float white) {
-  const int S = sw.S, size = shading.chart.size;
+// A chart may hold fewer entries than asked (the pencils reach no darker value): the image has
+// one swatch per entry it holds, the white last.
+void chart_image(ToneChart& chart, Swatch& sw, const ShadingSpec& shading, Pencils& pencils, float white) {
+  const int S = sw.S, size = int(chart.entries.size()), n = size - 1;
   chart.image.assign(size_t(S) * size_t(S) * size_t(size), white);
   for (int i = 0; i < n; ++i) {
     const ToneEntry& e = chart.entries[size_t(i)];
@@ -208,7 +210,7 @@ std::shared_ptr<const ToneChart> build_chart(const std::shared_ptr<Device>& devi
   chart->palette.push_back(white);
   std::stable_sort(chart->palette.begin(), chart->palette.end(),
                    [](const ToneEntry& a, const ToneEntry& b) { return a.av < b.av; });
-  chart_image(*chart, sw, shading, pencils, n, float(white.av));
+  chart_image(*chart, sw, shading, pencils, float(white.av));
   return chart;
 }
 
