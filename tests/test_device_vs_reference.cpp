@@ -30,20 +30,7 @@ struct Stats {
   size_t cells = 0, near_height = 0, near_sat = 0;
 };
 
-void compare_case(uint64_t seed, Stats& st) {
-  Rng rng(seed);
-  PaperSpec spec;
-  spec.width = rng.integer(1, 40);
-  spec.height = rng.integer(1, 40);
-  static const char* textures[] = {"smooth", "semi-rough", "rough", "flat"};
-  spec.texture = textures[rng.integer(0, 3)];
-  spec.seed = int(seed);
-  spec.weight = rng.uniform() < 0.3 ? 0.0 : rng.uniform(0, 1);
-  spec.M = rng.uniform(0.97, 0.99);
-  spec.dpi = rng.uniform(60, 140);
-  const int ndabs = rng.integer(1, 250);
-  plb::DabBatch batch = random_batch(rng, spec.width, spec.height, ndabs);
-
+void compare(const PaperSpec& spec, const plb::DabBatch& batch, uint64_t seed, Stats& st) {
   auto dev = make_paper(opencl_device(), spec);
   dev->apply(batch);
 
@@ -90,6 +77,48 @@ void compare_case(uint64_t seed, Stats& st) {
     st.max_i = std::max(st.max_i, std::fabs(I[c] - ir));
   }
 }
+
+void compare_case(uint64_t seed, Stats& st) {
+  Rng rng(seed);
+  PaperSpec spec;
+  spec.width = rng.integer(1, 40);
+  spec.height = rng.integer(1, 40);
+  static const char* textures[] = {"smooth", "semi-rough", "rough", "flat"};
+  spec.texture = textures[rng.integer(0, 3)];
+  spec.seed = int(seed);
+  spec.weight = rng.uniform() < 0.3 ? 0.0 : rng.uniform(0, 1);
+  spec.M = rng.uniform(0.97, 0.99);
+  spec.dpi = rng.uniform(60, 140);
+  const int ndabs = rng.integer(1, 250);
+  compare(spec, random_batch(rng, spec.width, spec.height, ndabs), seed, st);
+}
+
+// One long stroke: a zigzag of legs `gap` cells apart across the paper, one dab a cell, so
+// every dab overlaps the one before and the legs overlap each other (the mass workload's
+// chain of dependent dabs), with a blender drawn over part of it when `blend`.
+plb::DabBatch long_stroke(int size, double gap, const char* grade, bool blend) {
+  plb::DabBatch b;
+  plb::ParamSet ps("pencil");
+  ps.set_string("grade", grade);
+  const plb::PencilState pen = plb::make_pencil_state(ps);
+  std::vector<float> rec;
+  int leg = 0;
+  for (double y = 6; y < size - 6; y += gap, ++leg)
+    for (int k = 0; k < size - 12; ++k) {
+      const double x = leg % 2 ? size - 6 - k : 6 + k;
+      rec.insert(rec.end(), {float(x), float(y + 0.3 * k / size), 0.4f + 0.5f * float(k % 37) / 37.f, 35.f, float(leg * 7 % 90)});
+    }
+  b.add(pen, 1, rec.data(), rec.size() / 5, 5);
+  if (blend) {
+    plb::ParamSet ts("pencil");
+    ts.set_string("tool", "stump");
+    const plb::PencilState stump = plb::make_pencil_state(ts);
+    std::vector<float> t;
+    for (int k = 0; k < size - 20; ++k) t.insert(t.end(), {float(10 + k), float(size / 2 + 5 * std::sin(k * 0.1)), 0.7f, 20.f, 0.f});
+    b.add(stump, 2, t.data(), t.size() / 5, 5);
+  }
+  return b;
+}
 }  // namespace
 
 TEST_CASE("device matches the reference on 240 seeded random batches", "[device]") {
@@ -98,5 +127,24 @@ TEST_CASE("device matches the reference on 240 seeded random batches", "[device]
   std::printf("device vs reference: %zu cells, max |dh| %.3g, max lead rel %.3g, max |dI| %.3g, "
               "near saturation %zu, near flat %zu\n",
               st.cells, st.max_h, st.max_lead_rel, st.max_i, st.near_sat, st.near_height);
+  CHECK(double(st.near_height) < 0.02 * double(st.cells));
+}
+
+TEST_CASE("device matches the reference on long single strokes, damaged and undamaged, with a blender", "[device]") {
+  Stats st;
+  uint64_t seed = 1000;
+  for (double weight : {0.0, 0.5})
+    for (bool blend : {false, true}) {
+      PaperSpec spec;
+      spec.width = spec.height = 96;
+      spec.texture = "semi-rough";
+      spec.seed = int(++seed);
+      spec.weight = weight;
+      spec.M = 0.98;
+      spec.dpi = 100;
+      INFO("weight " << weight << (blend ? ", with a blender" : ""));
+      compare(spec, long_stroke(96, 2.5, "2B", blend), seed, st);
+    }
+  CHECK(st.cells == 4u * 96u * 96u);
   CHECK(double(st.near_height) < 0.02 * double(st.cells));
 }
