@@ -1,3 +1,10 @@
+/* PLB_VW: the lanes of the fused kernel's rows (1, 2, 4, 8 or 16; the host picks the device's
+   preferred float width). The prelude defines PLB_GREAL as the matching float type, so the
+   model's grain and deposit (cl/model.cl) compute a row of lanes at once. The three-phase kernels
+   below (tools, batched:K) are built only in scalar programs (PLB_VW 1). */
+#ifndef PLB_VW
+#define PLB_VW 1
+#endif
 /* Effects the prelude may switch off (lib/device/opencl/cl_paper.cpp): PLB_CONST_H 1 reads every
    height as PLB_HCONST (flat paper that takes no damage holds no heights buffer);
    PLB_SATURATION 0 reads S as 1 and never writes it (M = 1: S cannot change). */
@@ -40,6 +47,17 @@
  * read-only and damage is compiled out) and PLB_TOOLS (0: no blender or eraser code).
  */
 
+/* The arguments every dab kernel begin with: the paper, the batch and its schedule (the host
+   sets them in one call, lib/device/opencl/cl_paper.cpp). */
+#define PLB_DAB_ARGS                                                                            \
+  __global float* restrict hgt, __global float* restrict G, __global float* restrict C,          \
+      __global float* restrict W, __global float* restrict S, const int width, const int height, \
+      __global const int* restrict dab_i, __global const float* restrict dab_f,                  \
+      __global const int* restrict vert_xy, __global const float* restrict vert_v,               \
+      __global const int* restrict lane_start, __global const int* restrict lane_count,          \
+      __global const int* restrict order
+
+#if PLB_VW == 1
 /* One grain of a dab (3.4.3-3.4.5) into its 12 scratch values: L[4], B[4], E[4]. ps holds the
    dab's box of pressures (width bw), (lx, ly) is the grain's corner in the box and r0 its
    paper cell; corners h1=(x,y) h2=(x,y+1) h3=(x+1,y+1) h4=(x+1,y). An untouched grain gives 0. */
@@ -140,16 +158,6 @@ static inline void plb_dab_cell(__global float* hgt, __global float* G, __global
   }
 #endif
 }
-
-/* The arguments both dab kernels begin with: the paper, the batch and its schedule (the host
-   sets them in one call, lib/device/opencl/cl_paper.cpp). */
-#define PLB_DAB_ARGS                                                                            \
-  __global float* restrict hgt, __global float* restrict G, __global float* restrict C,          \
-      __global float* restrict W, __global float* restrict S, const int width, const int height, \
-      __global const int* restrict dab_i, __global const float* restrict dab_f,                  \
-      __global const int* restrict vert_xy, __global const float* restrict vert_v,               \
-      __global const int* restrict lane_start, __global const int* restrict lane_count,          \
-      __global const int* restrict order
 
 __kernel __attribute__((reqd_work_group_size(PLB_LOCAL, 1, 1)))
 void plb_apply_dabs(PLB_DAB_ARGS, __global float* restrict scratch, const int scratch_stride,
@@ -390,3 +398,254 @@ void plb_apply_groups(PLB_DAB_ARGS, __global const int* restrict segment_first,
   }
 }
 #endif
+#endif /* PLB_VW == 1 */
+
+/*
+ * The fused exact kernel (pencil dabs; batches with blenders or erasers run plb_apply_dabs).
+ * Same equations and the same float operations, in the same order, as plb_apply_dabs; only the
+ * work is laid out differently: a dab's rows are cut into chunks of PLB_VW cells aligned on the
+ * paper's columns, and each phase computes a chunk at once in vector lanes, with no branch on
+ * values (lanes outside a region are computed and masked):
+ *   P. the pressure at the chunk's cell centres (plb_row_pressure: the fan's triangles tested
+ *      for all lanes at once, the first triangle holding a lane kept for it, as in
+ *      plb_tip_pressure)                                     -> scratch plane 0
+ *   G. the grains with these origins (plb_grain)             -> scratch planes 1-12 (L, B, E)
+ *   C. the cells gather their four grains in plb_cell_gather's order, take the deposit and the
+ *      damage, and are stored lane by lane where a chunk leaves the dab's cells.
+ * Each lane (work-group) also has a clip rectangle: it updates only the cells of the dab's box
+ * inside it, computing the grains and pressures one cell beyond it that those cells need. A
+ * lane of the level schedule clips to the whole paper; a tile of paper that takes no damage
+ * (heights never change, so cells are independent given the ordered dabs) clips to the tile,
+ * and all tiles run in one launch.
+ * Scratch per work-group: 13 planes of plane floats; a dab's region has rows of stride SW.
+ */
+#if PLB_VW == 1
+#define PLB_VLOAD(p) (*(p))
+#define PLB_TO_F(x) ((float)(x))
+#define PLB_L2I(m) ((int)(m))
+#define PLB_I2L(m) ((long)(m))
+#define PLB_IOTA 0
+#define plb_vi int
+#define plb_vl long
+#else
+#define PLB_CAT_(a, b) a##b
+#define PLB_CAT(a, b) PLB_CAT_(a, b)
+#define PLB_VLOAD(p) PLB_CAT(vload, PLB_VW)(0, p)
+#define PLB_TO_F(x) PLB_CAT(convert_float, PLB_VW)(x)
+#define PLB_L2I(m) PLB_CAT(convert_int, PLB_VW)(m)
+#define PLB_I2L(m) PLB_CAT(convert_long, PLB_VW)(m)
+#define plb_vi PLB_CAT(int, PLB_VW)
+#define plb_vl PLB_CAT(long, PLB_VW)
+#if PLB_VW == 2
+#define PLB_IOTA ((int2)(0, 1))
+#elif PLB_VW == 4
+#define PLB_IOTA ((int4)(0, 1, 2, 3))
+#elif PLB_VW == 8
+#define PLB_IOTA ((int8)(0, 1, 2, 3, 4, 5, 6, 7))
+#elif PLB_VW == 16
+#define PLB_IOTA ((int16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15))
+#else
+#error "PLB_VW must be 1, 2, 4, 8 or 16"
+#endif
+#endif
+#define plb_vf PLB_GREAL
+
+#if PLB_CONST_H
+#define PLB_HVLOAD(i) ((plb_vf)PLB_HCONST)
+#else
+#define PLB_HVLOAD(i) PLB_VLOAD(hgt + (i))
+#endif
+#if PLB_SATURATION
+#define PLB_SVLOAD(i) PLB_VLOAD(S + (i))
+#else
+#define PLB_SVLOAD(i) ((plb_vf)1.0f)
+#endif
+
+/* plb_tip_pressure at the cell centres (x0 + k, y), k < PLB_VW: the same integers (spoke cross
+   products X_i, polygon edge e0, area) and the same float expression, for all lanes at once. A
+   lane takes the first fan triangle holding it; a lane no triangle holds is 0. */
+static inline plb_vf plb_row_pressure(const int x0, const int y, const long cx, const long cy, const float cval,
+                                      __global const int* vx, __global const float* vv, const int n) {
+  const plb_vf zero = (plb_vf)0.0f;
+  if (n <= 0) return zero;
+  const long py = (long)y * PLB_FIXED_ONE + PLB_FIXED_ONE / 2;
+  const plb_vl px = (plb_vl)((long)x0 * PLB_FIXED_ONE + PLB_FIXED_ONE / 2) + PLB_I2L(PLB_IOTA) * (long)PLB_FIXED_ONE;
+  const long dpy = py - cy;
+  const plb_vl dpx = px - cx;
+  const plb_vl X0 = (long)(vx[0] - cx) * dpy - (long)(vx[1] - cy) * dpx;
+  plb_vl Xi = X0;
+  plb_vl found = (plb_vl)0, s0 = (plb_vl)0, s1 = (plb_vl)0, s2 = (plb_vl)0;
+  plb_vf sa = zero, sb = zero, sinv = zero;
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1 == n) ? 0 : i + 1;
+    plb_vl Xj = X0;
+    if (j != 0) Xj = (long)(vx[2 * j] - cx) * dpy - (long)(vx[2 * j + 1] - cy) * dpx;
+    const plb_vl e2 = Xi, e1 = -Xj; /* weights of v_j and v_i, times the area */
+    Xi = Xj;
+    const long ax = vx[2 * i], ay = vx[2 * i + 1], bx = vx[2 * j], by = vx[2 * j + 1];
+    const long area = plb_edge(cx, cy, ax, ay, bx, by);
+    if (area == 0) continue;
+    const plb_vl e0 = (bx - ax) * (py - ay) - (by - ay) * (px - ax); /* plb_edge(a, b, p) */
+    plb_vl in;
+    if (area > 0) in = (e1 >= 0) & (e2 >= 0) & (e0 >= 0);
+    else in = (e1 <= 0) & (e2 <= 0) & (e0 <= 0);
+    const plb_vl take = in & (found == (plb_vl)0);
+    found = found | in;
+    s0 = select(s0, e0, take);
+    s1 = select(s1, e1, take);
+    s2 = select(s2, e2, take);
+    const plb_vi t = PLB_L2I(take);
+    sa = select(sa, (plb_vf)vv[i], t);
+    sb = select(sb, (plb_vf)vv[j], t);
+    sinv = select(sinv, (plb_vf)((float)1 / (float)area), t);
+  }
+  const plb_vf v = (PLB_TO_F(s0) * cval + PLB_TO_F(s1) * sa + PLB_TO_F(s2) * sb) * sinv;
+  return select(zero, max(v, zero), PLB_L2I(found));
+}
+
+/* Stores lanes [lo, hi) of v at p[lo..hi). */
+static inline void plb_vstore_part(const plb_vf v, __global float* p, const int lo, const int hi) {
+#if PLB_VW == 1
+  if (lo < hi) *p = v;
+#else
+  if (lo == 0 && hi == PLB_VW) {
+    PLB_CAT(vstore, PLB_VW)(v, 0, p);
+    return;
+  }
+  float t[PLB_VW];
+  PLB_CAT(vstore, PLB_VW)(v, 0, t);
+  for (int k = lo; k < hi; ++k) p[k] = t[k];
+#endif
+}
+
+/* 1 (all bits) in the lanes k with lo <= x0 + k < hi. */
+#define PLB_LANES_IN(x0, lo, hi) (((x0) + PLB_IOTA >= (lo)) & ((x0) + PLB_IOTA < (hi)))
+
+__kernel __attribute__((reqd_work_group_size(PLB_LOCAL, 1, 1)))
+void plb_apply_fused(PLB_DAB_ARGS, __global float* restrict scratch, const int plane,
+                     __global const int* restrict lane_clip, const float Fs, const float Fv, const float wgt,
+                     const int lane_base) {
+  const float inv_ft = 1.0f / (Fs + Fv); /* 1/F_t: the cells' capacity (plb_cell_deposit) */
+  const int lane = lane_base + get_group_id(0);
+  const int lid = get_local_id(0);
+  __global float* sps = scratch + (size_t)get_group_id(0) * PLB_SCRATCH_FLOATS * (size_t)plane;
+  __global float* sg = sps + plane;
+  const int first = lane_start[lane];
+  const int count = lane_count[lane];
+  const int kx0 = lane_clip[4 * lane], ky0 = lane_clip[4 * lane + 1];
+  const int kx1 = lane_clip[4 * lane + 2], ky1 = lane_clip[4 * lane + 3];
+
+  for (int n = 0; n < count; ++n) {
+    const int d = order[first + n];
+    __global const int* di = dab_i + (size_t)d * PLB_DAB_INTS;
+    __global const float* df = dab_f + (size_t)d * PLB_DAB_REALS;
+    const int bx0 = di[PLB_DI_BX0], by0 = di[PLB_DI_BY0], bx1 = di[PLB_DI_BX1], by1 = di[PLB_DI_BY1];
+    /* the cells this lane updates, the grains they gather (origins in the grain box
+       [b0, b1 - 1)) and the pressures those grains read */
+    const int cx0 = max(bx0, kx0), cy0 = max(by0, ky0), cx1 = min(bx1, kx1), cy1 = min(by1, ky1);
+    const int gx0 = max(cx0 - 1, bx0), gy0 = max(cy0 - 1, by0), gx1 = min(cx1, bx1 - 1), gy1 = min(cy1, by1 - 1);
+    /* uniform across the work-group: no cell, or no grain, leaves the dab without effect */
+    const int live = (cx0 < cx1 && cy0 < cy1 && gx0 < gx1 && gy0 < gy1) ? 1 : 0;
+    const int px0 = gx0, py0 = gy0, px1 = gx1 + 1, py1 = gy1 + 1;
+    /* region origin: one chunk left of the first pressure chunk, one row above */
+    const int ax = (px0 / PLB_VW) * PLB_VW - PLB_VW, ay = py0 - 1;
+    const int SW = ((px1 + PLB_VW - 1) / PLB_VW) * PLB_VW + PLB_VW - ax;
+    const int pa = (px0 / PLB_VW) * PLB_VW, pch = live ? (px1 - pa + PLB_VW - 1) / PLB_VW : 0;
+    const int ga = (gx0 / PLB_VW) * PLB_VW, gch = live ? (gx1 - ga + PLB_VW - 1) / PLB_VW : 0;
+    const int ca = (cx0 / PLB_VW) * PLB_VW, cch = live ? (cx1 - ca + PLB_VW - 1) / PLB_VW : 0;
+    const int nv = di[PLB_DI_NVERTS];
+    __global const int* vx = vert_xy + 2 * (size_t)di[PLB_DI_VFIRST];
+    __global const float* vv = vert_v + di[PLB_DI_VFIRST];
+    const long ccx = di[PLB_DI_CX], ccy = di[PLB_DI_CY];
+    const float cval = df[PLB_DF_CVAL];
+
+    /* P: pressure distribution over the tip (3.4.2) */
+    const int pitems = pch * (py1 - py0);
+    for (int it = lid; it < pitems; it += PLB_LOCAL) {
+      const int y = py0 + it / pch, x0 = pa + (it % pch) * PLB_VW;
+      const plb_vf v = plb_row_pressure(x0, y, ccx, ccy, cval, vx, vv, nv);
+      const plb_vf m = select((plb_vf)0.0f, v, PLB_LANES_IN(x0, bx0, bx1));
+#if PLB_VW == 1
+      sps[(y - ay) * SW + (x0 - ax)] = m;
+#else
+      PLB_CAT(vstore, PLB_VW)(m, 0, sps + (y - ay) * SW + (x0 - ax));
+#endif
+    }
+    barrier(CLK_GLOBAL_MEM_FENCE);
+
+    /* G: grains bite the lead (3.4.3-3.4.5), from the heights before the dab */
+    const float ba = df[PLB_DF_BA], da = df[PLB_DF_DA];
+    const int gitems = gch * (gy1 - gy0);
+    for (int it = lid; it < gitems; it += PLB_LOCAL) {
+      const int gy = gy0 + it / gch, x0 = ga + (it % gch) * PLB_VW;
+      const int r = (gy - ay) * SW + (x0 - ax);
+      plb_vf pp[4], hh[4], L4[4], B4[4], E4[4];
+      pp[0] = PLB_VLOAD(sps + r);
+      pp[1] = PLB_VLOAD(sps + r + SW);
+      pp[2] = PLB_VLOAD(sps + r + SW + 1);
+      pp[3] = PLB_VLOAD(sps + r + 1);
+      const size_t r0 = (size_t)gy * width + x0, r1 = r0 + width;
+      hh[0] = PLB_HVLOAD(r0);
+      hh[1] = PLB_HVLOAD(r1);
+      hh[2] = PLB_HVLOAD(r1 + 1);
+      hh[3] = PLB_HVLOAD(r0 + 1);
+      const plb_vi touched = ((pp[0] > 0.0f) | (pp[1] > 0.0f) | (pp[2] > 0.0f) | (pp[3] > 0.0f)) &
+                             PLB_LANES_IN(x0, gx0, gx1);
+      plb_grain(hh, pp, Fs, Fv, ba, da, wgt, L4, B4, E4);
+      for (int k = 0; k < 4; ++k) {
+        const plb_vf l = select((plb_vf)0.0f, L4[k], touched), b = select((plb_vf)0.0f, B4[k], touched);
+        const plb_vf e = select((plb_vf)0.0f, E4[k], touched);
+#if PLB_VW == 1
+        sg[(size_t)k * plane + r] = l;
+        sg[(size_t)(4 + k) * plane + r] = b;
+        sg[(size_t)(8 + k) * plane + r] = e;
+#else
+        PLB_CAT(vstore, PLB_VW)(l, 0, sg + (size_t)k * plane + r);
+        PLB_CAT(vstore, PLB_VW)(b, 0, sg + (size_t)(4 + k) * plane + r);
+        PLB_CAT(vstore, PLB_VW)(e, 0, sg + (size_t)(8 + k) * plane + r);
+#endif
+      }
+    }
+    barrier(CLK_GLOBAL_MEM_FENCE);
+
+    /* C: cells take the deposit (3.4.4) and the damage (3.4.5); the four grains with the cell as
+       a corner in plb_cell_gather's order: (x-1,y-1) k=2, (x-1,y) k=3, (x,y-1) k=1, (x,y) k=0 */
+    const float msat = df[PLB_DF_MSAT], gp = df[PLB_DF_GP], cp = df[PLB_DF_CP], wp = df[PLB_DF_WP];
+    const int citems = cch * (cy1 - cy0);
+    for (int it = lid; it < citems; it += PLB_LOCAL) {
+      const int y = cy0 + it / cch, x0 = ca + (it % cch) * PLB_VW;
+      const int r = (y - ay) * SW + (x0 - ax);
+      const plb_vi left = PLB_LANES_IN(x0 - 1, gx0, gx1), here = PLB_LANES_IN(x0, gx0, gx1);
+      const int up = (y - 1 >= gy0 && y - 1 < gy1) ? 1 : 0, row = (y >= gy0 && y < gy1) ? 1 : 0;
+      plb_vf Lsum = (plb_vf)0.0f, Bsum = (plb_vf)0.0f, Emax = (plb_vf)0.0f;
+      const plb_vf z = (plb_vf)0.0f;
+      for (int q = 0; q < 4; ++q) {
+        const int k = (q == 0) ? 2 : (q == 1) ? 3 : (q == 2) ? 1 : 0;
+        const int o = r - ((q < 2) ? 1 : 0) - ((q == 0 || q == 2) ? SW : 0);
+        if (!((q == 0 || q == 2) ? up : row)) continue;
+        const plb_vi m = (q < 2) ? left : here;
+        Lsum += select(z, PLB_VLOAD(sg + (size_t)k * plane + o), m);
+        Bsum += select(z, PLB_VLOAD(sg + (size_t)(4 + k) * plane + o), m);
+        Emax = max(Emax, select(z, PLB_VLOAD(sg + (size_t)(8 + k) * plane + o), m));
+      }
+      const size_t c = (size_t)y * width + x0;
+      const plb_vf g0 = PLB_VLOAD(G + c), c0 = PLB_VLOAD(C + c), w0 = PLB_VLOAD(W + c), s0 = PLB_SVLOAD(c);
+      plb_vf gg = g0, cl = c0, wx = w0, sv = s0;
+      plb_cell_deposit(Lsum, Bsum, msat, gp, cp, wp, inv_ft, &gg, &cl, &wx, &sv);
+      const plb_vi dep = (Lsum > 0.0f) | (Bsum > 0.0f);
+      const int lo = max(cx0, x0) - x0, hi = min(cx1, x0 + PLB_VW) - x0;
+      plb_vstore_part(select(g0, gg, dep), G + c, lo, hi);
+      plb_vstore_part(select(c0, cl, dep), C + c, lo, hi);
+      plb_vstore_part(select(w0, wx, dep), W + c, lo, hi);
+#if PLB_SATURATION
+      plb_vstore_part(select(s0, sv, dep), S + c, lo, hi);
+#endif
+#if PLB_DAMAGE
+      const plb_vf h0 = PLB_VLOAD(hgt + c);
+      plb_vstore_part(select(h0, clamp(h0 - Emax, 0.0f, 1.0f), Emax > 0.0f), hgt + c, lo, hi);
+#endif
+    }
+    /* no barrier here: the next dab's P writes only plane 0, and its barrier comes before
+       anything reads what C wrote or writes what C read */
+  }
+}

@@ -6,7 +6,14 @@
  * and in how the work is scheduled (gather per cell on the device, scatter per grain on the host).
  *
  * The includer defines PLB_REAL, PLB_LONG, PLB_INLINE, PLB_FMIN/FMAX and includes cl/shared.h first.
+ * plb_grain and plb_cell_deposit compute in PLB_GREAL, which defaults to PLB_REAL; the device's
+ * fused dab kernel sets it to a float vector (cl/dab.cl: one lane per cell of a row), so the
+ * same text runs per cell on the host and per row of cells on the device. They are written
+ * without branches on values (?: selects per lane) so that they mean the same in both.
  */
+#ifndef PLB_GREAL
+#define PLB_GREAL PLB_REAL
+#endif
 #ifndef PLB_COMMON_CL
 #define PLB_COMMON_CL
 
@@ -87,31 +94,31 @@ PLB_INLINE PLB_REAL plb_tip_pressure(PLB_LONG px, PLB_LONG py, PLB_LONG cx, PLB_
  * share B[k] = B_v ba D_k (eqs. 3.8-3.12) and the damage E[k] (3.4.5 by penetration).
  * The caller only calls this for a touched grain (some ps[k] > 0).
  */
-PLB_INLINE void plb_grain(const PLB_REAL* h, const PLB_REAL* ps, PLB_REAL Fs, PLB_REAL Fv,
-                          PLB_REAL ba, PLB_REAL da, PLB_REAL w, PLB_REAL* L, PLB_REAL* B,
-                          PLB_REAL* E) {
-  PLB_REAL hmax = PLB_FMAX(PLB_FMAX(h[0], h[1]), PLB_FMAX(h[2], h[3]));
-  PLB_REAL hmin = PLB_FMIN(PLB_FMIN(h[0], h[1]), PLB_FMIN(h[2], h[3]));
-  PLB_REAL span = hmax - hmin;
-  PLB_REAL sum = h[0] + h[1] + h[2] + h[3];
+PLB_INLINE void plb_grain(const PLB_GREAL* h, const PLB_GREAL* ps, PLB_REAL Fs, PLB_REAL Fv,
+                          PLB_REAL ba, PLB_REAL da, PLB_REAL w, PLB_GREAL* L, PLB_GREAL* B,
+                          PLB_GREAL* E) {
+  PLB_GREAL hmax = PLB_FMAX(PLB_FMAX(h[0], h[1]), PLB_FMAX(h[2], h[3]));
+  PLB_GREAL hmin = PLB_FMIN(PLB_FMIN(h[0], h[1]), PLB_FMIN(h[2], h[3]));
+  PLB_GREAL span = hmax - hmin;
+  PLB_GREAL sum = h[0] + h[1] + h[2] + h[3];
   /* eqs. 3.2-3.4, read continuously: a grain holds the surface layer F_s of a flat grain plus
      its volume V_g = mean(h_max - h_k) times F_v, so T_v goes smoothly to F_s as damage
      flattens it, and T_v = F_t (eq. 3.18) for a grain of full volume */
-  PLB_REAL Tv = Fs + (hmax - (PLB_REAL)0.25 * sum) * Fv;
-  PLB_REAL Pa = (PLB_REAL)0.25 * (ps[0] + ps[1] + ps[2] + ps[3]);
+  PLB_GREAL Tv = Fs + (hmax - (PLB_GREAL)0.25 * sum) * Fv;
+  PLB_GREAL Pa = (PLB_GREAL)0.25 * (ps[0] + ps[1] + ps[2] + ps[3]);
   /* eq. 3.7 with the clamp to h_min */
-  PLB_REAL Dl = PLB_FMAX(hmin, hmax * ((PLB_REAL)1 - Pa));
+  PLB_GREAL Dl = PLB_FMAX(hmin, hmax * ((PLB_GREAL)1 - Pa));
   /* eqs. 3.8-3.10: the fraction of the grain's height span above the depth plane */
-  PLB_REAL frac = (span > (PLB_REAL)0) ? (hmax - Dl) / span : (PLB_REAL)1;
-  frac = PLB_FMIN(PLB_FMAX(frac, (PLB_REAL)0), (PLB_REAL)1);
+  PLB_GREAL frac = (span > (PLB_GREAL)0) ? (hmax - Dl) / span : (PLB_GREAL)1;
+  frac = PLB_FMIN(PLB_FMAX(frac, (PLB_GREAL)0), (PLB_GREAL)1);
   /* eqs. 3.8-3.11: the surface layer is bitten as hard as the lead presses (P_a), the volume by
      the depth fraction, so a flat or flattened grain takes a layer that grows with pressure */
-  PLB_REAL Bv = (Fs * Pa + (Tv - Fs) * frac) * ba;
+  PLB_GREAL Bv = (Fs * Pa + (Tv - Fs) * frac) * ba;
   for (int k = 0; k < 4; ++k) {
-    PLB_REAL Dk = (sum <= (PLB_REAL)PLB_SUM_EPS) ? (PLB_REAL)0.25 : h[k] / sum; /* eq. 3.6 */
+    PLB_GREAL Dk = (sum <= (PLB_GREAL)PLB_SUM_EPS) ? (PLB_GREAL)0.25 : h[k] / sum; /* eq. 3.6 */
     L[k] = Dk * Tv;  /* eq. 3.5 */
     B[k] = Bv * Dk;  /* eq. 3.12 */
-    E[k] = (h[k] > Dl) ? (h[k] - Dl) * da * w : (PLB_REAL)0;
+    E[k] = (h[k] > Dl) ? (h[k] - Dl) * da * w : (PLB_GREAL)0;
   }
 }
 
@@ -123,13 +130,13 @@ PLB_INLINE void plb_grain(const PLB_REAL* h, const PLB_REAL* ps, PLB_REAL Fs, PL
  * capacity smoothly and never passes it, however many dabs and passes it takes. It is split by
  * the lead's composition (eq. 3.14). Returns through the pointers.
  */
-PLB_INLINE void plb_cell_deposit(PLB_REAL L, PLB_REAL B, PLB_REAL msat, PLB_REAL gp,
-                                 PLB_REAL cp, PLB_REAL wp, PLB_REAL inv_ft, PLB_REAL* G, PLB_REAL* C,
-                                 PLB_REAL* W, PLB_REAL* S) {
-  PLB_REAL T = *G + *C + *W; /* eq. 3.15 */
-  if (T >= L && L > (PLB_REAL)0) *S = PLB_FMAX(*S * msat, (PLB_REAL)PLB_SAT_FLOOR);
-  PLB_REAL room = PLB_FMAX((PLB_REAL)1 - T * inv_ft, (PLB_REAL)0);
-  PLB_REAL dep = B * *S * room;
+PLB_INLINE void plb_cell_deposit(PLB_GREAL L, PLB_GREAL B, PLB_REAL msat, PLB_REAL gp,
+                                 PLB_REAL cp, PLB_REAL wp, PLB_REAL inv_ft, PLB_GREAL* G, PLB_GREAL* C,
+                                 PLB_GREAL* W, PLB_GREAL* S) {
+  PLB_GREAL T = *G + *C + *W; /* eq. 3.15 */
+  *S = (T >= L && L > (PLB_GREAL)0) ? PLB_FMAX(*S * msat, (PLB_GREAL)PLB_SAT_FLOOR) : *S;
+  PLB_GREAL room = PLB_FMAX((PLB_GREAL)1 - T * inv_ft, (PLB_GREAL)0);
+  PLB_GREAL dep = B * *S * room;
   *G += gp * dep;
   *C += cp * dep;
   *W += wp * dep;

@@ -2,6 +2,7 @@
 // cl/dab.cl in the levels of model/scheduler.h.
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 
 #include "core/errors.h"
@@ -19,6 +20,19 @@ constexpr int kLocalSize = 64;
 constexpr int kSmallLocalSize = 8;
 constexpr int kSmallDabArea = 64;
 constexpr int kSegment = 32;    // dabs a lane runs in order before the next level may start
+// The fused kernel reads whole chunks of up to 16 lanes past a row's last cell (and masks them):
+// the paper's fields hold this many bytes more than their cells, so those reads stay inside.
+constexpr size_t kSlack = 64 * sizeof(float);
+
+// The lanes of the fused kernel's chunks: the device's preferred float vector width, a power of
+// two up to 16. PLUMBAGO_CL_VECTOR_WIDTH overrides it (a tuning and test knob).
+int fused_vector_width(const ClDeviceInfo& info) {
+  int want = info.vector_width;
+  if (const char* e = std::getenv("PLUMBAGO_CL_VECTOR_WIDTH")) want = std::atoi(e);
+  int v = 1;
+  while (v * 2 <= std::min(want, 16)) v *= 2;
+  return v;
+}
 
 class ClPaper final : public PaperState {
  public:
@@ -30,7 +44,7 @@ class ClPaper final : public PaperState {
            "a " + std::to_string(w) + "x" + std::to_string(h) + " paper needs " +
                std::to_string(total >> 20) + " MiB but '" + ctx_->info.name + "' has " +
                std::to_string(ctx_->info.global_mem >> 20) + " MiB");
-    for (auto* b : {&hgt_, &G_, &C_, &W_, &S_}) *b = ClBuffer(*ctx_, field);
+    for (auto* b : {&hgt_, &G_, &C_, &W_, &S_}) *b = ClBuffer(*ctx_, field + kSlack);
     dummy_ = ClBuffer(*ctx_, 4);
   }
 
@@ -41,11 +55,11 @@ class ClPaper final : public PaperState {
     const bool want_h = fx.all || fx.textured || fx.damage, want_s = fx.all || fx.saturation;
     // a buffer that appears stands for the constant it replaced
     if (want_h && !hgt_.get()) {
-      hgt_ = ClBuffer(*ctx_, bytes);
+      hgt_ = ClBuffer(*ctx_, bytes + kSlack);
       fill(hgt_, const_h_, 0, bytes, "fill heights");
     }
     if (want_s && !S_.get()) {
-      S_ = ClBuffer(*ctx_, bytes);
+      S_ = ClBuffer(*ctx_, bytes + kSlack);
       fill(S_, 1.f, 0, bytes, "fill saturation");
     }
     if (fresh) {
@@ -94,6 +108,10 @@ class ClPaper final : public PaperState {
 
   void apply(const PreparedBatch& b, const PaperConstants& k) override {
     if (!b.count) return;
+    if (!b.any_tool && k.group <= 1) {
+      apply_fused(b, k);
+      return;
+    }
     const bool cpu = (ctx_->info.type & CL_DEVICE_TYPE_CPU) != 0;
     int max_lanes = ctx_->info.compute_units * (cpu ? 2 : 16);
     // scratch: PLB_SCRATCH_FLOATS per cell for each lane's largest box, under 256 MiB
@@ -141,6 +159,59 @@ class ClPaper final : public PaperState {
     }
     launches_ += sch.launches.size();
     cl_check(clFinish(ctx_->queue), name);
+  }
+
+  // Exact pencil batches: the fused kernel (cl/dab.cl) over the level schedule, a lane per
+  // work-group clipped to the whole paper.
+  void apply_fused(const PreparedBatch& b, const PaperConstants& k) {
+    const bool cpu = (ctx_->info.type & CL_DEVICE_TYPE_CPU) != 0;
+    const int V = fused_vector_width(ctx_->info);
+    // On a CPU a work-item already computes a chunk of V lanes; one per work-group keeps the
+    // barriers free. Elsewhere a work-group shares each phase's chunks.
+    const int local_size = cpu ? 1 : int(std::min<size_t>(64, ctx_->info.max_work_group));
+    int max_bw = 1, max_bh = 1;
+    for (size_t d = 0; d < b.count; ++d) {
+      if (!b.area(d)) continue;
+      max_bw = std::max(max_bw, b.box(d, 2) - b.box(d, 0));
+      max_bh = std::max(max_bh, b.box(d, 3) - b.box(d, 1));
+    }
+    // a dab's region: rows of its box plus one, columns plus three chunks (cl/dab.cl)
+    const size_t plane = size_t(max_bw + 3 * V) * size_t(max_bh + 1);
+    const size_t lane_bytes = PLB_SCRATCH_FLOATS * sizeof(float) * plane;
+    int max_lanes = ctx_->info.compute_units * (cpu ? 2 : 16);
+    max_lanes = int(std::max<size_t>(1, std::min<size_t>(size_t(max_lanes), (size_t(256) << 20) / lane_bytes)));
+    Schedule sch = schedule_dabs(b, kSegment, max_lanes);
+    if (sch.launches.empty()) return;
+    std::vector<int32_t> clip;
+    clip.reserve(sch.start.size() * 4);
+    for (size_t l = 0; l < sch.start.size(); ++l) clip.insert(clip.end(), {0, 0, w_, h_});
+    std::lock_guard<std::mutex> g(ctx_->lock());
+    upload(di_, b.di);
+    upload(df_, b.df);
+    upload(vxy_, b.vxy);
+    upload(vv_, b.vv);
+    upload(order_, sch.order);
+    upload(start_, sch.start);
+    upload(count_, sch.count);
+    upload(clip_, clip);
+    const size_t scratch = sch.max_lanes() * lane_bytes;
+    if (scratch_.bytes() < scratch) scratch_ = ClBuffer(*ctx_, scratch);
+    if (b.any_damage && !hgt_.get()) fail(PLB_ERROR_UNKNOWN, "damage on paper configured without heights");
+    std::string defines = effect_defines(b) + "\n#define PLB_LOCAL " + std::to_string(local_size) +
+                          "\n#define PLB_VW " + std::to_string(V) + "\n#define PLB_GREAL float" +
+                          (V > 1 ? std::to_string(V) : std::string());
+    cl_kernel kern = ctx_->kernel(kDabProgram, defines, "plb_apply_fused");
+    cl_uint a = set_args(kern, field(hgt_), field(G_), field(C_), field(W_), field(S_), cl_int(w_), cl_int(h_),
+                         di_, df_, vxy_, vv_, start_, count_, order_);
+    a = set_args_at(kern, a, scratch_, cl_int(plane), clip_, cl_float(k.Fs), cl_float(k.Fv), cl_float(k.weight));
+    for (const auto& l : sch.launches) {
+      set_arg(kern, a, cl_int(l.first_lane));
+      size_t local = size_t(local_size), global = size_t(l.lanes) * size_t(local_size);
+      cl_check(clEnqueueNDRangeKernel(ctx_->queue, kern, 1, nullptr, &global, &local, 0, nullptr, nullptr),
+               "enqueue plb_apply_fused");
+    }
+    launches_ += sch.launches.size();
+    cl_check(clFinish(ctx_->queue), "plb_apply_fused");
   }
 
   void read(PlbField field, float* out, double Ft) override {
@@ -241,7 +312,7 @@ class ClPaper final : public PaperState {
   size_t bytes() const override {
     size_t n = 0;
     for (auto* b : {&hgt_, &G_, &C_, &W_, &S_, &di_, &df_, &vxy_, &vv_, &order_, &start_,
-                    &count_, &first_, &scratch_, &tools_})
+                    &count_, &first_, &clip_, &scratch_, &tools_})
       n += b->bytes();
     return n;
   }
@@ -266,7 +337,7 @@ class ClPaper final : public PaperState {
   std::shared_ptr<ClContext> ctx_;
   int w_, h_;
   ClBuffer hgt_, G_, C_, W_, S_;
-  ClBuffer di_, df_, vxy_, vv_, order_, start_, count_, first_, scratch_, dummy_;
+  ClBuffer di_, df_, vxy_, vv_, order_, start_, count_, first_, clip_, scratch_, dummy_;
   PaperEffects fx_;
   float const_h_ = 0.5f;
   size_t launches_ = 0;

@@ -91,6 +91,12 @@ std::vector<ClDeviceInfo> cl_enumerate() {
       clGetDeviceInfo(ds[d], CL_DEVICE_MAX_MEM_ALLOC_SIZE, sizeof(ma), &ma, nullptr);
       i.global_mem = gm;
       i.max_alloc = ma;
+      cl_uint vw = 1;
+      clGetDeviceInfo(ds[d], CL_DEVICE_PREFERRED_VECTOR_WIDTH_FLOAT, sizeof(vw), &vw, nullptr);
+      i.vector_width = int(std::max<cl_uint>(vw, 1));
+      size_t wg = 1;
+      clGetDeviceInfo(ds[d], CL_DEVICE_MAX_WORK_GROUP_SIZE, sizeof(wg), &wg, nullptr);
+      i.max_work_group = std::max<size_t>(wg, 1);
       out.push_back(i);
     }
   }

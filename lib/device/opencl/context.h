@@ -18,6 +18,8 @@ struct ClDeviceInfo {
   cl_device_type type = 0;
   int compute_units = 1;
   uint64_t global_mem = 0, max_alloc = 0;
+  int vector_width = 1;     // CL_DEVICE_PREFERRED_VECTOR_WIDTH_FLOAT
+  size_t max_work_group = 1;  // CL_DEVICE_MAX_WORK_GROUP_SIZE
 };
 
 // Lists every OpenCL device of every platform; empty when there is no platform (no throw).
