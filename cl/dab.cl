@@ -461,46 +461,74 @@ void plb_apply_groups(PLB_DAB_ARGS, __global const int* restrict segment_first,
 #define PLB_SVLOAD(i) ((plb_vf)1.0f)
 #endif
 
+/* The integers of the fan's tests: 64-bit, or 32-bit where the host has proven that every value
+   fits (PLB_NARROW 1: every vertex and box cell centre of the batch within 64 cells of its dab's
+   main point, so cross products stay below 8 * (64 * 256)^2 = 2^31). */
+#ifndef PLB_NARROW
+#define PLB_NARROW 0
+#endif
+#if PLB_NARROW
+#define plb_es int
+#define plb_ev plb_vi
+#define PLB_E2I(m) (m)
+#define PLB_EFROMI(v) (v)
+#else
+#define plb_es long
+#define plb_ev plb_vl
+#define PLB_E2I(m) PLB_L2I(m)
+#define PLB_EFROMI(v) PLB_I2L(v)
+#endif
+
 /* plb_tip_pressure at the cell centres (x0 + k, y), k < PLB_VW: the same integers (spoke cross
-   products X_i, polygon edge e0, area) and the same float expression, for all lanes at once. A
-   lane takes the first fan triangle holding it; a lane no triangle holds is 0. */
+   products X_i, polygon edge e0, area; all taken relative to the main point c, which changes no
+   value of these translation-invariant expressions) and the same float expression, for all lanes
+   at once. A lane takes the first fan triangle holding it; a lane no triangle holds is 0. */
 static inline plb_vf plb_row_pressure(const int x0, const int y, const long cx, const long cy, const float cval,
                                       __global const int* vx, __global const float* vv, const int n) {
   const plb_vf zero = (plb_vf)0.0f;
   if (n <= 0) return zero;
-  const long py = (long)y * PLB_FIXED_ONE + PLB_FIXED_ONE / 2;
-  const plb_vl px = (plb_vl)((long)x0 * PLB_FIXED_ONE + PLB_FIXED_ONE / 2) + PLB_I2L(PLB_IOTA) * (long)PLB_FIXED_ONE;
-  const long dpy = py - cy;
-  const plb_vl dpx = px - cx;
-  const plb_vl X0 = (long)(vx[0] - cx) * dpy - (long)(vx[1] - cy) * dpx;
-  plb_vl Xi = X0;
-  plb_vl found = (plb_vl)0, s0 = (plb_vl)0, s1 = (plb_vl)0, s2 = (plb_vl)0;
+  const plb_es dpy = (plb_es)((long)y * PLB_FIXED_ONE + PLB_FIXED_ONE / 2 - cy);
+  const plb_ev dpx = (plb_ev)(plb_es)((long)x0 * PLB_FIXED_ONE + PLB_FIXED_ONE / 2 - cx) +
+                     PLB_EFROMI(PLB_IOTA) * (plb_es)PLB_FIXED_ONE;
+  const long dpx_lo = (long)x0 * PLB_FIXED_ONE + PLB_FIXED_ONE / 2 - cx;
+  const long dpx_hi = dpx_lo + (long)(PLB_VW - 1) * PLB_FIXED_ONE;
+  const plb_es a0 = (plb_es)(vx[0] - cx), b0 = (plb_es)(vx[1] - cy);
+  const plb_ev X0 = a0 * dpy - b0 * dpx;
+  plb_ev Xi = X0;
+  plb_es ax = a0, ay = b0;
+  plb_ev found = (plb_ev)0, s0 = (plb_ev)0, s1 = (plb_ev)0, s2 = (plb_ev)0;
   plb_vf sa = zero, sb = zero, sinv = zero;
   for (int i = 0; i < n; ++i) {
     const int j = (i + 1 == n) ? 0 : i + 1;
-    plb_vl Xj = X0;
-    if (j != 0) Xj = (long)(vx[2 * j] - cx) * dpy - (long)(vx[2 * j + 1] - cy) * dpx;
-    const plb_vl e2 = Xi, e1 = -Xj; /* weights of v_j and v_i, times the area */
+    const plb_es bx = (plb_es)(vx[2 * j] - cx), by = (plb_es)(vx[2 * j + 1] - cy);
+    const plb_ev Xj = (j == 0) ? X0 : bx * dpy - by * dpx;
+    const plb_ev e2 = Xi, e1 = -Xj; /* weights of v_j and v_i, times the area */
     Xi = Xj;
-    const long ax = vx[2 * i], ay = vx[2 * i + 1], bx = vx[2 * j], by = vx[2 * j + 1];
-    const long area = plb_edge(cx, cy, ax, ay, bx, by);
+    const long area = (long)ax * (long)by - (long)ay * (long)bx; /* plb_edge(c, a, b) */
+    const plb_es eax = ax, eay = ay;
+    ax = bx;
+    ay = by;
     if (area == 0) continue;
-    const plb_vl e0 = (bx - ax) * (py - ay) - (by - ay) * (px - ax); /* plb_edge(a, b, p) */
-    plb_vl in;
+    /* a point of the closed triangle (c, a, b) lies in its bounding box: a triangle whose box
+       misses the row, or this chunk's lanes, holds none of them (exact, like the tests) */
+    if (dpy < min(min(eay, by), (plb_es)0) || dpy > max(max(eay, by), (plb_es)0)) continue;
+    if (dpx_hi < min(min(eax, bx), (plb_es)0) || dpx_lo > max(max(eax, bx), (plb_es)0)) continue;
+    const plb_ev e0 = (bx - eax) * (dpy - eay) - (by - eay) * (dpx - eax); /* plb_edge(a, b, p) */
+    plb_ev in;
     if (area > 0) in = (e1 >= 0) & (e2 >= 0) & (e0 >= 0);
     else in = (e1 <= 0) & (e2 <= 0) & (e0 <= 0);
-    const plb_vl take = in & (found == (plb_vl)0);
+    const plb_ev take = in & (found == (plb_ev)0);
     found = found | in;
     s0 = select(s0, e0, take);
     s1 = select(s1, e1, take);
     s2 = select(s2, e2, take);
-    const plb_vi t = PLB_L2I(take);
+    const plb_vi t = PLB_E2I(take);
     sa = select(sa, (plb_vf)vv[i], t);
     sb = select(sb, (plb_vf)vv[j], t);
     sinv = select(sinv, (plb_vf)((float)1 / (float)area), t);
   }
   const plb_vf v = (PLB_TO_F(s0) * cval + PLB_TO_F(s1) * sa + PLB_TO_F(s2) * sb) * sinv;
-  return select(zero, max(v, zero), PLB_L2I(found));
+  return select(zero, max(v, zero), PLB_E2I(found));
 }
 
 /* Stores lanes [lo, hi) of v at p[lo..hi). */

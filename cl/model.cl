@@ -22,9 +22,7 @@
 /* Floor of the saturation factor S: it stays positive and a normal float however many
  * saturated passes a cell takes (0.97^10000 would underflow to zero). */
 #define PLB_SAT_FLOOR 1e-20
-/* Tip vertices are snapped to 1/256 of a cell so that the inside test is exact integer
- * arithmetic, identical on every device and in the reference. */
-#define PLB_FIXED_ONE 256
+/* PLB_FIXED_ONE (cl/shared.h): tip vertices in 1/256 of a cell. */
 
 /* Blender buffers and paper lead below this (lpu) are flushed to zero, so a buffer that decays
    over millions of dabs never reaches subnormal floats (which are slow on many CPUs); the lead

@@ -12,6 +12,10 @@
 #define PLB_TOOL_STUMP 2
 #define PLB_TOOL_ERASER 3
 
+/* Tip vertices are snapped to 1/256 of a cell so that the inside test is exact integer
+ * arithmetic, identical on every device and in the reference. */
+#define PLB_FIXED_ONE 256
+
 /* Per-dab record: 16 integers and 12 reals (see lib/model/dab.h). Real 1 is unused. */
 #define PLB_DI_BX0 0
 #define PLB_DI_BY0 1

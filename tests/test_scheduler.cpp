@@ -69,7 +69,13 @@ TEST_CASE("parallel strokes form a wavefront, a pile forms a chain", "[scheduler
   // segments one after another
   CHECK(s1.launches.size() < 80);
   CHECK(s1.max_lanes() >= 4);
-  // 640 dabs on one spot: 20 segments, each waiting for the one before
-  CHECK(s2.launches.size() == 20);
+  // 640 dabs on one spot: 20 segments, each waiting for the one before: a chain of one-lane
+  // levels, joined into one lane of one launch that runs the 20 segments in order
+  CHECK(s2.launches.size() == 1);
   CHECK(s2.max_lanes() == 1);
+  REQUIRE(s2.count.size() == 1);
+  CHECK(s2.count[0] == 640);
+  int starts = 0;
+  for (int32_t f : s2.segment_first) starts += f;
+  CHECK(starts == 20);
 }

@@ -122,8 +122,20 @@ Schedule pack_launches(const std::vector<Segment>& segs, int max_level, int max_
       lanes[best].push_back(m);
       load[best] += segs[m].area;
     }
-    out.launches.push_back({int32_t(out.start.size()), int32_t(nl)});
+    // A level of one lane after a level of one lane (a stroke that chains on itself) joins that
+    // lane: it runs after it in the same work-group, one launch instead of two.
+    const bool join = nl == 1 && !out.launches.empty() && out.launches.back().lanes == 1;
+    if (!join) out.launches.push_back({int32_t(out.start.size()), int32_t(nl)});
     for (auto& lane : lanes) {
+      if (join) {
+        for (size_t m : lane) {
+          out.order.insert(out.order.end(), segs[m].dabs.begin(), segs[m].dabs.end());
+          out.segment_first.push_back(1);
+          out.segment_first.insert(out.segment_first.end(), segs[m].dabs.size() - 1, 0);
+        }
+        out.count.back() = int32_t(out.order.size()) - out.start.back();
+        continue;
+      }
       std::sort(lane.begin(), lane.end());
       out.start.push_back(int32_t(out.order.size()));
       for (size_t m : lane) {

@@ -170,15 +170,28 @@ class ClPaper final : public PaperState {
     // barriers free. Elsewhere a work-group shares each phase's chunks.
     const int local_size = cpu ? 1 : int(std::min<size_t>(64, ctx_->info.max_work_group));
     int max_bw = 1, max_bh = 1;
+    // PLB_NARROW: the fan's integers fit 32 bits when every vertex, and every cell centre a chunk
+    // may compute (the box and V cells either side), is within 16384/256 = 64 cells of its
+    // dab's main point in both coordinates (cl/dab.cl)
+    int64_t reach = 0;
     for (size_t d = 0; d < b.count; ++d) {
       if (!b.area(d)) continue;
+      const int32_t* di = &b.di[d * PLB_DAB_INTS];
       max_bw = std::max(max_bw, b.box(d, 2) - b.box(d, 0));
       max_bh = std::max(max_bh, b.box(d, 3) - b.box(d, 1));
+      const int64_t cx = di[PLB_DI_CX], cy = di[PLB_DI_CY];
+      auto far = [&](int64_t x, int64_t y) { reach = std::max({reach, x < cx ? cx - x : x - cx, y < cy ? cy - y : y - cy}); };
+      const int64_t one = PLB_FIXED_ONE, half = PLB_FIXED_ONE / 2;
+      far((b.box(d, 0) - V) * one + half, (b.box(d, 1) - 1) * one + half);
+      far((b.box(d, 2) + V) * one + half, (b.box(d, 3) + 1) * one + half);
+      for (int v = 0; v < di[PLB_DI_NVERTS]; ++v)
+        far(b.vxy[2 * size_t(di[PLB_DI_VFIRST] + v)], b.vxy[2 * size_t(di[PLB_DI_VFIRST] + v) + 1]);
     }
+    const bool narrow = reach < 16384;
     // a dab's region: rows of its box plus one, columns plus three chunks (cl/dab.cl)
     const size_t plane = size_t(max_bw + 3 * V) * size_t(max_bh + 1);
     const size_t lane_bytes = PLB_SCRATCH_FLOATS * sizeof(float) * plane;
-    int max_lanes = ctx_->info.compute_units * (cpu ? 2 : 16);
+    int max_lanes = ctx_->info.compute_units * (cpu ? 8 : 16);
     max_lanes = int(std::max<size_t>(1, std::min<size_t>(size_t(max_lanes), (size_t(256) << 20) / lane_bytes)));
     Schedule sch = schedule_dabs(b, kSegment, max_lanes);
     if (sch.launches.empty()) return;
@@ -199,7 +212,7 @@ class ClPaper final : public PaperState {
     if (b.any_damage && !hgt_.get()) fail(PLB_ERROR_UNKNOWN, "damage on paper configured without heights");
     std::string defines = effect_defines(b) + "\n#define PLB_LOCAL " + std::to_string(local_size) +
                           "\n#define PLB_VW " + std::to_string(V) + "\n#define PLB_GREAL float" +
-                          (V > 1 ? std::to_string(V) : std::string());
+                          (V > 1 ? std::to_string(V) : std::string()) + "\n#define PLB_NARROW " + (narrow ? "1" : "0");
     cl_kernel kern = ctx_->kernel(kDabProgram, defines, "plb_apply_fused");
     cl_uint a = set_args(kern, field(hgt_), field(G_), field(C_), field(W_), field(S_), cl_int(w_), cl_int(h_),
                          di_, df_, vxy_, vv_, start_, count_, order_);
@@ -212,6 +225,7 @@ class ClPaper final : public PaperState {
     }
     launches_ += sch.launches.size();
     cl_check(clFinish(ctx_->queue), "plb_apply_fused");
+    if (std::getenv("PLB_TMP_DEBUG")) std::fprintf(stderr, "fused: %zu dabs %zu launches %zu lanes max %d\n", b.count, sch.launches.size(), sch.start.size(), max_lanes);
   }
 
   void read(PlbField field, float* out, double Ft) override {
