@@ -188,8 +188,9 @@ class ClPaper final : public PaperState {
         far(b.vxy[2 * size_t(di[PLB_DI_VFIRST] + v)], b.vxy[2 * size_t(di[PLB_DI_VFIRST] + v) + 1]);
     }
     const bool narrow = reach < 16384;
-    // a dab's region: rows of its box plus one, columns plus three chunks (cl/dab.cl)
-    const size_t plane = size_t(max_bw + 3 * V) * size_t(max_bh + 1);
+    // a dab's region (cl/dab.cl): at most its box's rows plus one, and its columns rounded out to
+    // whole chunks (at most 2V - 2 more) plus a chunk either side
+    const size_t plane = size_t(max_bw + 4 * V) * size_t(max_bh + 2);
     const size_t lane_bytes = PLB_SCRATCH_FLOATS * sizeof(float) * plane;
     int max_lanes = ctx_->info.compute_units * (cpu ? 8 : 16);
     max_lanes = int(std::max<size_t>(1, std::min<size_t>(size_t(max_lanes), (size_t(256) << 20) / lane_bytes)));
@@ -225,7 +226,6 @@ class ClPaper final : public PaperState {
     }
     launches_ += sch.launches.size();
     cl_check(clFinish(ctx_->queue), "plb_apply_fused");
-    if (std::getenv("PLB_TMP_DEBUG")) std::fprintf(stderr, "fused: %zu dabs %zu launches %zu lanes max %d\n", b.count, sch.launches.size(), sch.start.size(), max_lanes);
   }
 
   void read(PlbField field, float* out, double Ft) override {
