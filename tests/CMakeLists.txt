@@ -28,7 +28,7 @@ plb_test(test_metrics test_metrics.cpp)
 plb_test(test_look test_look.cpp)
 target_compile_definitions(test_look PRIVATE PLB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # stability under every mode: the core hard cases again, with each paper in an approximate mode
-foreach(mode batched:8 batched:64)
+foreach(mode sparse:2 sparse:16)
   string(REPLACE ":" "_" tag ${mode})
   add_test(NAME test_hard_cases_${tag} COMMAND test_hard_cases)
   set_tests_properties(test_hard_cases_${tag} PROPERTIES ENVIRONMENT

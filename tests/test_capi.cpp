@@ -570,7 +570,7 @@ TEST_CASE("paper strings: parameters, effects, bad names", "[capi][effects]") {
   CHECK(take(fx.dev) == PLB_ERROR_UNKNOWN_PARAMETER);
   CHECK(plbGetPaperString(p, nullptr) == nullptr);
   CHECK(take(fx.dev) == PLB_ERROR_INVALID_ARGUMENT);
-  CHECK(plbSetPaperString(p, "accuracy", "batched:0") == PLB_ERROR_NONE);  // validated at commit
+  CHECK(plbSetPaperString(p, "accuracy", "sparse:0") == PLB_ERROR_NONE);  // validated at commit
   CHECK(plbCommitPaper(p) == PLB_ERROR_OUT_OF_RANGE);
   CHECK(plbSetPaperString(p, "effects", "some") == PLB_ERROR_OUT_OF_RANGE);
   plbReleasePaper(p);

@@ -46,11 +46,8 @@ AccuracyMode accuracy_mode(const std::string& mode) {
   };
   AccuracyMode m;
   if (mode == "exact") return m;
-  if (mode.rfind("batched:", 0) == 0 && (m.group = k_of(8, 64)) > 0) return m;
-  m.group = 1;
   if (mode.rfind("sparse:", 0) == 0 && (m.sparse = k_of(7, 16)) > 0) return m;
-  fail(PLB_ERROR_OUT_OF_RANGE,
-       "accuracy '" + mode + "' is not exact, batched:K with K in 1..64 or sparse:K with K in 1..16");
+  fail(PLB_ERROR_OUT_OF_RANGE, "accuracy '" + mode + "' is not exact or sparse:K with K in 1..16");
 }
 
 DabBatch thin_strokes(const DabBatch& batch, int K, std::vector<int>& stands_for) {
@@ -75,11 +72,12 @@ DabBatch thin_strokes(const DabBatch& batch, int K, std::vector<int>& stands_for
   return out;
 }
 
-void stand_for(PreparedBatch& b, size_t d, int n) {
+void stand_for(PreparedBatch& b, size_t d, int n, double weight) {
   if (n <= 1) return;
   float* df = &b.df[d * PLB_DAB_REALS];
   df[PLB_DF_BA] *= float(n);
-  df[PLB_DF_DA] *= float(n);
+  const double q = std::clamp(double(df[PLB_DF_DA]) * weight, 0.0, 1.0);
+  if (weight > 0) df[PLB_DF_DA] = float((1 - std::pow(1 - q, n)) / weight);
   df[PLB_DF_MSAT] = std::pow(df[PLB_DF_MSAT], float(n));
 }
 
@@ -130,7 +128,6 @@ PaperConstants Paper::constants() const {
   k.Fs = committed_.get_float("Fs");
   k.Fv = committed_.get_float("Fv");
   k.weight = committed_.get_float("weight");
-  k.group = accuracy_mode(committed_.get_string("accuracy")).group;
   return k;
 }
 
@@ -155,7 +152,7 @@ void Paper::apply(const DabBatch& all) {
                                    std::min(batch.dabs.size(), first + kChunk),
                                    [this](uint64_t id, int R) { return state_->tool_slot(id, R); }));
     if (sparse > 1)
-      for (size_t d = 0; d < chunks.back().count; ++d) stand_for(chunks.back(), d, stands[first + d]);
+      for (size_t d = 0; d < chunks.back().count; ++d) stand_for(chunks.back(), d, stands[first + d], k.weight);
   }
   ApplyStats st;
   for (const auto& c : chunks)

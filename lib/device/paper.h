@@ -30,12 +30,10 @@ class Pencil {
   uint64_t version_ = 0;
 };
 
-// An accuracy mode (docs/accuracy.md): "exact"; "batched:K", groups of K dabs that read the
-// paper as it was before the group (devices; the reference runs exact); "sparse:K", every K-th
-// dab of a pencil stroke, each laying the bite, damage and saturation of the K it stands for.
+// An accuracy mode (docs/accuracy.md): "exact"; "sparse:K", every K-th dab of a pencil stroke,
+// each laying the bite, damage and saturation of the K it stands for.
 struct AccuracyMode {
-  int group = 1;   // batched:K
-  int sparse = 1;  // sparse:K
+  int sparse = 1;  // sparse:K (1: exact)
 };
 // Parses a mode; throws PLB_ERROR_OUT_OF_RANGE for anything else.
 AccuracyMode accuracy_mode(const std::string& mode);
@@ -44,9 +42,10 @@ AccuracyMode accuracy_mode(const std::string& mode);
 // each within 4 cells of the one before; blenders and erasers all) and, per kept dab, how many
 // dabs it stands for.
 DabBatch thin_strokes(const DabBatch& batch, int K, std::vector<int>& stands_for);
-// Scales a prepared dab to stand for n dabs: its bite and damage n times, its saturation
-// factor M^p to the power n.
-void stand_for(PreparedBatch& b, size_t d, int n);
+// Scales a prepared dab to stand for n dabs: its bite n times, its saturation factor M^p to the
+// power n, and its damage as n dabs would lower a corner towards the depth plane D_l (each by
+// the share da * w of what is left: 1 - (1 - da w)^n in one; `weight` is the paper's w).
+void stand_for(PreparedBatch& b, size_t d, int n, double weight);
 
 // Largest paper side accepted (cells); fixed-point tip vertices stay far from overflow.
 constexpr int kMaxPaperSide = 1 << 20;

@@ -75,9 +75,7 @@ const std::vector<ParamSpec>& param_table() {
       {"paper", "M", ParamType::Float, 0.9, 0.98, 1, "", nullptr, 0, 0,
        "Saturation base M of eq. 3.13 (the thesis uses 0.97 to 0.99)."},
       {"paper", "accuracy", ParamType::String, 0, 0, 0, "exact", nullptr, 0, 0,
-       "exact: dabs in order (only dabs whose grown boxes do not meet run together); batched:K "
-       "(K = 1..64): groups of K consecutive dabs read the paper as it was before the group and "
-       "their deposits are gathered in order (devices; the host reference runs them exact); sparse:K "
+       "exact: dabs in order (only dabs whose grown boxes do not meet run together); sparse:K "
        "(K = 1..16): every K-th dab of a pencil stroke, laying the bite, damage and saturation of the "
        "K it stands for (docs/accuracy.md)."},
       {"paper", "effects", ParamType::String, 0, 0, 0, "auto", "auto|all", 0, 0,

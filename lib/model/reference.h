@@ -12,7 +12,6 @@ namespace plb {
 
 struct PaperConstants {
   double Fs = 500, Fv = 2000, weight = 0.3;
-  int group = 1;  // accuracy: 1 = exact; K > 1 = batched:K (devices only; the reference is exact)
 };
 
 class ReferencePaper {

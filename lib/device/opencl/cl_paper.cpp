@@ -108,7 +108,7 @@ class ClPaper final : public PaperState {
 
   void apply(const PreparedBatch& b, const PaperConstants& k) override {
     if (!b.count) return;
-    if (!b.any_tool && k.group <= 1) {
+    if (!b.any_tool) {
       apply_fused(b, k);
       return;
     }
@@ -117,11 +117,8 @@ class ClPaper final : public PaperState {
     // scratch: PLB_SCRATCH_FLOATS per cell for each lane's largest box, under 256 MiB
     const size_t area = size_t(std::max(b.max_area, 1));
     const size_t lane_bytes = PLB_SCRATCH_FLOATS * sizeof(float) * area;
-    // batched:K groups dabs K at a time (never blenders or erasers: those batches run exactly)
-    const int group = b.any_tool ? 1 : std::max(k.group, 1);
-    max_lanes = int(std::max<size_t>(1, std::min<size_t>(size_t(max_lanes),
-                                                         (size_t(256) << 20) / (lane_bytes * size_t(group)))));
-    Schedule sch = schedule_dabs(b, group > 1 ? group : kSegment, max_lanes);
+    max_lanes = int(std::max<size_t>(1, std::min<size_t>(size_t(max_lanes), (size_t(256) << 20) / lane_bytes)));
+    Schedule sch = schedule_dabs(b, kSegment, max_lanes);
     if (sch.launches.empty()) return;
     std::lock_guard<std::mutex> g(ctx_->lock());
     upload(di_, b.di);
@@ -131,24 +128,19 @@ class ClPaper final : public PaperState {
     upload(order_, sch.order);
     upload(start_, sch.start);
     upload(count_, sch.count);
-    if (group > 1) upload(first_, sch.segment_first);
-    const size_t scratch = sch.max_lanes() * lane_bytes * size_t(group);
+    const size_t scratch = sch.max_lanes() * lane_bytes;
     if (scratch_.bytes() < scratch) scratch_ = ClBuffer(*ctx_, scratch);
     if (b.any_damage && !hgt_.get()) fail(PLB_ERROR_UNKNOWN, "damage on paper configured without heights");
     if (!tools_.get()) tools_ = ClBuffer(*ctx_, 4);
     // Only the effects the batch uses are compiled: damage, and blenders/erasers.
     const int local_size = b.max_area <= kSmallDabArea ? kSmallLocalSize : kLocalSize;
     std::string defines = effect_defines(b) + "\n#define PLB_LOCAL " + std::to_string(local_size);
-    if (group > 1) defines += "\n#define PLB_GROUP " + std::to_string(group);
-    const char* name = group > 1 ? "plb_apply_groups" : "plb_apply_dabs";
+    const char* name = "plb_apply_dabs";
     cl_kernel kern = ctx_->kernel(kDabProgram, defines, name);
     cl_uint a = set_args(kern, field(hgt_), field(G_), field(C_), field(W_), field(S_), cl_int(w_), cl_int(h_),
                          di_, df_, vxy_, vv_, start_, count_, order_);
     const cl_int lane_area = cl_int(area);
-    if (group > 1)
-      a = set_args_at(kern, a, first_, scratch_, lane_area, cl_float(k.Fs), cl_float(k.Fv), cl_float(k.weight));
-    else
-      a = set_args_at(kern, a, scratch_, lane_area, cl_float(k.Fs), cl_float(k.Fv), cl_float(k.weight), tools_);
+    a = set_args_at(kern, a, scratch_, lane_area, cl_float(k.Fs), cl_float(k.Fv), cl_float(k.weight), tools_);
     // Arguments are captured at enqueue, so one kernel object serves every level.
     const std::string what = std::string("enqueue ") + name;
     for (const auto& l : sch.launches) {
@@ -326,7 +318,7 @@ class ClPaper final : public PaperState {
   size_t bytes() const override {
     size_t n = 0;
     for (auto* b : {&hgt_, &G_, &C_, &W_, &S_, &di_, &df_, &vxy_, &vv_, &order_, &start_,
-                    &count_, &first_, &clip_, &scratch_, &tools_})
+                    &count_, &clip_, &scratch_, &tools_})
       n += b->bytes();
     return n;
   }
@@ -351,7 +343,7 @@ class ClPaper final : public PaperState {
   std::shared_ptr<ClContext> ctx_;
   int w_, h_;
   ClBuffer hgt_, G_, C_, W_, S_;
-  ClBuffer di_, df_, vxy_, vv_, order_, start_, count_, first_, clip_, scratch_, dummy_;
+  ClBuffer di_, df_, vxy_, vv_, order_, start_, count_, clip_, scratch_, dummy_;
   PaperEffects fx_;
   float const_h_ = 0.5f;
   size_t launches_ = 0;
