@@ -33,7 +33,7 @@ PLB_API PlbDevice plbNewDevice(const char* config) {
     auto impl = std::make_unique<PlbDeviceImpl>();
     impl->device = Device::open(config ? config : "");
     register_object(impl.get());
-    return impl.release();
+    return handle_of(impl.release());
   });
 }
 

@@ -1,7 +1,8 @@
 #include "handles.h"
 
 #include <map>
-#include <unordered_set>
+#include <cstdint>
+#include <unordered_map>
 
 namespace plb {
 
@@ -10,10 +11,15 @@ std::mutex& registry_mutex() {
   static std::mutex m;
   return m;
 }
-std::unordered_set<const void*>& registry() {
-  static std::unordered_set<const void*> r;
+// Live objects by handle.
+std::unordered_map<const void*, Object*>& registry() {
+  static std::unordered_map<const void*, Object*> r;
   return r;
 }
+// The next handle: odd multiples of 8 from a counter that is never reset (2^60 handles before
+// it would wrap), so no handle is NULL, none is reused, and none is a heap address (those are
+// 16-byte aligned).
+uint64_t g_next_handle = 1;
 
 struct ErrorSlot {
   PlbError code = PLB_ERROR_NONE;
@@ -35,26 +41,29 @@ void set_global_error_function(PlbErrorFunction f, void* user) {
 
 void register_object(Object* o) {
   std::lock_guard<std::mutex> g(registry_mutex());
-  registry().insert(o);
+  o->handle = reinterpret_cast<const void*>(uintptr_t((g_next_handle++ << 4) | 8));
+  registry()[o->handle] = o;
 }
 
 Object* acquire(const void* handle, Tag tag, const char* what) {
+  bool wrong_type = false;
   {
     std::lock_guard<std::mutex> g(registry_mutex());
-    if (handle && registry().count(handle)) {
-      auto* o = static_cast<Object*>(const_cast<void*>(handle));
+    const auto it = handle ? registry().find(handle) : registry().end();
+    if (it != registry().end()) {
+      Object* o = it->second;
       if (o->tag == tag) {
         o->refs.fetch_add(1);
         return o;
       }
-      record_error(nullptr, PLB_ERROR_INVALID_HANDLE,
-                   std::string(what) + ": the handle is of another type");
-      return nullptr;
+      wrong_type = true;
     }
   }
+  // recorded outside the registry lock: the error callback may call back into the API
   record_error(nullptr, PLB_ERROR_INVALID_HANDLE,
-               std::string(what) + (handle ? ": the handle was released or is not a Plumbago handle"
-                                           : ": the handle is NULL"));
+               std::string(what) + (wrong_type ? ": the handle is of another type"
+                                    : handle   ? ": the handle was released or is not a Plumbago handle"
+                                               : ": the handle is NULL"));
   return nullptr;
 }
 
@@ -64,7 +73,7 @@ void release_ref(Object* o) {
   {
     std::lock_guard<std::mutex> g(registry_mutex());
     if (o->refs.fetch_sub(1) == 1) {
-      registry().erase(o);
+      registry().erase(o->handle);  // gone already if the user released it
       last = true;
     }
   }
@@ -80,12 +89,21 @@ void release_ref(Object* o) {
 }
 
 void retain_handle(const void* handle, Tag tag, const char* what) {
-  acquire(handle, tag, what);  // the reference it takes is the retained one
+  Object* o = acquire(handle, tag, what);  // the reference it takes is the retained one
+  if (!o) return;
+  std::lock_guard<std::mutex> g(registry_mutex());
+  ++o->user_refs;
 }
 
 void release_handle(const void* handle, Tag tag, const char* what) {
   Object* o = acquire(handle, tag, what);
   if (!o) return;
+  {
+    // the user's last release ends the handle, even while objects made from it keep the
+    // object alive: a second release of it is then an invalid handle, not a use after free
+    std::lock_guard<std::mutex> g(registry_mutex());
+    if (--o->user_refs == 0) registry().erase(o->handle);
+  }
   release_ref(o);  // the one acquire took
   release_ref(o);  // the caller's
 }

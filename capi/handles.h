@@ -20,6 +20,13 @@ struct Object {
   virtual ~Object() = default;
   Tag tag;
   std::atomic<int> refs{1};
+  // The value the C API hands out for this object: a token from a 64-bit counter, never an
+  // address and never reused, so a released handle stays invalid even when the memory is
+  // reused by a new object (set by register_object).
+  const void* handle = nullptr;
+  // The user's references (plbRetain/plbRelease, under the registry lock): at 0 the handle is
+  // gone for the user, though objects made from it may keep the object alive (refs).
+  int user_refs = 1;
 };
 
 }  // namespace plb
@@ -56,15 +63,21 @@ struct PlbBatchImpl : PlbOwnedImpl<plb::Tag::Batch> {
 
 namespace plb {
 
-// Registers a new object as live.
+// Registers a new object as live and gives it its handle.
 void register_object(Object* o);
+// The C handle of a registered object, typed as the API's handle type.
+template <class T>
+T* handle_of(T* o) {
+  return static_cast<T*>(const_cast<void*>(o->handle));
+}
 // Registers a new object of the device; it holds a reference to the device until it is freed.
+// Returns its handle.
 template <class T>
 T* publish(std::unique_ptr<T> o, PlbDeviceImpl* device) {
   o->owner = device;
   device->refs.fetch_add(1);
   register_object(o.get());
-  return o.release();
+  return handle_of(o.release());
 }
 // Returns o as T if it is a live object with T's tag, else records PLB_ERROR_INVALID_HANDLE
 // and returns nullptr. The registry lock is held while the reference is taken, so a handle

@@ -89,6 +89,57 @@ TEST_CASE("release order never matters", "[capi]") {
   plbReleaseBatch(batch);
 }
 
+TEST_CASE("a released handle stays invalid when its memory is reused (issue 12)", "[capi]") {
+  Fixture f;
+  // before: a new pencil often took the released one's address, and the stale handle then
+  // silently changed the new pencil (1000 of 1000 cycles in Release)
+  int caught = 0;
+  for (int i = 0; i < 200; ++i) {
+    PlbPencil old = plbNewPencil(f.dev);
+    plbReleasePencil(old);
+    PlbPencil fresh = plbNewPencil(f.dev);
+    if (plbSetPencilFloat(old, "c", 0.25f) == PLB_ERROR_INVALID_HANDLE) ++caught;
+    take(nullptr);
+    CHECK(plbGetPencilFloat(fresh, "c") != 0.25f);  // the new pencil is untouched
+    plbReleasePencil(fresh);
+  }
+  CHECK(caught == 200);
+}
+
+TEST_CASE("a device released twice while a pencil keeps it alive: the second is an error (issue 12)", "[capi]") {
+  PlbDevice dev = plbNewDevice("reference");
+  PlbPencil pencil = plbNewPencil(dev);
+  plbReleaseDevice(dev);
+  take(nullptr);
+  plbReleaseDevice(dev);  // before: accepted, and the pencil's release then wrote freed memory
+  CHECK(take(nullptr) == PLB_ERROR_INVALID_HANDLE);
+  CHECK(plbCommitPencil(pencil) == PLB_ERROR_NONE);  // the pencil still has its device
+  plbReleasePencil(pencil);
+  CHECK(take(nullptr) == PLB_ERROR_NONE);
+}
+
+TEST_CASE("an error callback may call the API, also for a wrong-type handle (issue 12)", "[capi]") {
+  Fixture f;
+  PlbPaper paper = committed_paper(f.dev);
+  struct Seen {
+    int calls = 0;
+  } seen;
+  // before: the wrong-type error ran the callback under the registry lock, so a callback that
+  // calls the API deadlocked
+  plbSetDeviceErrorFunction(  // NULL: the device-less errors, such as bad handles
+      nullptr,
+      [](void* user, PlbError, const char*) {
+        auto* s = static_cast<Seen*>(user);
+        if (s->calls++ == 0) plbReleasePencil(nullptr);  // back into the API
+      },
+      &seen);
+  CHECK(plbSetPencilFloat(reinterpret_cast<PlbPencil>(paper), "c", 0.5f) == PLB_ERROR_INVALID_HANDLE);
+  plbSetDeviceErrorFunction(nullptr, nullptr, nullptr);
+  CHECK(seen.calls == 2);  // the wrong type, then the NULL release from inside the callback
+  take(nullptr);
+  plbReleasePaper(paper);
+}
+
 TEST_CASE("parameters: unknown names, wrong types, out-of-range values", "[capi]") {
   Fixture f;
   PlbPencil p = plbNewPencil(f.dev);
