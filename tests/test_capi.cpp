@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -315,6 +316,30 @@ TEST_CASE("saving: formats, unknown extensions, unwritable paths", "[capi]") {
   take(nullptr);
   take(f.dev);
   plbReleasePaper(p);
+}
+
+TEST_CASE("saving to what cannot take the file is an error, and leaves nothing behind (issue 12)", "[capi]") {
+  namespace fs = std::filesystem;
+  const float px[4] = {0.f, 0.25f, 0.5f, 1.f};
+  const fs::path dir = fs::absolute("save_checks");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  // before: a .png written to a full device returned success and left an empty file
+  fs::create_symlink("/dev/full", dir / "full.png");
+  CHECK(plbWriteGreyImage((dir / "full.png").string().c_str(), 2, 2, px) == PLB_ERROR_IO);
+  const char* msg = nullptr;
+  CHECK(plbGetDeviceError(nullptr, &msg) == PLB_ERROR_IO);
+  CHECK(std::string(msg).find("not a regular file") != std::string::npos);
+  // a good write replaces the file whole and leaves no temporary beside it
+  CHECK(plbWriteGreyImage((dir / "good.png").string().c_str(), 2, 2, px) == PLB_ERROR_NONE);
+  CHECK(plbWriteGreyImage((dir / "good.png").string().c_str(), 2, 2, px) == PLB_ERROR_NONE);
+  size_t files = 0;
+  for (const auto& e : fs::directory_iterator(dir)) files += e.path().filename() != "full.png";
+  CHECK(files == 1);
+  int w = 0, h = 0;
+  CHECK(plbReadImageLuminance((dir / "good.png").string().c_str(), &w, &h, nullptr, 0) == PLB_ERROR_NONE);
+  CHECK((w == 2 && h == 2));
+  fs::remove_all(dir);
 }
 
 TEST_CASE("the C++ wrapper throws the C error code", "[capi]") {

@@ -1,10 +1,13 @@
 #include "core/image_io.h"
 
 #include <OpenImageIO/imageio.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <memory>
 
 #include "core/errors.h"
@@ -74,15 +77,52 @@ void write_grey(const std::string& path, int width, int height, const std::vecto
                                          "': unknown extension (use .png, .tif, .tiff or .exr)");
   if (values.size() != size_t(width) * size_t(height))
     fail(PLB_ERROR_INVALID_ARGUMENT, "image size does not match its pixel count");
-  auto out = OIIO::ImageOutput::create(path);
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  // a device or pipe cannot be checked after the write (a full device takes nothing and the
+  // writer may not notice): images go to regular files only
+  if (fs::exists(path, ec) && !fs::is_regular_file(path, ec))
+    fail(PLB_ERROR_IO, "cannot save '" + path + "': it is not a regular file");
+  // Written beside the target, checked by reading it back, then renamed over it: a full disk
+  // or a failed write is an error and never leaves a broken file where a good one stood.
+  static std::atomic<unsigned> counter{0};
+  const fs::path target(path);
+  const fs::path tmp = target.parent_path() / ("." + target.stem().string() + ".plumbago-" +
+                                               std::to_string(::getpid()) + "-" + std::to_string(counter++) + ext);
+  const auto cleanup = [&] { fs::remove(tmp, ec); };
+  auto out = OIIO::ImageOutput::create(tmp.string());
   if (!out) fail(PLB_ERROR_IO, "cannot save '" + path + "': " + OIIO::geterror());
   OIIO::ImageSpec spec(width, height, 1, type);
   spec.channelnames = {"Y"};
   spec.attribute("Software", "Plumbago");
-  if (!out->open(path, spec))
+  if (!out->open(tmp.string(), spec)) {
+    cleanup();
     fail(PLB_ERROR_IO, "cannot write '" + path + "': " + out->geterror());
-  if (!out->write_image(OIIO::TypeDesc::FLOAT, values.data()) || !out->close())
-    fail(PLB_ERROR_IO, "failed writing '" + path + "': " + out->geterror());
+  }
+  if (!out->write_image(OIIO::TypeDesc::FLOAT, values.data()) || !out->close()) {
+    const std::string err = out->geterror();
+    cleanup();
+    fail(PLB_ERROR_IO, "failed writing '" + path + "': " + err);
+  }
+  out.reset();
+  // the check: the file decodes to an image of this size (a truncated or empty file does not)
+  bool good = fs::file_size(tmp, ec) > 0 && !ec;
+  if (good) {
+    auto in = OIIO::ImageInput::open(tmp.string());
+    std::vector<float> back(size_t(width) * size_t(height));
+    good = in && in->spec().width == width && in->spec().height == height &&
+           in->read_image(0, 0, 0, 1, OIIO::TypeDesc::FLOAT, back.data());
+    if (in) in->close();
+  }
+  if (!good) {
+    cleanup();
+    fail(PLB_ERROR_IO, "failed writing '" + path + "': the file written does not read back (is the disk full?)");
+  }
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    cleanup();
+    fail(PLB_ERROR_IO, "failed writing '" + path + "': " + ec.message());
+  }
 }
 
 }  // namespace plb
