@@ -1,4 +1,5 @@
 #include "image_cmd.h"
+#include "json_file.h"
 #include "swatch.h"
 #include "still_life.h"
 
@@ -106,14 +107,7 @@ void run_image(const plumbago::Device& dev, const ImageOptions& opt) {
 
 long apply_stroke_file(const plumbago::Device& dev, plumbago::Paper& paper, const std::string& path) {
   using nlohmann::json;
-  std::ifstream f(path);
-  if (!f) throw std::runtime_error("cannot read stroke file '" + path + "'");
-  json doc;
-  try {
-    doc = json::parse(f);
-  } catch (const json::parse_error& e) {
-    throw std::runtime_error("'" + path + "' is not valid JSON: " + e.what());
-  }
+  const json doc = read_json_file(path, "stroke file");
   if (!doc.is_object() || !doc.contains("items") || !doc["items"].is_array())
     throw std::runtime_error(path + ": expected an object with an \"items\" array (docs/strokes.md)");
   long total = 0;

@@ -17,6 +17,7 @@
 #include "plumbago/plumbago.hpp"
 #include "bench_cmd.h"
 #include "image_cmd.h"
+#include "json_file.h"
 #include "inspect_cmd.h"
 #include "render_cmd.h"
 #include "swatch.h"
@@ -263,14 +264,7 @@ struct DrawState {
 
 // The stroke file's "paper" object, if any, sets the paper; options are the defaults.
 void read_draw_paper(DrawState& d) {
-  std::ifstream f(d.file);
-  if (!f) throw std::runtime_error("cannot read stroke file '" + d.file + "'");
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(f);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw std::runtime_error("'" + d.file + "' is not valid JSON: " + e.what());
-  }
+  const nlohmann::json doc = plbcli::read_json_file(d.file, "stroke file");
   if (doc.is_object() && doc.contains("paper")) {
     const auto& p = doc["paper"];
     try {

@@ -378,3 +378,17 @@ TEST_CASE("bad stroke JSON names the element", "[strokes]") {
   r = code_and_message(R"({"type": "spiral", "path": []})");
   CHECK(r.second.find("spiral") != std::string::npos);
 }
+
+TEST_CASE("deeply nested stroke JSON is a clear error, not a stack overflow (issue 12)", "[strokes][hostile]") {
+  std::string deep = "{\"points\": ";
+  for (int i = 0; i < 100000; ++i) deep += "[";
+  for (int i = 0; i < 100000; ++i) deep += "]";
+  deep += "}";
+  try {
+    plb::parse_draw_item(deep);
+    FAIL("accepted a stroke nested 100,000 deep");
+  } catch (const plb::Error& e) {
+    CHECK(e.code() == PLB_ERROR_INVALID_ARGUMENT);
+    CHECK(std::string(e.what()).find("nested more than 64 deep") != std::string::npos);
+  }
+}

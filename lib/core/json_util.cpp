@@ -20,3 +20,21 @@ double json_number(const nlohmann::json& j, const std::string& where, double lo,
 }
 
 }  // namespace plb
+
+namespace plb {
+
+nlohmann::json parse_json(const std::string& text, const std::string& what) {
+  struct TooDeep {};
+  try {
+    return nlohmann::json::parse(text, [](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
+      if (depth > kMaxJsonDepth) throw TooDeep{};
+      return true;
+    });
+  } catch (const TooDeep&) {
+    fail(PLB_ERROR_INVALID_ARGUMENT, what + ": nested more than " + std::to_string(kMaxJsonDepth) + " deep");
+  } catch (const nlohmann::json::parse_error& e) {
+    fail(PLB_ERROR_INVALID_ARGUMENT, what + ": not valid JSON: " + e.what());
+  }
+}
+
+}  // namespace plb

@@ -206,12 +206,7 @@ StepSpec step(const json& j, const std::string& where) {
 }  // namespace
 
 SceneSpec parse_scene(const std::string& body, const std::string& base_dir) {
-  json j;
-  try {
-    j = json::parse(body);
-  } catch (const json::parse_error& e) {
-    fail(PLB_ERROR_INVALID_ARGUMENT, std::string("scene: not valid JSON: ") + e.what());
-  }
+  const json j = parse_json(body, "scene");
   object(j, "scene");
   SceneSpec s;
   for (auto it = j.begin(); it != j.end(); ++it) {

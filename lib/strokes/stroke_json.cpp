@@ -154,13 +154,7 @@ DrawItem parse_draw_item(const json& j, const std::string& where) {
 }
 
 DrawItem parse_draw_item(const std::string& text) {
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    fail(PLB_ERROR_INVALID_ARGUMENT, std::string("not valid JSON: ") + e.what());
-  }
-  return parse_draw_item(j, "item");
+  return parse_draw_item(parse_json(text, "item"), "item");
 }
 
 }  // namespace plb
