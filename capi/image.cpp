@@ -15,6 +15,14 @@ void check_measured_size(int width, int height) {
 }
 }  // namespace
 
+namespace {
+// A pencil or tool of another device than the paper's is refused, as plbBatchAddDab refuses it.
+void same_device(const PlbPencilImpl* pen, const PlbPaperImpl& paper, const char* what) {
+  if (pen && pen->owner->device != paper.owner->device)
+    fail(PLB_ERROR_INVALID_OPERATION, std::string(what) + " and the paper belong to different devices");
+}
+}  // namespace
+
 extern "C" {
 
 PLB_API PlbError plbReadImageLuminance(const char* path, int* width, int* height, float* dst, size_t count) {
@@ -74,7 +82,8 @@ PLB_API void plbDefaultSmudgeOptions(PlbSmudgeOptions* o) {
 }
 
 PLB_API PlbError plbDrawImageTone(PlbPaper h, PlbPencil hp, const float* intensity, size_t count, float extra) {
-  return paper_call("plbDrawImageTone", h, [&](Paper& p, PlbPencilImpl& pen, auto&&...) {
+  return paper_call("plbDrawImageTone", h, [&](Paper& p, PlbPencilImpl& pen, PlbPaperImpl& o) {
+    same_device(&pen, o, "the pencil");
     std::lock_guard<std::mutex> gp(pen.mutex);
     draw_image_tone(p, pen.pencil.state(), pen.pencil.version(), intensity, count, extra);
   }, hp);
@@ -87,7 +96,9 @@ PLB_API void plbDefaultImageToneOptions(PlbImageToneOptions* o) {
 
 PLB_API PlbError plbDrawImage(PlbPaper h, PlbPencil hp, PlbPencil hd, const float* intensity, size_t count,
                               PlbImageToneOptions* options) {
-  return paper_call("plbDrawImage", h, [&](Paper& p, PlbPencilImpl& pen, PlbPencilImpl* dark, auto&&...) {
+  return paper_call("plbDrawImage", h, [&](Paper& p, PlbPencilImpl& pen, PlbPencilImpl* dark, PlbPaperImpl& o) {
+    same_device(&pen, o, "the pencil");
+    same_device(dark, o, "the dark pencil");
     // each pencil's state copied under its own lock, one at a time (they may be the same handle)
     PencilState ps, ds;
     uint64_t version = 0, dark_version = 0;
@@ -107,7 +118,9 @@ PLB_API PlbError plbDrawImage(PlbPaper h, PlbPencil hp, PlbPencil hd, const floa
 
 PLB_API PlbError plbSmudgeImage(PlbPaper h, PlbPencil hb, PlbPencil he, const float* intensity, size_t count,
                                 const PlbSmudgeOptions* options) {
-  return paper_call("plbSmudgeImage", h, [&](Paper& p, PlbPencilImpl& blender, PlbPencilImpl* eraser, auto&&...) {
+  return paper_call("plbSmudgeImage", h, [&](Paper& p, PlbPencilImpl& blender, PlbPencilImpl* eraser, PlbPaperImpl& o) {
+    same_device(&blender, o, "the blender");
+    same_device(eraser, o, "the eraser");
     // each tool's state copied under its own lock, one at a time (they may be the same handle)
     PencilState bl, er;
     uint64_t version = 0;
@@ -125,7 +138,8 @@ PLB_API PlbError plbSmudgeImage(PlbPaper h, PlbPencil hb, PlbPencil he, const fl
 }
 
 PLB_API PlbError plbRubPaper(PlbPaper h, PlbPencil hp, float pressure) {
-  return paper_call("plbRubPaper", h, [&](Paper& p, PlbPencilImpl& pen, auto&&...) {
+  return paper_call("plbRubPaper", h, [&](Paper& p, PlbPencilImpl& pen, PlbPaperImpl& o) {
+    same_device(&pen, o, "the pencil");
     std::lock_guard<std::mutex> gp(pen.mutex);
     rub_paper(p, pen.pencil.state(), pen.pencil.version(), pressure);
   }, hp);

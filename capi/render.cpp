@@ -39,7 +39,7 @@ void render_into(PlbDeviceImpl& dev, SceneSpec scene, const PlbRenderOptions* op
 extern "C" {
 
 PLB_API void plbDefaultRenderOptions(PlbRenderOptions* o) {
-  if (!o) return;
+  if (!o) return record_error(nullptr, PLB_ERROR_INVALID_ARGUMENT, "plbDefaultRenderOptions: options is NULL");
   *o = PlbRenderOptions{};
   o->size = sizeof(PlbRenderOptions);
   o->seed = -1;

@@ -76,9 +76,8 @@ TEST_CASE("every mode is deterministic", "[accuracy]") {
 TEST_CASE("accuracy modes are validated", "[accuracy]") {
   auto p = make_paper(opencl_device(), {16, 16, "flat", 1, 100, 0.3, 500, 2000, 0.98});
   for (const char* bad : {"batched:8", "fast", "sparse", "sparse:0", "sparse:17", "sparse:2x", "sparse:-1", "exact "}) {
-    p->pending.set_string("accuracy", bad);
     try {
-      p->commit();
+      p->pending.set_string("accuracy", bad);  // refused by the setter, before any commit
       FAIL("accepted " << bad);
     } catch (const plb::Error& e) {
       CHECK(e.code() == PLB_ERROR_OUT_OF_RANGE);

@@ -141,6 +141,34 @@ TEST_CASE("an error callback may call the API, also for a wrong-type handle (iss
   plbReleasePaper(paper);
 }
 
+TEST_CASE("default options into NULL are an error (issue 12)", "[capi]") {
+  take(nullptr);
+  plbDefaultRenderOptions(nullptr);  // before: no error recorded
+  CHECK(take(nullptr) == PLB_ERROR_INVALID_ARGUMENT);
+  plbDefaultSmudgeOptions(nullptr);
+  CHECK(take(nullptr) == PLB_ERROR_INVALID_ARGUMENT);
+}
+
+TEST_CASE("image drawing refuses a pencil of another device (issue 12)", "[capi]") {
+  PlbDevice a = plbNewDevice("reference"), b = plbNewDevice("reference");
+  PlbPaper paper = committed_paper(a, 8, 8);
+  PlbPencil other = plbNewPencil(b);
+  REQUIRE(plbCommitPencil(other) == PLB_ERROR_NONE);
+  const std::vector<float> img(64, 0.5f);
+  // before: accepted (plbBatchAddDab refused it)
+  CHECK(plbDrawImageTone(paper, other, img.data(), img.size(), 1.f) == PLB_ERROR_INVALID_OPERATION);
+  CHECK(plbRubPaper(paper, other, 0.5f) == PLB_ERROR_INVALID_OPERATION);
+  PlbPencil own = plbNewPencil(a);
+  REQUIRE(plbCommitPencil(own) == PLB_ERROR_NONE);
+  CHECK(plbDrawImageTone(paper, own, img.data(), img.size(), 1.f) == PLB_ERROR_NONE);
+  take(a);
+  plbReleasePencil(own);
+  plbReleasePencil(other);
+  plbReleasePaper(paper);
+  plbReleaseDevice(b);
+  plbReleaseDevice(a);
+}
+
 TEST_CASE("parameters: unknown names, wrong types, out-of-range values", "[capi]") {
   Fixture f;
   PlbPencil p = plbNewPencil(f.dev);
@@ -646,8 +674,9 @@ TEST_CASE("paper strings: parameters, effects, bad names", "[capi][effects]") {
   CHECK(take(fx.dev) == PLB_ERROR_UNKNOWN_PARAMETER);
   CHECK(plbGetPaperString(p, nullptr) == nullptr);
   CHECK(take(fx.dev) == PLB_ERROR_INVALID_ARGUMENT);
-  CHECK(plbSetPaperString(p, "accuracy", "sparse:0") == PLB_ERROR_NONE);  // validated at commit
-  CHECK(plbCommitPaper(p) == PLB_ERROR_OUT_OF_RANGE);
+  // refused at the setter (issue 12: it was accepted and refused only at commit)
+  CHECK(plbSetPaperString(p, "accuracy", "sparse:0") == PLB_ERROR_OUT_OF_RANGE);
+  CHECK(plbCommitPaper(p) == PLB_ERROR_NONE);
   CHECK(plbSetPaperString(p, "effects", "some") == PLB_ERROR_OUT_OF_RANGE);
   plbReleasePaper(p);
 }

@@ -35,21 +35,6 @@ Paper::Paper(std::shared_ptr<Device> device, int width, int height)
                                      std::to_string(kMaxPaperSide) + " cells per side");
 }
 
-AccuracyMode accuracy_mode(const std::string& mode) {
-  const auto k_of = [&](size_t at, int hi) {
-    const std::string k = mode.substr(at);
-    if (!k.empty() && k.size() <= 2 && k.find_first_not_of("0123456789") == std::string::npos) {
-      const int v = std::stoi(k);
-      if (v >= 1 && v <= hi) return v;
-    }
-    return 0;
-  };
-  AccuracyMode m;
-  if (mode == "exact") return m;
-  if (mode.rfind("sparse:", 0) == 0 && (m.sparse = k_of(7, 16)) > 0) return m;
-  fail(PLB_ERROR_OUT_OF_RANGE, "accuracy '" + mode + "' is not exact or sparse:K with K in 1..16");
-}
-
 DabBatch thin_strokes(const DabBatch& batch, int K, std::vector<int>& stands_for) {
   DabBatch out;
   out.pencils = batch.pencils;

@@ -30,14 +30,6 @@ class Pencil {
   uint64_t version_ = 0;
 };
 
-// An accuracy mode (docs/accuracy.md): "exact"; "sparse:K", every K-th dab of a pencil stroke,
-// each laying the bite, damage and saturation of the K it stands for.
-struct AccuracyMode {
-  int sparse = 1;  // sparse:K (1: exact)
-};
-// Parses a mode; throws PLB_ERROR_OUT_OF_RANGE for anything else.
-AccuracyMode accuracy_mode(const std::string& mode);
-
 // sparse:K on a batch: the dabs kept (every K-th of each run of consecutive dabs of one pencil,
 // each within 4 cells of the one before; blenders and erasers all) and, per kept dab, how many
 // dabs it stands for.

@@ -193,6 +193,7 @@ void ParamSet::set_string(const std::string& name, const std::string& value) {
       fail(PLB_ERROR_OUT_OF_RANGE, object_ + " parameter '" + name + "' = '" + value +
                                        "' is not one of " + p.choices);
   }
+  if (name == "accuracy") accuracy_mode(value);  // refused at the setter, not only at commit
   values_[name].text = value;
   values_[name].set = true;
 }
@@ -228,6 +229,21 @@ const std::vector<float>& ParamSet::get_floats(const std::string& name) const {
 bool ParamSet::is_set(const std::string& name) const {
   auto it = values_.find(name);
   return it != values_.end() && it->second.set;
+}
+
+AccuracyMode accuracy_mode(const std::string& mode) {
+  const auto k_of = [&](size_t at, int hi) {
+    const std::string k = mode.substr(at);
+    if (!k.empty() && k.size() <= 2 && k.find_first_not_of("0123456789") == std::string::npos) {
+      const int v = std::stoi(k);
+      if (v >= 1 && v <= hi) return v;
+    }
+    return 0;
+  };
+  AccuracyMode m;
+  if (mode == "exact") return m;
+  if (mode.rfind("sparse:", 0) == 0 && (m.sparse = k_of(7, 16)) > 0) return m;
+  fail(PLB_ERROR_OUT_OF_RANGE, "accuracy '" + mode + "' is not exact or sparse:K with K in 1..16");
 }
 
 }  // namespace plb

@@ -58,4 +58,12 @@ class ParamSet {
   std::map<std::string, Value> values_;
 };
 
+// An accuracy mode (docs/accuracy.md): "exact"; "sparse:K", every K-th dab of a pencil stroke,
+// each laying the bite, damage and saturation of the K it stands for (lib/device/paper.cpp).
+struct AccuracyMode {
+  int sparse = 1;  // sparse:K (1: exact)
+};
+// Parses a mode; throws PLB_ERROR_OUT_OF_RANGE for anything else (the paper's setter does).
+AccuracyMode accuracy_mode(const std::string& mode);
+
 }  // namespace plb
