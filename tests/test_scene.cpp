@@ -192,3 +192,28 @@ TEST_CASE("deeply nested scene JSON is a clear error, not a stack overflow (issu
     CHECK(std::string(e.what()).find("nested") == std::string::npos);
   }
 }
+
+TEST_CASE("scenes beyond the documented limits are refused before any work (issue 12)", "[scene][hostile]") {
+  // before: 1,000 steps x repeat 100 ran for minutes
+  plb::SceneSpec scene;
+  scene.model = "none.obj";
+  scene.steps.resize(10);
+  for (auto& st : scene.steps) st.repeat = 100;
+  try {
+    plb::validate_scene(scene);
+    FAIL("accepted 1,000 repetitions");
+  } catch (const plb::Error& e) {
+    CHECK(e.code() == PLB_ERROR_OUT_OF_RANGE);
+    CHECK(std::string(e.what()).find("1000 repetitions in all") != std::string::npos);
+  }
+  scene.steps.resize(2);
+  CHECK_NOTHROW(plb::validate_scene(scene));  // 200 repetitions
+  // a model that is not a regular file: "/dev/zero" read one endless line
+  try {
+    plb::load_obj("/dev/zero");
+    FAIL("read /dev/zero as a model");
+  } catch (const plb::Error& e) {
+    CHECK(e.code() == PLB_ERROR_IO);
+    CHECK(std::string(e.what()).find("not a regular file") != std::string::npos);
+  }
+}

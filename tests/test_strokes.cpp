@@ -392,3 +392,28 @@ TEST_CASE("deeply nested stroke JSON is a clear error, not a stack overflow (iss
     CHECK(std::string(e.what()).find("nested more than 64 deep") != std::string::npos);
   }
 }
+
+TEST_CASE("strokes beyond the documented limits are refused before they are expanded (issue 12)", "[strokes][hostile]") {
+  // before: 2 points 2e7 cells apart at spacing 0.05 expanded into 5.7e8 dabs (4.3 GB, 78 s)
+  plb::StrokeSpec s;
+  s.points = {{-1e7, 0}, {1e7, 0}};
+  s.spacing = 0.05;
+  size_t emitted = 0;
+  try {
+    plb::expand_stroke(s, [&](const float*, size_t k) { emitted += k; }, 1024);
+    FAIL("expanded a stroke of 4e8 dabs");
+  } catch (const plb::Error& e) {
+    CHECK(e.code() == PLB_ERROR_OUT_OF_RANGE);
+    CHECK(std::string(e.what()).find("dabs is more than 10000000") != std::string::npos);
+  }
+  CHECK(emitted == 0);
+  plb::StrokeSpec many;
+  many.points.resize(plb::kMaxStrokePoints + 1);
+  for (size_t i = 0; i < many.points.size(); ++i) many.points[i] = {double(i % 100), double(i / 100)};
+  CHECK_THROWS_AS(plb::expand_stroke(many, [](const float*, size_t) {}, 1024), plb::Error);
+  // at the limits, strokes still draw
+  plb::StrokeSpec fine;
+  fine.points = {{0, 0}, {1000, 0}};
+  fine.spacing = 1;
+  CHECK(plb::expand_stroke(fine, [](const float*, size_t) {}, 1024) == 1001);
+}

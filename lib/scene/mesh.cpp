@@ -1,6 +1,7 @@
 #include "scene/mesh.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <tiny_obj_loader.h>
@@ -191,6 +192,14 @@ Mesh load_obj(const std::string& path) {
     std::ifstream probe(path, std::ios::binary);
     if (!probe) fail(PLB_ERROR_IO, "cannot open model '" + path + "'");
   }
+  // a regular file of bounded size: "/dev/zero" read one endless line into gigabytes
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    fail(PLB_ERROR_IO, "model '" + path + "' is not a regular file");
+  const auto bytes = std::filesystem::file_size(path, ec);
+  if (ec || bytes > kMaxModelBytes)
+    fail(PLB_ERROR_OUT_OF_RANGE, "model '" + path + "' is " + std::to_string(bytes) + " bytes; at most " +
+                                     std::to_string(kMaxModelBytes) + " (docs/scenes.md, limits)");
   tinyobj::attrib_t attrib;
   std::vector<tinyobj::shape_t> shapes;
   std::vector<tinyobj::material_t> materials;

@@ -12,6 +12,9 @@
 
 namespace plb {
 
+// The largest OBJ file read (bytes): about 10 million faces of text.
+constexpr uintmax_t kMaxModelBytes = uintmax_t(1) << 30;
+
 // One original polygon of the model.
 struct Face {
   std::vector<int> v;   // welded vertex indices, in the file's order

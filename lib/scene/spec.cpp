@@ -1,5 +1,6 @@
 #include "scene/spec.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/errors.h"
@@ -70,6 +71,14 @@ void validate_scene(const SceneSpec& scene) {
   check_field(Field::LightShininess, l.shininess);
   if (!std::isfinite(l.azimuth) || !std::isfinite(l.elevation))
     fail(PLB_ERROR_OUT_OF_RANGE, "light: azimuth and elevation must be finite");
+  // every step times its repeats is one pass over the drawing: refused before any work
+  size_t passes = 0;
+  for (const StepSpec& st : scene.steps) passes += size_t(std::max(st.repeat, 1));
+  if (scene.steps.size() > kMaxSteps || passes > kMaxStepPasses)
+    fail(PLB_ERROR_OUT_OF_RANGE, "scene: " + std::to_string(scene.steps.size()) + " steps with " +
+                                     std::to_string(passes) + " repetitions in all; at most " +
+                                     std::to_string(kMaxSteps) + " steps and " + std::to_string(kMaxStepPasses) +
+                                     " repetitions (docs/scenes.md, limits)");
 }
 
 std::vector<StepSpec> default_steps() {

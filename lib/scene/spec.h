@@ -12,6 +12,11 @@
 
 namespace plb {
 
+// Limits of a scene, checked before any work (docs/scenes.md): steps, and steps times their
+// repeats (each repetition is a pass of outline and shading over the whole drawing).
+constexpr size_t kMaxSteps = 64;
+constexpr size_t kMaxStepPasses = 256;
+
 enum class EdgeKind : int { Boundary = 0, Crease = 1, Silhouette = 2, Polygon = 3, Shadow = 4 };
 constexpr unsigned edge_bit(EdgeKind k) { return 1u << unsigned(k); }
 constexpr unsigned kDefaultEdges = edge_bit(EdgeKind::Boundary) | edge_bit(EdgeKind::Crease) |

@@ -120,6 +120,9 @@ size_t expand_stroke(const StrokeSpec& s, const std::function<void(const float*,
                      size_t chunk) {
   if (!(s.spacing >= 0.05) || !std::isfinite(s.spacing))
     fail(PLB_ERROR_OUT_OF_RANGE, "stroke spacing must be at least 0.05 cells");
+  if (s.points.size() > kMaxStrokePoints)
+    fail(PLB_ERROR_OUT_OF_RANGE, "a stroke of " + std::to_string(s.points.size()) + " points is more than " +
+                                     std::to_string(kMaxStrokePoints) + " (docs/strokes.md, limits)");
   std::vector<Vec2> poly = path_polyline(s.points, s.path);
   if (poly.empty()) return 0;
   std::vector<double> cum(poly.size(), 0.0);
@@ -132,7 +135,14 @@ size_t expand_stroke(const StrokeSpec& s, const std::function<void(const float*,
   std::vector<float> rec;
   rec.reserve(std::min<size_t>(chunk, 1 << 16) * 7);
   size_t count = 0, seg = 0;
-  const size_t n = length > 0 ? size_t(std::floor(length / s.spacing)) + 1 : 1;
+  // refused before any dab is made: a stroke of 2 points 1e7 cells apart at spacing 0.05 would
+  // be 5.7e8 dabs (gigabytes)
+  const double dabs = length > 0 ? std::floor(length / s.spacing) + 1 : 1;
+  if (!(dabs <= double(kMaxStrokeDabs)))
+    fail(PLB_ERROR_OUT_OF_RANGE, "a stroke of " + std::to_string(int64_t(std::min(dabs, 9e18))) +
+                                     " dabs is more than " + std::to_string(kMaxStrokeDabs) +
+                                     " (its length over its spacing; docs/strokes.md, limits)");
+  const size_t n = size_t(dabs);
   for (size_t k = 0; k < n; ++k) {
     const double d = std::min(double(k) * s.spacing, length);
     while (seg + 2 < poly.size() && cum[seg + 1] < d) ++seg;

@@ -12,6 +12,11 @@
 
 namespace plb {
 
+// Limits of one stroke, checked before it is expanded (docs/strokes.md): points of its path,
+// and dabs (its length over its spacing).
+constexpr size_t kMaxStrokePoints = 100000;
+constexpr size_t kMaxStrokeDabs = 10000000;
+
 // One character parameter over t in [0,1] (5.1): a constant, a piecewise linear curve or a
 // waviness function (table 6.1), plus seeded noise and turbulence.
 struct Curve {
