@@ -144,14 +144,26 @@ TEST_CASE("OBJ files: polygons kept, indices checked, points and lines ignored",
     auto ok = temp_file("relidx.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\n");
     CHECK(plb::load_obj(ok).faces.size() == 1);
   }
+  SECTION("OBJ as people write it: 1// corners and continued lines (issue 12)") {
+    // before: "f 1// 2// 3//" was refused ("zero value for face index"), and a line continued
+    // with a backslash (a Rhino export) was refused
+    const plb::Mesh a = plb::load_obj(temp_file("slashes.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1// 2// 3//\n"));
+    CHECK(a.faces.size() == 1);
+    const plb::Mesh b = plb::load_obj(temp_file("continued.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 \\\n3 4\n"));
+    REQUIRE(b.faces.size() == 1);
+    CHECK(b.faces[0].v.size() == 4);
+  }
   SECTION("missing, empty, NaN, huge and degenerate") {
     CHECK(error_of([] { plb::load_obj("no/such/model.obj"); }) == PLB_ERROR_IO);
     CHECK(error_of([] { plb::load_obj(temp_file("empty.obj", "")); }) == PLB_ERROR_INVALID_ARGUMENT);
-    // tinyobjloader reads "nan" as 0 (the face then has no area); NaN reaching the mesh is an error
+    // tinyobjloader reads "nan" as 0; the file's coordinates are checked first (issue 12), so a
+    // NaN or infinity is the documented out-of-range error naming the file and the line
     std::string msg;
     CHECK(error_of([] { plb::load_obj(temp_file("nan.obj", "v 0 0 0\nv nan 0 0\nv 0 nan 0\nf 1 2 3\n")); }, &msg) ==
-          PLB_ERROR_INVALID_ARGUMENT);
-    CHECK(msg.find("nan.obj") != std::string::npos);
+          PLB_ERROR_OUT_OF_RANGE);
+    CHECK(msg.find("nan.obj', line 2") != std::string::npos);
+    CHECK(error_of([] { plb::load_obj(temp_file("inf.obj", "v 0 0 0\nv 1 0 0\nv 0 inf 0\nf 1 2 3\n")); }) ==
+          PLB_ERROR_OUT_OF_RANGE);
     plb::Mesh nan;
     nan.positions = {{0, 0, 0}, {std::nan(""), 0, 0}, {0, 1, 0}};
     nan.faces.resize(1);

@@ -1,8 +1,10 @@
 #include "scene/mesh.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <map>
 #include <tiny_obj_loader.h>
 
@@ -187,6 +189,55 @@ void Mesh::finish() {
   if (triangles.empty()) fail(PLB_ERROR_INVALID_ARGUMENT, "the model has no face with area");
 }
 
+namespace {
+// The OBJ text as people write it, made plain for the reader (issue 12): lines continued with a
+// backslash are joined, face corners written "1//" (no texture, no normal) lose the slashes, and
+// a vertex coordinate that is not a finite number (nan, inf, which the reader takes for 0) is an
+// error naming its line.
+std::string obj_as_written(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string out, line, joined;
+  size_t number = 0, first = 0;
+  const auto bad_number = [&](const std::string& tok) {
+    fail(PLB_ERROR_OUT_OF_RANGE, "model '" + path + "', line " + std::to_string(first) + ": vertex coordinate '" + tok +
+                                     "' is not a finite number");
+  };
+  while (std::getline(in, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (joined.empty()) first = number;
+    if (!line.empty() && line.back() == '\\') {
+      line.back() = ' ';
+      joined += line;
+      continue;
+    }
+    joined += line;
+    std::istringstream ls(joined);
+    std::string head;
+    ls >> head;
+    if (head == "v" || head == "vn" || head == "vt") {
+      for (std::string tok; ls >> tok;) {
+        char* end = nullptr;
+        const double v = std::strtod(tok.c_str(), &end);
+        if (end == tok.c_str() || *end != '\0' || !std::isfinite(v)) bad_number(tok);
+      }
+    } else if (head == "f") {
+      std::string fixed = "f";
+      for (std::string tok; ls >> tok;) {
+        while (tok.size() > 1 && tok.back() == '/') tok.pop_back();  // "1//" and "1/" are vertex 1
+        fixed += " " + tok;
+      }
+      joined = fixed;
+    }
+    out += joined;
+    out += '\n';
+    joined.clear();
+  }
+  if (!joined.empty()) out += joined + "\n";
+  return out;
+}
+}  // namespace
+
 Mesh load_obj(const std::string& path) {
   {
     std::ifstream probe(path, std::ios::binary);
@@ -205,9 +256,10 @@ Mesh load_obj(const std::string& path) {
   std::vector<tinyobj::material_t> materials;
   std::string warn, err;
   std::string base = path.substr(0, path.find_last_of('/') == std::string::npos ? 0 : path.find_last_of('/') + 1);
+  std::istringstream text(obj_as_written(path));
+  tinyobj::MaterialFileReader mtl(base);
   // triangulate = false: the original polygons are kept (their edges are the model's edges).
-  const bool ok = tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, path.c_str(),
-                                   base.empty() ? nullptr : base.c_str(), false, false);
+  const bool ok = tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &text, &mtl, false, false);
   if (!ok) {
     while (!err.empty() && err.back() == '\n') err.pop_back();
     fail(PLB_ERROR_INVALID_ARGUMENT, "model '" + path + "' could not be read: " + (err.empty() ? "malformed OBJ" : err));
