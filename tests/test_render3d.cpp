@@ -3,6 +3,8 @@
 // merging, tone value charts, tone fidelity, clipping, robustness and determinism.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include <cstdio>
 #include <cstring>
 #include <map>
@@ -152,6 +154,25 @@ TEST_CASE("OBJ files: polygons kept, indices checked, points and lines ignored",
     const plb::Mesh b = plb::load_obj(temp_file("continued.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 \\\n3 4\n"));
     REQUIRE(b.faces.size() == 1);
     CHECK(b.faces[0].v.size() == 4);
+  }
+  SECTION("every face twice, once per winding: drawn once (issue 12)") {
+    // before: 498k outline dabs and solid black tubes on such a mesh
+    std::string once = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n";
+    const char* quads[] = {"1 4 3 2", "5 6 7 8", "1 2 6 5", "2 3 7 6", "3 4 8 7", "4 1 5 8"};
+    std::string twice = once;
+    for (const char* q : quads) once += std::string("f ") + q + "\n";
+    twice = once;
+    for (const char* q : quads) {
+      std::string r = q;  // the same quad, the other way round
+      std::reverse(r.begin(), r.end());
+      twice += "f " + r + "\n";
+    }
+    const plb::Mesh a = plb::load_obj(temp_file("cube_once.obj", once)), b = plb::load_obj(temp_file("cube_twice.obj", twice));
+    CHECK(b.triangles.size() == a.triangles.size());
+    CHECK(b.edges.size() == a.edges.size());
+    for (const auto& e : b.edges) CHECK(e.faces.size() == 2);  // closed and manifold again
+    REQUIRE(!b.notices.empty());
+    CHECK(b.notices.back() == "6 repeated face(s) (the same vertices, either winding) drawn once");
   }
   SECTION("missing, empty, NaN, huge and degenerate") {
     CHECK(error_of([] { plb::load_obj("no/such/model.obj"); }) == PLB_ERROR_IO);

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <map>
 #include <tiny_obj_loader.h>
@@ -134,8 +135,9 @@ void Mesh::finish() {
   const double diag = check_and_bound(*this);
   weld(*this, diag);
   // Planes, degenerate polygons, triangles and edges.
-  size_t degenerate = 0;
+  size_t degenerate = 0, repeated = 0;
   std::map<std::pair<int, int>, int> edge_index;
+  std::set<std::vector<int>> seen;  // each face's vertices, sorted: the same face in either winding
   triangles.clear();
   edges.clear();
   for (size_t fi = 0; fi < faces.size(); ++fi) {
@@ -155,6 +157,16 @@ void Mesh::finish() {
     }
     f.v = v;
     f.vn = vn;
+    std::vector<int> key = v;
+    std::sort(key.begin(), key.end());
+    if (v.size() >= 3 && !seen.insert(std::move(key)).second) {
+      // a face written twice (often once per winding, for two-sided renderers): drawn once, as
+      // its copy would double every outline and shading stroke along it
+      f.normal = {};
+      f.area = 0;
+      ++repeated;
+      continue;
+    }
     Vec3 nn;
     for (size_t i = 0; i < v.size(); ++i) {
       const Vec3 &a = positions[size_t(v[i])], &b = positions[size_t(v[(i + 1) % v.size()])];
@@ -186,6 +198,8 @@ void Mesh::finish() {
   }
   if (degenerate)
     notices.push_back(std::to_string(degenerate) + " degenerate or zero-area face(s) ignored");
+  if (repeated)
+    notices.push_back(std::to_string(repeated) + " repeated face(s) (the same vertices, either winding) drawn once");
   if (triangles.empty()) fail(PLB_ERROR_INVALID_ARGUMENT, "the model has no face with area");
 }
 
