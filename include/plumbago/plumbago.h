@@ -2,7 +2,10 @@
  * Plumbago: graphite pencil drawing on OpenCL devices (C99 API).
  *
  * Objects are opaque, reference-counted handles. Every object keeps its device alive, so the
- * order of releases never matters. Functions that can fail return a PlbError (or NULL for
+ * order of releases never matters. A handle is a token, never reused: once its last
+ * reference is released (plbRelease*), it is PLB_ERROR_INVALID_HANDLE for good, even while
+ * objects made from it keep the object alive. An error callback may call the API.
+ * Functions that can fail return a PlbError (or NULL for
  * constructors) and also record the error: the first error not yet queried on this thread is
  * kept with its message and returned by plbGetDeviceError(). An error callback, if set, sees
  * every error as it happens. Parameters are set by name with typed setters and take effect at
