@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <sys/resource.h>
+
 #include "plumbago/plumbago.h"
 #include "plumbago/plumbago.hpp"
 #include "../examples/still_life.h"
@@ -167,6 +169,49 @@ TEST_CASE("image drawing refuses a pencil of another device (issue 12)", "[capi]
   plbReleasePaper(paper);
   plbReleaseDevice(b);
   plbReleaseDevice(a);
+}
+
+namespace {
+uint32_t crc32_of(const unsigned char* p, size_t n) {
+  uint32_t c = 0xffffffffu;
+  for (size_t i = 0; i < n; ++i) {
+    c ^= p[i];
+    for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xedb88320u & (0u - (c & 1u)));
+  }
+  return ~c;
+}
+}  // namespace
+
+TEST_CASE("an image's size is read from its header, without decoding it (issue 12)", "[capi][image]") {
+  // a 69-byte PNG whose header claims 16384 x 16384 grey pixels and holds none: before, asking
+  // its size decoded it (1.2 GB) before the CLI's --max-megapixels could refuse it
+  std::vector<unsigned char> png = {0x89, 'P', 'N', 'G', 0x0d, 0x0a, 0x1a, 0x0a};
+  const unsigned char ihdr[] = {'I', 'H', 'D', 'R', 0, 0, 0x40, 0, 0, 0, 0x40, 0, 8, 0, 0, 0, 0};
+  png.insert(png.end(), {0, 0, 0, 13});
+  png.insert(png.end(), ihdr, ihdr + sizeof ihdr);
+  const uint32_t crc = crc32_of(ihdr, sizeof ihdr);
+  png.insert(png.end(), {uint8_t(crc >> 24), uint8_t(crc >> 16), uint8_t(crc >> 8), uint8_t(crc)});
+  for (const char* name : {"IDAT", "IEND"}) {  // an empty data chunk, then the end
+    const unsigned char* tag = reinterpret_cast<const unsigned char*>(name);
+    png.insert(png.end(), {0, 0, 0, 0});
+    png.insert(png.end(), tag, tag + 4);
+    const uint32_t c = crc32_of(tag, 4);
+    png.insert(png.end(), {uint8_t(c >> 24), uint8_t(c >> 16), uint8_t(c >> 8), uint8_t(c)});
+  }
+  std::FILE* f = std::fopen("claims_huge.png", "wb");
+  REQUIRE(f);
+  std::fwrite(png.data(), 1, png.size(), f);
+  std::fclose(f);
+  rusage before{}, after{};
+  getrusage(RUSAGE_SELF, &before);
+  int w = 0, h = 0;
+  CHECK(plbReadImageLuminance("claims_huge.png", &w, &h, nullptr, 0) == PLB_ERROR_NONE);
+  getrusage(RUSAGE_SELF, &after);
+  CHECK((w == 16384 && h == 16384));
+  CHECK(after.ru_maxrss - before.ru_maxrss < 100 * 1024);  // KiB: nothing near the 1 GiB decode
+  std::vector<float> px(4);
+  CHECK(plbReadImageLuminance("claims_huge.png", &w, &h, px.data(), px.size()) != PLB_ERROR_NONE);  // no pixels
+  take(nullptr);
 }
 
 TEST_CASE("parameters: unknown names, wrong types, out-of-range values", "[capi]") {

@@ -25,7 +25,9 @@ std::string lower_extension(const std::string& path) {
 }
 }  // namespace
 
-GreyImage read_luminance(const std::string& path) {
+namespace {
+// Opens an image and checks its header: not empty, not larger than kMaxImagePixels.
+std::unique_ptr<OIIO::ImageInput> open_checked(const std::string& path) {
   auto in = OIIO::ImageInput::open(path);
   if (!in) {
     std::string why = OIIO::geterror();
@@ -34,10 +36,25 @@ GreyImage read_luminance(const std::string& path) {
   const OIIO::ImageSpec& spec = in->spec();
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
     fail(PLB_ERROR_IO, "image '" + path + "' is empty");
-  uint64_t pixels = uint64_t(spec.width) * uint64_t(spec.height);
+  const uint64_t pixels = uint64_t(spec.width) * uint64_t(spec.height);
   if (pixels > kMaxImagePixels || spec.nchannels > 64)
     fail(PLB_ERROR_IO, "image '" + path + "' is too large (" + std::to_string(spec.width) + "x" +
                            std::to_string(spec.height) + "x" + std::to_string(spec.nchannels) + ")");
+  return in;
+}
+}  // namespace
+
+void image_dimensions(const std::string& path, int& width, int& height) {
+  auto in = open_checked(path);
+  width = in->spec().width;
+  height = in->spec().height;
+  in->close();
+}
+
+GreyImage read_luminance(const std::string& path) {
+  auto in = open_checked(path);
+  const OIIO::ImageSpec& spec = in->spec();
+  const uint64_t pixels = uint64_t(spec.width) * uint64_t(spec.height);
   const int nc = spec.nchannels;
   std::vector<float> data;
   try {

@@ -18,6 +18,8 @@ constexpr uint64_t kMaxImagePixels = uint64_t(1) << 28;
 // Reads an image and returns its luminance (Rec. 709 weights on RGB, the channel itself for
 // grey). Throws PLB_ERROR_IO for missing, unreadable, empty or oversized files.
 GreyImage read_luminance(const std::string& path);
+// The image's size from its header only (no pixels decoded); same errors as read_luminance.
+void image_dimensions(const std::string& path, int& width, int& height);
 
 // Writes values in [0,1] (width*height, one channel). The extension chooses the format:
 // .png -> 8-bit, .tif/.tiff -> 16-bit, .exr -> float. Throws PLB_ERROR_IO / INVALID_ARGUMENT.

@@ -93,6 +93,8 @@ std::function<void(int, int, const std::string&, Paper&)> frame_writer(const std
 }
 
 void read_luminance_into(const char* path, int* width, int* height, float* dst, size_t count) {
+  // the size alone from the header: a 68-byte file that claims 16384 x 16384 allocates nothing
+  if (!dst) return image_dimensions(path, *width, *height);
   GreyImage img = read_luminance(path);
   *width = img.width;
   *height = img.height;
