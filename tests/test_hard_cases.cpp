@@ -149,12 +149,16 @@ TEST_CASE("degenerate tips deposit nothing and break nothing", "[hard]") {
     plb::DabBatch b;
     int key = 0;
     for (auto& poly : polys) {
+      // a custom tip without area is refused when the pencil is made (issue 12: it drew nothing)
       plb::ParamSet ps("pencil");
       ps.set_floats("tip_polygon", poly);
       ps.set_string("tip", "custom");
-      auto pen = plb::make_pencil_state(ps);
-      for (int i = 0; i < 20; ++i) add_dab(b, pen, key, 10.f + float(i), 16.f, 1.f, float(i * 3), float(i * 17));
-      ++key;
+      try {
+        plb::make_pencil_state(ps);
+        FAIL("a tip polygon without area was accepted");
+      } catch (const plb::Error& e) {
+        CHECK(e.code() == PLB_ERROR_INVALID_ARGUMENT);
+      }
     }
     auto zero = pencil_state("HB", "broad", 0.0);  // point size 0
     for (int i = 0; i < 20; ++i) add_dab(b, zero, key, 16.f, 16.f, 1.f);

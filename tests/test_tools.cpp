@@ -9,6 +9,7 @@
 
 #include <cstdio>
 
+#include "core/errors.h"
 #include "support.h"
 
 using namespace plbtest;
@@ -250,13 +251,19 @@ TEST_CASE("transfer hard cases: t and plr at 0 and 1, empty paper, zero-area too
       CHECK(total_lead(*p) == 0);
       CHECK(buffer_lead(*p, tool.id) == 0);
     }
-    {  // tool polygons of zero area touch nothing
-      auto p = toned();
-      auto before = field(*p, PLB_FIELD_GRAPHITE);
+    {  // tool polygons of zero area are refused when the tool is made (issue 12)
       plb::ParamSet ps("pencil");
       ps.set_string("tool", "eraser");
       ps.set_floats("tip_polygon", {-0.4f, 0.f, 0.f, 0.f, 0.4f, 0.f});
       ps.set_string("tip", "custom");
+      CHECK_THROWS_AS(plb::make_pencil_state(ps), plb::Error);
+    }
+    {  // a tool of point size 0 touches nothing
+      auto p = toned();
+      auto before = field(*p, PLB_FIELD_GRAPHITE);
+      plb::ParamSet ps("pencil");
+      ps.set_string("tool", "eraser");
+      ps.set_float("point_size", 0);
       auto tool = plb::make_pencil_state(ps);
       tool.id = 7105;
       rub(*p, tool);

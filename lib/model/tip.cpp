@@ -81,6 +81,11 @@ void set_tip_polygon(const ParamSet& params, PencilState& s) {
       fail(PLB_ERROR_INVALID_OPERATION,
            "tip = custom needs tip_polygon with at least 3 vertices (an even count of values)");
     s.polygon.assign(poly.begin(), poly.end());
+    // refused at commit (issue 12): a tip without area drew nothing, silently
+    double extent = 0;
+    for (double v : s.polygon) extent = std::max(extent, std::fabs(v));
+    if (!(std::fabs(signed_area(s.polygon)) > 1e-12 * std::max(extent * extent, 1e-30)))
+      fail(PLB_ERROR_INVALID_ARGUMENT, "tip_polygon has no area (its vertices are repeated or on one line)");
   } else {
     s.polygon = canonical_tip(tip);
   }
