@@ -1,7 +1,6 @@
 /* PLB_VW: the lanes of the fused kernel's rows (1, 2, 4, 8 or 16; the host picks the device's
    preferred float width). The prelude defines PLB_GREAL as the matching float type, so the
-   model's grain and deposit (cl/model.cl) compute a row of lanes at once. The three-phase kernels
-   below (tools) are built only in scalar programs (PLB_VW 1). */
+   model's grain and deposit (cl/model.cl) compute a row of lanes at once. */
 #ifndef PLB_VW
 #define PLB_VW 1
 #endif
@@ -14,98 +13,17 @@
 #ifndef PLB_SATURATION
 #define PLB_SATURATION 1
 #endif
-#if PLB_CONST_H
-#define PLB_HREAD(i) ((float)PLB_HCONST)
-#else
-#define PLB_HREAD(i) hgt[i]
-#endif
-#if PLB_SATURATION
-#define PLB_SREAD(i) S[i]
-#define PLB_SWRITE(i, v) (S[i] = (v))
-#else
-#define PLB_SREAD(i) 1.0f
-#define PLB_SWRITE(i, v) ((void)0)
-#endif
 /*
  * Ordered dab batches on the paper (3.4). The host (lib/model/scheduler.cpp) splits a batch into
  * levels of lanes: a lane is a list of dabs that run in order; the lanes of one launch never
  * share a cell of their footprints grown by one cell, so they run concurrently, one work-group
- * each, and launches run level after level.
- *
- * Inside a work-group, one dab is three phases over its grown bounding box, all work-items
- * looping the same number of times (no barrier sits in a loop whose trip count differs between
- * work-items: pocl#1167):
- *   0. pressure ps at every cell centre of the box (3.4.2)              -> scratch ps
- *   1. every grain of the box bites the lead (3.4.3-3.4.5): its corners' shares of L, B and
- *      the damage E, from the heights as they were before the dab      -> scratch grains
- *   2. every cell sums its four grains, takes the deposit with saturation into G, C, W, S and
- *      is lowered by the largest damage (3.4.4, 3.4.5). Only this work-item touches this cell.
- * The barrier after phase 0 of the next dab also separates its phase 1 from this phase 2.
- * A blender or eraser dab skips phase 1 and in phase 2 exchanges lead between each covered
- * cell and that cell's own entry of the tool's buffer (4.3.4), so its cells stay independent.
- * The prelude defines PLB_LOCAL (the fixed work-group size), PLB_DAMAGE (0: heights are
- * read-only and damage is compiled out) and PLB_TOOLS (0: no blender or eraser code).
+ * each, and launches run level after level. A blender's or eraser's dabs share its buffer, so
+ * the scheduler keeps them in order as well. One kernel runs every kind of dab:
+ * plb_apply_fused below (pencils: pressure, grains, cells; blenders and erasers: pressure and the
+ * exchange with the buffer, cell by cell). The prelude defines PLB_LOCAL (the fixed work-group
+ * size), PLB_DAMAGE (0: heights are read-only and damage is compiled out) and PLB_TOOLS (0: no
+ * blender or eraser code).
  */
-
-/* The arguments every dab kernel begin with: the paper, the batch and its schedule (the host
-   sets them in one call, lib/device/opencl/cl_paper.cpp). */
-#define PLB_DAB_ARGS                                                                            \
-  __global float* restrict hgt, __global float* restrict G, __global float* restrict C,          \
-      __global float* restrict W, __global float* restrict S, const int width, const int height, \
-      __global const int* restrict dab_i, __global const float* restrict dab_f,                  \
-      __global const int* restrict vert_xy, __global const float* restrict vert_v,               \
-      __global const int* restrict lane_start, __global const int* restrict lane_count,          \
-      __global const int* restrict order
-
-#if PLB_VW == 1
-/* One grain of a dab (3.4.3-3.4.5) into its 12 scratch values: L[4], B[4], E[4]. ps holds the
-   dab's box of pressures (width bw), (lx, ly) is the grain's corner in the box and r0 its
-   paper cell; corners h1=(x,y) h2=(x,y+1) h3=(x+1,y+1) h4=(x+1,y). An untouched grain gives 0. */
-static inline void plb_grain_scratch(__global const float* restrict hgt, __global const float* ps,
-                                     const int bw, const int lx, const int ly, const size_t r0,
-                                     const int width, const float Fs, const float Fv, const float ba,
-                                     const float da, const float wgt, __global float* out) {
-  float pp[4], hh[4];
-  pp[0] = ps[ly * bw + lx];
-  pp[1] = ps[(ly + 1) * bw + lx];
-  pp[2] = ps[(ly + 1) * bw + lx + 1];
-  pp[3] = ps[ly * bw + lx + 1];
-  if (pp[0] > 0.0f || pp[1] > 0.0f || pp[2] > 0.0f || pp[3] > 0.0f) {
-    const size_t r1 = r0 + width;
-    hh[0] = PLB_HREAD(r0);
-    hh[1] = PLB_HREAD(r1);
-    hh[2] = PLB_HREAD(r1 + 1);
-    hh[3] = PLB_HREAD(r0 + 1);
-    float L4[4], B4[4], E4[4];
-    plb_grain(hh, pp, Fs, Fv, ba, da, wgt, L4, B4, E4);
-    for (int k = 0; k < 4; ++k) {
-      out[k] = L4[k];
-      out[4 + k] = B4[k];
-      out[8 + k] = E4[k];
-    }
-  } else {
-    for (int k = 0; k < PLB_GRAIN_FLOATS; ++k) out[k] = 0.0f;
-  }
-}
-
-/* What the grains of a dab's box (g: 12 scratch values per grain, gw x gh grains) give the cell
-   at (lx, ly) of the box: the sums of L and B over the grains with this cell as a corner, and
-   the largest E (kept across calls: *Emax is only raised). The grains with this cell as corner
-   k: (lx-1,ly-1) k=2, (lx-1,ly) k=3, (lx,ly-1) k=1, (lx,ly) k=0, in the order the reference
-   adds them. */
-static inline void plb_cell_gather(__global const float* g, const int gw, const int gh, const int lx,
-                                   const int ly, float* Lsum, float* Bsum, float* Emax) {
-  for (int q = 0; q < 4; ++q) {
-    const int ox = lx - ((q < 2) ? 1 : 0);
-    const int oy = ly - ((q == 0 || q == 2) ? 1 : 0);
-    if (ox < 0 || oy < 0 || ox >= gw || oy >= gh) continue;
-    const int k = (q == 0) ? 2 : (q == 1) ? 3 : (q == 2) ? 1 : 0;
-    __global const float* v = g + (size_t)(oy * gw + ox) * PLB_GRAIN_FLOATS;
-    *Lsum += v[k];
-    *Bsum += v[4 + k];
-    *Emax = max(*Emax, v[8 + k]);
-  }
-}
 
 #if PLB_TOOLS
 /* A blender or eraser over the cell (x, y) with pressure ps: lead moves between the cell and the
@@ -133,114 +51,22 @@ static inline void plb_tool_cell(__global float* G, __global float* C, __global 
 }
 #endif
 
-/* The cell (lx, ly) of a dab's box at (bx0, by0) takes the deposit of its grains g (3.4.4) and
-   their damage (3.4.5). */
-static inline void plb_dab_cell(__global float* hgt, __global float* G, __global float* C,
-                                __global float* W, __global float* S, __global const float* g,
-                                const int gw, const int gh, const int lx, const int ly, const int bx0,
-                                const int by0, const int width, const float msat, const float gp,
-                                const float cp, const float wp, const float inv_ft) {
-  float Lsum = 0.0f, Bsum = 0.0f, Emax = 0.0f;
-  plb_cell_gather(g, gw, gh, lx, ly, &Lsum, &Bsum, &Emax);
-  if (Lsum > 0.0f || Bsum > 0.0f) {
-    size_t c = (size_t)(by0 + ly) * width + (bx0 + lx);
-    float gg = G[c], cl = C[c], wx = W[c], s = PLB_SREAD(c);
-    plb_cell_deposit(Lsum, Bsum, msat, gp, cp, wp, inv_ft, &gg, &cl, &wx, &s);
-    G[c] = gg;
-    C[c] = cl;
-    W[c] = wx;
-    PLB_SWRITE(c, s);
-  }
-#if PLB_DAMAGE
-  if (Emax > 0.0f) {
-    size_t c = (size_t)(by0 + ly) * width + (bx0 + lx);
-    hgt[c] = clamp(hgt[c] - Emax, 0.0f, 1.0f);
-  }
-#endif
-}
+/* The arguments every dab kernel begin with: the paper, the batch and its schedule (the host
+   sets them in one call, lib/device/opencl/cl_paper.cpp). */
+#define PLB_DAB_ARGS                                                                            \
+  __global float* restrict hgt, __global float* restrict G, __global float* restrict C,          \
+      __global float* restrict W, __global float* restrict S, const int width, const int height, \
+      __global const int* restrict dab_i, __global const float* restrict dab_f,                  \
+      __global const int* restrict vert_xy, __global const float* restrict vert_v,               \
+      __global const int* restrict lane_start, __global const int* restrict lane_count,          \
+      __global const int* restrict order
 
-__kernel __attribute__((reqd_work_group_size(PLB_LOCAL, 1, 1)))
-void plb_apply_dabs(PLB_DAB_ARGS, __global float* restrict scratch, const int scratch_stride,
-                    const float Fs, const float Fv, const float wgt, __global float* restrict tools,
-                    const int lane_base) {
-  const float inv_ft = 1.0f / (Fs + Fv); /* 1/F_t: the cells' capacity (plb_cell_deposit) */
-  const int lane = lane_base + get_group_id(0);
-  const int lid = get_local_id(0);
-  /* per work-group: ps (one per cell), then 12 per grain: L[4], B[4], E[4] */
-  __global float* sps = scratch + (size_t)get_group_id(0) * PLB_SCRATCH_FLOATS * (size_t)scratch_stride;
-  __global float* sg = sps + scratch_stride;
-  const int first = lane_start[lane];
-  const int count = lane_count[lane];
-
-  for (int n = 0; n < count; ++n) {
-    const int d = order[first + n];
-    __global const int* di = dab_i + (size_t)d * PLB_DAB_INTS;
-    __global const float* df = dab_f + (size_t)d * PLB_DAB_REALS;
-    const int bx0 = di[PLB_DI_BX0], by0 = di[PLB_DI_BY0];
-    const int bw = di[PLB_DI_BX1] - bx0, bh = di[PLB_DI_BY1] - by0;
-    const int area = (bw > 0 && bh > 0) ? bw * bh : 0;
-    const int trips = (area + PLB_LOCAL - 1) / PLB_LOCAL;
-    /* grains with all four corners in the box: origins [bx0, bx0+bw-1) x [by0, by0+bh-1);
-       no other grain can be touched (the box is the tip's cells grown by one) */
-    const int kind = di[PLB_DI_KIND];
-    const int gw = bw - 1, gh = bh - 1;
-    /* blenders and erasers have no grain phase: they work cell by cell (4.3.4) */
-    const int garea = (gw > 0 && gh > 0 && kind == PLB_TOOL_PENCIL) ? gw * gh : 0;
-    const int gtrips = (garea + PLB_LOCAL - 1) / PLB_LOCAL;
-    const int nv = di[PLB_DI_NVERTS];
-    __global const int* vx = vert_xy + 2 * (size_t)di[PLB_DI_VFIRST];
-    __global const float* vv = vert_v + di[PLB_DI_VFIRST];
-    const long cx = di[PLB_DI_CX], cy = di[PLB_DI_CY];
-    const float cval = df[PLB_DF_CVAL];
-
-    /* phase 0: pressure distribution over the tip (3.4.2) */
-    for (int t = 0; t < trips; ++t) {
-      int idx = t * PLB_LOCAL + lid;
-      if (idx < area) {
-        int x = bx0 + idx % bw, y = by0 + idx / bw;
-        long px = (long)x * PLB_FIXED_ONE + PLB_FIXED_ONE / 2;
-        long py = (long)y * PLB_FIXED_ONE + PLB_FIXED_ONE / 2;
-        sps[idx] = plb_tip_pressure(px, py, cx, cy, cval, vx, vv, nv);
-      }
-    }
-    barrier(CLK_GLOBAL_MEM_FENCE);
-
-    /* phase 1: grains bite the lead (3.4.3-3.4.5) */
-    const float ba = df[PLB_DF_BA], da = df[PLB_DF_DA], msat = df[PLB_DF_MSAT];
-    const float gp = df[PLB_DF_GP], cp = df[PLB_DF_CP], wp = df[PLB_DF_WP];
-    for (int t = 0; t < gtrips; ++t) {
-      int gi = t * PLB_LOCAL + lid;
-      if (gi < garea) {
-        const int lx = gi % gw, ly = gi / gw;
-        plb_grain_scratch(hgt, sps, bw, lx, ly, (size_t)(by0 + ly) * width + (bx0 + lx), width, Fs, Fv,
-                          ba, da, wgt, sg + (size_t)gi * PLB_GRAIN_FLOATS);
-      }
-    }
-    barrier(CLK_GLOBAL_MEM_FENCE);
-
-    /* phase 2: cells take the deposit (3.4.4) and the damage (3.4.5) */
-    for (int t = 0; t < trips; ++t) {
-      int idx = t * PLB_LOCAL + lid;
-#if PLB_TOOLS
-      if (idx < area && kind != PLB_TOOL_PENCIL)
-        plb_tool_cell(G, C, W, tools, di, df, sps[idx], bx0 + idx % bw, by0 + idx / bw, width);
-      else
-#endif
-      if (idx < area)
-        plb_dab_cell(hgt, G, C, W, S, sg, gw, gh, idx % bw, idx / bw, bx0, by0, width, msat, gp, cp, wp,
-                     inv_ft);
-    }
-    /* no barrier here: the next dab's phase 0 writes only ps, and its barrier comes before
-       anything reads what this phase wrote */
-  }
-}
-
-#endif /* PLB_VW == 1 */
 
 /*
- * The fused exact kernel (pencil dabs; batches with blenders or erasers run plb_apply_dabs).
- * Same equations and the same float operations, in the same order, as plb_apply_dabs; only the
- * work is laid out differently: a dab's rows are cut into chunks of PLB_VW cells aligned on the
+ * The fused exact kernel. Same equations and the same float operations, in the same order, as
+ * the three-phase kernel it replaced (pressure at every cell of the box, grains, cells: a
+ * work-group per lane, its work-items sharing each phase); only the work is laid out
+ * differently: a dab's rows are cut into chunks of PLB_VW cells aligned on the
  * paper's columns, and each phase computes a chunk at once in vector lanes, with no branch on
  * values (lanes outside a region are computed and masked):
  *   P. the pressure at the chunk's cell centres (plb_row_pressure: the fan's triangles tested
@@ -249,6 +75,10 @@ void plb_apply_dabs(PLB_DAB_ARGS, __global float* restrict scratch, const int sc
  *   G. the grains with these origins (plb_grain)             -> scratch planes 1-12 (L, B, E)
  *   C. the cells gather their four grains in plb_cell_gather's order, take the deposit and the
  *      damage, and are stored lane by lane where a chunk leaves the dab's cells.
+ * A blender or eraser dab (4.3.4) has no grains: in P each chunk of its cells takes the pressure
+ * and then, lane by lane, every covered cell exchanges lead with its own entry of the tool's
+ * buffer (plb_tool_cell; the buffer's rotation is a bijection, so no two cells share an entry
+ * and the cells stay independent); G and C have no items.
  * Each lane (work-group) also has a clip rectangle: it updates only the cells of the dab's box
  * inside it, computing the grains and pressures one cell beyond it that those cells need. A
  * lane of the level schedule clips to the whole paper; a tile of paper that takes no damage
@@ -389,7 +219,7 @@ static inline void plb_vstore_part(const plb_vf v, __global float* p, const int 
 __kernel __attribute__((reqd_work_group_size(PLB_LOCAL, 1, 1)))
 void plb_apply_fused(PLB_DAB_ARGS, __global float* restrict scratch, const int plane,
                      __global const int* restrict lane_clip, const float Fs, const float Fv, const float wgt,
-                     const int lane_base) {
+                     __global float* restrict tools, const int lane_base) {
   const float inv_ft = 1.0f / (Fs + Fv); /* 1/F_t: the cells' capacity (plb_cell_deposit) */
   const int lane = lane_base + get_group_id(0);
   const int lid = get_local_id(0);
@@ -410,7 +240,12 @@ void plb_apply_fused(PLB_DAB_ARGS, __global float* restrict scratch, const int p
     const int cx0 = max(bx0, kx0), cy0 = max(by0, ky0), cx1 = min(bx1, kx1), cy1 = min(by1, ky1);
     const int gx0 = max(cx0 - 1, bx0), gy0 = max(cy0 - 1, by0), gx1 = min(cx1, bx1 - 1), gy1 = min(cy1, by1 - 1);
     /* uniform across the work-group: no cell, or no grain, leaves the dab without effect */
-    const int live = (cx0 < cx1 && cy0 < cy1 && gx0 < gx1 && gy0 < gy1) ? 1 : 0;
+    const int kind = di[PLB_DI_KIND];
+    const int pencil = (kind == PLB_TOOL_PENCIL) ? 1 : 0;
+    const int live = (cx0 < cx1 && cy0 < cy1 && gx0 < gx1 && gy0 < gy1 && pencil) ? 1 : 0;
+    /* a blender or eraser (4.3.4): no grains; each of its cells takes its pressure and exchanges
+       lead with its own buffer entry, in P (cells are independent; G and C have nothing to do) */
+    const int tlive = (cx0 < cx1 && cy0 < cy1 && !pencil) ? 1 : 0;
     const int px0 = gx0, py0 = gy0, px1 = gx1 + 1, py1 = gy1 + 1;
     /* region origin: one chunk left of the first pressure chunk, one row above */
     const int ax = (px0 / PLB_VW) * PLB_VW - PLB_VW, ay = py0 - 1;
@@ -425,6 +260,22 @@ void plb_apply_fused(PLB_DAB_ARGS, __global float* restrict scratch, const int p
     const float cval = df[PLB_DF_CVAL];
 
     /* P: pressure distribution over the tip (3.4.2) */
+#if PLB_TOOLS
+    const int tch = tlive ? (cx1 - ca + PLB_VW - 1) / PLB_VW : 0;
+    const int titems = tch * (cy1 - cy0);
+    for (int it = lid; it < titems; it += PLB_LOCAL) {
+      const int y = cy0 + it / tch, x0 = ca + (it % tch) * PLB_VW;
+      const plb_vf v = plb_row_pressure(x0, y, ccx, ccy, cval, vx, vv, nv);
+      float pv[PLB_VW];
+#if PLB_VW == 1
+      pv[0] = v;
+#else
+      PLB_CAT(vstore, PLB_VW)(v, 0, pv);
+#endif
+      const int lo = max(cx0, x0) - x0, hi = min(cx1, x0 + PLB_VW) - x0;
+      for (int k = lo; k < hi; ++k) plb_tool_cell(G, C, W, tools, di, df, pv[k], x0 + k, y, width);
+    }
+#endif
     const int pitems = pch * (py1 - py0);
     for (int it = lid; it < pitems; it += PLB_LOCAL) {
       const int y = py0 + it / pch, x0 = pa + (it % pch) * PLB_VW;

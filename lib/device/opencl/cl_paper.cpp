@@ -13,12 +13,8 @@ namespace plb {
 
 namespace {
 
-// Work-group sizes are fixed per program (each new local size is another PoCL compile): 64 for
-// ordinary tips, 8 for batches whose every dab covers at most 64 cells (one-cell pencils of the
-// image pipeline), where 56 of 64 work-items would idle.
+// The work-group size of the readback kernel.
 constexpr int kLocalSize = 64;
-constexpr int kSmallLocalSize = 8;
-constexpr int kSmallDabArea = 64;
 constexpr int kSegment = 32;    // dabs a lane runs in order before the next level may start
 // The fused kernel reads whole chunks of up to 16 lanes past a row's last cell (and masks them):
 // the paper's fields hold this many bytes more than their cells, so those reads stay inside.
@@ -108,53 +104,11 @@ class ClPaper final : public PaperState {
 
   void apply(const PreparedBatch& b, const PaperConstants& k) override {
     if (!b.count) return;
-    if (!b.any_tool) {
-      apply_fused(b, k);
-      return;
-    }
-    const bool cpu = (ctx_->info.type & CL_DEVICE_TYPE_CPU) != 0;
-    int max_lanes = ctx_->info.compute_units * (cpu ? 2 : 16);
-    // scratch: PLB_SCRATCH_FLOATS per cell for each lane's largest box, under 256 MiB
-    const size_t area = size_t(std::max(b.max_area, 1));
-    const size_t lane_bytes = PLB_SCRATCH_FLOATS * sizeof(float) * area;
-    max_lanes = int(std::max<size_t>(1, std::min<size_t>(size_t(max_lanes), (size_t(256) << 20) / lane_bytes)));
-    Schedule sch = schedule_dabs(b, kSegment, max_lanes);
-    if (sch.launches.empty()) return;
-    std::lock_guard<std::mutex> g(ctx_->lock());
-    upload(di_, b.di);
-    upload(df_, b.df);
-    upload(vxy_, b.vxy);
-    upload(vv_, b.vv);
-    upload(order_, sch.order);
-    upload(start_, sch.start);
-    upload(count_, sch.count);
-    const size_t scratch = sch.max_lanes() * lane_bytes;
-    if (scratch_.bytes() < scratch) scratch_ = ClBuffer(*ctx_, scratch);
-    if (b.any_damage && !hgt_.get()) fail(PLB_ERROR_UNKNOWN, "damage on paper configured without heights");
-    if (!tools_.get()) tools_ = ClBuffer(*ctx_, 4);
-    // Only the effects the batch uses are compiled: damage, and blenders/erasers.
-    const int local_size = b.max_area <= kSmallDabArea ? kSmallLocalSize : kLocalSize;
-    std::string defines = effect_defines(b) + "\n#define PLB_LOCAL " + std::to_string(local_size);
-    const char* name = "plb_apply_dabs";
-    cl_kernel kern = ctx_->kernel(kDabProgram, defines, name);
-    cl_uint a = set_args(kern, field(hgt_), field(G_), field(C_), field(W_), field(S_), cl_int(w_), cl_int(h_),
-                         di_, df_, vxy_, vv_, start_, count_, order_);
-    const cl_int lane_area = cl_int(area);
-    a = set_args_at(kern, a, scratch_, lane_area, cl_float(k.Fs), cl_float(k.Fv), cl_float(k.weight), tools_);
-    // Arguments are captured at enqueue, so one kernel object serves every level.
-    const std::string what = std::string("enqueue ") + name;
-    for (const auto& l : sch.launches) {
-      set_arg(kern, a, cl_int(l.first_lane));
-      size_t local = size_t(local_size), global = size_t(l.lanes) * size_t(local_size);
-      cl_check(clEnqueueNDRangeKernel(ctx_->queue, kern, 1, nullptr, &global, &local, 0, nullptr, nullptr),
-               what.c_str());
-    }
-    launches_ += sch.launches.size();
-    cl_check(clFinish(ctx_->queue), name);
+    apply_fused(b, k);
   }
 
-  // Exact pencil batches: the fused kernel (cl/dab.cl) over the level schedule, a lane per
-  // work-group clipped to the whole paper.
+  // Exact batches of every kind of dab: the fused kernel (cl/dab.cl) over the level schedule, a
+  // lane per work-group clipped to the whole paper.
   void apply_fused(const PreparedBatch& b, const PaperConstants& k) {
     const bool cpu = (ctx_->info.type & CL_DEVICE_TYPE_CPU) != 0;
     const int V = fused_vector_width(ctx_->info);
@@ -203,13 +157,14 @@ class ClPaper final : public PaperState {
     const size_t scratch = sch.max_lanes() * lane_bytes;
     if (scratch_.bytes() < scratch) scratch_ = ClBuffer(*ctx_, scratch);
     if (b.any_damage && !hgt_.get()) fail(PLB_ERROR_UNKNOWN, "damage on paper configured without heights");
+    if (!tools_.get()) tools_ = ClBuffer(*ctx_, 4);
     std::string defines = effect_defines(b) + "\n#define PLB_LOCAL " + std::to_string(local_size) +
                           "\n#define PLB_VW " + std::to_string(V) + "\n#define PLB_GREAL float" +
                           (V > 1 ? std::to_string(V) : std::string()) + "\n#define PLB_NARROW " + (narrow ? "1" : "0");
     cl_kernel kern = ctx_->kernel(kDabProgram, defines, "plb_apply_fused");
     cl_uint a = set_args(kern, field(hgt_), field(G_), field(C_), field(W_), field(S_), cl_int(w_), cl_int(h_),
                          di_, df_, vxy_, vv_, start_, count_, order_);
-    a = set_args_at(kern, a, scratch_, cl_int(plane), clip_, cl_float(k.Fs), cl_float(k.Fv), cl_float(k.weight));
+    a = set_args_at(kern, a, scratch_, cl_int(plane), clip_, cl_float(k.Fs), cl_float(k.Fv), cl_float(k.weight), tools_);
     for (const auto& l : sch.launches) {
       set_arg(kern, a, cl_int(l.first_lane));
       size_t local = size_t(local_size), global = size_t(l.lanes) * size_t(local_size);
