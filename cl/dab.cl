@@ -66,9 +66,10 @@ static inline void plb_tool_cell(__global float* G, __global float* C, __global 
  * The fused exact kernel. Same equations and the same float operations, in the same order, as
  * the three-phase kernel it replaced (pressure at every cell of the box, grains, cells: a
  * work-group per lane, its work-items sharing each phase); only the work is laid out
- * differently: a dab's rows are cut into chunks of PLB_VW cells aligned on the
- * paper's columns, and each phase computes a chunk at once in vector lanes, with no branch on
- * values (lanes outside a region are computed and masked):
+ * differently: a dab's rows are cut into chunks of PLB_VW cells starting at each phase's first
+ * column, and each phase computes a chunk at once in vector lanes, with no branch on values
+ * (lanes outside a region are computed and masked; a lane's value does not depend on where its
+ * chunk starts, so the bits do not either):
  *   P. the pressure at the chunk's cell centres (plb_row_pressure: the fan's triangles tested
  *      for all lanes at once, the first triangle holding a lane kept for it, as in
  *      plb_tip_pressure)                                     -> scratch plane 0
@@ -247,12 +248,16 @@ void plb_apply_fused(PLB_DAB_ARGS, __global float* restrict scratch, const int p
        lead with its own buffer entry, in P (cells are independent; G and C have nothing to do) */
     const int tlive = (cx0 < cx1 && cy0 < cy1 && !pencil) ? 1 : 0;
     const int px0 = gx0, py0 = gy0, px1 = gx1 + 1, py1 = gy1 + 1;
-    /* region origin: one chunk left of the first pressure chunk, one row above */
-    const int ax = (px0 / PLB_VW) * PLB_VW - PLB_VW, ay = py0 - 1;
-    const int SW = ((px1 + PLB_VW - 1) / PLB_VW) * PLB_VW + PLB_VW - ax;
-    const int pa = (px0 / PLB_VW) * PLB_VW, pch = live ? (px1 - pa + PLB_VW - 1) / PLB_VW : 0;
-    const int ga = (gx0 / PLB_VW) * PLB_VW, gch = live ? (gx1 - ga + PLB_VW - 1) / PLB_VW : 0;
-    const int ca = (cx0 / PLB_VW) * PLB_VW, cch = live ? (cx1 - ca + PLB_VW - 1) / PLB_VW : 0;
+    /* Each phase's chunks start at its region's first column (not on the paper's multiples of
+       PLB_VW: a tip 12 cells wide is one chunk of 16, not two), so a row's last chunk may reach
+       past the region: those lanes are masked, and the scratch region, one chunk wider on
+       either side, holds them. Region origin: one chunk left of the pressures, one row above. */
+    const int pw = (px1 - px0 + PLB_VW - 1) / PLB_VW;
+    const int ax = px0 - PLB_VW, ay = py0 - 1;
+    const int SW = pw * PLB_VW + 2 * PLB_VW;
+    const int pa = px0, pch = live ? pw : 0;
+    const int ga = gx0, gch = live ? (gx1 - ga + PLB_VW - 1) / PLB_VW : 0;
+    const int ca = cx0, cch = live ? (cx1 - ca + PLB_VW - 1) / PLB_VW : 0;
     const int nv = di[PLB_DI_NVERTS];
     __global const int* vx = vert_xy + 2 * (size_t)di[PLB_DI_VFIRST];
     __global const float* vv = vert_v + di[PLB_DI_VFIRST];
