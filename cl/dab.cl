@@ -162,25 +162,32 @@ static inline plb_vf plb_row_pressure(const int x0, const int y, const long cx, 
   const long dpx_hi = dpx_lo + (long)(PLB_VW - 1) * PLB_FIXED_ONE;
   const plb_es a0 = (plb_es)(vx[0] - cx), b0 = (plb_es)(vx[1] - cy);
   const plb_ev X0 = a0 * dpy - b0 * dpx;
+  /* Xi: the spoke cross product of v_i, computed only for the triangles the boxes below keep
+     (xi_ok 0: the last triangle was skipped, so v_i's has not been computed yet) */
   plb_ev Xi = X0;
+  int xi_ok = 1;
   plb_es ax = a0, ay = b0;
   plb_ev found = (plb_ev)0, s0 = (plb_ev)0, s1 = (plb_ev)0, s2 = (plb_ev)0;
   plb_vf sa = zero, sb = zero, sinv = zero;
   for (int i = 0; i < n; ++i) {
     const int j = (i + 1 == n) ? 0 : i + 1;
     const plb_es bx = (plb_es)(vx[2 * j] - cx), by = (plb_es)(vx[2 * j + 1] - cy);
-    const plb_ev Xj = (j == 0) ? X0 : bx * dpy - by * dpx;
-    const plb_ev e2 = Xi, e1 = -Xj; /* weights of v_j and v_i, times the area */
-    Xi = Xj;
     const long area = (long)ax * (long)by - (long)ay * (long)bx; /* plb_edge(c, a, b) */
     const plb_es eax = ax, eay = ay;
     ax = bx;
     ay = by;
-    if (area == 0) continue;
     /* a point of the closed triangle (c, a, b) lies in its bounding box: a triangle whose box
        misses the row, or this chunk's lanes, holds none of them (exact, like the tests) */
-    if (dpy < min(min(eay, by), (plb_es)0) || dpy > max(max(eay, by), (plb_es)0)) continue;
-    if (dpx_hi < min(min(eax, bx), (plb_es)0) || dpx_lo > max(max(eax, bx), (plb_es)0)) continue;
+    if (area == 0 || dpy < min(min(eay, by), (plb_es)0) || dpy > max(max(eay, by), (plb_es)0) ||
+        dpx_hi < min(min(eax, bx), (plb_es)0) || dpx_lo > max(max(eax, bx), (plb_es)0)) {
+      xi_ok = 0;
+      continue;
+    }
+    if (!xi_ok) Xi = eax * dpy - eay * dpx;
+    const plb_ev Xj = (j == 0) ? X0 : bx * dpy - by * dpx;
+    const plb_ev e2 = Xi, e1 = -Xj; /* weights of v_j and v_i, times the area */
+    Xi = Xj;
+    xi_ok = 1;
     const plb_ev e0 = (bx - eax) * (dpy - eay) - (by - eay) * (dpx - eax); /* plb_edge(a, b, p) */
     plb_ev in;
     if (area > 0) in = (e1 >= 0) & (e2 >= 0) & (e0 >= 0);
