@@ -221,6 +221,14 @@ static inline void plb_vstore_part(const plb_vf v, __global float* p, const int 
 #endif
 }
 
+/* Whether some lane of a comparison's result is true (a scalar comparison gives 1, a vector
+   one all bits). */
+#if PLB_VW == 1
+#define PLB_ANY(m) ((m) != 0)
+#else
+#define PLB_ANY(m) any(m)
+#endif
+
 /* 1 (all bits) in the lanes k with lo <= x0 + k < hi. */
 #define PLB_LANES_IN(x0, lo, hi) (((x0) + PLB_IOTA >= (lo)) & ((x0) + PLB_IOTA < (hi)))
 
@@ -312,13 +320,23 @@ void plb_apply_fused(PLB_DAB_ARGS, __global float* restrict scratch, const int p
       pp[1] = PLB_VLOAD(sps + r + SW);
       pp[2] = PLB_VLOAD(sps + r + SW + 1);
       pp[3] = PLB_VLOAD(sps + r + 1);
+      const plb_vi touched = ((pp[0] > 0.0f) | (pp[1] > 0.0f) | (pp[2] > 0.0f) | (pp[3] > 0.0f)) &
+                             PLB_LANES_IN(x0, gx0, gx1);
+      if (!PLB_ANY(touched)) { /* no lane pressed (the rows and corners the tip misses): zeros */
+        for (int k = 0; k < PLB_GRAIN_FLOATS; ++k) {
+#if PLB_VW == 1
+          sg[(size_t)k * plane + r] = 0.0f;
+#else
+          PLB_CAT(vstore, PLB_VW)((plb_vf)0.0f, 0, sg + (size_t)k * plane + r);
+#endif
+        }
+        continue;
+      }
       const size_t r0 = (size_t)gy * width + x0, r1 = r0 + width;
       hh[0] = PLB_HVLOAD(r0);
       hh[1] = PLB_HVLOAD(r1);
       hh[2] = PLB_HVLOAD(r1 + 1);
       hh[3] = PLB_HVLOAD(r0 + 1);
-      const plb_vi touched = ((pp[0] > 0.0f) | (pp[1] > 0.0f) | (pp[2] > 0.0f) | (pp[3] > 0.0f)) &
-                             PLB_LANES_IN(x0, gx0, gx1);
       plb_grain(hh, pp, Fs, Fv, ba, da, wgt, L4, B4, E4);
       for (int k = 0; k < 4; ++k) {
         const plb_vf l = select((plb_vf)0.0f, L4[k], touched), b = select((plb_vf)0.0f, B4[k], touched);
@@ -356,11 +374,16 @@ void plb_apply_fused(PLB_DAB_ARGS, __global float* restrict scratch, const int p
         Bsum += select(z, PLB_VLOAD(sg + (size_t)(4 + k) * plane + o), m);
         Emax = max(Emax, select(z, PLB_VLOAD(sg + (size_t)(8 + k) * plane + o), m));
       }
+      const plb_vi dep = (Lsum > 0.0f) | (Bsum > 0.0f);
+#if PLB_DAMAGE
+      if (!PLB_ANY(dep) && !PLB_ANY(Emax > 0.0f)) continue; /* no lane changes */
+#else
+      if (!PLB_ANY(dep)) continue;
+#endif
       const size_t c = (size_t)y * width + x0;
       const plb_vf g0 = PLB_VLOAD(G + c), c0 = PLB_VLOAD(C + c), w0 = PLB_VLOAD(W + c), s0 = PLB_SVLOAD(c);
       plb_vf gg = g0, cl = c0, wx = w0, sv = s0;
       plb_cell_deposit(Lsum, Bsum, msat, gp, cp, wp, inv_ft, &gg, &cl, &wx, &sv);
-      const plb_vi dep = (Lsum > 0.0f) | (Bsum > 0.0f);
       const int lo = max(cx0, x0) - x0, hi = min(cx1, x0 + PLB_VW) - x0;
       plb_vstore_part(select(g0, gg, dep), G + c, lo, hi);
       plb_vstore_part(select(c0, cl, dep), C + c, lo, hi);
