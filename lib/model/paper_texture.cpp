@@ -72,12 +72,13 @@ struct Octave {
     const double fy = smooth_of[size_t(y % p)];
     const double* r0 = &lattice[size_t(iy) * size_t(lw)];
     const double* r1 = r0 + lw;
-    for (int x = 0; x < width; ++x) {
-      const int ix = x / p;
-      const double fx = smooth_of[size_t(x % p)];
+    // ix = x / p and k = x % p, counted along the row instead of divided per cell
+    for (int x = 0, ix = 0, k = 0; x < width; ++x) {
+      const double fx = smooth_of[size_t(k)];
       const double a = r0[ix] + (r0[ix + 1] - r0[ix]) * fx;
       const double b = r1[ix] + (r1[ix + 1] - r1[ix]) * fx;
       f[x] += weight * (a + (b - a) * fy);
+      if (++k == p) k = 0, ++ix;
     }
   }
 };
@@ -151,10 +152,21 @@ std::vector<float> compute_heights(const std::string& name, int width, int heigh
       b.l2 = 4 * (b.dx * b.dx + b.dy * b.dy);
     }
   });
-  // A cell takes its fibres in fibre order whichever band of rows holds it.
-  parallel_bands(size_t(height), [&](size_t band0, size_t band1) {
-    for (const Fibre& b : fib) {
-      const int y0 = std::max(b.y0, int(band0)), y1 = std::min(b.y1, int(band1) - 1);
+  // A cell takes its fibres in fibre order whichever band of rows holds it. The rows go in
+  // bands of kFibreBand (the band's cells stay in cache while its fibres are drawn), each with
+  // the list of the fibres that reach it, in fibre order.
+  constexpr int kFibreBand = 32;
+  const size_t bands = size_t((height + kFibreBand - 1) / kFibreBand);
+  std::vector<std::vector<uint32_t>> reach_band(bands);
+  for (size_t i = 0; i < fibres; ++i)
+    for (int k = fib[i].y0 / kFibreBand; k <= fib[i].y1 / kFibreBand && fib[i].y0 <= fib[i].y1; ++k)
+      reach_band[size_t(k)].push_back(uint32_t(i));
+  parallel_bands(bands, [&](size_t k0, size_t k1) {
+    for (size_t k = k0; k < k1; ++k)
+    for (uint32_t fi : reach_band[k]) {
+      const Fibre& b = fib[fi];
+      const int band0 = int(k) * kFibreBand, band1 = std::min(height, band0 + kFibreBand);
+      const int y0 = std::max(b.y0, band0), y1 = std::min(b.y1, band1 - 1);
       // The ridge only reaches cells within r of the fibre's line: per row, the cells whose
       // centres lie within r + 0.01 of it (with a cell to spare each side); the others have
       // d2 >= ((r + 0.01) / r)^2 > 1.005, far beyond rounding, so they are skipped, not changed.
@@ -177,18 +189,12 @@ std::vector<float> compute_heights(const std::string& name, int width, int heigh
       }
     }
   });
-  // The terms on threads, their sums in sequence: the same additions in the same order.
-  std::vector<double> q(n);
-  parallel_bands(n, [&](size_t i0, size_t i1) {
-    for (size_t i = i0; i < i1; ++i) q[i] = f[i] / double(n);
-  });
+  std::vector<std::vector<uint32_t>>().swap(reach_band);
+  // The sums in sequence, cell by cell (their order fixes the bits). The terms' divisions do not
+  // wait on the sum, so the loop runs at the additions' latency; no array of terms is needed.
   double mean = 0, var = 0;
-  for (double v : q) mean += v;
-  parallel_bands(n, [&](size_t i0, size_t i1) {
-    for (size_t i = i0; i < i1; ++i) q[i] = (f[i] - mean) * (f[i] - mean) / double(n);
-  });
-  for (double v : q) var += v;
-  std::vector<double>().swap(q);
+  for (size_t i = 0; i < n; ++i) mean += f[i] / double(n);
+  for (size_t i = 0; i < n; ++i) var += (f[i] - mean) * (f[i] - mean) / double(n);
   const double sigma = std::sqrt(var);
   std::vector<float> h(n);
   parallel_bands(n, [&](size_t i0, size_t i1) {
