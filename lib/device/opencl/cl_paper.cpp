@@ -123,8 +123,10 @@ class ClPaper final : public PaperState {
     for (size_t d = 0; d < b.count; ++d) {
       if (!b.area(d)) continue;
       const int32_t* di = &b.di[d * PLB_DAB_INTS];
-      max_bw = std::max(max_bw, b.box(d, 2) - b.box(d, 0));
-      max_bh = std::max(max_bh, b.box(d, 3) - b.box(d, 1));
+      if (di[PLB_DI_KIND] == PLB_TOOL_PENCIL) {  // blenders and erasers use no scratch
+        max_bw = std::max(max_bw, b.box(d, 2) - b.box(d, 0));
+        max_bh = std::max(max_bh, b.box(d, 3) - b.box(d, 1));
+      }
       const int64_t cx = di[PLB_DI_CX], cy = di[PLB_DI_CY];
       auto far = [&](int64_t x, int64_t y) { reach = std::max({reach, x < cx ? cx - x : x - cx, y < cy ? cy - y : y - cy}); };
       const int64_t one = PLB_FIXED_ONE, half = PLB_FIXED_ONE / 2;
