@@ -173,6 +173,13 @@ TEST_CASE("OBJ files: polygons kept, indices checked, points and lines ignored",
     REQUIRE(!b.notices.empty());
     CHECK(b.notices.back() == "6 repeated face(s) (the same vertices, either winding) drawn once");
   }
+  SECTION("materials are not read; their use is noted (issue 12)") {
+    // before: the MTL file was read (and a missing or hostile one was the reader's business)
+    const plb::Mesh m = plb::load_obj(temp_file("with_mtl.obj", "mtllib /dev/zero\nusemtl red\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
+    CHECK(m.faces.size() == 1);
+    REQUIRE(!m.notices.empty());
+    CHECK(m.notices.front() == "materials (mtllib) ignored: tones come from the light");
+  }
   SECTION("missing, empty, NaN, huge and degenerate") {
     CHECK(error_of([] { plb::load_obj("no/such/model.obj"); }) == PLB_ERROR_IO);
     CHECK(error_of([] { plb::load_obj(temp_file("empty.obj", "")); }) == PLB_ERROR_INVALID_ARGUMENT);

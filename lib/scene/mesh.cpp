@@ -269,9 +269,19 @@ Mesh load_obj(const std::string& path) {
   std::vector<tinyobj::shape_t> shapes;
   std::vector<tinyobj::material_t> materials;
   std::string warn, err;
-  std::string base = path.substr(0, path.find_last_of('/') == std::string::npos ? 0 : path.find_last_of('/') + 1);
   std::istringstream text(obj_as_written(path));
-  tinyobj::MaterialFileReader mtl(base);
+  // Materials are not read: a pencil drawing takes its tones from the light, so an MTL file
+  // (missing, huge or hostile) has nothing to give; its use is noted.
+  bool wants_materials = false;
+  struct NoMaterials : tinyobj::MaterialReader {
+    bool* wanted;
+    explicit NoMaterials(bool* w) : wanted(w) {}
+    bool operator()(const std::string&, std::vector<tinyobj::material_t>*, std::map<std::string, int>*, std::string*,
+                    std::string*) override {
+      *wanted = true;
+      return true;
+    }
+  } mtl(&wants_materials);
   // triangulate = false: the original polygons are kept (their edges are the model's edges).
   const bool ok = tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &text, &mtl, false, false);
   if (!ok) {
@@ -317,6 +327,7 @@ Mesh load_obj(const std::string& path) {
   }
   if (points) m.notices.push_back(std::to_string(points) + " point(s) in the file ignored");
   if (lines) m.notices.push_back(std::to_string(lines) + " line(s) in the file ignored");
+  if (wants_materials) m.notices.push_back("materials (mtllib) ignored: tones come from the light");
   if (m.faces.empty()) fail(PLB_ERROR_INVALID_ARGUMENT, "model '" + path + "' has no faces");
   try {
     m.finish();
