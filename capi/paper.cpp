@@ -53,7 +53,7 @@ PLB_API PlbError plbClearPaper(PlbPaper h) {
 }
 
 PLB_API PlbError plbReadPaperField(PlbPaper h, PlbField field, float* dst, size_t count) {
-  return paper_call("plbReadPaperField", h, [&](Paper& p, auto&&...) { read_field_checked(p, field, dst, count); });
+  return paper_call("plbReadPaperField", h, [&](Paper& p, auto&&...) { read_field_checked(p, field_code(field), dst, count); });
 }
 
 PLB_API PlbError plbSetPaperHeights(PlbPaper h, const float* heights, size_t count) {
@@ -71,7 +71,7 @@ PLB_API int plbGetToolBufferSide(PlbPaper h, PlbPencil t) {
 
 PLB_API PlbError plbReadToolBuffer(PlbPaper h, PlbPencil t, PlbField field, float* dst, size_t count) {
   return paper_call("plbReadToolBuffer", h, [&](Paper& p, PlbPencilImpl& tool, auto&&...) {
-    read_tool_component(p, tool.pencil.id(), field, dst, count);
+    read_tool_component(p, tool.pencil.id(), field_code(field), dst, count);
   }, t);
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 #include "core/errors.h"
 #include "core/image_io.h"
@@ -50,11 +51,17 @@ std::vector<float> read_intensity(Paper& p) {
   return v;
 }
 
-void read_field_checked(Paper& p, PlbField field, float* dst, size_t count) {
+int field_code(const PlbField& field) {
+  int v = 0;
+  static_assert(sizeof(PlbField) == sizeof(int), "PlbField is an int-sized enum");
+  std::memcpy(&v, &field, sizeof v);
+  return v;
+}
+
+void read_field_checked(Paper& p, int field, float* dst, size_t count) {
   check_cells(p, dst, count);
-  if (int(field) < 0 || int(field) > int(PLB_FIELD_SATURATION))
-    fail(PLB_ERROR_OUT_OF_RANGE, "unknown field " + std::to_string(int(field)));
-  p.read(field, dst);
+  if (field < 0 || field > int(PLB_FIELD_SATURATION)) fail(PLB_ERROR_OUT_OF_RANGE, "unknown field " + std::to_string(field));
+  p.read(PlbField(field), dst);
 }
 
 void read_intensity8(Paper& p, uint8_t* dst, size_t count) { read_quantised(p, dst, count, 255.0f); }
@@ -66,7 +73,7 @@ void set_heights_checked(Paper& p, const float* heights, size_t count) {
   p.set_heights(std::vector<float>(heights, heights + count));
 }
 
-void read_tool_component(Paper& p, uint64_t tool, PlbField field, float* dst, size_t count) {
+void read_tool_component(Paper& p, uint64_t tool, int field, float* dst, size_t count) {
   const int k = field == PLB_FIELD_GRAPHITE ? 0 : field == PLB_FIELD_CLAY ? 1 : field == PLB_FIELD_WAX ? 2 : -1;
   if (k < 0) fail(PLB_ERROR_OUT_OF_RANGE, "a tool buffer holds graphite, clay and wax only");
   if (!dst) fail(PLB_ERROR_INVALID_ARGUMENT, "the destination is NULL");

@@ -18,12 +18,15 @@ namespace plb {
 void check_cells(const Paper& p, const void* dst, size_t count);
 // The paper's intensity, width*height values.
 std::vector<float> read_intensity(Paper& p);
-void read_field_checked(Paper& p, PlbField field, float* dst, size_t count);
+// The field as the caller passed it, as an int: a C enum argument may hold any int (a value
+// outside the enumerators is UB to load as the C++ enum type), so it is checked as an int.
+int field_code(const PlbField& field);
+void read_field_checked(Paper& p, int field, float* dst, size_t count);
 void read_intensity8(Paper& p, uint8_t* dst, size_t count);
 void read_intensity16(Paper& p, uint16_t* dst, size_t count);
 void set_heights_checked(Paper& p, const float* heights, size_t count);
 // One component (graphite, clay or wax) of a tool's buffer; count must be side*side.
-void read_tool_component(Paper& p, uint64_t tool, PlbField field, float* dst, size_t count);
+void read_tool_component(Paper& p, uint64_t tool, int field, float* dst, size_t count);
 // Writes the committed paper's intensity to .png, .tif/.tiff or .exr.
 void save_intensity(Paper& p, const char* path);
 // A render frame callback writing dir/stepSS_RR.png.

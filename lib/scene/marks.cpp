@@ -148,7 +148,7 @@ std::vector<OutlineChain> outline_chains(const std::vector<VisibleSegment>& segm
   // the segments' ends in a grid of buckets of tol cells
   std::unordered_map<int64_t, std::vector<size_t>> grid;  // bucket -> 2 * (index into use) + end
   const auto bucket = [&](double x, double y) {
-    return (int64_t(std::floor(y / tol)) << 32) ^ int64_t(uint32_t(int32_t(std::floor(x / tol))));
+    return int64_t((uint64_t(int64_t(std::floor(y / tol))) << 32) ^ uint64_t(uint32_t(int32_t(std::floor(x / tol)))));
   };
   const auto end_of = [&](size_t e) { const VisibleSegment& s = segments[use[e / 2]]; return e % 2 ? s.b : s.a; };
   for (size_t e = 0; e < 2 * use.size(); ++e) grid[bucket(end_of(e).x, end_of(e).y)].push_back(e);
