@@ -21,6 +21,13 @@ void same_device(const PlbPencilImpl* pen, const PlbPaperImpl& paper, const char
   if (pen && pen->owner->device != paper.owner->device)
     fail(PLB_ERROR_INVALID_OPERATION, std::string(what) + " and the paper belong to different devices");
 }
+// A pencil's committed state and version, copied under its own lock (two handles of one call
+// may be the same pencil, so each is locked alone, one at a time).
+PencilState snapshot(PlbPencilImpl& pen, uint64_t* version = nullptr) {
+  std::lock_guard<std::mutex> g(pen.mutex);
+  if (version) *version = pen.pencil.version();
+  return pen.pencil.state();
+}
 }  // namespace
 
 extern "C" {
@@ -99,19 +106,9 @@ PLB_API PlbError plbDrawImage(PlbPaper h, PlbPencil hp, PlbPencil hd, const floa
   return paper_call("plbDrawImage", h, [&](Paper& p, PlbPencilImpl& pen, PlbPencilImpl* dark, PlbPaperImpl& o) {
     same_device(&pen, o, "the pencil");
     same_device(dark, o, "the dark pencil");
-    // each pencil's state copied under its own lock, one at a time (they may be the same handle)
-    PencilState ps, ds;
     uint64_t version = 0, dark_version = 0;
-    {
-      std::lock_guard<std::mutex> gp(pen.mutex);
-      ps = pen.pencil.state();
-      version = pen.pencil.version();
-    }
-    if (dark) {
-      std::lock_guard<std::mutex> gd(dark->mutex);
-      ds = dark->pencil.state();
-      dark_version = dark->pencil.version();
-    }
+    const PencilState ps = snapshot(pen, &version);
+    const PencilState ds = dark ? snapshot(*dark, &dark_version) : PencilState{};
     draw_image(p, ps, version, dark ? &ds : nullptr, dark_version, intensity, count, options);
   }, hp, maybe(hd));
 }
@@ -121,18 +118,9 @@ PLB_API PlbError plbSmudgeImage(PlbPaper h, PlbPencil hb, PlbPencil he, const fl
   return paper_call("plbSmudgeImage", h, [&](Paper& p, PlbPencilImpl& blender, PlbPencilImpl* eraser, PlbPaperImpl& o) {
     same_device(&blender, o, "the blender");
     same_device(eraser, o, "the eraser");
-    // each tool's state copied under its own lock, one at a time (they may be the same handle)
-    PencilState bl, er;
     uint64_t version = 0;
-    {
-      std::lock_guard<std::mutex> gb(blender.mutex);
-      bl = blender.pencil.state();
-      version = blender.pencil.version();
-    }
-    if (eraser) {
-      std::lock_guard<std::mutex> ge(eraser->mutex);
-      er = eraser->pencil.state();
-    }
+    const PencilState bl = snapshot(blender, &version);
+    const PencilState er = eraser ? snapshot(*eraser) : PencilState{};
     smudge_image(p, bl, eraser ? &er : nullptr, version, intensity, count, options);
   }, hb, maybe(he));
 }

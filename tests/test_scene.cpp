@@ -166,27 +166,24 @@ TEST_CASE("a chart whose pencils reach fewer values than asked is a shorter char
 }
 
 TEST_CASE("deeply nested scene JSON is a clear error, not a stack overflow (issue 12)", "[scene][hostile]") {
+  // a scene whose camera holds objects nested n deep
+  const auto nested = [](int n) {
+    std::string s = "{\"model\": \"x.obj\", \"camera\": ";
+    for (int i = 0; i < n; ++i) s += "{\"a\": ";
+    s += "1" + std::string(size_t(n), '}') + "}";
+    return s;
+  };
   // before: 100,000 nested objects overflowed the stack (10,000 under ASan)
-  std::string deep = "{\"model\": \"x.obj\", \"camera\": ";
-  for (int i = 0; i < 100000; ++i) deep += "{\"a\": ";
-  deep += "1";
-  for (int i = 0; i < 100000; ++i) deep += "}";
-  deep += "}";
   try {
-    plb::parse_scene(deep, ".");
+    plb::parse_scene(nested(100000), ".");
     FAIL("accepted a scene nested 100,000 deep");
   } catch (const plb::Error& e) {
     CHECK(e.code() == PLB_ERROR_INVALID_ARGUMENT);
     CHECK(std::string(e.what()).find("nested more than 64 deep") != std::string::npos);
   }
   // 60 deep is only a wrong field, found by the reader as before
-  std::string ok = "{\"model\": \"x.obj\", \"camera\": ";
-  for (int i = 0; i < 60; ++i) ok += "{\"a\": ";
-  ok += "1";
-  for (int i = 0; i < 60; ++i) ok += "}";
-  ok += "}";
   try {
-    plb::parse_scene(ok, ".");
+    plb::parse_scene(nested(60), ".");
     FAIL("accepted an unknown camera field");
   } catch (const plb::Error& e) {
     CHECK(std::string(e.what()).find("nested") == std::string::npos);
