@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <map>
@@ -637,4 +638,26 @@ TEST_CASE("the bundled demo models are what the generator writes", "[render3d][m
     INFO(name << ": run `plumbago models -o examples/scenes`");
     CHECK(sa.str() == sb.str());
   }
+}
+
+// Issue 12: the reference and PoCL choose the same strokes (visibility, charts and planning run on
+// the host from the same inputs), so a whole render differs only where float and double
+// deposits round apart. Measured at the church's own size (1024 px): 0.007% of pixels differ by
+// more than 8/255, the largest difference is 13/255; the bound is 0.2% (the issue's figure).
+TEST_CASE("the church on the reference and on PoCL differs only by rounding", "[render3d][devices]") {
+  plb::SceneSpec s = plb::load_scene_file(std::string(PLB_SOURCE_DIR) + "/examples/scenes/church.json");
+  auto a = plb::render_scene(opencl_device(), s, {}, nullptr);
+  auto b = plb::render_scene(reference_device(), s, {}, nullptr);
+  const auto ia = field(*a, PLB_FIELD_INTENSITY), ib = field(*b, PLB_FIELD_INTENSITY);
+  REQUIRE(ia.size() == ib.size());
+  size_t far = 0, drawn = 0;
+  for (size_t i = 0; i < ia.size(); ++i) {
+    // the 8-bit values an image file would hold
+    const long qa = std::lround(std::clamp(ia[i], 0.f, 1.f) * 255), qb = std::lround(std::clamp(ib[i], 0.f, 1.f) * 255);
+    if (std::labs(qa - qb) > 8) ++far;
+    if (qb < 250) ++drawn;
+  }
+  INFO(far << " of " << ia.size() << " pixels differ by more than 8/255");
+  CHECK(drawn > ia.size() / 10);  // the comparison is over a drawing, not a blank paper
+  CHECK(double(far) <= 0.002 * double(ia.size()));
 }
