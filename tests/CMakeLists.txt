@@ -52,6 +52,7 @@ set_tests_properties(test_no_platform PROPERTIES ENVIRONMENT
 add_executable(test_capi test_capi.cpp)
 target_link_libraries(test_capi PRIVATE plumbago Catch2::Catch2WithMain)
 target_compile_options(test_capi PRIVATE ${PLB_WARNINGS})
+target_compile_definitions(test_capi PRIVATE PLB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME test_capi COMMAND test_capi)
 set_tests_properties(test_capi PROPERTIES ENVIRONMENT
   "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/test_capi;PLUMBAGO_DEVICE=")

@@ -902,3 +902,87 @@ TEST_CASE("image pipeline: the calibrated first stage refuses bad options and to
   plbReleasePencil(pen);
   plbReleasePaper(p);
 }
+
+namespace {
+// The process's peak resident memory in KiB since the last reset (Linux: VmHWM, reset by
+// writing 5 to /proc/self/clear_refs), so each refused input is measured on its own.
+long peak_kib() {
+  std::FILE* f = std::fopen("/proc/self/status", "r");
+  REQUIRE(f);
+  char line[256];
+  long v = -1;
+  while (std::fgets(line, sizeof line, f))
+    if (std::sscanf(line, "VmHWM: %ld", &v) == 1) break;
+  std::fclose(f);
+  return v;
+}
+void reset_peak() {
+  std::FILE* f = std::fopen("/proc/self/clear_refs", "w");
+  REQUIRE(f);
+  std::fputs("5", f);
+  std::fclose(f);
+}
+// Runs call, which must fail with code, and returns how far the peak rose above the memory held
+// before it (KiB).
+template <class F>
+long refused_growth(PlbDevice dev, F call, PlbError code) {
+  reset_peak();
+  const long before = peak_kib();
+  const PlbError got = call();
+  const char* msg = nullptr;
+  plbGetDeviceError(dev, &msg);
+  INFO((msg ? msg : ""));
+  CHECK(got == code);
+  return peak_kib() - before;
+}
+}  // namespace
+
+// Issue 12: every documented limit (docs/strokes.md and docs/scenes.md, "Limits") is refused
+// before the work it would cost allocates anything large. Each bound is far below 2x the
+// working set of an input at the limit (a stroke of 10^7 dabs holds about 10^7 x 72 bytes of
+// prepared dabs; a model at the 1 GiB limit reads 1 GiB), so growth near it means the input was
+// expanded before it was refused.
+TEST_CASE("inputs beyond the limits are refused before memory grows", "[capi][hostile][limits]") {
+  PlbDevice dev = plbNewDevice("reference");
+  REQUIRE(dev);
+  PlbPencil pen = plbNewPencil(dev);
+  REQUIRE(plbCommitPencil(pen) == PLB_ERROR_NONE);
+  PlbBatch batch = plbNewBatch(dev);
+  const long limit_kib = 64 * 1024;  // 64 MiB
+  // a stroke of 4 x 10^8 dabs (before: 4.3 GB and 78 s, then "out of memory")
+  CHECK(refused_growth(dev, [&] {
+          return plbBatchAddStrokeJSON(batch, pen, R"({"points": [[-1e7, 0], [1e7, 0]], "spacing": 0.05})");
+        }, PLB_ERROR_OUT_OF_RANGE) < limit_kib);
+  CHECK(plbGetBatchSize(batch) == 0);
+  // a path of 100,001 points (the JSON text itself is about 1.4 MB)
+  std::string path = R"({"points": [)";
+  for (int i = 0; i <= 100000; ++i) path += (i ? ",[" : "[") + std::to_string(i % 300) + "," + std::to_string(i / 300) + "]";
+  path += "]}";
+  CHECK(refused_growth(dev, [&] { return plbBatchAddStrokeJSON(batch, pen, path.c_str()); }, PLB_ERROR_OUT_OF_RANGE) < limit_kib);
+  // a model that is not a regular file (before: /dev/zero read an endless line, 2-4 GB)
+  PlbPaper out = nullptr;
+  CHECK(refused_growth(dev, [&] { return plbRenderSceneJSON(dev, R"({"model": "/dev/zero"})", ".", nullptr, &out, nullptr); },
+                       PLB_ERROR_IO) < limit_kib);
+  // a model file over 1 GiB (sparse: its size is all there is to it)
+  const std::string big = "limits_big.obj";
+  {
+    std::FILE* f = std::fopen(big.c_str(), "wb");
+    REQUIRE(f);
+    std::fclose(f);
+    std::filesystem::resize_file(big, (uintmax_t(1) << 30) + 1);
+  }
+  const std::string scene = R"({"model": ")" + big + R"("})";
+  CHECK(refused_growth(dev, [&] { return plbRenderSceneJSON(dev, scene.c_str(), ".", nullptr, &out, nullptr); },
+                       PLB_ERROR_OUT_OF_RANGE) < limit_kib);
+  std::filesystem::remove(big);
+  // 1,000 steps (before: minutes of work)
+  std::string steps = R"({"model": ")" + std::string(PLB_SOURCE_DIR) + R"(/examples/scenes/cube.obj", "steps": [)";
+  for (int i = 0; i < 1000; ++i) steps += std::string(i ? "," : "") + R"({"outline": {}, "repeat": 100})";
+  steps += "]}";
+  CHECK(refused_growth(dev, [&] { return plbRenderSceneJSON(dev, steps.c_str(), ".", nullptr, &out, nullptr); },
+                       PLB_ERROR_OUT_OF_RANGE) < limit_kib);
+  CHECK(out == nullptr);
+  plbReleaseBatch(batch);
+  plbReleasePencil(pen);
+  plbReleaseDevice(dev);
+}
