@@ -14,6 +14,13 @@ endif()
 option(PLUMBAGO_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(PLUMBAGO_BUILD_TESTS "Build the Catch2 tests" ON)
 option(PLUMBAGO_BUILD_EXAMPLES "Build the command-line program and examples" ON)
+# The Python wheel (pyproject.toml, scikit-build-core): the library alone, installed as
+# plumbago/libplumbago.so beside the package's modules, which load it from there.
+option(PLUMBAGO_WHEEL "Build and install only the library, into the Python package" OFF)
+if(PLUMBAGO_WHEEL)
+  set(PLUMBAGO_BUILD_TESTS OFF)
+  set(PLUMBAGO_BUILD_EXAMPLES OFF)
+endif()
 
 include(GNUInstallDirs)
 
@@ -62,9 +69,11 @@ target_include_directories(plumbago PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-set_target_properties(plumbago PROPERTIES
-  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
-  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+set_target_properties(plumbago PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+if(NOT PLUMBAGO_WHEEL)
+  # (the wheel's is one file without version links: a wheel holds no symlinks)
+  set_target_properties(plumbago PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+endif()
 # Only plb* symbols leave the shared library.
 target_link_options(plumbago PRIVATE
   "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/cmake/plumbago.map")
@@ -75,6 +84,12 @@ add_library(plumbago_internal STATIC ${PLB_OBJECTS})
 target_link_libraries(plumbago_internal PUBLIC ${PLB_LAYER_TARGETS})
 
 # ---- install and package files --------------------------------------------------------------
+if(PLUMBAGO_WHEEL)
+  # The wheel gets the library alone, in the package folder (ctypes loads it by path); no
+  # headers, CMake package or tests.
+  install(TARGETS plumbago LIBRARY DESTINATION plumbago)
+  return()
+endif()
 install(TARGETS plumbago EXPORT plumbagoTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -82,14 +82,16 @@ if(PLUMBAGO_BUILD_EXAMPLES)
                        PASS_REGULAR_EXPRESSION "wrote .*hello.png")
 endif()
 
-# The Python ctypes module and its pytest test (needs python3 with numpy and pytest).
-# The python3 first on PATH is the one .ci/install-deps gives numpy and pytest.
+# The Python package (python/plumbago) from the source tree against this build's library, and
+# its pytest tests; the batch tests need dask and are skipped without it (.ci/python runs them
+# all from an installed wheel). The python3 first on PATH is the one .ci/install-deps gives
+# numpy and pytest.
 find_program(PLB_PYTHON python3)
 if(PLB_PYTHON)
-  add_test(NAME python_ctypes COMMAND ${PLB_PYTHON} -m pytest -q -p no:cacheprovider
-           ${PROJECT_SOURCE_DIR}/examples/python)
-  set_tests_properties(python_ctypes PROPERTIES ENVIRONMENT
-    "PLUMBAGO_LIBRARY=$<TARGET_FILE:plumbago>;POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/python;PLUMBAGO_DEVICE=")
+  add_test(NAME python_package COMMAND ${PLB_PYTHON} -m pytest -q -p no:cacheprovider
+           ${PROJECT_SOURCE_DIR}/python/tests)
+  set_tests_properties(python_package PROPERTIES ENVIRONMENT
+    "PLUMBAGO_LIBRARY=$<TARGET_FILE:plumbago>;PYTHONPATH=${PROJECT_SOURCE_DIR}/python;PYTHONDONTWRITEBYTECODE=1;POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/python;PLUMBAGO_DEVICE=")
 endif()
 
 # Install rules, the exported CMake package and the pkg-config file, used from outside.

@@ -1,5 +1,6 @@
 // The render report's table (lib/scene/report.h) against its other forms: the public C struct
-// (types, order, offsets, size), the Python ctypes Structure, and the JSON form.
+// (types, order, offsets, size), the Python ctypes Structure (python/plumbago/_lib.py), and
+// the JSON form.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -60,7 +61,7 @@ TEST_CASE("PlbRenderReport is the table's fields in order, after size, with noth
 }
 
 TEST_CASE("the Python RenderReport Structure lists the table's fields") {
-  std::ifstream in(PLB_SOURCE_DIR "/examples/python/plumbago.py");
+  std::ifstream in(PLB_SOURCE_DIR "/python/plumbago/_lib.py");
   REQUIRE(in);
   std::stringstream ss;
   ss << in.rdbuf();

@@ -1,0 +1,205 @@
+"""The C library through ctypes: where it is found, its structs and every function's signature.
+
+Binding a new C function takes one row in SIGNATURES (and a struct here if it has one) and a
+Python function or method that calls it; tests/test_binding.py compares SIGNATURES and the calls
+of the package with the symbols the built library exports.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import os
+
+# ---- structs of plumbago.h, field for field ----------------------------------------------------
+
+PROGRESS = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_char_p, ctypes.c_double)
+ERROR_FUNCTION = ctypes.CFUNCTYPE(None, ctypes.c_void_p, ctypes.c_int, ctypes.c_char_p)
+
+
+class ImageMetrics(ctypes.Structure):
+    """PlbImageMetrics."""
+
+    _fields_ = [("size", ctypes.c_size_t), ("specks", ctypes.c_size_t),
+                ("drawnMegapixels", ctypes.c_double), ("specksPerMegapixel", ctypes.c_double),
+                ("p5", ctypes.c_double), ("p95", ctypes.c_double),
+                ("toneError", ctypes.c_double), ("toneErrorMax", ctypes.c_double),
+                ("referenceP5", ctypes.c_double), ("referenceP95", ctypes.c_double)]
+
+
+class SmudgeOptions(ctypes.Structure):
+    """PlbSmudgeOptions."""
+
+    _fields_ = [("size", ctypes.c_size_t), ("spacing", ctypes.c_float), ("length", ctypes.c_float),
+                ("blendPressure", ctypes.c_float), ("highlight", ctypes.c_float),
+                ("erasePressure", ctypes.c_float), ("seed", ctypes.c_uint32)]
+
+
+class ImageToneOptions(ctypes.Structure):
+    """PlbImageToneOptions."""
+
+    _fields_ = [("size", ctypes.c_size_t), ("extraPressure", ctypes.c_float), ("passes", ctypes.c_int),
+                ("tooth", ctypes.c_float), ("calibrate", ctypes.c_int),
+                ("darkestPencil", ctypes.c_float), ("darkest", ctypes.c_float), ("darkLayer", ctypes.c_int)]
+
+
+class RenderOptions(ctypes.Structure):
+    """PlbRenderOptions."""
+
+    _fields_ = [("size", ctypes.c_size_t), ("paperSize", ctypes.c_int), ("dpi", ctypes.c_float),
+                ("seed", ctypes.c_int64), ("framesDir", ctypes.c_char_p), ("progress", PROGRESS),
+                ("progressUserPtr", ctypes.c_void_p)]
+
+
+class AreaTone(ctypes.Structure):
+    """PlbAreaTone: one shaded area's target and achieved mean tone."""
+
+    _fields_ = [("region", ctypes.c_int), ("shadow", ctypes.c_int), ("cells", ctypes.c_uint64),
+                ("target", ctypes.c_double), ("achieved", ctypes.c_double)]
+
+
+class RenderReport(ctypes.Structure):
+    """PlbRenderReport."""
+
+    # one field a line, in plumbago.h's order (tests/test_report_table.cpp reads this list)
+    _fields_ = [
+        ("size", ctypes.c_size_t),
+        ("width", ctypes.c_int),
+        ("height", ctypes.c_int),
+        ("faces", ctypes.c_uint64),
+        ("triangles", ctypes.c_uint64),
+        ("edges", ctypes.c_uint64),
+        ("visibleFaces", ctypes.c_uint64),
+        ("regions", ctypes.c_uint64),
+        ("visibleRegions", ctypes.c_uint64),
+        ("visibleEdges", ctypes.c_uint64),
+        ("segments", ctypes.c_uint64),
+        ("areas", ctypes.c_uint64),
+        ("outlineDabs", ctypes.c_uint64),
+        ("shadingDabs", ctypes.c_uint64),
+        ("visibilitySeconds", ctypes.c_double),
+        ("chartSeconds", ctypes.c_double),
+        ("outlineSeconds", ctypes.c_double),
+        ("shadingSeconds", ctypes.c_double),
+        ("totalSeconds", ctypes.c_double),
+        ("notices", ctypes.c_char_p),
+        ("grains", ctypes.c_uint64),
+        ("deviceBytes", ctypes.c_uint64),
+        ("areaTones", ctypes.POINTER(AreaTone)),
+        ("areaToneCount", ctypes.c_uint64),
+    ]
+
+
+# ---- signatures ------------------------------------------------------------------------------
+
+_v, _s, _i, _f, _d = ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int, ctypes.c_float, ctypes.c_double
+_z, _i64 = ctypes.c_size_t, ctypes.c_int64
+_P = ctypes.POINTER
+_fp, _dp, _ip = _P(ctypes.c_float), _P(ctypes.c_double), _P(ctypes.c_int)
+
+# name: (result type, argument types); PlbError results are c_int, handles c_void_p.
+SIGNATURES: dict[str, tuple[object, list[object]]] = {
+    # library
+    "plbGetVersion": (_i, []),
+    "plbGetVersionString": (_s, []),
+    "plbReadImageLuminance": (_i, [_s, _ip, _ip, _fp, _z]),
+    "plbWriteGreyImage": (_i, [_s, _i, _i, _fp]),
+    "plbMeasureImage": (_i, [_fp, _i, _i, _fp, _P(ImageMetrics)]),
+    "plbMeasureAnisotropy": (_i, [_fp, _i, _i, _i, _i, _i, _dp, _dp, _dp, _dp]),
+    "plbGetParameterMarkdown": (_s, []),
+    "plbGetFieldRange": (_i, [_s, _s, _dp, _dp]),
+    # devices
+    "plbGetDeviceCount": (_i, []),
+    "plbGetDeviceConfig": (_s, [_i]),
+    "plbGetDeviceDescription": (_s, [_i]),
+    "plbNewDevice": (_v, [_s]),
+    "plbRetainDevice": (None, [_v]),
+    "plbReleaseDevice": (None, [_v]),
+    "plbGetDeviceError": (_i, [_v, _P(_s)]),
+    "plbSetDeviceErrorFunction": (None, [_v, ERROR_FUNCTION, _v]),
+    "plbGetDeviceString": (_s, [_v, _s]),
+    "plbGetDeviceInt": (_i64, [_v, _s]),
+    # pencils
+    "plbNewPencil": (_v, [_v]),
+    "plbRetainPencil": (None, [_v]),
+    "plbReleasePencil": (None, [_v]),
+    "plbSetPencilInt": (_i, [_v, _s, _i]),
+    "plbSetPencilFloat": (_i, [_v, _s, _f]),
+    "plbSetPencilString": (_i, [_v, _s, _s]),
+    "plbSetPencilFloats": (_i, [_v, _s, _fp, _z]),
+    "plbGetPencilFloat": (_f, [_v, _s]),
+    "plbCommitPencil": (_i, [_v]),
+    # paper
+    "plbNewPaper": (_v, [_v, _i, _i]),
+    "plbRetainPaper": (None, [_v]),
+    "plbReleasePaper": (None, [_v]),
+    "plbSetPaperInt": (_i, [_v, _s, _i]),
+    "plbSetPaperFloat": (_i, [_v, _s, _f]),
+    "plbSetPaperString": (_i, [_v, _s, _s]),
+    "plbGetPaperFloat": (_f, [_v, _s]),
+    "plbGetPaperString": (_s, [_v, _s]),
+    "plbCommitPaper": (_i, [_v]),
+    "plbClearPaper": (_i, [_v]),
+    "plbReadPaperField": (_i, [_v, _i, _fp, _z]),
+    "plbSetPaperHeights": (_i, [_v, _fp, _z]),
+    "plbGetToolBufferSide": (_i, [_v, _v]),
+    "plbReadToolBuffer": (_i, [_v, _v, _i, _fp, _z]),
+    "plbClearToolBuffer": (_i, [_v, _v]),
+    "plbReadPaperIntensity8": (_i, [_v, _P(ctypes.c_uint8), _z]),
+    "plbReadPaperIntensity16": (_i, [_v, _P(ctypes.c_uint16), _z]),
+    "plbSavePaperImage": (_i, [_v, _s]),
+    # dab batches
+    "plbNewBatch": (_v, [_v]),
+    "plbRetainBatch": (None, [_v]),
+    "plbReleaseBatch": (None, [_v]),
+    "plbBatchAddDab": (_i, [_v, _v, _f, _f, _f, _f, _f]),
+    "plbBatchAddDabs": (_i, [_v, _v, _fp, _z, _z]),
+    "plbBatchAddStrokeJSON": (_i, [_v, _v, _s]),
+    "plbGetBatchSize": (_z, [_v]),
+    "plbClearBatch": (_i, [_v]),
+    "plbApplyBatch": (_i, [_v, _v]),
+    # image-based rendering
+    "plbDefaultSmudgeOptions": (None, [_P(SmudgeOptions)]),
+    "plbDrawImageTone": (_i, [_v, _v, _fp, _z, _f]),
+    "plbDefaultImageToneOptions": (None, [_P(ImageToneOptions)]),
+    "plbDrawImage": (_i, [_v, _v, _v, _fp, _z, _P(ImageToneOptions)]),
+    "plbSmudgeImage": (_i, [_v, _v, _v, _fp, _z, _P(SmudgeOptions)]),
+    "plbRubPaper": (_i, [_v, _v, _f]),
+    # 3D models
+    "plbDefaultRenderOptions": (None, [_P(RenderOptions)]),
+    "plbRenderScene": (_i, [_v, _s, _P(RenderOptions), _P(_v), _P(RenderReport)]),
+    "plbRenderSceneJSON": (_i, [_v, _s, _s, _P(RenderOptions), _P(_v), _P(RenderReport)]),
+    "plbGetRenderReportJSON": (_s, [_P(RenderReport)]),
+    "plbMakeToneChart": (_i, [_v, _s, _i, _s, _P(_s)]),
+    "plbWriteDemoModels": (_i, [_s]),
+}
+
+# ---- loading -----------------------------------------------------------------------------------
+
+LIBRARY_NAME = "libplumbago.so"
+
+
+def library_path() -> str:
+    """The library this package loads: $PLUMBAGO_LIBRARY (a build tree's libplumbago.so), else
+    the libplumbago.so installed beside this file, else libplumbago.so.0 on the loader's path."""
+    env = os.environ.get("PLUMBAGO_LIBRARY")
+    if env:
+        return env
+    here = os.path.join(os.path.dirname(os.path.abspath(__file__)), LIBRARY_NAME)
+    return here if os.path.exists(here) else "libplumbago.so.0"
+
+
+def _load() -> ctypes.CDLL:
+    lib = ctypes.CDLL(library_path())
+    for name, (res, args) in SIGNATURES.items():
+        # A library older than this package lacks the newest functions: those stay unbound and
+        # raise AttributeError when called, the rest keep working.
+        fn = getattr(lib, name, None)
+        if fn is None:
+            continue
+        fn.restype = res
+        fn.argtypes = args
+    return lib
+
+
+lib = _load()
+path = library_path()

@@ -1,0 +1,282 @@
+"""3D models in pencil (chapter 6), tone charts, and image files and measures."""
+
+from __future__ import annotations
+
+import ctypes
+import json
+import os
+import re
+from dataclasses import dataclass, field, fields
+from typing import Any, Callable, Mapping, Optional, Union
+
+import numpy as np
+
+from . import _lib
+from ._core import ArrayLike, Device, Paper, PathLike, _b, _floats, _fptr, _str, default_device
+from .errors import InvalidArgument, check, keep
+
+_L = _lib.lib
+Scene = Union[PathLike, Mapping[str, Any]]
+Progress = Callable[[str, float], Any]
+
+
+def _snake(name: str) -> str:
+    return re.sub(r"(?<!^)(?=[A-Z])", "_", name).lower()
+
+
+@dataclass(frozen=True)
+class AreaTone:
+    """One shaded area of a render (a region as seen, or its part in cast shadow): the target
+    mean tone the lighting asks for and the mean tone reached (0 black, 1 white)."""
+
+    region: int
+    shadow: bool
+    cells: int
+    target: float
+    achieved: float
+
+
+@dataclass
+class RenderReport:
+    """What a render found and did, and the time of each stage (PlbRenderReport; the fields
+    are its fields in snake_case, docs/scenes.md says what each means)."""
+
+    width: int
+    height: int
+    faces: int
+    triangles: int
+    edges: int
+    visible_faces: int
+    regions: int
+    visible_regions: int
+    visible_edges: int
+    segments: int
+    areas: int
+    outline_dabs: int
+    shading_dabs: int
+    visibility_seconds: float
+    chart_seconds: float
+    outline_seconds: float
+    shading_seconds: float
+    total_seconds: float
+    notices: list[str]
+    grains: int
+    device_bytes: int
+    area_tones: list[AreaTone] = field(repr=False)
+    area_tone_count: int
+    json_text: str = field(default="", repr=False)
+
+    def to_dict(self) -> dict[str, Any]:
+        """The report's JSON form (plbGetRenderReportJSON: snake_case keys, the stage times
+        under "seconds", notices as a list)."""
+        return json.loads(self.json_text)
+
+    @classmethod
+    def _from_c(cls, rep: _lib.RenderReport) -> "RenderReport":
+        values: dict[str, Any] = {}
+        for name, _ in _lib.RenderReport._fields_:
+            if name == "size":
+                continue
+            v = getattr(rep, name)
+            if name == "notices":
+                v = [line for line in _str(v).splitlines() if line]
+            elif name == "areaTones":
+                v = [AreaTone(int(t.region), bool(t.shadow), int(t.cells), float(t.target), float(t.achieved))
+                     for t in (rep.areaTones[i] for i in range(rep.areaToneCount))]
+            values[_snake(name)] = v
+        text = _L.plbGetRenderReportJSON(ctypes.byref(rep))
+        if text is None:
+            check(1, None)
+        return cls(**values, json_text=_str(text))
+
+
+def _scene_args(scene: Scene, base_dir: Optional[PathLike]) -> tuple[Optional[str], Optional[str], Optional[str]]:
+    """(path, json text, base dir) of a scene given as a file path, a dict or JSON text."""
+    if isinstance(scene, Mapping):
+        return None, json.dumps(scene), os.fspath(base_dir) if base_dir is not None else os.getcwd()
+    if isinstance(scene, str) and scene.lstrip().startswith("{"):
+        return None, scene, os.fspath(base_dir) if base_dir is not None else os.getcwd()
+    return os.fspath(scene), None, None
+
+
+def _model_path(text: Optional[str], base: Optional[str]) -> Optional[str]:
+    """The model file a scene's JSON text names, resolved as the library resolves it."""
+    try:
+        model = json.loads(text or "").get("model")
+    except (ValueError, AttributeError):
+        return None
+    if not isinstance(model, str):
+        return None
+    return model if os.path.isabs(model) or not base else os.path.join(base, model)
+
+
+def render_paper(scene: Scene, *, device: Optional[Device] = None, size: int = 0, dpi: float = 0.0,
+                 seed: int = -1, frames: Optional[PathLike] = None, progress: Optional[Progress] = None,
+                 base_dir: Optional[PathLike] = None) -> tuple[Paper, RenderReport]:
+    """As render(), but returns the Paper (to draw on or read further) instead of its intensity."""
+    dev = device if device is not None else default_device()
+    opt = _lib.RenderOptions()
+    _L.plbDefaultRenderOptions(ctypes.byref(opt))
+    opt.paperSize, opt.dpi, opt.seed = int(size), float(dpi), int(seed)
+    if frames is not None:
+        os.makedirs(frames, exist_ok=True)
+        opt.framesDir = _b(frames)
+    if progress is not None:
+        def trampoline(_user: Any, stage: Optional[bytes], fraction: float) -> int:
+            try:
+                return 0 if progress(_str(stage), float(fraction)) is False else 1
+            except BaseException as e:  # noqa: B902 - cancel, and re-raise it to the caller
+                keep(e)
+                return 0
+        cb = _lib.PROGRESS(trampoline)
+        opt.progress = cb
+    rep = _lib.RenderReport()
+    rep.size = ctypes.sizeof(_lib.RenderReport)
+    h = ctypes.c_void_p()
+    path, text, base = _scene_args(scene, base_dir)
+    model = path if path is not None else _model_path(text, base)  # for FileNotFound
+    if path is not None:
+        code = _L.plbRenderScene(dev._h, _b(path), ctypes.byref(opt), ctypes.byref(h), ctypes.byref(rep))
+    else:
+        code = _L.plbRenderSceneJSON(dev._h, _b(text), _b(base), ctypes.byref(opt), ctypes.byref(h),
+                                     ctypes.byref(rep))
+    paper = Paper._wrap(dev, h.value) if h.value else None  # owned before anything can raise
+    check(code, dev._dev, model, reading=True)
+    assert paper is not None
+    return paper, RenderReport._from_c(rep)
+
+
+def render(scene: Scene, *, device: Optional[Device] = None, size: int = 0, dpi: float = 0.0,
+           seed: int = -1, frames: Optional[PathLike] = None, progress: Optional[Progress] = None,
+           base_dir: Optional[PathLike] = None) -> tuple[np.ndarray, RenderReport]:
+    """Draws a 3D model in pencil; returns the intensity as a (height, width) float32 array and
+    the report.
+
+    scene: a scene file (JSON, docs/scenes.md) or an OBJ model, or a scene as a dict or JSON
+    text (relative model paths from base_dir, default the current folder). device: default
+    default_device(). size: the paper's longest side (0 = the scene's); dpi (0 = the scene's);
+    seed (< 0 = the scene's). frames: a folder (made if missing) that gets one PNG per step. progress(stage,
+    fraction) is called along the way: returning False cancels (Cancelled), and an exception it
+    raises ends the render and is re-raised here.
+    """
+    paper, report = render_paper(scene, device=device, size=size, dpi=dpi, seed=seed, frames=frames,
+                                 progress=progress, base_dir=base_dir)
+    with paper:
+        return paper.intensity(), report
+
+
+@dataclass(frozen=True)
+class ToneChartEntry:
+    """One entry of a tone value chart (fig. 6.8): the tone range it covers, its mean tone, and
+    the grade ("paper" for none), pressure and passes that draw it."""
+
+    vmin: float
+    vmax: float
+    av: float
+    grade: str
+    pressure: float
+    passes: int
+
+
+def tone_chart(scene: PathLike, step: int, image: Optional[PathLike] = None,
+               device: Optional[Device] = None) -> list[ToneChartEntry]:
+    """Builds the tone value chart of step `step` (0-based) of a scene file; writes its swatches
+    side by side to `image` if given."""
+    dev = device if device is not None else default_device()
+    table = ctypes.c_char_p()
+    path = os.fspath(scene)
+    check(_L.plbMakeToneChart(dev._h, _b(path), int(step), _b(image) if image is not None else None,
+                              ctypes.byref(table)), dev._dev, path, reading=True)
+    out = []
+    for line in _str(table.value).splitlines():
+        if not line or line.startswith("#"):
+            continue
+        _, vmin, vmax, av, grade, pressure, passes = line.split()
+        out.append(ToneChartEntry(float(vmin), float(vmax), float(av), grade, float(pressure), int(passes)))
+    return out
+
+
+def write_demo_models(folder: PathLike) -> None:
+    """Writes the demo models (cube, parallelepipeds, church, desk, chair, sphere) as OBJ files."""
+    check(_L.plbWriteDemoModels(_b(folder)), None, os.fspath(folder))
+
+
+# ---- image files and measures ------------------------------------------------------------------
+
+def read_image(path: PathLike) -> np.ndarray:
+    """An image file's luminance (Rec. 709 weights for colour) as a (height, width) float32
+    array in [0, 1], through OpenImageIO."""
+    p = os.fspath(path)
+    w, h = ctypes.c_int(), ctypes.c_int()
+    check(_L.plbReadImageLuminance(_b(p), ctypes.byref(w), ctypes.byref(h), None, 0), None, p, reading=True)
+    arr = np.empty((h.value, w.value), dtype=np.float32)
+    check(_L.plbReadImageLuminance(_b(p), ctypes.byref(w), ctypes.byref(h), _fptr(arr), arr.size), None, p,
+          reading=True)
+    return arr
+
+
+def write_image(path: PathLike, values: ArrayLike) -> None:
+    """Writes a (height, width) array of grey values in [0, 1] (row 0 at the top): .png
+    (8-bit), .tif/.tiff (16-bit) or .exr (float)."""
+    a = _floats(values)
+    if a.ndim != 2:
+        raise InvalidArgument(f"the image must be a 2-D array, not shape {a.shape}", 2)
+    check(_L.plbWriteGreyImage(_b(path), a.shape[1], a.shape[0], _fptr(a)), None, os.fspath(path))
+
+
+@dataclass(frozen=True)
+class ImageMetrics:
+    """What measure() finds in an image of intensities (docs/look.md): specks, drawn area, the
+    5th/95th percentiles of the blurred image and, with a reference, the tone error."""
+
+    specks: int
+    drawn_megapixels: float
+    specks_per_megapixel: float
+    p5: float
+    p95: float
+    tone_error: float
+    tone_error_max: float
+    reference_p5: float
+    reference_p95: float
+
+
+def measure(image: ArrayLike, reference: Optional[ArrayLike] = None) -> ImageMetrics:
+    """Measures a (height, width) image of intensities (1 = white), against the image it
+    renders if `reference` (the same shape) is given."""
+    a = _floats(image)
+    if a.ndim != 2:
+        raise InvalidArgument(f"the image must be a 2-D array, not shape {a.shape}", 2)
+    ref = _floats(reference, a.shape, "the reference") if reference is not None else None
+    m = _lib.ImageMetrics()
+    m.size = ctypes.sizeof(_lib.ImageMetrics)
+    check(_L.plbMeasureImage(_fptr(a), a.shape[1], a.shape[0], _fptr(ref) if ref is not None else None,
+                             ctypes.byref(m)), None)
+    return ImageMetrics(**{_snake(f): getattr(m, f) for f, _ in _lib.ImageMetrics._fields_ if f != "size"})
+
+
+@dataclass(frozen=True)
+class Anisotropy:
+    """The direction strokes show in a window: the strongest directional bin of its power
+    spectrum over the mean bin (1 for isotropic texture) and its direction in degrees [0, 180)
+    from +x towards +y, and the strongest bin at least 30 degrees from it."""
+
+    ratio: float
+    degrees: float
+    second_ratio: float
+    second_degrees: float
+
+
+def anisotropy(image: ArrayLike, x0: int, y0: int, size: int) -> Anisotropy:
+    """Measures the stroke direction in the size x size window at (x0, y0) of an image (size a
+    power of two from 8 to 1024, inside the image)."""
+    a = _floats(image)
+    if a.ndim != 2:
+        raise InvalidArgument(f"the image must be a 2-D array, not shape {a.shape}", 2)
+    r, d, r2, d2 = (ctypes.c_double() for _ in range(4))
+    check(_L.plbMeasureAnisotropy(_fptr(a), a.shape[1], a.shape[0], int(x0), int(y0), int(size),
+                                  ctypes.byref(r), ctypes.byref(d), ctypes.byref(r2), ctypes.byref(d2)), None)
+    return Anisotropy(r.value, d.value, r2.value, d2.value)
+
+
+# the dataclass mirrors the C struct: one field per struct field (tests/test_binding.py)
+REPORT_FIELDS = [f.name for f in fields(RenderReport) if f.name != "json_text"]

@@ -1,0 +1,49 @@
+"""plumbago.render: scenes as files, dicts or JSON text; the image as an array and the report
+as a dataclass."""
+import json
+import os
+
+import numpy as np
+
+import plumbago
+from plumbago import RenderReport
+
+
+def test_render_returns_array_and_report(scenes, cl, tmp_path):
+    path = os.path.join(scenes, "church.json")
+    img, rep = plumbago.render(path, device=cl, size=128, frames=tmp_path / "frames")
+    assert isinstance(rep, RenderReport) and img.dtype == np.float32
+    assert img.shape == (rep.height, rep.width) and max(img.shape) == 128
+    assert 0 <= img.min() < 0.6 and img.max() <= 1  # drawn, dark somewhere
+    assert rep.faces > 0 and 0 < rep.visible_faces <= rep.faces and rep.outline_dabs > 0
+    assert rep.area_tone_count == len(rep.area_tones) > 0
+    assert all(0 <= a.target <= 1 and 0 <= a.achieved <= 1 and a.cells > 0 for a in rep.area_tones)
+    assert rep.total_seconds > 0 and isinstance(rep.notices, list)
+    d = rep.to_dict()  # the library's JSON form of the same report
+    assert d["width"] == rep.width and d["visible_edges"] == rep.visible_edges
+    assert d["seconds"]["total"] == rep.total_seconds and len(d["area_tones"]) == rep.area_tone_count
+    assert len(os.listdir(tmp_path / "frames")) >= 2  # one PNG per step
+    # the same scene as a dict (relative model from base_dir) and as JSON text: the same drawing
+    with open(path) as f:
+        scene = json.load(f)
+    img2, _ = plumbago.render(scene, device=cl, size=128, base_dir=scenes)
+    img3, _ = plumbago.render(json.dumps(scene), device=cl, size=128, base_dir=scenes)
+    assert np.array_equal(img, img2) and np.array_equal(img, img3)
+    # seeds drive the strokes: another seed, another drawing of the same size
+    img4, _ = plumbago.render(scene, device=cl, size=128, base_dir=scenes, seed=99)
+    assert img4.shape == img.shape and not np.array_equal(img4, img)
+
+
+def test_render_paper_can_be_drawn_on(scenes, cl):
+    paper, rep = plumbago.render_paper(os.path.join(scenes, "cube.obj"), device=cl, size=64)
+    with paper:
+        before = paper.intensity()
+        assert paper.shape == before.shape == (rep.height, rep.width)
+        paper.apply(plumbago.Pencil(cl, grade="8B", tip="broad"), [[x, 5, 1.0, 0, 0] for x in range(5, 60)])
+        assert paper.intensity().sum() < before.sum()
+
+
+def test_render_uses_the_default_device(scenes, monkeypatch):
+    img, rep = plumbago.render(os.path.join(scenes, "cube.obj"), size=48)
+    assert max(img.shape) == 48
+    assert plumbago.default_device() is plumbago.default_device()  # opened once per process
