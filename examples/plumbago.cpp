@@ -105,6 +105,8 @@ Command render_command(CLI::App& app) {
   render->add_option("--size", ro.size, "longest side of the paper in cells (default: the scene's, else 1024)")->check(library_range("scene", "paper.size"));
   render->add_option("--dpi", ro.dpi, "paper resolution in cells per inch (default: the scene's, else 150)")->check(library_range("paper", "dpi"));
   render->add_option("--report", ro.report, "also write the render report (counts, times) as JSON");
+  render->add_option("--up", ro.up, "the model's up axis, turned to +y: x, y, z or auto (default: the scene's, else y)")
+      ->check(CLI::IsMember({"x", "y", "z", "auto"}));
   render->add_flag("-q,--quiet", ro.quiet, "no progress bar or summary");
   render->callback([seed_set, render]() { *seed_set = render->count("--seed") > 0; });
   return {render, [st, seed_set]() {

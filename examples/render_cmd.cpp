@@ -52,6 +52,7 @@ void run_render(const plumbago::Device& dev, const RenderOptions& o) {
   opt.dpi = o.dpi;
   opt.seed = o.seed;
   opt.framesDir = o.frames.empty() ? nullptr : o.frames.c_str();
+  opt.up = o.up.empty() ? nullptr : o.up.c_str();
   opt.progress = progress;
   opt.progressUserPtr = &bar;
   plumbago::RenderReport rep;

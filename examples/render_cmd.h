@@ -14,6 +14,7 @@ struct RenderOptions {
   int size = 0;               // longest paper side in cells; 0 = the scene's
   float dpi = 0;              // 0 = the scene's
   long long seed = -1;        // < 0 = the scene's
+  std::string up;             // the model's up axis (x, y, z, auto); empty = the scene's
   bool quiet = false;
 };
 

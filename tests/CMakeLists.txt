@@ -131,3 +131,6 @@ set_tests_properties(test_wrapper PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_B
   "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/test_wrapper;PLUMBAGO_DEVICE=")
 plb_test(test_smooth test_smooth.cpp)
 target_compile_definitions(test_smooth PRIVATE PLB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# OBJ as people write it (issue 12): faces with holes, up axes, material edges.
+plb_test(test_obj test_obj.cpp)
+target_compile_definitions(test_obj PRIVATE PLB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

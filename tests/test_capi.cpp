@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -698,6 +699,38 @@ TEST_CASE("3D scenes through the C API: render, report, progress, cancel, errors
   CHECK(plbMakeToneChart(fx.dev, "cube.obj", 9, nullptr, &table) == PLB_ERROR_OUT_OF_RANGE);
   CHECK(plbWriteDemoModels(nullptr) == PLB_ERROR_INVALID_ARGUMENT);
   CHECK(plbWriteDemoModels("no/such/folder") == PLB_ERROR_IO);
+  take(nullptr);
+  take(fx.dev);
+
+  // the model's up axis, a field added after 0.1.0: a caller built with the 0.1.0 header passes
+  // the smaller size, and the field is not read
+  PlbRenderOptions turned;
+  plbDefaultRenderOptions(&turned);
+  CHECK(turned.up == nullptr);
+  turned.paperSize = 64;
+  const auto intensity = [&](const PlbRenderOptions& o) {
+    PlbPaper p = nullptr;
+    PlbRenderReport r{};
+    r.size = sizeof r;
+    REQUIRE(plbRenderScene(fx.dev, "chair.obj", &o, &p, &r) == PLB_ERROR_NONE);
+    std::vector<uint8_t> v(size_t(r.width) * size_t(r.height));
+    CHECK(plbReadPaperIntensity8(p, v.data(), v.size()) == PLB_ERROR_NONE);
+    plbReleasePaper(p);
+    return v;
+  };
+  const std::vector<uint8_t> upright = intensity(turned);
+  turned.up = "x";
+  const std::vector<uint8_t> on_its_side = intensity(turned);
+  CHECK(on_its_side != upright);
+  turned.size = offsetof(PlbRenderOptions, up);
+  CHECK(intensity(turned) == upright);
+  turned.size = sizeof turned;
+  turned.up = "sideways";
+  CHECK(plbRenderScene(fx.dev, "chair.obj", &turned, &paper, nullptr) == PLB_ERROR_INVALID_ARGUMENT);
+  CHECK(plbGetDeviceError(fx.dev, &msg) == PLB_ERROR_INVALID_ARGUMENT);
+  CHECK(std::string(msg).find("PlbRenderOptions.up: up axis 'sideways' is not x, y, z or auto") != std::string::npos);
+  turned.size = offsetof(PlbRenderOptions, up) - 1;
+  CHECK(plbRenderScene(fx.dev, "chair.obj", &turned, &paper, nullptr) == PLB_ERROR_INVALID_ARGUMENT);
 }
 
 TEST_CASE("paper strings: parameters, effects, bad names", "[capi][effects]") {

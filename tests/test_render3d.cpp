@@ -173,12 +173,14 @@ TEST_CASE("OBJ files: polygons kept, indices checked, points and lines ignored",
     REQUIRE(!b.notices.empty());
     CHECK(b.notices.back() == "6 repeated face(s) (the same vertices, either winding) drawn once");
   }
-  SECTION("materials are not read; their use is noted (issue 12)") {
-    // before: the MTL file was read (and a missing or hostile one was the reader's business)
+  SECTION("material files are not read; their use is noted (issue 12)") {
+    // before: the MTL file was read (and a missing or hostile one was the reader's business);
+    // the usemtl names are read (test_obj: material edges)
     const plb::Mesh m = plb::load_obj(temp_file("with_mtl.obj", "mtllib /dev/zero\nusemtl red\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
     CHECK(m.faces.size() == 1);
+    CHECK(m.faces[0].material == 0);
     REQUIRE(!m.notices.empty());
-    CHECK(m.notices.front() == "materials (mtllib) ignored: tones come from the light");
+    CHECK(m.notices.front() == "material files (mtllib) not read: tones come from the light; usemtl names mark material edges");
   }
   SECTION("missing, empty, NaN, huge and degenerate") {
     CHECK(error_of([] { plb::load_obj("no/such/model.obj"); }) == PLB_ERROR_IO);

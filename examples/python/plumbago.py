@@ -37,7 +37,7 @@ class RenderOptions(ctypes.Structure):
 
     _fields_ = [("size", ctypes.c_size_t), ("paperSize", ctypes.c_int), ("dpi", ctypes.c_float),
                 ("seed", ctypes.c_int64), ("framesDir", ctypes.c_char_p), ("progress", PROGRESS),
-                ("progressUserPtr", ctypes.c_void_p)]
+                ("progressUserPtr", ctypes.c_void_p), ("up", ctypes.c_char_p)]
 
 
 class AreaTone(ctypes.Structure):
@@ -283,14 +283,17 @@ class Paper:
             self._h = None
 
 
-def render(device, path, size=0, dpi=0.0, seed=-1, frames=None, progress=None):
+def render(device, path, size=0, dpi=0.0, seed=-1, frames=None, progress=None, up=None):
     """Renders a scene file (.json) or an OBJ model; returns (Paper, report dict).
+
+    up ("x", "y", "z" or "auto") is the model's up axis; None keeps the scene's.
 
     progress(stage, fraction) may return False to cancel (PlumbagoError with code 13)."""
     opt = RenderOptions()
     _lib.plbDefaultRenderOptions(ctypes.byref(opt))
     opt.paperSize, opt.dpi, opt.seed = int(size), float(dpi), int(seed)
     opt.framesDir = frames.encode() if frames else None
+    opt.up = up.encode() if up else None
     if progress is not None:
         cb = PROGRESS(lambda _u, stage, f: 1 if progress(stage.decode(), f) is not False else 0)
         opt.progress = cb

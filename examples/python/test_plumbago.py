@@ -130,3 +130,7 @@ def test_render_a_model_with_progress_and_cancel(tmp_path):
     with pytest.raises(plumbago.PlumbagoError) as e:
         plumbago.render(dev, str(tmp_path / "missing.obj"))
     assert e.value.code == 11
+    # the up axis reaches the library: a bad name is its error, naming the field
+    with pytest.raises(plumbago.PlumbagoError) as e:
+        plumbago.render(dev, str(obj), size=80, up="w")
+    assert "PlbRenderOptions.up" in str(e.value)

@@ -347,7 +347,8 @@ PLB_API PlbError plbRubPaper(PlbPaper paper, PlbPencil pencil, float pressure);
 typedef int (*PlbProgressFunction)(void* userPtr, const char* stage, double fraction);
 
 /* Options of plbRenderScene. Set size to sizeof(PlbRenderOptions) and start from
-   plbDefaultRenderOptions(), so that later versions can add fields. */
+   plbDefaultRenderOptions(), so that later versions can add fields: fields are added at the end
+   only, and a size that stops before a field leaves it at its default (docs/versioning.md). */
 typedef struct PlbRenderOptions {
   size_t size;                  /* sizeof(PlbRenderOptions) */
   int paperSize;                /* longest side of the paper in cells; 0 = the scene's */
@@ -356,6 +357,8 @@ typedef struct PlbRenderOptions {
   const char* framesDir;        /* NULL, or a folder that gets one PNG per step and repeat */
   PlbProgressFunction progress; /* NULL = no progress reports */
   void* progressUserPtr;
+  const char* up;               /* the model's up axis, "x", "y", "z" or "auto" (docs/scenes.md);
+                                   NULL = the scene's. Added after 0.1.0 */
 } PlbRenderOptions;
 
 /* One shaded area of a render (a region of the model as seen, or the part of one in cast

@@ -26,10 +26,14 @@ struct UnionFind {
   }
 };
 
-// +1 when the face walks the edge a -> b, -1 when b -> a.
+// +1 when the face walks the edge a -> b, -1 when b -> a (a face with a hole visits the corners
+// of its slit twice: the side itself is looked for, not the corner).
 int edge_direction(const Face& f, int a, int b) {
-  for (size_t i = 0; i < f.v.size(); ++i)
-    if (f.v[i] == a) return f.v[(i + 1) % f.v.size()] == b ? 1 : -1;
+  const size_t n = f.v.size();
+  for (size_t i = 0; i < n; ++i) {
+    if (f.v[i] == a && f.v[(i + 1) % n] == b) return 1;
+    if (f.v[i] == b && f.v[(i + 1) % n] == a) return -1;
+  }
   return 1;
 }
 
@@ -187,6 +191,7 @@ void classify_edges(const Mesh& mesh, const View& view, const AnalysisOptions& o
     if (smooth && c < cos_coplanar) curved.push_back(E.faces[0]);
     if ((dot(f.normal, V) > 0) != (dot(ng, V) > 0) && c < cos_coplanar) a.edge_kind[e] = EdgeKind::Silhouette;
     else if (!smooth && c < cos_crease) a.edge_kind[e] = EdgeKind::Crease;
+    else if (f.material != g.material) a.edge_kind[e] = EdgeKind::Material;  // regions still join: tones come from the light
   }
   a.region_of_face.assign(nf, -1);
   std::vector<int> region_id(nf, -1);
@@ -208,7 +213,8 @@ std::vector<std::vector<Vec3>> corner_normals(const Mesh& mesh, const SceneAnaly
   std::vector<std::vector<int>> at(mesh.positions.size());
   for (size_t f = 0; f < nf; ++f)
     if (a.region_of_face[f] >= 0 && a.smooth_region[size_t(a.region_of_face[f])])
-      for (int v : mesh.faces[f].v) at[size_t(v)].push_back(int(f));
+      for (int v : mesh.faces[f].v)
+        if (at[size_t(v)].empty() || at[size_t(v)].back() != int(f)) at[size_t(v)].push_back(int(f));  // once per face
   std::vector<std::vector<Vec3>> out(nf);
   for (size_t f = 0; f < nf; ++f) {
     const Face& F = mesh.faces[f];
@@ -293,9 +299,11 @@ void light_faces(const Mesh& mesh, const View& view, const LightSpec& light, Vec
 std::vector<double> vertex_lightness(const Mesh& mesh, const std::vector<double>& face_tone) {
   const size_t nf = mesh.faces.size();
   std::vector<double> vsum(mesh.positions.size(), 0), vcount(mesh.positions.size(), 0);
+  std::vector<int> last(mesh.positions.size(), -1);  // each face once at a corner it visits twice
   for (size_t f = 0; f < nf; ++f)
     if (mesh.faces[f].area > 0)
-      for (int i : mesh.faces[f].v) vsum[size_t(i)] += face_tone[f], vcount[size_t(i)] += 1;
+      for (int i : mesh.faces[f].v)
+        if (last[size_t(i)] != int(f)) last[size_t(i)] = int(f), vsum[size_t(i)] += face_tone[f], vcount[size_t(i)] += 1;
   std::vector<double> e(mesh.positions.size(), 1);
   for (size_t v = 0; v < e.size(); ++v)
     if (vcount[v]) e[v] = vsum[v] / vcount[v];

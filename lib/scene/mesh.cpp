@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 #include <map>
+#include <regex>
 #include <tiny_obj_loader.h>
 
 #include "core/errors.h"
@@ -44,9 +45,37 @@ std::vector<int> triangulate_polygon(const std::vector<Vec3>& poly, Vec3 n) {
       p[2 * i] = q.z, p[2 * i + 1] = n.y >= 0 ? q.x : -q.x;
     }
   }
+  // A polygon with a hole is written as its outline joined to the hole by a slit of zero width
+  // (there and back along one bridge), so the bridge's ends are corners twice. Such twins are the
+  // same point, not an obstacle inside an ear; and what is left of a slit as ears are cut (a
+  // point twice in a row, a spike out along the slit and back) covers nothing: it is dropped
+  // without a triangle. A polygon without repeated points is cut as before.
+  const auto same = [&](int i, int j) {
+    const Vec3 &a = poly[size_t(i)], &b = poly[size_t(j)];
+    return a.x == b.x && a.y == b.y && a.z == b.z;
+  };
+  const auto emit = [&](int a, int b, int c) {
+    if (same(a, b) || same(b, c) || same(a, c)) return;
+    out.insert(out.end(), {a, b, c});
+  };
   std::vector<int> left(count);
   for (size_t i = 0; i < count; ++i) left[i] = int(i);
+  const auto drop_slit = [&]() {
+    const size_t m = left.size();
+    for (size_t i = 0; i < m; ++i) {
+      if (same(left[i], left[(i + 1) % m])) {
+        left.erase(left.begin() + long((i + 1) % m));
+        return true;
+      }
+      if (same(left[(i + m - 1) % m], left[(i + 1) % m])) {
+        left.erase(left.begin() + long(i));
+        return true;
+      }
+    }
+    return false;
+  };
   while (left.size() > 3) {
+    if (drop_slit()) continue;
     const size_t m = left.size();
     size_t best = m;
     double best_turn = -1e300;
@@ -57,7 +86,7 @@ std::vector<int> triangulate_polygon(const std::vector<Vec3>& poly, Vec3 n) {
       bool empty = true;
       for (size_t j = 0; j < m && empty; ++j) {
         const int q = left[j];
-        if (q == a || q == b || q == c) continue;
+        if (same(q, a) || same(q, b) || same(q, c)) continue;
         if (in_triangle(&p[2 * q], &p[2 * a], &p[2 * b], &p[2 * c])) empty = false;
       }
       if (empty) best = i;
@@ -69,12 +98,10 @@ std::vector<int> triangulate_polygon(const std::vector<Vec3>& poly, Vec3 n) {
         if (turn > best_turn) best_turn = turn, best = i;
       }
     }
-    out.push_back(left[(best + m - 1) % m]);
-    out.push_back(left[best]);
-    out.push_back(left[(best + 1) % m]);
+    emit(left[(best + m - 1) % m], left[best], left[(best + 1) % m]);
     left.erase(left.begin() + long(best));
   }
-  out.insert(out.end(), left.begin(), left.end());
+  if (left.size() == 3) emit(left[0], left[1], left[2]);
   return out;
 }
 
@@ -159,6 +186,7 @@ void Mesh::finish() {
     f.vn = vn;
     std::vector<int> key = v;
     std::sort(key.begin(), key.end());
+    const bool revisits = std::adjacent_find(key.begin(), key.end()) != key.end();  // a corner twice
     if (v.size() >= 3 && !seen.insert(std::move(key)).second) {
       // a face written twice (often once per winding, for two-sided renderers): drawn once, as
       // its copy would double every outline and shading stroke along it
@@ -188,12 +216,19 @@ void Mesh::finish() {
     const std::vector<int> t = triangulate_polygon(poly, f.normal);
     for (size_t k = 0; k + 2 < t.size(); k += 3)
       triangles.push_back({{v[size_t(t[k])], v[size_t(t[k + 1])], v[size_t(t[k + 2])]}, int(fi)});
+    // A side the face walks both ways is the slit joining its outline to a hole (a polygon
+    // with a hole written as one): inside the face, not an edge of the model.
+    std::set<std::pair<int, int>> walked;
+    if (revisits)
+      for (size_t i = 0; i < v.size(); ++i) walked.insert({v[i], v[(i + 1) % v.size()]});
     for (size_t i = 0; i < v.size(); ++i) {
       int a = v[i], b = v[(i + 1) % v.size()];
+      if (revisits && walked.count({b, a})) continue;
       if (a > b) std::swap(a, b);
       auto it = edge_index.emplace(std::make_pair(a, b), int(edges.size()));
       if (it.second) edges.push_back({a, b, {}});
-      edges[size_t(it.first->second)].faces.push_back(int(fi));
+      std::vector<int>& on = edges[size_t(it.first->second)].faces;
+      if (on.empty() || on.back() != int(fi)) on.push_back(int(fi));
     }
   }
   if (degenerate)
@@ -204,17 +239,35 @@ void Mesh::finish() {
 }
 
 namespace {
-// The OBJ text as people write it, made plain for the reader (issue 12): lines continued with a
-// backslash are joined, face corners written "1//" (no texture, no normal) lose the slashes, and
-// a vertex coordinate that is not a finite number (nan, inf, which the reader takes for 0) is an
-// error naming its line.
-std::string obj_as_written(const std::string& path) {
+// The OBJ text as people write it, made plain for the reader (issue 12).
+struct ObjText {
+  std::string text;
+  std::vector<size_t> line;            // per line of the text, the file's line it starts on
+  std::vector<std::string> materials;  // the usemtl names, in the order they first appear
+  bool mtllib = false;                 // the file names MTL files
+};
+
+// The reader learns the material names from a material library: a first line names this one,
+// whose reader gives the names of the file's usemtl statements (MTL files are never read).
+constexpr const char* kNamesLibrary = "plumbago-usemtl-names";
+
+// Lines continued with a backslash are joined, face corners written "1//" (no texture, no
+// normal) lose the slashes, a vertex coordinate that is not a finite number (nan, inf, which the
+// reader takes for 0) is an error naming its line, and mtllib statements give way to one line
+// naming the usemtl names (kNamesLibrary).
+ObjText obj_as_written(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  std::string out, line, joined;
+  ObjText o;
+  std::string line, joined;
   size_t number = 0, first = 0;
   const auto bad_number = [&](const std::string& tok) {
     fail(PLB_ERROR_OUT_OF_RANGE, "model '" + path + "', line " + std::to_string(first) + ": vertex coordinate '" + tok +
                                      "' is not a finite number");
+  };
+  const auto emit = [&](const std::string& text) {
+    o.text += text;
+    o.text += '\n';
+    o.line.push_back(first);
   };
   while (std::getline(in, line)) {
     ++number;
@@ -242,17 +295,107 @@ std::string obj_as_written(const std::string& path) {
         fixed += " " + tok;
       }
       joined = fixed;
+    } else if (head == "mtllib") {
+      o.mtllib = true;
+      joined.clear();
+    } else if (head.rfind("usemtl", 0) == 0) {
+      // the reader's rule: the name is the first word after "usemtl"
+      std::istringstream rest(joined.substr(joined.find("usemtl") + 6));
+      std::string name;
+      if ((rest >> name) && std::find(o.materials.begin(), o.materials.end(), name) == o.materials.end())
+        o.materials.push_back(name);
     }
-    out += joined;
-    out += '\n';
+    emit(joined);
     joined.clear();
   }
-  if (!joined.empty()) out += joined + "\n";
+  if (!joined.empty()) emit(joined);
+  if (!o.materials.empty()) {
+    o.text = std::string("mtllib ") + kNamesLibrary + "\n" + o.text;
+    o.line.insert(o.line.begin(), 0);
+  }
+  return o;
+}
+
+// The reader's messages name lines of the text it was given ("line 12", "line: 12"); they are
+// named again as the file's lines.
+std::string file_lines(const std::string& message, const std::vector<size_t>& line) {
+  static const std::regex number(R"((line:? )(\d{1,18}))");
+  std::string out;
+  auto rest = message.cbegin();
+  for (std::sregex_iterator m(message.begin(), message.end(), number), end; m != end; ++m) {
+    out.append(rest, (*m)[0].first);
+    const unsigned long long n = std::stoull((*m)[2].str());
+    out += (*m)[1].str() + std::to_string(n >= 1 && n <= line.size() && line[n - 1] > 0 ? line[n - 1] : n);
+    rest = (*m)[0].second;
+  }
+  out.append(rest, message.cend());
   return out;
 }
 }  // namespace
 
-Mesh load_obj(const std::string& path) {
+const char* up_axis_name(UpAxis a) {
+  switch (a) {
+    case UpAxis::X: return "x";
+    case UpAxis::Y: return "y";
+    case UpAxis::Z: return "z";
+    case UpAxis::Auto: return "auto";
+  }
+  return "?";
+}
+
+UpAxis parse_up_axis(const std::string& name) {
+  for (UpAxis a : {UpAxis::X, UpAxis::Y, UpAxis::Z, UpAxis::Auto})
+    if (name == up_axis_name(a)) return a;
+  fail(PLB_ERROR_INVALID_ARGUMENT, "up axis '" + name + "' is not x, y, z or auto");
+}
+
+UpAxis automatic_up(const Mesh& m, std::string* why) {
+  // the bounding box of the vertices faces use (finish() has not run yet)
+  bool any = false;
+  Vec3 lo, hi;
+  for (const Face& f : m.faces)
+    for (int i : f.v) {
+      if (i < 0 || size_t(i) >= m.positions.size()) continue;
+      const Vec3& p = m.positions[size_t(i)];
+      if (!any) lo = hi = p, any = true;
+      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+    }
+  const double tol = 1e-6 * length(hi - lo);
+  const double low[3] = {lo.x, lo.y, lo.z};
+  int on = -1, planes = 0;
+  for (int k = 0; k < 3; ++k)
+    if (any && std::isfinite(low[k]) && std::fabs(low[k]) <= tol) on = k, ++planes;
+  const char* axis[3] = {"x", "y", "z"};
+  if (planes == 1) {
+    if (why) *why = std::string("the model stands on the plane ") + axis[on] + " = 0";
+    return UpAxis(on);
+  }
+  if (why) *why = planes == 0 ? "the model stands on none of the planes x = 0, y = 0, z = 0"
+                              : "the model stands on several of the planes x = 0, y = 0, z = 0";
+  return UpAxis::Y;
+}
+
+void turn_up(Mesh& m, UpAxis up) {
+  if (up == UpAxis::Auto) {
+    std::string why;
+    up = automatic_up(m, &why);
+    m.notices.push_back(std::string("up axis (auto): ") + up_axis_name(up) + ", as " + why);
+  }
+  // quarter turns, exact in floating point: up = z is (x, y, z) -> (x, z, -y), up = x is
+  // (x, y, z) -> (-y, x, z); both keep the model's handedness
+  const auto turn = [up](Vec3 p) -> Vec3 {
+    if (up == UpAxis::Z) return {p.x, p.z, -p.y};
+    if (up == UpAxis::X) return {-p.y, p.x, p.z};
+    return p;
+  };
+  if (up == UpAxis::Y) return;
+  for (Vec3& p : m.positions) p = turn(p);
+  for (Face& f : m.faces)
+    for (Vec3& n : f.vn) n = turn(n);
+}
+
+Mesh load_obj(const std::string& path, UpAxis up) {
   {
     std::ifstream probe(path, std::ios::binary);
     if (!probe) fail(PLB_ERROR_IO, "cannot open model '" + path + "'");
@@ -269,26 +412,35 @@ Mesh load_obj(const std::string& path) {
   std::vector<tinyobj::shape_t> shapes;
   std::vector<tinyobj::material_t> materials;
   std::string warn, err;
-  std::istringstream text(obj_as_written(path));
-  // Materials are not read: a pencil drawing takes its tones from the light, so an MTL file
-  // (missing, huge or hostile) has nothing to give; its use is noted.
-  bool wants_materials = false;
-  struct NoMaterials : tinyobj::MaterialReader {
-    bool* wanted;
-    explicit NoMaterials(bool* w) : wanted(w) {}
-    bool operator()(const std::string&, std::vector<tinyobj::material_t>*, std::map<std::string, int>*, std::string*,
-                    std::string*) override {
-      *wanted = true;
+  const ObjText obj = obj_as_written(path);
+  std::istringstream text(obj.text);
+  // MTL files are not read: a pencil drawing takes its tones from the light, so an MTL file
+  // (missing, huge or hostile) has nothing to give; its use is noted. The names of the usemtl
+  // statements are the materials, whose boundaries are drawn (EdgeKind::Material).
+  struct Names : tinyobj::MaterialReader {
+    const std::vector<std::string>& names;
+    explicit Names(const std::vector<std::string>& n) : names(n) {}
+    bool operator()(const std::string& library, std::vector<tinyobj::material_t>* out, std::map<std::string, int>* ids,
+                    std::string*, std::string*) override {
+      if (library != kNamesLibrary) return false;
+      for (const std::string& n : names) {
+        tinyobj::material_t mat;
+        mat.name = n;
+        ids->emplace(n, int(out->size()));
+        out->push_back(mat);
+      }
       return true;
     }
-  } mtl(&wants_materials);
+  } names(obj.materials);
   // triangulate = false: the original polygons are kept (their edges are the model's edges).
-  const bool ok = tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &text, &mtl, false, false);
+  const bool ok = tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &text, &names, false, false);
   if (!ok) {
     while (!err.empty() && err.back() == '\n') err.pop_back();
-    fail(PLB_ERROR_INVALID_ARGUMENT, "model '" + path + "' could not be read: " + (err.empty() ? "malformed OBJ" : err));
+    fail(PLB_ERROR_INVALID_ARGUMENT,
+         "model '" + path + "' could not be read: " + (err.empty() ? "malformed OBJ" : file_lines(err, obj.line)));
   }
   Mesh m;
+  for (const auto& mat : materials) m.materials.push_back(mat.name);
   if (attrib.vertices.size() % 3) fail(PLB_ERROR_INVALID_ARGUMENT, "model '" + path + "': vertex array is not xyz triples");
   const size_t nv = attrib.vertices.size() / 3;
   for (size_t i = 0; i < nv; ++i)
@@ -319,7 +471,8 @@ Mesh load_obj(const std::string& path) {
         }
       }
       if (face.vn.size() != face.v.size()) face.vn.clear();  // all corners or none
-      if (f < s.mesh.material_ids.size()) face.material = s.mesh.material_ids[f];
+      if (f < s.mesh.material_ids.size() && s.mesh.material_ids[f] >= 0 && size_t(s.mesh.material_ids[f]) < m.materials.size())
+        face.material = s.mesh.material_ids[f];
       m.faces.push_back(std::move(face));
     }
     points += s.points.indices.size();
@@ -327,9 +480,10 @@ Mesh load_obj(const std::string& path) {
   }
   if (points) m.notices.push_back(std::to_string(points) + " point(s) in the file ignored");
   if (lines) m.notices.push_back(std::to_string(lines) + " line(s) in the file ignored");
-  if (wants_materials) m.notices.push_back("materials (mtllib) ignored: tones come from the light");
+  if (obj.mtllib) m.notices.push_back("material files (mtllib) not read: tones come from the light; usemtl names mark material edges");
   if (m.faces.empty()) fail(PLB_ERROR_INVALID_ARGUMENT, "model '" + path + "' has no faces");
   try {
+    turn_up(m, up);
     m.finish();
   } catch (const Error& e) {
     fail(e.code(), "model '" + path + "': " + e.what());

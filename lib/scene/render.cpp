@@ -205,7 +205,7 @@ std::unique_ptr<Paper> render_scene(const std::shared_ptr<Device>& device, const
       fail(PLB_ERROR_CANCELLED, "rendering was cancelled during " + stage);
   };
   progress("model", 0);
-  Mesh mesh = load_obj(scene.model);
+  Mesh mesh = load_obj(scene.model, scene.up);
   rep.notices = mesh.notices;
   rep.faces = mesh.faces.size(), rep.triangles = mesh.triangles.size(), rep.edges = mesh.edges.size();
   int W, H;

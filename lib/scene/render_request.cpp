@@ -1,6 +1,7 @@
 #include "scene/render_request.h"
 
 #include <cctype>
+#include <cstddef>
 #include <sstream>
 
 #include "core/errors.h"
@@ -29,8 +30,11 @@ SceneSpec scene_from_path(const char* path) {
 
 void apply_render_options(SceneSpec& scene, const PlbRenderOptions* opt) {
   if (!opt) return;
-  if (opt->size < sizeof(PlbRenderOptions))
+  // the fields of 0.1.0 at least; those after the caller's size keep their defaults
+  constexpr size_t first_layout = offsetof(PlbRenderOptions, up);
+  if (opt->size < first_layout)
     fail(PLB_ERROR_INVALID_ARGUMENT, "PlbRenderOptions.size is too small: start from plbDefaultRenderOptions");
+  const auto has = [opt](size_t offset, size_t bytes) { return opt->size >= offset + bytes; };
   if (opt->paperSize != 0) {
     if (!in_range(Field::PaperSize, opt->paperSize))
       fail(PLB_ERROR_OUT_OF_RANGE, "paperSize must be 0 or in " + range_text(Field::PaperSize));
@@ -40,6 +44,13 @@ void apply_render_options(SceneSpec& scene, const PlbRenderOptions* opt) {
   if (opt->seed >= 0) {
     if (opt->seed > 4294967295LL) fail(PLB_ERROR_OUT_OF_RANGE, "seed must be below 2^32");
     scene.seed = uint32_t(opt->seed);
+  }
+  if (has(offsetof(PlbRenderOptions, up), sizeof opt->up) && opt->up) {
+    try {
+      scene.up = parse_up_axis(opt->up);
+    } catch (const Error& e) {
+      fail(e.code(), std::string("PlbRenderOptions.up: ") + e.what());
+    }
   }
 }
 

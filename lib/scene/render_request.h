@@ -14,7 +14,8 @@ namespace plb {
 
 // A scene file (JSON) or, for .obj (any case), the default scene of that model.
 SceneSpec scene_from_path(const char* path);
-// Applies the options' paper size, dpi and seed (NULL: none); validates them.
+// Applies the options' paper size, dpi, seed and up axis (NULL: none); validates them. A size
+// that stops before a later field leaves that field at its default.
 void apply_render_options(SceneSpec& scene, const PlbRenderOptions* options);
 // The progress callback of the options (empty when there is none).
 decltype(RenderCallbacks::progress) progress_of(const PlbRenderOptions* options);

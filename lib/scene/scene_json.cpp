@@ -104,11 +104,12 @@ unsigned edge_set(const json& j, const std::string& where) {
   for (size_t i = 0; i < j.size(); ++i) {
     const std::string k = text(j[i], where + "[" + std::to_string(i) + "]");
     bool found = false;
-    for (int e = 0; e <= int(EdgeKind::Shadow); ++e)
+    for (int e = 0; e <= int(kLastEdgeKind); ++e)
       if (k == edge_kind_name(EdgeKind(e))) m |= edge_bit(EdgeKind(e)), found = true;
-    if (k == "all") m |= 0x1f, found = true;
-    if (!found) json_bad(where + "[" + std::to_string(i) + "]", "unknown edge kind '" + k +
-                                                                    "' (boundary, crease, silhouette, polygon, shadow, all)");
+    if (k == "all") m |= kAllEdges, found = true;
+    if (!found)
+      json_bad(where + "[" + std::to_string(i) + "]",
+               "unknown edge kind '" + k + "' (boundary, crease, silhouette, polygon, shadow, material, all)");
   }
   return m;
 }
@@ -213,6 +214,13 @@ SceneSpec parse_scene(const std::string& body, const std::string& base_dir) {
     const std::string& k = it.key();
     const std::string w = "scene." + k;
     if (k == "model") s.model = text(*it, w);
+    else if (k == "up") {
+      try {
+        s.up = parse_up_axis(text(*it, w));
+      } catch (const Error& e) {
+        json_bad(w, e.what());
+      }
+    }
     else if (k == "camera") s.camera = camera(*it, w);
     else if (k == "light") s.light = light(*it, w);
     else if (k == "paper") {
@@ -232,7 +240,7 @@ SceneSpec parse_scene(const std::string& body, const std::string& base_dir) {
       for (size_t i = 0; i < it->size(); ++i) s.steps.push_back(step((*it)[i], w + "[" + std::to_string(i) + "]"));
     } else if (k == "comment" || k == "title") {
       // free text for people
-    } else json_bad(w, "unknown scene field (model, camera, light, paper, seed, crease_angle, coplanar_angle, steps)");
+    } else json_bad(w, "unknown scene field (model, up, camera, light, paper, seed, crease_angle, coplanar_angle, steps)");
   }
   if (s.model.empty()) json_bad("scene", "a scene needs a \"model\" (an OBJ file)");
   if (!base_dir.empty() && s.model[0] != '/') s.model = base_dir + "/" + s.model;

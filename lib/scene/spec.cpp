@@ -14,6 +14,7 @@ const char* edge_kind_name(EdgeKind k) {
     case EdgeKind::Silhouette: return "silhouette";
     case EdgeKind::Polygon: return "polygon";
     case EdgeKind::Shadow: return "shadow";
+    case EdgeKind::Material: return "material";
   }
   return "?";
 }

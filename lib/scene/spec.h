@@ -17,10 +17,12 @@ namespace plb {
 constexpr size_t kMaxSteps = 64;
 constexpr size_t kMaxStepPasses = 256;
 
-enum class EdgeKind : int { Boundary = 0, Crease = 1, Silhouette = 2, Polygon = 3, Shadow = 4 };
+// Material: between faces of different materials (the OBJ file's usemtl names).
+enum class EdgeKind : int { Boundary = 0, Crease = 1, Silhouette = 2, Polygon = 3, Shadow = 4, Material = 5 };
+constexpr EdgeKind kLastEdgeKind = EdgeKind::Material;
 constexpr unsigned edge_bit(EdgeKind k) { return 1u << unsigned(k); }
-constexpr unsigned kDefaultEdges = edge_bit(EdgeKind::Boundary) | edge_bit(EdgeKind::Crease) |
-                                   edge_bit(EdgeKind::Silhouette) | edge_bit(EdgeKind::Shadow);
+constexpr unsigned kAllEdges = (edge_bit(kLastEdgeKind) << 1) - 1;
+constexpr unsigned kDefaultEdges = kAllEdges & ~edge_bit(EdgeKind::Polygon);
 const char* edge_kind_name(EdgeKind k);
 
 struct ChartSpec {
@@ -60,6 +62,7 @@ struct StepSpec {
 
 struct SceneSpec {
   std::string model;                // OBJ path (relative paths: to the scene file)
+  UpAxis up = UpAxis::Y;            // the model's axis that is turned to +y before the camera
   CameraSpec camera;
   LightSpec light;
   ParamSet paper{"paper"};
