@@ -47,7 +47,7 @@ class RenderOptions(ctypes.Structure):
 
     _fields_ = [("size", ctypes.c_size_t), ("paperSize", ctypes.c_int), ("dpi", ctypes.c_float),
                 ("seed", ctypes.c_int64), ("framesDir", ctypes.c_char_p), ("progress", PROGRESS),
-                ("progressUserPtr", ctypes.c_void_p)]
+                ("progressUserPtr", ctypes.c_void_p), ("up", ctypes.c_char_p)]
 
 
 class AreaTone(ctypes.Structure):

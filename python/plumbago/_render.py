@@ -112,12 +112,13 @@ def _model_path(text: Optional[str], base: Optional[str]) -> Optional[str]:
 
 def render_paper(scene: Scene, *, device: Optional[Device] = None, size: int = 0, dpi: float = 0.0,
                  seed: int = -1, frames: Optional[PathLike] = None, progress: Optional[Progress] = None,
-                 base_dir: Optional[PathLike] = None) -> tuple[Paper, RenderReport]:
+                 base_dir: Optional[PathLike] = None, up: Optional[str] = None) -> tuple[Paper, RenderReport]:
     """As render(), but returns the Paper (to draw on or read further) instead of its intensity."""
     dev = device if device is not None else default_device()
     opt = _lib.RenderOptions()
     _L.plbDefaultRenderOptions(ctypes.byref(opt))
     opt.paperSize, opt.dpi, opt.seed = int(size), float(dpi), int(seed)
+    opt.up = _b(up) if up is not None else None
     if frames is not None:
         os.makedirs(frames, exist_ok=True)
         opt.framesDir = _b(frames)
@@ -148,19 +149,20 @@ def render_paper(scene: Scene, *, device: Optional[Device] = None, size: int = 0
 
 def render(scene: Scene, *, device: Optional[Device] = None, size: int = 0, dpi: float = 0.0,
            seed: int = -1, frames: Optional[PathLike] = None, progress: Optional[Progress] = None,
-           base_dir: Optional[PathLike] = None) -> tuple[np.ndarray, RenderReport]:
+           base_dir: Optional[PathLike] = None, up: Optional[str] = None) -> tuple[np.ndarray, RenderReport]:
     """Draws a 3D model in pencil; returns the intensity as a (height, width) float32 array and
     the report.
 
     scene: a scene file (JSON, docs/scenes.md) or an OBJ model, or a scene as a dict or JSON
     text (relative model paths from base_dir, default the current folder). device: default
     default_device(). size: the paper's longest side (0 = the scene's); dpi (0 = the scene's);
-    seed (< 0 = the scene's). frames: a folder (made if missing) that gets one PNG per step. progress(stage,
+    seed (< 0 = the scene's). up: the model's up axis, "x", "y", "z" or "auto" (None = the
+    scene's; docs/scenes.md). frames: a folder (made if missing) that gets one PNG per step. progress(stage,
     fraction) is called along the way: returning False cancels (Cancelled), and an exception it
     raises ends the render and is re-raised here.
     """
     paper, report = render_paper(scene, device=device, size=size, dpi=dpi, seed=seed, frames=frames,
-                                 progress=progress, base_dir=base_dir)
+                                 progress=progress, base_dir=base_dir, up=up)
     with paper:
         return paper.intensity(), report
 

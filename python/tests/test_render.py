@@ -47,3 +47,18 @@ def test_render_uses_the_default_device(scenes, monkeypatch):
     img, rep = plumbago.render(os.path.join(scenes, "cube.obj"), size=48)
     assert max(img.shape) == 48
     assert plumbago.default_device() is plumbago.default_device()  # opened once per process
+
+
+def test_render_up_axis_reaches_the_library(scenes, cl):
+    # "y" is the bundled models' own axis: the same drawing as no choice; a bad name is refused,
+    # naming the field
+    obj = os.path.join(scenes, "cube.obj")
+    a, _ = plumbago.render(obj, device=cl, size=64)
+    b, _ = plumbago.render(obj, device=cl, size=64, up="y")
+    c, _ = plumbago.render(obj, device=cl, size=64, up="x")
+    assert np.array_equal(a, b) and not np.array_equal(a, c)
+    try:
+        plumbago.render(obj, device=cl, size=64, up="w")
+        raise AssertionError("up='w' was accepted")
+    except plumbago.Error as e:
+        assert "PlbRenderOptions.up" in str(e)
