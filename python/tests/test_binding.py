@@ -75,7 +75,7 @@ def test_struct_sizes_match_the_library():
     # the library refuses a report or metrics struct whose size field is below its sizeof; a
     # smaller ctypes struct would fail every render and measure
     import ctypes
-    assert ctypes.sizeof(_lib.RenderOptions) == 8 + 4 + 4 + 8 + 8 + 8 + 8
+    assert ctypes.sizeof(_lib.RenderOptions) == 8 + 4 + 4 + 8 + 8 + 8 + 8 + 8  # ... up (after 0.1.0)
     assert ctypes.sizeof(_lib.AreaTone) == 4 + 4 + 8 + 8 + 8
 
 
