@@ -94,8 +94,25 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/plumbagoConfigVersi
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/plumbagoConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/plumbagoConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/plumbago)
+# The pkg-config file finds its prefix from where it lies (${pcfiledir}), so the installed tree
+# works where `cmake --install --prefix` put it and wherever it is moved; absolute install
+# folders stay absolute.
+if(IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}" OR IS_ABSOLUTE "${CMAKE_INSTALL_INCLUDEDIR}")
+  set(PLB_PC_PREFIX "${CMAKE_INSTALL_PREFIX}")
+  set(PLB_PC_LIBDIR "${CMAKE_INSTALL_FULL_LIBDIR}")
+  set(PLB_PC_INCLUDEDIR "${CMAKE_INSTALL_FULL_INCLUDEDIR}")
+else()
+  file(RELATIVE_PATH up "/plb/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/plb")
+  string(REGEX REPLACE "/$" "" up "${up}")
+  set(PLB_PC_PREFIX "\${pcfiledir}/${up}")
+  set(PLB_PC_LIBDIR "\${prefix}/${CMAKE_INSTALL_LIBDIR}")
+  set(PLB_PC_INCLUDEDIR "\${prefix}/${CMAKE_INSTALL_INCLUDEDIR}")
+endif()
 configure_file(cmake/plumbago.pc.in ${CMAKE_CURRENT_BINARY_DIR}/plumbago.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/plumbago.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+# The README and docs/ (README's links stay relative: docs/ lies beside it).
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
 
 if(PLUMBAGO_BUILD_EXAMPLES)
   add_subdirectory(examples)

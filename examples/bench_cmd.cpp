@@ -12,6 +12,7 @@
 
 #include <sys/resource.h>
 
+#include "cli_paths.h"
 #include "font.h"
 #include "image_cmd.h"
 #include "swatch.h"
@@ -121,12 +122,21 @@ Result mass(const plumbago::Device& dev, const std::string& mode, bool quick, un
   return finish(p, stat(p, "last_apply_seconds"), stat(p, "last_apply_dabs"), stat(p, "last_apply_grains"));
 }
 
-Result scene(const plumbago::Device& dev, const std::string& mode, bool quick, const std::string& dir,
-             const std::string& name) {
+// The scenes were checked before any work (check_scenes); reading them can still fail.
+nlohmann::json read_scene(const std::string& dir, const std::string& name) {
   const std::string path = dir + "/" + name + ".json";
   std::ifstream f(path);
-  if (!f) throw std::runtime_error("bench: cannot read the scene '" + path + "' (run from the repository root or give --scenes)");
-  nlohmann::json j = nlohmann::json::parse(f);
+  if (!f) throw std::runtime_error("bench: cannot read the scene '" + path + "'");
+  try {
+    return nlohmann::json::parse(f);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error("bench: '" + path + "': " + e.what());
+  }
+}
+
+Result scene(const plumbago::Device& dev, const std::string& mode, bool quick, const std::string& dir,
+             const std::string& name) {
+  nlohmann::json j = read_scene(dir, name);
   j["paper"]["size"] = quick ? 384 : 2048;
   j["paper"]["accuracy"] = mode;
   const std::string text = j.dump();
@@ -250,17 +260,38 @@ void draw_plot(const std::vector<Row>& rows, const std::vector<std::string>& wor
 }
 
 const std::vector<std::string> kWorkloads = {"hatching-200", "hatching-10k", "mass", "church-2048", "desk-2048", "image-1mp"};
-const std::string kScenes = "examples/scenes";
+const std::vector<std::string> kFigureScenes = {"church", "cube_mass", "cube_hatching", "cube_feathering",
+                                                "parallelepipeds", "desk", "chair", "sphere"};
 
 using DeviceList = std::vector<std::pair<std::string, plumbago::Device>>;
 
-Result run_workload(const std::string& w, const plumbago::Device& d, const std::string& mode, bool quick, unsigned seed) {
+Result run_workload(const std::string& w, const plumbago::Device& d, const std::string& mode, bool quick, unsigned seed,
+                    const std::string& scenes) {
   if (w == "hatching-200") return hatch200(d, mode, quick, seed);
   if (w == "hatching-10k") return hatching10k(d, mode, quick, seed);
   if (w == "mass") return mass(d, mode, quick, seed);
-  if (w == "church-2048") return scene(d, mode, quick, kScenes, "church");
-  if (w == "desk-2048") return scene(d, mode, quick, kScenes, "desk");
+  if (w == "church-2048") return scene(d, mode, quick, scenes, "church");
+  if (w == "desk-2048") return scene(d, mode, quick, scenes, "desk");
   return image(d, mode, quick, seed);
+}
+
+// The folder of the scenes the run needs, checked before any work: a missing one fails at once,
+// not after the workloads before it.
+std::string check_scenes(const BenchOptions& o, const std::vector<std::string>& workloads) {
+  std::vector<std::string> needed;
+  for (const auto& w : workloads)
+    if (w == "church-2048" || w == "desk-2048") needed.push_back(w.substr(0, w.find('-')));
+  if (o.figures) needed.insert(needed.end(), kFigureScenes.begin(), kFigureScenes.end());
+  if (needed.empty()) return o.scenes;
+  const std::string dir = o.scenes.empty() ? bundled_scenes_dir() : o.scenes;
+  if (dir.empty())
+    throw std::runtime_error("bench: the bundled scenes are not installed beside the program; give their folder with "
+                             "--scenes DIR, or skip them (--no-figures, and workloads without church-2048, desk-2048)");
+  for (const auto& n : needed) {
+    std::ifstream f(dir + "/" + n + ".json");
+    if (!f) throw std::runtime_error("bench: no scene '" + dir + "/" + n + ".json'; give the folder of the scenes with --scenes DIR");
+  }
+  return dir;
 }
 
 // The reference runs exact only.
@@ -270,7 +301,8 @@ std::vector<std::string> device_modes(const std::string& device, const std::vect
 
 // The workloads x modes table; errors against the first (exact) run of each workload.
 std::vector<Row> run_table(const BenchOptions& o, const std::vector<std::string>& workloads,
-                           const std::vector<std::string>& modes, const DeviceList& devices, const std::string& name) {
+                           const std::vector<std::string>& modes, const DeviceList& devices, const std::string& name,
+                           const std::string& scenes) {
   std::vector<Row> rows;
   std::printf("plumbago bench%s on %s; errors are intensity differences from exact on the same device\n",
               o.quick ? " --quick" : "", name.c_str());
@@ -284,7 +316,7 @@ std::vector<Row> run_table(const BenchOptions& o, const std::vector<std::string>
         row.workload = w, row.mode = mode, row.device = d.first == "reference" ? "reference" : "device";
         const double c0 = cpu_seconds();
         const auto t0 = Clock::now();
-        row.r = run_workload(w, d.second, mode, o.quick, o.seed);
+        row.r = run_workload(w, d.second, mode, o.quick, o.seed, scenes);
         row.cpu = (cpu_seconds() - c0) / std::max(since(t0), 1e-9);
         if (exact.empty()) exact = row.r.I;
         compare(row, exact);
@@ -335,7 +367,7 @@ nlohmann::json run_scaling(const BenchOptions& o, const plumbago::Device& dev, c
 
 // The figures the engine is held to (docs/accuracy.md): a 4096² paper's commit, the swatch
 // sheet, every bundled scene at 768 px and the church at 2048 px, whole, on the device.
-nlohmann::json run_figures(const plumbago::Device& dev, const std::string& name, unsigned seed) {
+nlohmann::json run_figures(const plumbago::Device& dev, const std::string& name, unsigned seed, const std::string& scenes) {
   nlohmann::json f;
   std::printf("\nfigures (exact on %s)\n", name.c_str());
   auto t0 = Clock::now();
@@ -354,21 +386,19 @@ nlohmann::json run_figures(const plumbago::Device& dev, const std::string& name,
   f["swatch_seconds"] = since(t0);
   std::remove(so.output.c_str());
   std::printf("%-34s %8.3f s\n", "swatch sheet (plumbago swatch)", f["swatch_seconds"].get<double>());
-  for (const char* sc : {"church", "cube_mass", "cube_hatching", "cube_feathering", "parallelepipeds", "desk", "chair", "sphere"})
+  for (const std::string& sc : kFigureScenes)
     for (int size : {768, 2048}) {
-      if (size == 2048 && std::string(sc) != "church") continue;
-      std::ifstream in(kScenes + "/" + sc + ".json");
-      if (!in) throw std::runtime_error("bench: cannot read the scene '" + std::string(sc) + "' (run from the repository root)");
-      nlohmann::json j = nlohmann::json::parse(in);
+      if (size == 2048 && sc != "church") continue;
+      nlohmann::json j = read_scene(scenes, sc);
       j["paper"]["size"] = size;
       plumbago::RenderReport rep;
       const double c0 = cpu_seconds();
       t0 = Clock::now();
-      plumbago::render_scene_json(dev, j.dump(), kScenes, nullptr, &rep);
+      plumbago::render_scene_json(dev, j.dump(), scenes, nullptr, &rep);
       const double wall = since(t0), cpu = (cpu_seconds() - c0) / std::max(wall, 1e-9);
-      const std::string key = std::string(sc) + "_" + std::to_string(size);
+      const std::string key = sc + "_" + std::to_string(size);
       f["scenes"][key] = {{"seconds", rep.totalSeconds}, {"shading_seconds", rep.shadingSeconds}, {"cpu_per_wall", cpu}};
-      std::printf("%-34s %8.3f s (shading %.3f s, cpu/wall %.2f)\n", (std::string(sc) + " at " + std::to_string(size)).c_str(),
+      std::printf("%-34s %8.3f s (shading %.3f s, cpu/wall %.2f)\n", (sc + " at " + std::to_string(size)).c_str(),
                   rep.totalSeconds, rep.shadingSeconds, cpu);
     }
   return f;
@@ -405,11 +435,22 @@ int run_bench(const BenchOptions& o) {
   for (const auto& w : workloads)
     if (std::find(kWorkloads.begin(), kWorkloads.end(), w) == kWorkloads.end())
       throw std::runtime_error("bench: unknown workload '" + w + "' (hatching-200, hatching-10k, mass, church-2048, desk-2048, image-1mp)");
+  const std::string scenes = check_scenes(o, workloads);
+  prepare_output(o.json, "the results");
+  prepare_output(o.plot, "the plot");
   std::vector<std::string> modes = o.modes;
   modes.erase(std::remove(modes.begin(), modes.end(), "exact"), modes.end());
   modes.insert(modes.begin(), "exact");  // every error is measured against exact
   plumbago::Device dev(o.device.empty() ? "opencl" : o.device);
   const std::string name = dev.string("name");
+  for (const auto& mode : modes) {  // a wrong mode fails here, not after the workloads before it
+    try {
+      plumbago::Paper probe(dev, 16, 16);
+      probe.set("accuracy", mode).commit();
+    } catch (const plumbago::ApiError& e) {
+      throw std::runtime_error("bench: --modes: '" + mode + "': " + e.what());
+    }
+  }
   DeviceList devices = {{name, dev}};
   if (o.reference) devices.push_back({"reference", plumbago::Device("reference")});
   // Warm-up: every workload and mode once, small, so the timed runs find every kernel variant
@@ -417,11 +458,11 @@ int run_bench(const BenchOptions& o) {
   for (const auto& w : workloads)
     for (const auto& d : devices)
       for (const auto& mode : device_modes(d.first, modes))
-        if (d.first != "reference") run_workload(w, d.second, mode, true, o.seed);
-  const std::vector<Row> rows = run_table(o, workloads, modes, devices, name);
+        if (d.first != "reference") run_workload(w, d.second, mode, true, o.seed, scenes);
+  const std::vector<Row> rows = run_table(o, workloads, modes, devices, name, scenes);
   nlohmann::json scaling = nlohmann::json::array();
   if (o.scaling && !o.quick) scaling = run_scaling(o, dev, name);  // --quick: the figures, not the curves
-  const nlohmann::json figures = o.figures ? run_figures(dev, name, o.seed) : nlohmann::json::object();
+  const nlohmann::json figures = o.figures ? run_figures(dev, name, o.seed, scenes) : nlohmann::json::object();
   if (!o.json.empty()) write_json(o, name, rows, scaling, figures);
   if (!o.plot.empty()) draw_plot(rows, workloads, o.plot);
   return 0;

@@ -16,6 +16,7 @@ struct BenchOptions {
   bool figures = true;               // commit 4096², swatch sheet, scenes at 768 and church at 2048
   std::string json;                  // write the results here too
   std::string plot;                  // draw error against time here (PNG)
+  std::string scenes;                // the scene files' folder ("" = the bundled scenes)
   unsigned seed = 1;
 };
 

@@ -44,6 +44,7 @@ plumbago::Pencil tool(const plumbago::Device& dev, const std::string& kind, floa
 void run_image(const plumbago::Device& dev, const ImageOptions& opt) {
   if (opt.input.empty() && opt.paper_from.empty())
     throw std::runtime_error("give a reference image, or --paper-from for a rubbing");
+  if (!opt.strokes.empty()) read_json_file(opt.strokes, "stroke file");  // a missing or broken file fails before the drawing
   plumbago::GreyImage ref, heights;
   if (!opt.input.empty()) ref = read_grey(opt.input, opt.max_megapixels);
   if (!opt.paper_from.empty()) heights = read_grey(opt.paper_from, opt.max_megapixels);
@@ -110,6 +111,9 @@ long apply_stroke_file(const plumbago::Device& dev, plumbago::Paper& paper, cons
   const json doc = read_json_file(path, "stroke file");
   if (!doc.is_object() || !doc.contains("items") || !doc["items"].is_array())
     throw std::runtime_error(path + ": expected an object with an \"items\" array (docs/strokes.md)");
+  for (const auto& kv : doc.items())
+    if (kv.key() != "items" && kv.key() != "paper")
+      throw std::runtime_error(path + ": " + kv.key() + ": unknown field (items, paper)");
   long total = 0;
   const auto& items = doc["items"];
   for (size_t i = 0; i < items.size(); ++i) {

@@ -1,6 +1,7 @@
 // plumbago: the command-line program. Subcommands: render, chart, models, swatch, image, draw,
 // testimage, inspect, devices, params, bench.
-// Wrong arguments print the usage and exit with code 2.
+// Exit codes: 0 done, 1 a failure (with a message), 2 wrong arguments (with the usage).
+// Every option a subcommand lists does something there (tests/cli_options_test.cmake holds it).
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -16,6 +17,7 @@
 
 #include "plumbago/plumbago.hpp"
 #include "bench_cmd.h"
+#include "cli_paths.h"
 #include "image_cmd.h"
 #include "json_file.h"
 #include "inspect_cmd.h"
@@ -28,15 +30,21 @@ struct Common {
   std::string device;
   unsigned seed = 1;
   std::string output;
+  bool quiet = false;
 };
 
-void add_common(CLI::App* app, Common& c, const std::string& default_output) {
+// The options subcommands share; each takes those it uses.
+enum : unsigned { kDevice = 1, kSeed = 2, kOutput = 4, kQuiet = 8, kAll = 15 };
+
+void add_common(CLI::App* app, Common& c, const std::string& default_output, unsigned which = kAll) {
   c.output = default_output;
-  app->add_option("--device", c.device,
-                  "auto, reference, opencl, opencl:platform=N,device=M or part of a device name "
-                  "(default: $PLUMBAGO_DEVICE, else auto)");
-  app->add_option("--seed", c.seed, "seed of the paper and of every random choice")->capture_default_str();
-  app->add_option("-o,--output", c.output, "output file")->capture_default_str();
+  if (which & kDevice)
+    app->add_option("--device", c.device,
+                    "auto, reference, opencl, opencl:platform=N,device=M or part of a device name "
+                    "(default: $PLUMBAGO_DEVICE, else auto)");
+  if (which & kSeed) app->add_option("--seed", c.seed, "seed of the paper and of every random choice")->capture_default_str();
+  if (which & kOutput) app->add_option("-o,--output", c.output, "output file (folders are made as needed)")->capture_default_str();
+  if (which & kQuiet) app->add_flag("-q,--quiet", c.quiet, "no progress, notices or summary on stderr (errors still)");
 }
 
 // Writes text to the output file, or stdout when it is empty or "-".
@@ -49,10 +57,10 @@ void emit(const std::string& path, const std::string& text) {
   if (!f || !(f << text)) throw std::runtime_error("cannot write '" + path + "'");
 }
 
-plumbago::Device open_device(const std::string& config) {
+plumbago::Device open_device(const std::string& config, bool quiet) {
   plumbago::Device dev(config);
   std::string notice = dev.string("notice");
-  if (!notice.empty()) std::fprintf(stderr, "plumbago: %s\n", notice.c_str());
+  if (!notice.empty() && !quiet) std::fprintf(stderr, "plumbago: %s\n", notice.c_str());
   return dev;
 }
 
@@ -100,15 +108,19 @@ Command render_command(CLI::App& app) {
   auto st = option_state<plbcli::RenderOptions>(render, "drawing.png");
   auto seed_set = std::make_shared<bool>(false);
   plbcli::RenderOptions& ro = st->o;
-  render->add_option("input", ro.input, "scene file (.json, docs/scenes.md) or model (.obj)")->required();
-  render->add_option("--frames", ro.frames, "folder that gets one image per drawing step");
+  render->add_option("input", ro.input, "scene file (.json, docs/scenes.md), model (.obj) or the name of a bundled scene (church, desk, ...)")->required();
+  render->add_option("--frames", ro.frames, "folder that gets one image per drawing step (made as needed)");
   render->add_option("--size", ro.size, "longest side of the paper in cells (default: the scene's, else 1024)")->check(library_range("scene", "paper.size"));
   render->add_option("--dpi", ro.dpi, "paper resolution in cells per inch (default: the scene's, else 150)")->check(library_range("paper", "dpi"));
   render->add_option("--report", ro.report, "also write the render report (counts, times) as JSON");
-  render->add_flag("-q,--quiet", ro.quiet, "no progress bar or summary");
   render->callback([seed_set, render]() { *seed_set = render->count("--seed") > 0; });
   return {render, [st, seed_set]() {
-            plumbago::Device dev = open_device(st->c.device);
+            st->o.input = plbcli::resolve_scene(st->o.input);
+            plbcli::prepare_output(st->c.output, "the drawing");
+            plbcli::prepare_output(st->o.report, "the report");
+            if (!st->o.frames.empty()) plbcli::prepare_folder(st->o.frames, "the frames");
+            st->o.quiet = st->c.quiet;
+            plumbago::Device dev = open_device(st->c.device, st->c.quiet);
             st->o.output = st->c.output;
             if (*seed_set) st->o.seed = st->c.seed;
             plbcli::run_render(dev, st->o);
@@ -121,26 +133,31 @@ Command chart_command(CLI::App& app) {
   struct State {
     Common cc;
     std::string scene;
-    int step = 0;
+    int step = -1;  // the first step that shades
   };
   auto st = std::make_shared<State>();
-  add_common(chart, st->cc, "chart.png");
-  chart->add_option("scene", st->scene, "scene file (.json) or model (.obj, the default scene)")->required();
-  chart->add_option("--step", st->step, "the step (0-based) whose shading the chart serves")->capture_default_str()->check(CLI::Range(0, 1000));
+  add_common(chart, st->cc, "chart.png", kDevice | kOutput | kQuiet);  // the chart's paper has the scene's seed
+  chart->add_option("scene", st->scene, "scene file (.json), model (.obj, the default scene) or a bundled scene's name")->required();
+  chart->add_option("--step", st->step, "the step (0-based) whose shading the chart serves (default: the first step that shades)")
+      ->check(CLI::Range(0, 1000));
   return {chart, [st]() {
-            plumbago::Device dev = open_device(st->cc.device);
-            plbcli::run_chart(dev, st->scene, st->step, st->cc.output);
+            st->scene = plbcli::resolve_scene(st->scene);
+            plbcli::prepare_output(st->cc.output, "the chart");
+            plumbago::Device dev = open_device(st->cc.device, st->cc.quiet);
+            plbcli::run_chart(dev, st->scene, st->step, st->cc.output, st->cc.quiet);
             return 0;
           }};
 }
 
 Command models_command(CLI::App& app) {
   auto* models = app.add_subcommand("models", "write the demo models (cube, parallelepipeds, church, desk, chair, sphere) as OBJ");
-  auto dir = std::make_shared<std::string>(".");
-  models->add_option("-o,--output", *dir, "folder")->capture_default_str();
-  return {models, [dir]() {
-            plumbago::write_demo_models(*dir);
-            std::fprintf(stderr, "models: wrote the demo models into %s\n", dir->c_str());
+  auto c = std::make_shared<Common>();
+  add_common(models, *c, ".", kQuiet);
+  models->add_option("-o,--output", c->output, "folder (made as needed)")->capture_default_str();
+  return {models, [c]() {
+            plbcli::prepare_folder(c->output, "the models");
+            plumbago::write_demo_models(c->output);
+            if (!c->quiet) std::fprintf(stderr, "models: wrote the demo models into %s\n", c->output.c_str());
             return 0;
           }};
 }
@@ -151,17 +168,19 @@ Command swatch_command(CLI::App& app) {
   plbcli::SwatchOptions& so = st->o;
   swatch->add_option("--dpi", so.dpi, "paper resolution (cells per inch)")->capture_default_str()->check(library_range("paper", "dpi"));
   swatch->add_option("--size", so.size, "side of one swatch in cells")->capture_default_str()->check(CLI::Range(8, 400));
-  swatch->add_flag("-q,--quiet", so.quiet, "no progress messages");
   swatch->add_flag("!--no-labels", so.labels, "the patches alone, without text (for plumbago inspect)");
   return {swatch, [st]() {
-            plumbago::Device dev = open_device(st->c.device);
+            plbcli::prepare_output(st->c.output, "the sheet");
+            plumbago::Device dev = open_device(st->c.device, st->c.quiet);
             plbcli::SwatchOptions& so = st->o;
             so.output = st->c.output;
             so.seed = st->c.seed;
+            so.quiet = st->c.quiet;
             auto t0 = std::chrono::steady_clock::now();
             long dabs = plbcli::render_swatch_sheet(dev, so);
             double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-            std::fprintf(stderr, "swatch: wrote %s (%ld dabs, %.2f s on %s)\n", so.output.c_str(), dabs, s,
+            if (!so.quiet)
+              std::fprintf(stderr, "swatch: wrote %s (%ld dabs, %.2f s on %s)\n", so.output.c_str(), dabs, s,
                          dev.string("name").c_str());
             return 0;
           }};
@@ -171,8 +190,9 @@ Command swatch_command(CLI::App& app) {
 Command text_command(CLI::App& app, const char* name, const char* help, std::string (*text)()) {
   auto* sub = app.add_subcommand(name, help);
   auto c = std::make_shared<Common>();
-  add_common(sub, *c, "-");
+  add_common(sub, *c, "-", kOutput);
   return {sub, [c, text]() {
+            plbcli::prepare_output(c->output, "the text");
             emit(c->output, text());
             return 0;
           }};
@@ -196,7 +216,8 @@ Command bench_command(CLI::App& app) {
     std::string modes = "exact,sparse:2,sparse:4,sparse:16", workloads;
   };
   auto st = std::make_shared<State>();
-  add_common(bench_cmd, st->cb, "-");
+  add_common(bench_cmd, st->cb, "-", kDevice | kSeed);  // the table goes to stdout, --json to a file
+  bench_cmd->get_option("--device")->description("the device under test, as for the other commands (default: opencl)");
   plbcli::BenchOptions& bo = st->bo;
   bench_cmd->add_option("--modes", st->modes, "accuracy modes, comma-separated (exact is always run)")->capture_default_str();
   bench_cmd->add_option("--workloads", st->workloads,
@@ -207,6 +228,7 @@ Command bench_command(CLI::App& app) {
   bench_cmd->add_flag("!--no-figures", bo.figures, "skip the figures (4096² commit, swatch sheet, scenes at 768, church at 2048)");
   bench_cmd->add_option("--json", bo.json, "also write the results as JSON");
   bench_cmd->add_option("--plot", bo.plot, "draw error against time (PNG)");
+  bench_cmd->add_option("--scenes", bo.scenes, "folder of the scene files (church.json, desk.json, ...; default: the bundled scenes)");
   return {bench_cmd, [st]() {
             plbcli::BenchOptions& bo = st->bo;
             bo.device = st->cb.device;
@@ -245,9 +267,16 @@ Command image_command(CLI::App& app) {
   image->add_option("--paper-from", io.paper_from, "height image for the paper (frottage, fig. 3.28)");
   image->add_option("--strokes", io.strokes, "JSON file of scripted tool strokes (docs/strokes.md)");
   image->add_option("--max-megapixels", io.max_megapixels, "refuse larger images")->capture_default_str()->check(CLI::Range(0.001, 1024.0));
-  image->add_flag("-q,--quiet", io.quiet, "no progress messages");
+  // a drawing needs a reference image or a height image to rub: a usage error without either
+  image->callback([st]() {
+    if (st->o.input.empty() && st->o.paper_from.empty())
+      throw CLI::ValidationError("input", "give a reference image, or --paper-from HEIGHTS for a rubbing");
+  });
   return {image, [st]() {
-            plumbago::Device dev = open_device(st->c.device);
+            plbcli::prepare_output(st->c.output, "the drawing");
+            plbcli::prepare_output(st->o.first_stage, "the first stage");
+            st->o.quiet = st->c.quiet;
+            plumbago::Device dev = open_device(st->c.device, st->c.quiet);
             st->o.output = st->c.output;
             st->o.seed = st->c.seed;
             plbcli::run_image(dev, st->o);
@@ -262,11 +291,16 @@ struct DrawState {
   float dpi = 150;
 };
 
-// The stroke file's "paper" object, if any, sets the paper; options are the defaults.
+// The stroke file's "paper" object, if any, sets the paper; options are the defaults. Its
+// fields are width, height, dpi and texture; any other is an error, as everywhere in the file.
 void read_draw_paper(DrawState& d) {
   const nlohmann::json doc = plbcli::read_json_file(d.file, "stroke file");
   if (doc.is_object() && doc.contains("paper")) {
     const auto& p = doc["paper"];
+    if (!p.is_object()) throw std::runtime_error(d.file + ": paper: expected an object");
+    for (const auto& kv : p.items())
+      if (kv.key() != "width" && kv.key() != "height" && kv.key() != "dpi" && kv.key() != "texture")
+        throw std::runtime_error(d.file + ": paper." + kv.key() + ": unknown field (width, height, dpi, texture)");
     try {
       d.w = p.value("width", d.w);
       d.h = p.value("height", d.h);
@@ -288,15 +322,16 @@ Command draw_command(CLI::App& app) {
   draw->add_option("--dpi", st->dpi, "paper resolution")->capture_default_str()->check(library_range("paper", "dpi"));
   draw->add_option("--texture", st->texture, "paper texture")->capture_default_str()->check(CLI::IsMember({"flat", "smooth", "semi-rough", "rough"}));
   return {draw, [st]() {
-            plumbago::Device dev = open_device(st->cdr.device);
+            plbcli::prepare_output(st->cdr.output, "the drawing");
             read_draw_paper(*st);
+            plumbago::Device dev = open_device(st->cdr.device, st->cdr.quiet);
             plumbago::Paper paper(dev, st->w, st->h);
             paper.set("texture", st->texture).set("dpi", st->dpi).set("seed", int(st->cdr.seed & 0x7fffffff)).commit();
             auto t0 = std::chrono::steady_clock::now();
             long n = plbcli::apply_stroke_file(dev, paper, st->file);
             double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             paper.save(st->cdr.output);
-            std::fprintf(stderr, "draw: wrote %s (%ld dabs, %.3f s)\n", st->cdr.output.c_str(), n, s);
+            if (!st->cdr.quiet) std::fprintf(stderr, "draw: wrote %s (%ld dabs, %.3f s)\n", st->cdr.output.c_str(), n, s);
             return 0;
           }};
 }
@@ -332,12 +367,13 @@ Command testimage_command(CLI::App& app) {
     int size = 256;
   };
   auto st = std::make_shared<State>();
-  add_common(testimage, st->ct, "sphere.png");
+  add_common(testimage, st->ct, "sphere.png", kOutput);  // computed, the same every time: no device, no seed
   testimage->add_option("kind", st->kind, "sphere (lit and shaded), hatched-sphere (pen-and-ink style), ramp, or the image tests' still-life and dark-still-life (3:2, --size wide)")
       ->capture_default_str()
       ->check(CLI::IsMember({"sphere", "hatched-sphere", "ramp", "still-life", "dark-still-life"}));
   testimage->add_option("--size", st->size, "side in pixels")->capture_default_str()->check(CLI::Range(2, 8192));
   return {testimage, [st]() {
+            plbcli::prepare_output(st->ct.output, "the test image");
             plbcli::write_test_image(st->kind, st->size, st->ct.output);
             return 0;
           }};
@@ -348,6 +384,8 @@ Command testimage_command(CLI::App& app) {
 int main(int argc, char** argv) {
   CLI::App app{"plumbago: graphite pencil drawing on OpenCL devices (Sousa 1999)"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", "plumbago " + plumbago::version_string());
+  app.footer("Exit codes: 0 done, 1 failure (a message says why), 2 wrong arguments (with the usage).");
   // in this order in the help
   const std::vector<Command> commands = {
       render_command(app),
@@ -369,8 +407,13 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "plumbago: " << e.what() << "\n\n" << app.help();
+    // the usage of the subcommand the error is in, when one was reached
+    const CLI::App* where = &app;
+    for (const CLI::App* sub : app.get_subcommands()) where = sub;
+    std::cerr << "plumbago: " << e.what() << "\n\n" << (where == &app ? app.help() : where->help(app.get_name()));
     return 2;
   }
 

@@ -1,6 +1,5 @@
 #include "render_cmd.h"
 
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -39,11 +38,6 @@ int progress(void* user, const char* stage, double f) {
 }  // namespace
 
 void run_render(const plumbago::Device& dev, const RenderOptions& o) {
-  if (!o.frames.empty()) {
-    struct stat st;
-    if (stat(o.frames.c_str(), &st) != 0 && mkdir(o.frames.c_str(), 0777) != 0)
-      throw std::runtime_error("cannot create the frames folder '" + o.frames + "'");
-  }
   Bar bar;
   bar.tty = isatty(2);
   bar.quiet = o.quiet;
@@ -100,9 +94,26 @@ void run_render(const plumbago::Device& dev, const RenderOptions& o) {
   }
 }
 
-void run_chart(const plumbago::Device& dev, const std::string& scene, int step, const std::string& image) {
-  std::fputs(plumbago::tone_chart(dev, scene, step, image).c_str(), stdout);
-  if (!image.empty()) std::fprintf(stderr, "chart: wrote %s\n", image.c_str());
+void run_chart(const plumbago::Device& dev, const std::string& scene, int step, const std::string& image, bool quiet) {
+  std::string table;
+  if (step >= 0) {
+    table = plumbago::tone_chart(dev, scene, step, image);
+  } else {
+    // the first step that shades: the library says which do not (and when the steps run out)
+    for (int s = 0; table.empty(); ++s) {
+      try {
+        table = plumbago::tone_chart(dev, scene, s, image);
+        step = s;
+      } catch (const plumbago::ApiError& e) {
+        if (e.code() == plumbago::ErrorCode::InvalidOperation) continue;  // this step does no shading
+        if (s > 0 && e.code() == plumbago::ErrorCode::OutOfRange && std::string(e.what()).find("has no step") != std::string::npos)
+          throw std::runtime_error("'" + scene + "': no step shades, so no step has a tone chart");
+        throw;
+      }
+    }
+  }
+  std::fputs(table.c_str(), stdout);
+  if (!image.empty() && !quiet) std::fprintf(stderr, "chart: wrote %s (step %d)\n", image.c_str(), step);
 }
 
 }  // namespace plbcli

@@ -19,7 +19,8 @@ struct RenderOptions {
 
 // Renders and writes the image; prints a progress bar on stderr and a summary line.
 void run_render(const plumbago::Device& dev, const RenderOptions& o);
-// Prints a scene step's tone value chart and writes its image (fig. 6.8).
-void run_chart(const plumbago::Device& dev, const std::string& scene, int step, const std::string& image);
+// Prints a scene step's tone value chart and writes its image (fig. 6.8); step < 0: the first
+// step that shades.
+void run_chart(const plumbago::Device& dev, const std::string& scene, int step, const std::string& image, bool quiet);
 
 }  // namespace plbcli

@@ -77,6 +77,10 @@ if(PLUMBAGO_BUILD_EXAMPLES)
   add_test(NAME cli_swatch COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:plumbago_cli> -DSRC=${PROJECT_SOURCE_DIR}
            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cmake)
   set_tests_properties(cli_swatch PROPERTIES ENVIRONMENT "${PLB_CLI_ENV}")
+  # every option each --help lists: a bad value fails with a message, a test uses it
+  add_test(NAME cli_options COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:plumbago_cli> -DSRC=${PROJECT_SOURCE_DIR}
+           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-options -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_options_test.cmake)
+  set_tests_properties(cli_options PROPERTIES ENVIRONMENT "${PLB_CLI_ENV}")
   add_test(NAME example_c COMMAND plumbago_hello_c ${CMAKE_CURRENT_BINARY_DIR}/hello.png)
   set_tests_properties(example_c PROPERTIES ENVIRONMENT "${PLB_CLI_ENV};PLUMBAGO_DEVICE=reference"
                        PASS_REGULAR_EXPRESSION "wrote .*hello.png")
@@ -94,8 +98,10 @@ endif()
 
 # Install rules, the exported CMake package and the pkg-config file, used from outside.
 add_test(NAME install_consumer COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR}
-         -DSRC=${CMAKE_CURRENT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
-set_tests_properties(install_consumer PROPERTIES RUN_SERIAL ON)
+         -DSRC=${CMAKE_CURRENT_SOURCE_DIR} -DCC=${CMAKE_C_COMPILER} -DCLI=${PLUMBAGO_BUILD_EXAMPLES}
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
+set_tests_properties(install_consumer PROPERTIES RUN_SERIAL ON ENVIRONMENT
+  "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/install;PLUMBAGO_DEVICE=")
 
 # Only plb* symbols leave the shared library.
 add_test(NAME exported_symbols COMMAND ${CMAKE_COMMAND} -DLIB=$<TARGET_FILE:plumbago>
