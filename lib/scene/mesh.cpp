@@ -424,7 +424,9 @@ Mesh load_obj(const std::string& path, UpAxis up) {
                     std::string*, std::string*) override {
       if (library != kNamesLibrary) return false;
       for (const std::string& n : names) {
-        tinyobj::material_t mat;
+        // value-initialised: material_t has no constructor, and copying its texture options
+        // uninitialised loads invalid enum values (UBSan); zero is TEXTURE_TYPE_NONE
+        tinyobj::material_t mat{};
         mat.name = n;
         ids->emplace(n, int(out->size()));
         out->push_back(mat);
