@@ -58,6 +58,31 @@ PLB_API PlbError plbClearBatch(PlbBatch hb) {
   return locked("plbClearBatch", [](PlbBatchImpl& b) { b.batch.clear(); }, hb);
 }
 
+PLB_API PlbError plbGetBatchDabs(PlbBatch hb, size_t first, PlbDab* dst, size_t count) {
+  return locked("plbGetBatchDabs", [&](PlbBatchImpl& b) {
+    if (!dst && count) fail(PLB_ERROR_INVALID_ARGUMENT, "plbGetBatchDabs: dst is NULL");
+    if (first > b.batch.dabs.size() || count > b.batch.dabs.size() - first)
+      fail(PLB_ERROR_INVALID_ARGUMENT, "plbGetBatchDabs: dabs " + std::to_string(first) + " + " + std::to_string(count) +
+                                           " reach past the batch's " + std::to_string(b.batch.dabs.size()));
+    for (size_t i = 0; i < count; ++i) dst[i] = public_dab(b.batch, first + i);
+  }, hb);
+}
+
+PLB_API size_t plbGetBatchStrokeCount(PlbBatch hb) {
+  return locked_value("plbGetBatchStrokeCount", size_t(0), [](PlbBatchImpl& b) { return b.batch.strokes.size(); }, hb);
+}
+
+PLB_API PlbError plbGetBatchStrokes(PlbBatch hb, size_t first, PlbStroke* dst, size_t count) {
+  return locked("plbGetBatchStrokes", [&](PlbBatchImpl& b) {
+    if (!dst && count) fail(PLB_ERROR_INVALID_ARGUMENT, "plbGetBatchStrokes: dst is NULL");
+    const auto& strokes = b.batch.strokes;
+    if (first > strokes.size() || count > strokes.size() - first)
+      fail(PLB_ERROR_INVALID_ARGUMENT, "plbGetBatchStrokes: strokes " + std::to_string(first) + " + " +
+                                           std::to_string(count) + " reach past the batch's " + std::to_string(strokes.size()));
+    for (size_t i = 0; i < count; ++i) dst[i] = public_stroke(strokes[first + i]);
+  }, hb);
+}
+
 PLB_API PlbError plbApplyBatch(PlbPaper h, PlbBatch hb) {
   return paper_call("plbApplyBatch", h, [](Paper& p, PlbBatchImpl& b, PlbPaperImpl& o) {
     if (b.owner->device != o.owner->device)

@@ -47,6 +47,22 @@ PLB_API PlbError plbWriteGreyImage(const char* path, int width, int height, cons
   });
 }
 
+PLB_API void plbDefaultSaveOptions(PlbSaveOptions* o) {
+  if (o) *o = default_save_options();
+  else record_error(nullptr, PLB_ERROR_INVALID_ARGUMENT, "plbDefaultSaveOptions: options is NULL");
+}
+
+PLB_API PlbError plbWriteImage(const char* path, int width, int height, const float* intensity,
+                               const PlbSaveOptions* options) {
+  return code("plbWriteImage", [&] {
+    if (!path || !*path || !intensity) fail(PLB_ERROR_INVALID_ARGUMENT, "path and intensity must not be NULL");
+    if (width < 1 || height < 1 || int64_t(width) * int64_t(height) > int64_t(kMaxImagePixels))
+      fail(PLB_ERROR_INVALID_ARGUMENT, "the image needs 1x1 to 2^28 pixels");
+    const PlbSaveOptions o = save_options_of(options);
+    write_intensity(path, width, height, std::vector<float>(intensity, intensity + size_t(width) * size_t(height)), o);
+  });
+}
+
 PLB_API PlbError plbMeasureImage(const float* image, int width, int height, const float* reference,
                                  PlbImageMetrics* m) {
   return code("plbMeasureImage", [&] {

@@ -93,4 +93,12 @@ PLB_API PlbError plbSavePaperImage(PlbPaper h, const char* path) {
   return paper_call("plbSavePaperImage", h, [&](Paper& p, auto&&...) { save_intensity(p, path); });
 }
 
+PLB_API PlbError plbSavePaperImageWithOptions(PlbPaper h, const char* path, const PlbSaveOptions* options) {
+  return paper_call("plbSavePaperImageWithOptions", h, [&](Paper& p, auto&&...) { save_intensity(p, path, options); });
+}
+
+PLB_API PlbError plbSavePaperFields(PlbPaper h, const char* path) {
+  return paper_call("plbSavePaperFields", h, [&](Paper& p, auto&&...) { save_fields(p, path); });
+}
+
 }  // extern "C"

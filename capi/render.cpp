@@ -21,11 +21,12 @@ void render_into(PlbDeviceImpl& dev, SceneSpec scene, const PlbRenderOptions* op
                      PlbRenderReport* report) {
   if (!out) fail(PLB_ERROR_INVALID_ARGUMENT, "outPaper must not be NULL");
   *out = nullptr;
-  if (report && report->size < sizeof(PlbRenderReport))
+  if (report && report->size < kReportSize010)
     fail(PLB_ERROR_INVALID_ARGUMENT, "PlbRenderReport.size must be sizeof(PlbRenderReport)");
   apply_render_options(scene, opt);
   RenderCallbacks cb;
   cb.progress = progress_of(opt);
+  cb.strokes = strokes_of(opt);
   if (opt && opt->framesDir && *opt->framesDir) cb.frame = frame_writer(opt->framesDir);
   RenderReport rep;
   auto impl = std::make_unique<PlbPaperImpl>();
@@ -62,7 +63,7 @@ PLB_API PlbError plbRenderSceneJSON(PlbDevice d, const char* json, const char* b
 
 PLB_API const char* plbGetRenderReportJSON(const PlbRenderReport* report) {
   return value("plbGetRenderReportJSON", (const char*)nullptr, [&] {
-    if (!report || report->size < sizeof(PlbRenderReport))
+    if (!report || report->size < kReportSize010)
       fail(PLB_ERROR_INVALID_ARGUMENT, "plbGetRenderReportJSON: the report is NULL or its size is too small");
     return returned<Text::ReportJSON>(report_json(import_report(*report)));
   });

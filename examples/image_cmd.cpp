@@ -101,11 +101,12 @@ void run_image(const plumbago::Device& dev, const ImageOptions& opt) {
     long n = apply_stroke_file(dev, paper, opt.strokes);
     if (!opt.quiet) std::fprintf(stderr, "image: %ld scripted dabs %.3f s\n", n, since(t2));
   }
-  paper.save(opt.output);
+  save_paper(paper, opt.output, opt.out);
   if (!opt.quiet) std::fprintf(stderr, "image: wrote %s\n", opt.output.c_str());
 }
 
-long apply_stroke_file(const plumbago::Device& dev, plumbago::Paper& paper, const std::string& path) {
+long apply_stroke_file(const plumbago::Device& dev, plumbago::Paper& paper, const std::string& path,
+                       plumbago::StrokeSet* strokes) {
   using nlohmann::json;
   const json doc = read_json_file(path, "stroke file");
   if (!doc.is_object() || !doc.contains("items") || !doc["items"].is_array())
@@ -140,6 +141,7 @@ long apply_stroke_file(const plumbago::Device& dev, plumbago::Paper& paper, cons
       throw std::runtime_error(path + ": " + where + ": " + e.what());
     }
     paper.apply(b);
+    if (strokes) strokes->append(b);
     total += long(b.size());
   }
   return total;

@@ -2,6 +2,7 @@
 #pragma once
 #include <string>
 
+#include "output_options.h"
 #include "plumbago/plumbago.hpp"
 
 namespace plbcli {
@@ -24,6 +25,7 @@ struct ImageOptions {
   bool smudge = true, erase = true, quiet = false;
   double max_megapixels = 64;
   unsigned seed = 1;
+  OutputOptions out;        // the output's depth, alpha, tint and fields
 };
 
 // Runs the pipeline and writes the output. Throws on failure.
@@ -35,7 +37,8 @@ void run_image(const plumbago::Device& dev, const ImageOptions& opt);
 void write_test_image(const std::string& kind, int size, const std::string& path);
 
 // Applies the strokes and marks of a JSON stroke file (docs/strokes.md) to the paper, item by
-// item; errors name the file and the element.
-long apply_stroke_file(const plumbago::Device& dev, plumbago::Paper& paper, const std::string& path);
+// item; errors name the file and the element. `strokes`, if not null, gets the items' strokes.
+long apply_stroke_file(const plumbago::Device& dev, plumbago::Paper& paper, const std::string& path,
+                       plumbago::StrokeSet* strokes = nullptr);
 
 }  // namespace plbcli

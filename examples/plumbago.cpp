@@ -106,6 +106,8 @@ Command render_command(CLI::App& app) {
   render->add_option("--dpi", ro.dpi, "paper resolution in cells per inch (default: the scene's, else 150)")->check(library_range("paper", "dpi"));
   render->add_option("--report", ro.report, "also write the render report (counts, times) as JSON");
   render->add_flag("-q,--quiet", ro.quiet, "no progress bar or summary");
+  plbcli::add_image_options(render, ro.out);
+  plbcli::add_svg_options(render, ro.out);
   render->callback([seed_set, render]() { *seed_set = render->count("--seed") > 0; });
   return {render, [st, seed_set]() {
             plumbago::Device dev = open_device(st->c.device);
@@ -246,6 +248,7 @@ Command image_command(CLI::App& app) {
   image->add_option("--strokes", io.strokes, "JSON file of scripted tool strokes (docs/strokes.md)");
   image->add_option("--max-megapixels", io.max_megapixels, "refuse larger images")->capture_default_str()->check(CLI::Range(0.001, 1024.0));
   image->add_flag("-q,--quiet", io.quiet, "no progress messages");
+  plbcli::add_image_options(image, io.out);
   return {image, [st]() {
             plumbago::Device dev = open_device(st->c.device);
             st->o.output = st->c.output;
@@ -260,6 +263,7 @@ struct DrawState {
   std::string file, texture = "semi-rough";
   int w = 512, h = 512;
   float dpi = 150;
+  plbcli::OutputOptions out;
 };
 
 // The stroke file's "paper" object, if any, sets the paper; options are the defaults.
@@ -287,15 +291,19 @@ Command draw_command(CLI::App& app) {
   draw->add_option("--height", st->h, "paper height in cells")->capture_default_str()->check(CLI::Range(1, 1 << 20));
   draw->add_option("--dpi", st->dpi, "paper resolution")->capture_default_str()->check(library_range("paper", "dpi"));
   draw->add_option("--texture", st->texture, "paper texture")->capture_default_str()->check(CLI::IsMember({"flat", "smooth", "semi-rough", "rough"}));
+  plbcli::add_image_options(draw, st->out);
+  plbcli::add_svg_options(draw, st->out);
   return {draw, [st]() {
             plumbago::Device dev = open_device(st->cdr.device);
             read_draw_paper(*st);
             plumbago::Paper paper(dev, st->w, st->h);
             paper.set("texture", st->texture).set("dpi", st->dpi).set("seed", int(st->cdr.seed & 0x7fffffff)).commit();
             auto t0 = std::chrono::steady_clock::now();
-            long n = plbcli::apply_stroke_file(dev, paper, st->file);
+            plumbago::StrokeSet strokes;
+            long n = plbcli::apply_stroke_file(dev, paper, st->file, &strokes);
             double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-            paper.save(st->cdr.output);
+            plbcli::save_paper(paper, st->cdr.output, st->out);
+            plbcli::save_strokes(strokes, paper, st->out);
             std::fprintf(stderr, "draw: wrote %s (%ld dabs, %.3f s)\n", st->cdr.output.c_str(), n, s);
             return 0;
           }};

@@ -54,6 +54,8 @@ void run_render(const plumbago::Device& dev, const RenderOptions& o) {
   opt.framesDir = o.frames.empty() ? nullptr : o.frames.c_str();
   opt.progress = progress;
   opt.progressUserPtr = &bar;
+  plumbago::StrokeSet strokes;
+  if (!o.out.svg.empty()) opt.record(strokes);
   plumbago::RenderReport rep;
   const auto end_bar = [&] {
     if (bar.tty && !o.quiet) std::fprintf(stderr, "\n");
@@ -66,7 +68,8 @@ void run_render(const plumbago::Device& dev, const RenderOptions& o) {
     throw;
   }
   end_bar();
-  paper.save(o.output);
+  save_paper(paper, o.output, o.out);
+  save_strokes(strokes, paper, o.out);
   if (rep.notices && *rep.notices && !o.quiet) std::fprintf(stderr, "render: note: %s", rep.notices);
   if (!o.quiet)
     std::fprintf(stderr,

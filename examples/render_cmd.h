@@ -2,6 +2,7 @@
 #pragma once
 #include <string>
 
+#include "output_options.h"
 #include "plumbago/plumbago.hpp"
 
 namespace plbcli {
@@ -15,6 +16,7 @@ struct RenderOptions {
   float dpi = 0;              // 0 = the scene's
   long long seed = -1;        // < 0 = the scene's
   bool quiet = false;
+  OutputOptions out;          // image depth, alpha, tint, fields, strokes as SVG
 };
 
 // Renders and writes the image; prints a progress bar on stderr and a summary line.

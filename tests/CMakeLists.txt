@@ -92,6 +92,15 @@ if(PLB_PYTHON)
     "PLUMBAGO_LIBRARY=$<TARGET_FILE:plumbago>;POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/python;PLUMBAGO_DEVICE=")
 endif()
 
+# Strokes as SVG: parsed, counted and rasterised (rsvg-convert, from librsvg2-bin).
+if(PLB_PYTHON AND PLUMBAGO_BUILD_EXAMPLES)
+  find_program(PLB_RSVG rsvg-convert)
+  add_test(NAME cli_svg COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:plumbago_cli> -DSRC=${PROJECT_SOURCE_DIR}
+           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/svg -DPYTHON=${PLB_PYTHON} -DRSVG=${PLB_RSVG}
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/svg_test.cmake)
+  set_tests_properties(cli_svg PROPERTIES ENVIRONMENT "${PLB_CLI_ENV}")
+endif()
+
 # Install rules, the exported CMake package and the pkg-config file, used from outside.
 add_test(NAME install_consumer COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR}
          -DSRC=${CMAKE_CURRENT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)

@@ -30,6 +30,9 @@ class PlumbagoError(RuntimeError):
 
 
 PROGRESS = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_char_p, ctypes.c_double)
+# PlbStrokesFunction (the strokes are not read here: the pointer stays NULL)
+STROKES = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_char_p, ctypes.c_void_p, ctypes.c_size_t,
+                           ctypes.c_void_p, ctypes.c_size_t)
 
 
 class RenderOptions(ctypes.Structure):
@@ -37,7 +40,7 @@ class RenderOptions(ctypes.Structure):
 
     _fields_ = [("size", ctypes.c_size_t), ("paperSize", ctypes.c_int), ("dpi", ctypes.c_float),
                 ("seed", ctypes.c_int64), ("framesDir", ctypes.c_char_p), ("progress", PROGRESS),
-                ("progressUserPtr", ctypes.c_void_p)]
+                ("progressUserPtr", ctypes.c_void_p), ("strokes", STROKES), ("strokesUserPtr", ctypes.c_void_p)]
 
 
 class AreaTone(ctypes.Structure):
@@ -76,6 +79,8 @@ class RenderReport(ctypes.Structure):
         ("deviceBytes", ctypes.c_uint64),
         ("areaTones", ctypes.POINTER(AreaTone)),
         ("areaToneCount", ctypes.c_uint64),
+        ("outlineStrokes", ctypes.c_uint64),
+        ("shadingStrokes", ctypes.c_uint64),
     ]
 
 

@@ -120,6 +120,9 @@ def test_render_a_model_with_progress_and_cancel(tmp_path):
     paper, report = plumbago.render(dev, str(obj), size=80, progress=lambda stage, f: seen.append(f))
     assert max(report["width"], report["height"]) == 80
     assert report["faces"] == 6 and report["visibleFaces"] == 3
+    # the default scene sketches an outline and shades: strokes of both, fewer than their dabs
+    assert 0 < report["outlineStrokes"] < report["outlineDabs"]
+    assert 0 < report["shadingStrokes"] < report["shadingDabs"]
     i = paper.intensity()
     assert i.shape == (report["height"], report["width"])
     assert i.min() < 0.8 and (i >= 0).all() and (i <= 1).all()

@@ -79,9 +79,10 @@ PLB_API PlbError plbReadImageLuminance(const char* path, int* width, int* height
                                        size_t count);
 
 /*
- * Writes width*height grey values in [0,1] (row-major, row 0 at the top) to an image file:
- * .png (8-bit), .tif/.tiff (16-bit) or .exr (float), as plbSavePaperImage does. Unknown
- * extensions are PLB_ERROR_INVALID_ARGUMENT, unwritable paths PLB_ERROR_IO (NULL device).
+ * Writes width*height grey values in [0,1] (row-major, row 0 at the top) to an image file in
+ * any format OpenImageIO writes, as plbSavePaperImage does (.png 8-bit, .tif/.tiff 16-bit,
+ * .exr float, ...). Unknown extensions are PLB_ERROR_INVALID_ARGUMENT, unwritable paths
+ * PLB_ERROR_IO (NULL device).
  */
 PLB_API PlbError plbWriteGreyImage(const char* path, int width, int height, const float* values);
 
@@ -231,8 +232,44 @@ PLB_API PlbError plbClearToolBuffer(PlbPaper paper, PlbPencil tool);
 PLB_API PlbError plbReadPaperIntensity8(PlbPaper paper, uint8_t* dst, size_t count);
 /* Copies the intensity quantised to 16 bits into dst (count = width*height). */
 PLB_API PlbError plbReadPaperIntensity16(PlbPaper paper, uint16_t* dst, size_t count);
-/* Writes the intensity to an image file: .png (8-bit), .tif/.tiff (16-bit), .exr (float). */
+/* Writes the intensity to an image file in any format OpenImageIO writes, chosen by the
+   extension, in the format's default depth: .png, .jpg, .webp, ... 8-bit, .tif/.tiff 16-bit,
+   .exr float (as plbSavePaperImageWithOptions with the defaults). */
 PLB_API PlbError plbSavePaperImage(PlbPaper paper, const char* path);
+
+/* How plbSavePaperImageWithOptions and plbWriteImage write an image. Set size to
+   sizeof(PlbSaveOptions) and start from plbDefaultSaveOptions(), so that later versions can add
+   fields. Colours are RGB in [0,1], stored as given (no colour-space conversion). */
+typedef struct PlbSaveOptions {
+  size_t size;            /* sizeof(PlbSaveOptions) */
+  int bits;               /* 0 (default): the format's depth (.tif 16, .exr 32 float, others 8);
+                             8 or 16 (integers; .exr: 16 = half float), 32 (float formats). A
+                             depth the format cannot store is PLB_ERROR_INVALID_ARGUMENT */
+  int alpha;              /* nonzero: graphite over a transparent ground, alpha = 1 - I, in the
+                             colour `graphite` (RGBA; unassociated, .exr premultiplied) */
+  int tint;               /* nonzero: RGB, the paper in `paper` and the graphite in `graphite`:
+                             colour = graphite + (paper - graphite) I (not with alpha) */
+  float paper[3];         /* the paper's colour (default white) */
+  float graphite[3];      /* the graphite's colour (default #33363b, a cool dark grey, docs/look.md) */
+} PlbSaveOptions;
+
+/* Fills options with the defaults (and its size field). */
+PLB_API void plbDefaultSaveOptions(PlbSaveOptions* options);
+/*
+ * Writes the intensity I as plbSavePaperImage does, with options (NULL: the defaults): a bit
+ * depth, graphite as alpha, or a tinted paper. The file is written beside the target, read back
+ * and renamed over it. Unknown extensions and formats that cannot store what is asked (alpha in
+ * a .jpg, 16 bits in a .webp) are PLB_ERROR_INVALID_ARGUMENT, unwritable paths PLB_ERROR_IO.
+ */
+PLB_API PlbError plbSavePaperImageWithOptions(PlbPaper paper, const char* path,
+                                              const PlbSaveOptions* options);
+/* As plbSavePaperImageWithOptions, for width*height intensities in [0,1] (row-major, row 0 at
+   the top); errors go to the NULL device. */
+PLB_API PlbError plbWriteImage(const char* path, int width, int height, const float* intensity,
+                               const PlbSaveOptions* options);
+/* Writes the paper's fields as float channels of one OpenEXR file (.exr): "intensity",
+   "height", "graphite", "clay", "wax" and "saturation" (PlbField's values, docs/look.md). */
+PLB_API PlbError plbSavePaperFields(PlbPaper paper, const char* path);
 
 /* ---- dab batches (3.4) -------------------------------------------------------------------- */
 
@@ -271,6 +308,94 @@ PLB_API size_t plbGetBatchSize(PlbBatch batch);
 PLB_API PlbError plbClearBatch(PlbBatch batch);
 /* Applies the batch's dabs to the paper in order (the batch is kept and can be reapplied). */
 PLB_API PlbError plbApplyBatch(PlbPaper paper, PlbBatch batch);
+
+/* ---- strokes as data (docs/strokes.md, "Strokes as data") ------------------------------- */
+
+/* What a dab is laid with (PlbDab.tool). */
+typedef enum PlbTool {
+  PLB_PENCIL = 0,     /* a pencil (3.2) */
+  PLB_TORTILLON = 1,  /* blenders (4.3) */
+  PLB_STUMP = 2,
+  PLB_ERASER = 3      /* a kneaded eraser (4.3) */
+} PlbTool;
+
+/* One dab as a batch holds it. This struct never changes (later versions add new ones). */
+typedef struct PlbDab {
+  float x, y;            /* position in cells (cell centres at i + 0.5) */
+  float pressure;        /* [0,1] */
+  float slant, rotation; /* degrees */
+  float size;            /* point size scale of its stroke (5.1; 1 for single dabs) */
+  float coefficients;    /* scale of c and the c_i (5.1; 1 for single dabs) */
+  float width;           /* the footprint's largest extent in mm: the tip's polygon at its point
+                            size, lead thickness, size and slant (blenders and erasers: their
+                            width at this pressure) */
+  int32_t pencil;        /* which of the batch's pencil states it uses (0, 1, ... as first used) */
+  int32_t tool;          /* PlbTool */
+  char grade[4];         /* the pencil's grade ("HB", "2B"; "" for blenders and erasers) */
+} PlbDab;
+
+/* What drew a stroke (PlbStroke.kind). */
+typedef enum PlbStrokeKind {
+  PLB_STROKE_LINE = 0,        /* a stroke (5.1) */
+  PLB_STROKE_HATCHING = 1,    /* a stroke of a hatching, zigzag or feathering mark (5.2) */
+  PLB_STROKE_ZIGZAG = 2,
+  PLB_STROKE_FEATHERING = 3,
+  PLB_STROKE_OUTLINE = 4      /* a render's outline stroke along visible edges (6.2) */
+} PlbStrokeKind;
+
+/* The edges an outline stroke follows (PlbStroke.edge; 6.1). */
+typedef enum PlbEdgeKind {
+  PLB_EDGE_BOUNDARY = 0,
+  PLB_EDGE_CREASE = 1,
+  PLB_EDGE_SILHOUETTE = 2,
+  PLB_EDGE_POLYGON = 3,
+  PLB_EDGE_SHADOW = 4         /* the outline of a cast shadow */
+} PlbEdgeKind;
+
+/* One stroke: consecutive dabs laid in one movement of the hand, a stroke (5.1) or one stroke of
+   a mark (5.2) between the places where its clip lifts it. This struct never changes. */
+typedef struct PlbStroke {
+  uint64_t firstDab;  /* its first dab, an index into the dabs it came with */
+  uint64_t dabCount;  /* its dabs, consecutive: the path's points */
+  int kind;           /* PlbStrokeKind */
+  int edge;           /* outlines: the PlbEdgeKind along most of its length; else -1 */
+  int step, repeat;   /* renders: the drawing step (0-based) and its repetition; else -1 */
+  int region;         /* render shading: the region it shades; else -1 */
+  int shadow;         /* render shading: 1 where it shades the region's part in cast shadow */
+} PlbStroke;
+
+/* Copies count dabs from index first of the batch into dst (first + count <= plbGetBatchSize). */
+PLB_API PlbError plbGetBatchDabs(PlbBatch batch, size_t first, PlbDab* dst, size_t count);
+/* Returns the number of strokes in the batch: one per stroke added with plbBatchAddStrokeJSON,
+   one per stroke of a mark (more where its clip lifts it); dabs added alone are in none. 0 on
+   error. */
+PLB_API size_t plbGetBatchStrokeCount(PlbBatch batch);
+/* Copies count strokes from index first into dst; their firstDab index the batch's dabs. */
+PLB_API PlbError plbGetBatchStrokes(PlbBatch batch, size_t first, PlbStroke* dst, size_t count);
+
+/* Options of plbWriteStrokesSVG. Set size to sizeof(PlbSvgOptions) and start from
+   plbDefaultSvgOptions(), so that later versions can add fields. */
+typedef struct PlbSvgOptions {
+  size_t size;                  /* sizeof(PlbSvgOptions) */
+  int millimetres;              /* nonzero: the viewBox and coordinates in mm; 0: paper cells */
+  const char* const* stepNames; /* NULL, or stepNameCount names of render steps (layer labels) */
+  size_t stepNameCount;
+} PlbSvgOptions;
+
+/* Fills options with the defaults (and its size field). */
+PLB_API void plbDefaultSvgOptions(PlbSvgOptions* options);
+/*
+ * Writes strokes as SVG: one <path> per stroke through its dabs, in Inkscape layers by render
+ * step and by kind (outline edges, mark kinds, strokes; blenders and erasers apart), its width
+ * from the dabs' width and pressure, its opacity from their pressure and grade, in the graphite
+ * colour (erasers white). The paper is width x height cells at dpi: the width and height
+ * attributes are in mm, the viewBox in cells or mm (options). Every stroke's dabs must lie in
+ * dabs[0, dabCount). options may be NULL. Errors go to the NULL device.
+ */
+PLB_API PlbError plbWriteStrokesSVG(const char* path, int width, int height, float dpi,
+                                    const PlbStroke* strokes, size_t strokeCount,
+                                    const PlbDab* dabs, size_t dabCount,
+                                    const PlbSvgOptions* options);
 
 /* ---- image-based rendering (3.5.3, 4.4.2) ------------------------------------------------ */
 
@@ -346,8 +471,15 @@ PLB_API PlbError plbRubPaper(PlbPaper paper, PlbPencil pencil, float pressure);
    then fails with PLB_ERROR_CANCELLED). Called on the caller's thread. */
 typedef int (*PlbProgressFunction)(void* userPtr, const char* stage, double fraction);
 
+/* Receives the strokes of a render as they are drawn, one batch at a time, all of one step
+   (stepName: its name, may be ""): each stroke's firstDab indexes this call's dabs. The arrays
+   are valid during the call only. Return nonzero to go on, 0 to cancel. */
+typedef int (*PlbStrokesFunction)(void* userPtr, const char* stepName, const PlbStroke* strokes,
+                                  size_t strokeCount, const PlbDab* dabs, size_t dabCount);
+
 /* Options of plbRenderScene. Set size to sizeof(PlbRenderOptions) and start from
-   plbDefaultRenderOptions(), so that later versions can add fields. */
+   plbDefaultRenderOptions(), so that later versions can add fields (options of 0.1.0, with
+   their smaller size, are still read). */
 typedef struct PlbRenderOptions {
   size_t size;                  /* sizeof(PlbRenderOptions) */
   int paperSize;                /* longest side of the paper in cells; 0 = the scene's */
@@ -356,6 +488,9 @@ typedef struct PlbRenderOptions {
   const char* framesDir;        /* NULL, or a folder that gets one PNG per step and repeat */
   PlbProgressFunction progress; /* NULL = no progress reports */
   void* progressUserPtr;
+  /* added after 0.1.0: */
+  PlbStrokesFunction strokes;   /* NULL = the strokes are not handed out */
+  void* strokesUserPtr;
 } PlbRenderOptions;
 
 /* One shaded area of a render (a region of the model as seen, or the part of one in cast
@@ -385,6 +520,9 @@ typedef struct PlbRenderReport {
                                    them; none when no step shades); valid until the next render
                                    on this thread */
   uint64_t areaToneCount;
+  /* added after 0.1.0 (a report of 0.1.0, with its smaller size, is filled up to its size): */
+  uint64_t outlineStrokes;  /* outline strokes drawn (PlbStroke kind PLB_STROKE_OUTLINE) */
+  uint64_t shadingStrokes;  /* strokes of the shading marks */
 } PlbRenderReport;
 
 /* Fills options with the defaults (and its size field). */

@@ -168,9 +168,21 @@ inline GreyImage read_image(const std::string& path) {
   detail::check(plbReadImageLuminance(path.c_str(), &g.width, &g.height, g.pixels.data(), g.pixels.size()), nullptr);
   return g;
 }
-// Writes width*height grey values in [0,1] to .png, .tif/.tiff or .exr.
+// Writes width*height grey values in [0,1] to any format OpenImageIO writes (.png, .tif, .exr, .jpg, ...).
 inline void write_image(const std::string& path, int width, int height, const std::vector<float>& values) {
   detail::check(plbWriteGreyImage(path.c_str(), width, height, values.data()), nullptr);
+}
+
+// plbSavePaperImageWithOptions' and plbWriteImage's options, from the defaults.
+struct SaveOptions : PlbSaveOptions {
+  SaveOptions() : PlbSaveOptions() { plbDefaultSaveOptions(this); }
+};
+// Writes width*height intensities with options: a bit depth, graphite as alpha or a tinted paper.
+inline void write_image(const std::string& path, int width, int height, const std::vector<float>& intensity,
+                        const PlbSaveOptions& options) {
+  if (intensity.size() != size_t(width) * size_t(height))
+    throw ApiError(ErrorCode::InvalidArgument, "the intensities are not width x height values");
+  detail::check(plbWriteImage(path.c_str(), width, height, intensity.data(), &options), nullptr);
 }
 
 // What a drawing shows: specks, drawn area, blurred tone percentiles and, with a reference of
@@ -255,6 +267,18 @@ class Batch : public detail::Handle<PlbBatch, plbRetainBatch, plbReleaseBatch> {
   }
   size_t size() const { return plbGetBatchSize(h_); }
   void clear() { detail::check(plbClearBatch(h_), dev_.get()); }
+  // The batch's dabs as data.
+  std::vector<PlbDab> dabs() const {
+    std::vector<PlbDab> d(size());
+    detail::check(plbGetBatchDabs(h_, 0, d.data(), d.size()), dev_.get());
+    return d;
+  }
+  // The batch's strokes (their firstDab index dabs()).
+  std::vector<PlbStroke> strokes() const {
+    std::vector<PlbStroke> s(plbGetBatchStrokeCount(h_));
+    detail::check(plbGetBatchStrokes(h_, 0, s.data(), s.size()), dev_.get());
+    return s;
+  }
 
  private:
   Device dev_;
@@ -313,8 +337,14 @@ class Paper : public detail::Handle<PlbPaper, plbRetainPaper, plbReleasePaper> {
     if (!s) detail::throw_pending(dev_.get());
     return s;
   }
-  // Writes the intensity to .png, .tif/.tiff or .exr.
+  // Writes the intensity to any format OpenImageIO writes (.png, .tif, .exr, .jpg, ...).
   void save(const std::string& path) const { detail::check(plbSavePaperImage(h_, path.c_str()), dev_.get()); }
+  // Writes the intensity with options (bits, alpha, tint).
+  void save(const std::string& path, const PlbSaveOptions& options) const {
+    detail::check(plbSavePaperImageWithOptions(h_, path.c_str(), &options), dev_.get());
+  }
+  // Writes every field as a named channel of one OpenEXR file.
+  void save_fields(const std::string& path) const { detail::check(plbSavePaperFields(h_, path.c_str()), dev_.get()); }
   // Replaces the heights (width*height values in [0,1]) and clears the lead.
   Paper& set_heights(const std::vector<float>& h) {
     return done(plbSetPaperHeights(h_, h.data(), h.size()));
@@ -375,9 +405,70 @@ inline PlbImageToneOptions default_image_tone_options() {
   return o;
 }
 
+// plbWriteStrokesSVG's options, from the defaults.
+struct SvgOptions : PlbSvgOptions {
+  SvgOptions() : PlbSvgOptions() { plbDefaultSvgOptions(this); }
+};
+
+// Strokes with their dabs: a batch's, or a render's gathered as it draws (RenderOptions::record).
+struct StrokeSet {
+  std::vector<PlbStroke> strokes;
+  std::vector<PlbDab> dabs;
+  std::vector<std::string> step_names;  // a render's, by step
+
+  // Appends strokes whose firstDab index d[0, m), renumbered into this set's dabs.
+  void append(const PlbStroke* s, size_t n, const PlbDab* d, size_t m) {
+    const uint64_t base = dabs.size();
+    dabs.insert(dabs.end(), d, d + m);
+    for (size_t i = 0; i < n; ++i) {
+      PlbStroke k = s[i];
+      k.firstDab += base;
+      strokes.push_back(k);
+    }
+  }
+  void append(const Batch& b) {
+    const std::vector<PlbStroke> s = b.strokes();
+    const std::vector<PlbDab> d = b.dabs();
+    append(s.data(), s.size(), d.data(), d.size());
+  }
+  // A PlbStrokesFunction that appends to the StrokeSet user points to.
+  static int gather(void* user, const char* step_name, const PlbStroke* s, size_t n, const PlbDab* d, size_t m) {
+    try {
+      StrokeSet& set = *static_cast<StrokeSet*>(user);
+      set.append(s, n, d, m);
+      for (size_t i = 0; i < n; ++i) {
+        const size_t step = s[i].step >= 0 ? size_t(s[i].step) : 0;
+        if (s[i].step >= 0 && set.step_names.size() <= step) set.step_names.resize(step + 1);
+        if (s[i].step >= 0 && step_name) set.step_names[step] = step_name;
+      }
+      return 1;
+    } catch (...) {  // nothing may be thrown through the C library: the render is cancelled
+      return 0;
+    }
+  }
+  // Writes the strokes as SVG on a paper of width x height cells at dpi (plbWriteStrokesSVG),
+  // the step names as layer labels.
+  void write_svg(const std::string& path, int width, int height, float dpi, bool millimetres = false) const {
+    SvgOptions o;
+    o.millimetres = millimetres ? 1 : 0;
+    std::vector<const char*> names;
+    for (const auto& n : step_names) names.push_back(n.c_str());
+    o.stepNames = names.empty() ? nullptr : names.data();
+    o.stepNameCount = names.size();
+    detail::check(plbWriteStrokesSVG(path.c_str(), width, height, dpi, strokes.data(), strokes.size(), dabs.data(),
+                                     dabs.size(), &o),
+                  nullptr);
+  }
+};
+
 // plbRenderScene's options, from the defaults.
 struct RenderOptions : PlbRenderOptions {
   RenderOptions() : PlbRenderOptions() { plbDefaultRenderOptions(this); }
+  // Gathers the render's strokes into `set` (which must outlive the render).
+  void record(StrokeSet& set) {
+    strokes = StrokeSet::gather;
+    strokesUserPtr = &set;
+  }
 };
 
 // What a render found and did (PlbRenderReport, size set).

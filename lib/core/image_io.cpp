@@ -83,63 +83,174 @@ GreyImage read_luminance(const std::string& path) {
   return img;
 }
 
-void write_grey(const std::string& path, int width, int height, const std::vector<float>& values) {
+namespace {
+
+// What a verified write must find when it reads the file back.
+struct Expect {
+  OIIO::TypeDesc type = OIIO::TypeDesc::UNKNOWN;  // the depth the caller asked for (UNKNOWN: any)
+  int bits = 0;                                   // as the caller said it, for the message
+};
+
+std::string format_of(const std::string& ext) { return ext.empty() ? "(none)" : ext; }
+
+// Writes interleaved float pixels with `spec` beside the target, reads the file back (size,
+// channels and, when asked, depth), then renames it over the target: a full disk, a failed
+// write or a format that cannot store what was asked never leaves a broken file where a good
+// one stood.
+void write_verified(const std::string& path, OIIO::ImageSpec spec, const std::vector<float>& pixels, const Expect& want) {
   const std::string ext = lower_extension(path);
-  OIIO::TypeDesc type;
-  if (ext == ".png") type = OIIO::TypeDesc::UINT8;
-  else if (ext == ".tif" || ext == ".tiff") type = OIIO::TypeDesc::UINT16;
-  else if (ext == ".exr") type = OIIO::TypeDesc::FLOAT;
-  else
-    fail(PLB_ERROR_INVALID_ARGUMENT, "cannot save '" + path +
-                                         "': unknown extension (use .png, .tif, .tiff or .exr)");
-  if (values.size() != size_t(width) * size_t(height))
-    fail(PLB_ERROR_INVALID_ARGUMENT, "image size does not match its pixel count");
+  if (ext.empty() || ext == ".")
+    fail(PLB_ERROR_INVALID_ARGUMENT, "cannot save '" + path + "': it has no extension to choose the format by (.png, .tif, .exr, .jpg, ...)");
   namespace fs = std::filesystem;
   std::error_code ec;
   // a device or pipe cannot be checked after the write (a full device takes nothing and the
   // writer may not notice): images go to regular files only
   if (fs::exists(path, ec) && !fs::is_regular_file(path, ec))
     fail(PLB_ERROR_IO, "cannot save '" + path + "': it is not a regular file");
-  // Written beside the target, checked by reading it back, then renamed over it: a full disk
-  // or a failed write is an error and never leaves a broken file where a good one stood.
   static std::atomic<unsigned> counter{0};
   const fs::path target(path);
   const fs::path tmp = target.parent_path() / ("." + target.stem().string() + ".plumbago-" +
                                                std::to_string(::getpid()) + "-" + std::to_string(counter++) + ext);
-  const auto cleanup = [&] { fs::remove(tmp, ec); };
   auto out = OIIO::ImageOutput::create(tmp.string());
-  if (!out) fail(PLB_ERROR_IO, "cannot save '" + path + "': " + OIIO::geterror());
-  OIIO::ImageSpec spec(width, height, 1, type);
-  spec.channelnames = {"Y"};
+  if (!out) {
+    OIIO::geterror();  // consumed: the message below says it
+    fail(PLB_ERROR_INVALID_ARGUMENT, "cannot save '" + path + "': unknown extension " + format_of(ext) +
+                                         " (OpenImageIO writes none by that name; use .png, .tif, .exr, .jpg, .webp, ...)");
+  }
+  const std::string format = out->format_name();
+  if (format == "null" || format == "term")
+    fail(PLB_ERROR_INVALID_ARGUMENT, "cannot save '" + path + "': the " + format + " format writes no file");
+  if (spec.alpha_channel >= 0 && !out->supports("alpha"))
+    fail(PLB_ERROR_INVALID_ARGUMENT, "cannot save '" + path + "' with alpha: the " + format + " format has no alpha channel");
+  if (spec.nchannels > 4 && !out->supports("nchannels"))
+    fail(PLB_ERROR_INVALID_ARGUMENT, "cannot save '" + path + "': the " + format + " format cannot hold " +
+                                         std::to_string(spec.nchannels) + " channels");
+  const auto cleanup = [&] { fs::remove(tmp, ec); };
   spec.attribute("Software", "Plumbago");
   if (!out->open(tmp.string(), spec)) {
+    const std::string err = out->geterror();
     cleanup();
-    fail(PLB_ERROR_IO, "cannot write '" + path + "': " + out->geterror());
+    fail(PLB_ERROR_IO, "cannot write '" + path + "': " + err);
   }
-  if (!out->write_image(OIIO::TypeDesc::FLOAT, values.data()) || !out->close()) {
+  if (!out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) || !out->close()) {
     const std::string err = out->geterror();
     cleanup();
     fail(PLB_ERROR_IO, "failed writing '" + path + "': " + err);
   }
   out.reset();
-  // the check: the file decodes to an image of this size (a truncated or empty file does not)
+  // the check: the file decodes to an image of this size and these channels (a truncated or
+  // empty file does not), in the depth asked for
   bool good = fs::file_size(tmp, ec) > 0 && !ec;
+  OIIO::TypeDesc stored = OIIO::TypeDesc::UNKNOWN;
   if (good) {
     auto in = OIIO::ImageInput::open(tmp.string());
-    std::vector<float> back(size_t(width) * size_t(height));
-    good = in && in->spec().width == width && in->spec().height == height &&
-           in->read_image(0, 0, 0, 1, OIIO::TypeDesc::FLOAT, back.data());
-    if (in) in->close();
+    std::vector<float> back(size_t(spec.width) * size_t(spec.height) * size_t(spec.nchannels));
+    good = in && in->spec().width == spec.width && in->spec().height == spec.height &&
+           in->spec().nchannels == spec.nchannels &&
+           in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, back.data());
+    if (in) stored = in->spec().format, in->close();
   }
   if (!good) {
     cleanup();
     fail(PLB_ERROR_IO, "failed writing '" + path + "': the file written does not read back (is the disk full?)");
+  }
+  if (want.type != OIIO::TypeDesc::UNKNOWN && stored != want.type) {
+    cleanup();
+    fail(PLB_ERROR_INVALID_ARGUMENT, "cannot save '" + path + "' in " + std::to_string(want.bits) + " bits: the " +
+                                         format + " format stores it as " + stored.c_str());
   }
   fs::rename(tmp, target, ec);
   if (ec) {
     cleanup();
     fail(PLB_ERROR_IO, "failed writing '" + path + "': " + ec.message());
   }
+}
+
+bool valid_colour(const float* c) {
+  for (int k = 0; k < 3; ++k)
+    if (!(c[k] >= 0.f && c[k] <= 1.f)) return false;  // NaN fails too
+  return true;
+}
+
+}  // namespace
+
+PlbSaveOptions default_save_options() {
+  PlbSaveOptions o{};
+  o.size = sizeof(PlbSaveOptions);
+  for (int k = 0; k < 3; ++k) o.paper[k] = 1.f, o.graphite[k] = kGraphiteColour[k];
+  return o;
+}
+
+void write_intensity(const std::string& path, int width, int height, const std::vector<float>& values,
+                     const PlbSaveOptions& o) {
+  if (values.size() != size_t(width) * size_t(height))
+    fail(PLB_ERROR_INVALID_ARGUMENT, "image size does not match its pixel count");
+  if (o.bits != 0 && o.bits != 8 && o.bits != 16 && o.bits != 32)
+    fail(PLB_ERROR_OUT_OF_RANGE, "bits must be 0 (the format's depth), 8, 16 or 32, not " + std::to_string(o.bits));
+  if (o.alpha && o.tint) fail(PLB_ERROR_INVALID_ARGUMENT, "alpha and tint exclude each other: alpha has no paper to tint");
+  if ((o.alpha || o.tint) && (!valid_colour(o.graphite) || !valid_colour(o.paper)))
+    fail(PLB_ERROR_OUT_OF_RANGE, "the paper and graphite colours must be RGB values in [0, 1]");
+  const std::string ext = lower_extension(path);
+  const bool exr = ext == ".exr";
+  const bool tiff = ext == ".tif" || ext == ".tiff";
+  Expect want;
+  want.bits = o.bits;
+  if (o.bits == 8) want.type = OIIO::TypeDesc::UINT8;
+  else if (o.bits == 16) want.type = exr ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT16;
+  else if (o.bits == 32) want.type = OIIO::TypeDesc::FLOAT;
+  const OIIO::TypeDesc type = want.type != OIIO::TypeDesc::UNKNOWN ? want.type
+                              : exr                                ? OIIO::TypeDesc::FLOAT
+                              : tiff                               ? OIIO::TypeDesc::UINT16
+                                                                   : OIIO::TypeDesc::UINT8;
+  const size_t n = values.size();
+  if (!o.alpha && !o.tint) {
+    OIIO::ImageSpec spec(width, height, 1, type);
+    spec.channelnames = {"Y"};
+    return write_verified(path, spec, values, want);
+  }
+  const int nc = o.alpha ? 4 : 3;
+  std::vector<float> px(n * size_t(nc));
+  for (size_t i = 0; i < n; ++i) {
+    const float I = std::clamp(values[i], 0.f, 1.f);
+    float* p = &px[i * size_t(nc)];
+    if (o.alpha) {
+      // OpenEXR's colour is premultiplied by its alpha; the other formats store it unassociated
+      const float a = 1.f - I;
+      for (int k = 0; k < 3; ++k) p[k] = exr ? o.graphite[k] * a : o.graphite[k];
+      p[3] = a;
+    } else {
+      for (int k = 0; k < 3; ++k) p[k] = o.graphite[k] + (o.paper[k] - o.graphite[k]) * I;
+    }
+  }
+  OIIO::ImageSpec spec(width, height, nc, type);
+  spec.channelnames = o.alpha ? std::vector<std::string>{"R", "G", "B", "A"} : std::vector<std::string>{"R", "G", "B"};
+  if (o.alpha) {
+    spec.alpha_channel = 3;
+    if (!exr) spec.attribute("oiio:UnassociatedAlpha", 1);  // the values are as they are to be stored
+  }
+  write_verified(path, spec, px, want);
+}
+
+void write_grey(const std::string& path, int width, int height, const std::vector<float>& values) {
+  write_intensity(path, width, height, values, default_save_options());
+}
+
+void write_exr_channels(const std::string& path, int width, int height, const std::vector<std::string>& names,
+                        const std::vector<std::vector<float>>& planes) {
+  if (lower_extension(path) != ".exr")
+    fail(PLB_ERROR_INVALID_ARGUMENT, "cannot save '" + path + "': fields go to an OpenEXR file (.exr), the format with named channels");
+  const size_t n = size_t(width) * size_t(height), nc = names.size();
+  if (nc == 0 || planes.size() != nc) fail(PLB_ERROR_INVALID_ARGUMENT, "one plane per channel name");
+  std::vector<float> px(n * nc);
+  for (size_t k = 0; k < nc; ++k) {
+    if (planes[k].size() != n) fail(PLB_ERROR_INVALID_ARGUMENT, "image size does not match its pixel count");
+    for (size_t i = 0; i < n; ++i) px[i * nc + k] = planes[k][i];
+  }
+  OIIO::ImageSpec spec(width, height, int(nc), OIIO::TypeDesc::FLOAT);
+  spec.channelnames = names;
+  Expect want;
+  want.type = OIIO::TypeDesc::FLOAT, want.bits = 32;
+  write_verified(path, spec, px, want);
 }
 
 }  // namespace plb

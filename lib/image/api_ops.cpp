@@ -85,10 +85,35 @@ void read_tool_component(Paper& p, uint64_t tool, int field, float* dst, size_t 
   for (size_t i = 0; i < count; ++i) dst[i] = buf[3 * i + size_t(k)];
 }
 
-void save_intensity(Paper& p, const char* path) {
+PlbSaveOptions save_options_of(const PlbSaveOptions* options) {
+  if (!options) return default_save_options();
+  if (options->size < sizeof(PlbSaveOptions))
+    fail(PLB_ERROR_INVALID_ARGUMENT, "PlbSaveOptions.size is too small: start from plbDefaultSaveOptions");
+  return *options;
+}
+
+void save_intensity(Paper& p, const char* path, const PlbSaveOptions* options) {
   if (!path || !*path) fail(PLB_ERROR_INVALID_ARGUMENT, "the path is NULL or empty");
   require_committed(p);
-  write_grey(path, p.width(), p.height(), read_intensity(p));
+  const PlbSaveOptions o = save_options_of(options);
+  write_intensity(path, p.width(), p.height(), read_intensity(p), o);
+}
+
+void save_fields(Paper& p, const char* path) {
+  if (!path || !*path) fail(PLB_ERROR_INVALID_ARGUMENT, "the path is NULL or empty");
+  require_committed(p);
+  // named as docs/look.md lists them, in PlbField's order
+  const std::vector<std::pair<std::string, PlbField>> fields = {
+      {"intensity", PLB_FIELD_INTENSITY}, {"height", PLB_FIELD_HEIGHT}, {"graphite", PLB_FIELD_GRAPHITE},
+      {"clay", PLB_FIELD_CLAY},           {"wax", PLB_FIELD_WAX},       {"saturation", PLB_FIELD_SATURATION}};
+  std::vector<std::string> names;
+  std::vector<std::vector<float>> planes;
+  for (const auto& [name, field] : fields) {
+    names.push_back(name);
+    planes.emplace_back(size_t(p.width()) * size_t(p.height()));
+    p.read(field, planes.back().data());
+  }
+  write_exr_channels(path, p.width(), p.height(), names, planes);
 }
 
 std::function<void(int, int, const std::string&, Paper&)> frame_writer(const std::string& dir) {
@@ -144,7 +169,7 @@ void add_stroke_json(DabBatch& batch, const char* json, const PencilState& pen, 
   try {
     add_draw_item(batch, item, pen, version);
   } catch (...) {
-    batch.dabs.resize(before);
+    batch.truncate(before);
     throw;
   }
 }

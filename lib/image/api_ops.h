@@ -27,8 +27,12 @@ void read_intensity16(Paper& p, uint16_t* dst, size_t count);
 void set_heights_checked(Paper& p, const float* heights, size_t count);
 // One component (graphite, clay or wax) of a tool's buffer; count must be side*side.
 void read_tool_component(Paper& p, uint64_t tool, int field, float* dst, size_t count);
-// Writes the committed paper's intensity to .png, .tif/.tiff or .exr.
-void save_intensity(Paper& p, const char* path);
+// The caller's save options (NULL: the defaults), their size checked.
+PlbSaveOptions save_options_of(const PlbSaveOptions* options);
+// Writes the committed paper's intensity to any format OpenImageIO writes (write_intensity).
+void save_intensity(Paper& p, const char* path, const PlbSaveOptions* options = nullptr);
+// Writes the committed paper's fields as named float channels of an OpenEXR file.
+void save_fields(Paper& p, const char* path);
 // A render frame callback writing dir/stepSS_RR.png.
 std::function<void(int, int, const std::string&, Paper&)> frame_writer(const std::string& dir);
 

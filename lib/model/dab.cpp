@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "model/grades.h"
 #include "model/model_host.h"
 #include "core/errors.h"
 #include "core/geometry.h"
@@ -52,6 +53,78 @@ void DabBatch::clear() {
   dabs.clear();
   pencils.clear();
   pencil_versions.clear();
+  strokes.clear();
+}
+
+void DabBatch::truncate(size_t size) {
+  if (size >= dabs.size()) return;
+  dabs.resize(size);
+  while (!strokes.empty() && strokes.back().first >= size) strokes.pop_back();
+  if (!strokes.empty()) strokes.back().count = std::min(strokes.back().count, size - strokes.back().first);
+}
+
+void DabBatch::keep_dabs(size_t from, const std::vector<uint8_t>& keep) {
+  // new index of each kept dab; the strokes that reach past `from` are cut into the runs of
+  // their kept dabs
+  std::vector<size_t> at(dabs.size() - std::min(from, dabs.size()), SIZE_MAX);
+  size_t kept = from;
+  for (size_t d = from; d < dabs.size(); ++d)
+    if (keep[d - from]) at[d - from] = kept, dabs[kept++] = dabs[d];
+  dabs.resize(kept);
+  std::vector<StrokeRun> runs;
+  for (const StrokeRun& s : strokes) {
+    if (s.first + s.count <= from) {
+      runs.push_back(s);
+      continue;
+    }
+    StrokeRun r = s;
+    r.count = 0;
+    for (size_t d = s.first; d < s.first + s.count; ++d) {
+      const size_t to = d < from ? d : at[d - from];
+      if (to == SIZE_MAX) {  // dropped: the stroke is lifted here
+        if (r.count) runs.push_back(r);
+        r.count = 0;
+        continue;
+      }
+      if (!r.count) r.first = to;
+      ++r.count;
+    }
+    if (r.count) runs.push_back(r);
+  }
+  strokes.swap(runs);
+}
+
+static_assert(int(ToolKind::Pencil) == PLB_PENCIL && int(ToolKind::Tortillon) == PLB_TORTILLON &&
+              int(ToolKind::Stump) == PLB_STUMP && int(ToolKind::Eraser) == PLB_ERASER,
+              "PlbTool names the kernels' tool kinds");
+
+PlbDab public_dab(const DabBatch& batch, size_t i) {
+  const RawDab& r = batch.dabs[i];
+  const PencilState& pen = batch.pencils[size_t(r.pencil)];
+  PlbDab d{};
+  d.x = r.x, d.y = r.y, d.pressure = r.pressure, d.slant = r.slant, d.rotation = r.rotation;
+  d.size = r.size, d.coefficients = r.coefficients;
+  double reach = 0;  // the farthest vertex from the tip's centre, in tip units
+  for (size_t k = 0; k + 1 < pen.polygon.size(); k += 2) reach = std::max(reach, std::hypot(pen.polygon[k], pen.polygon[k + 1]));
+  // tip_scale_cells at 25.4 dpi is the scale in mm; a pencil's slant stretches it (fig. 3.11)
+  const double stretch = pen.is_tool() ? 1.0 : 1.0 / std::cos(double(r.slant) * kPi / 180.0);
+  d.width = float(2 * reach * tip_scale_cells(pen, 25.4, r.pressure) * double(r.size) * stretch);
+  d.pencil = r.pencil;
+  d.tool = int32_t(pen.tool);
+  if (!pen.is_tool() && pen.grade >= 0 && pen.grade < kGradeCount) {
+    const char* name = grade(pen.grade).name;
+    for (size_t k = 0; k + 1 < sizeof d.grade && name[k]; ++k) d.grade[k] = name[k];
+  }
+  return d;
+}
+
+PlbStroke public_stroke(const StrokeRun& run, size_t base) {
+  PlbStroke s{};
+  s.firstDab = uint64_t(run.first - base), s.dabCount = uint64_t(run.count);
+  s.kind = run.tag.kind, s.edge = run.tag.edge;
+  s.step = run.tag.step, s.repeat = run.tag.repeat;
+  s.region = run.tag.region, s.shadow = run.tag.shadow;
+  return s;
 }
 
 int tool_radius(const PencilState& pen, double dpi) {

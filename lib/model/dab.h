@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "model/tip.h"
+#include "plumbago/plumbago.h"
 
 namespace plb {
 
@@ -18,10 +19,28 @@ struct RawDab {
   int32_t pencil = 0;                // index into DabBatch::pencils
 };
 
+// What drew a stroke (the C API's PlbStroke fields, whose kind and edge values these are).
+struct StrokeTag {
+  int32_t kind = 0;     // PlbStrokeKind: a stroke (5.1), a mark's stroke (5.2) or an outline (6.2)
+  int32_t edge = -1;    // outlines: the PlbEdgeKind along most of its length
+  int32_t step = -1, repeat = -1;    // renders: the drawing step and its repetition
+  int32_t region = -1, shadow = 0;   // render shading: the region shaded, and in cast shadow
+};
+
+// One stroke of a batch: a run of consecutive dabs the hand lays in one movement, a stroke
+// (5.1) or one stroke of a mark (5.2) between the places where its clip lifts it.
+struct StrokeRun {
+  size_t first = 0, count = 0;
+  StrokeTag tag;
+};
+
 struct DabBatch {
   std::vector<RawDab> dabs;
   std::vector<PencilState> pencils;
   std::vector<uint64_t> pencil_versions;  // with PencilState::id, which entry a dab shares
+  // The strokes among the dabs, in order (dabs added one by one belong to none). Only the
+  // strokes' data (plbGetBatchStrokes, SVG) reads them; applying a batch ignores them.
+  std::vector<StrokeRun> strokes;
   // Validates and appends dabs (all or none); throws PLB_ERROR_OUT_OF_RANGE on NaN, infinite
   // or out-of-range values. pencil.id and version identify the committed state. A record is
   // x, y, pressure, slant, rotation, then optionally (stride >= 6, 7) a point size scale in
@@ -29,7 +48,19 @@ struct DabBatch {
   void add(const PencilState& pencil, uint64_t version, const float* records, size_t count,
            size_t stride);
   void clear();
+  // Drops the dabs from index `size` on and the strokes that start there; a stroke that
+  // reaches past it is cut there (a failed expansion takes back what it added).
+  void truncate(size_t size);
+  // Keeps the dabs from `from` on whose keep[d - from] is nonzero, in order; a stroke loses its
+  // dropped dabs and splits where they were (the pencil is lifted there).
+  void keep_dabs(size_t from, const std::vector<uint8_t>& keep);
 };
+
+// The C API's form of dab i of the batch: its record, the footprint's largest extent in mm and
+// its pencil's tool and grade.
+PlbDab public_dab(const DabBatch& batch, size_t i);
+// The C API's form of a stroke; its firstDab is counted from `base` (the first dab copied).
+PlbStroke public_stroke(const StrokeRun& run, size_t base = 0);
 
 // Where a blender's or eraser's buffer lives in the paper's tool storage.
 struct ToolSlot {

@@ -162,6 +162,9 @@ std::vector<OutlineChain> outline_chains(const std::vector<VisibleSegment>& segm
     std::vector<double> light{s0.ea, s0.eb};
     EdgeKind kind_front = s0.kind, kind_back = s0.kind;
     size_t count = 1, first = use[u0];
+    double length_of[5] = {0, 0, 0, 0, 0};  // per EdgeKind
+    const auto add_length = [&](const VisibleSegment& s) { length_of[int(s.kind)] += std::hypot(s.b.x - s.a.x, s.b.y - s.a.y); };
+    add_length(s0);
     for (int side = 0; side < 2; ++side) {
       for (;;) {
         const Vec2 p = side == 0 ? pts.back() : pts.front(), q = side == 0 ? pts[pts.size() - 2] : pts[1];
@@ -188,6 +191,7 @@ std::vector<OutlineChain> outline_chains(const std::vector<VisibleSegment>& segm
         used[best / 2] = 1;
         ++count;
         const VisibleSegment& g = segments[use[best / 2]];
+        add_length(g);
         first = std::min(first, use[best / 2]);
         const Vec2 far = end_of(best ^ 1);
         const double e_far = best % 2 ? g.ea : g.eb;
@@ -198,6 +202,7 @@ std::vector<OutlineChain> outline_chains(const std::vector<VisibleSegment>& segm
     // slightly simplified: points within a third of a cell of the line through their neighbours go
     OutlineChain ch;
     ch.segments = count, ch.first = first;
+    ch.kind = EdgeKind(std::max_element(length_of, length_of + 5) - length_of);
     for (size_t i = 0; i < pts.size(); ++i) {
       if (i > 0 && i + 1 < pts.size()) {
         const Vec2 a = ch.points.back(), b = pts[i + 1];
@@ -232,7 +237,10 @@ size_t outline_dabs(DabBatch& batch, const std::vector<VisibleSegment>& segments
       st.points = outline_points(o, ch, at, sd);
       outline_character(st.character, o, ch, at, std::clamp(o.pressure * pressure_scale, 0.0, 1.0));
       const Pencil& pen = *pencils[size_t(k) % pencils.size()];
+      const size_t from = batch.strokes.size();
       total += add_draw_item(batch, item, pen.state(), pen.version());
+      for (size_t r = from; r < batch.strokes.size(); ++r)
+        batch.strokes[r].tag.kind = PLB_STROKE_OUTLINE, batch.strokes[r].tag.edge = int32_t(ch.kind);
     }
   }
   return total;
@@ -303,20 +311,23 @@ size_t shade_area_dabs(DabBatch& batch, const ShadedArea& area, const ShadingSpe
     ch.waviness = Curve::constant(style.waviness);
     ch.waviness.noise = 0.2;
     const size_t before = batch.dabs.size();
-    total += add_draw_item(batch, item, pencil.state(), pencil.version());
+    StrokeTag tag;
+    tag.region = area.region, tag.shadow = area.shadow ? 1 : 0;
+    total += add_draw_item(batch, item, pencil.state(), pencil.version(), tag);
     if (cell_pressure && cell_pressure->size() == area.mask.size()) {
       // each dab pressed as the cell under it asks; a dab left with no pressure lays nothing
-      // and is dropped (the cells lit enough already take no layer)
+      // and is dropped (the cells lit enough already take no layer; its stroke is lifted there)
       const int bw = area.x1 - area.x0, bh = area.y1 - area.y0;
-      size_t kept = before;
+      std::vector<uint8_t> keep(batch.dabs.size() - before);
       for (size_t d = before; d < batch.dabs.size(); ++d) {
-        RawDab r = batch.dabs[d];
+        RawDab& r = batch.dabs[d];
         const int x = std::clamp(int(std::floor(r.x)) - area.x0, 0, bw - 1), y = std::clamp(int(std::floor(r.y)) - area.y0, 0, bh - 1);
         r.pressure *= (*cell_pressure)[size_t(y) * size_t(bw) + size_t(x)];
-        if (r.pressure > 0) batch.dabs[kept++] = r;
+        keep[d - before] = r.pressure > 0;
       }
-      total -= batch.dabs.size() - kept;
-      batch.dabs.resize(kept);
+      const size_t had = batch.dabs.size();
+      batch.keep_dabs(before, keep);
+      total -= had - batch.dabs.size();
     }
   }
   return total;

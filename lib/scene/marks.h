@@ -26,6 +26,7 @@ struct OutlineChain {
   std::vector<double> light;    // lightness at each point (accented outlines)
   size_t segments = 0;          // the segments it joins
   size_t first = 0;             // index of its first segment (seeds)
+  EdgeKind kind = EdgeKind::Boundary;  // the kind of edge along most of its length
 };
 // Chains the segments whose kind is in `edges` (edge_bit mask).
 std::vector<OutlineChain> outline_chains(const std::vector<VisibleSegment>& segments, unsigned edges);

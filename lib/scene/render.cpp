@@ -18,8 +18,22 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 using Progress = std::function<void(const std::string& stage, double fraction)>;
 
-// Applies a batch to the paper and empties it, counting the grains.
-void apply(Paper& paper, DabBatch& batch, RenderReport& rep) {
+// Where a batch is drawn: the step and repetition its strokes are tagged with, and who sees them.
+struct BatchPlace {
+  int step = 0, repeat = 0;
+  const std::string& name;
+  const RenderCallbacks& cb;
+};
+
+// Applies a batch to the paper and empties it, counting the grains and the strokes (handed to
+// the strokes callback first).
+void apply(Paper& paper, DabBatch& batch, RenderReport& rep, const BatchPlace& at) {
+  for (StrokeRun& r : batch.strokes) {
+    r.tag.step = at.step, r.tag.repeat = at.repeat;
+    (r.tag.kind == PLB_STROKE_OUTLINE ? rep.outline_strokes : rep.shading_strokes) += 1;
+  }
+  if (at.cb.strokes && !at.cb.strokes(batch, at.name))
+    fail(PLB_ERROR_CANCELLED, "rendering was cancelled by the strokes callback");
   paper.apply(batch);
   rep.grains += paper.last_apply().grains;
   batch.clear();
@@ -83,7 +97,8 @@ const ToneEntry* planned_entry(const ToneChart& chart, double target, double now
 
 // One repetition's shading: every area with the chart entry that brings it to its target after
 // what earlier steps laid down, in batches of at most 2^18 dabs.
-void shade(Paper& paper, StepRun& run, uint32_t seed, RenderReport& rep, const std::function<void(double)>& done) {
+void shade(Paper& paper, StepRun& run, uint32_t seed, RenderReport& rep, const BatchPlace& at,
+           const std::function<void(double)>& done) {
   const ToneChart& chart = *run.chart;
   const std::vector<ShadedArea>& areas = run.an.areas;
   const std::vector<double> now = area_tones(paper, areas);
@@ -104,7 +119,7 @@ void shade(Paper& paper, StepRun& run, uint32_t seed, RenderReport& rep, const s
                                           cell_pressure.empty() ? nullptr : &cell_pressure);
     }
     if (!batch.dabs.empty() && (batch.dabs.size() >= (size_t(1) << 18) || k + 1 == areas.size())) {
-      apply(paper, batch, rep);
+      apply(paper, batch, rep, at);
       done(double(k + 1) / double(areas.size()));
     }
   }
@@ -168,12 +183,13 @@ void draw_steps(Paper& paper, const SceneSpec& scene, const SceneAnalysis& an,
       const uint32_t seed = hash4(scene.seed, uint32_t(si), uint32_t(rpt), 907);
       auto to = std::chrono::steady_clock::now();
       DabBatch batch;
+      const BatchPlace at{int(si), rpt, st.name, cb};
       rep.outline_dabs += outline_dabs(batch, an.segments, st.outline, run.outline_pencils, st.pressure_scale, seed);
-      apply(paper, batch, rep);
+      apply(paper, batch, rep, at);
       rep.outline_seconds += seconds_since(to);
       if (run.chart) {
         auto ts = std::chrono::steady_clock::now();
-        shade(paper, run, seed, rep, [&](double f) { progress(stage, f0 + (f1 - f0) * f); });
+        shade(paper, run, seed, rep, at, [&](double f) { progress(stage, f0 + (f1 - f0) * f); });
         rep.shading_seconds += seconds_since(ts);
       }
       if (cb.frame) cb.frame(int(si), rpt, st.name, paper);

@@ -20,6 +20,9 @@ struct RenderCallbacks {
   std::function<bool(const std::string& stage, double fraction)> progress;
   // Called after each repetition of each step with its 0-based index and name.
   std::function<void(int step, int repeat, const std::string& name, Paper& paper)> frame;
+  // Called with each batch of the drawing steps before it is applied (its strokes tagged with
+  // their step); returns false to cancel.
+  std::function<bool(const DabBatch& batch, const std::string& step_name)> strokes;
 };
 
 // Renders the scene on a new paper of the device. Throws plb::Error (PLB_ERROR_CANCELLED when the

@@ -29,7 +29,7 @@ SceneSpec scene_from_path(const char* path) {
 
 void apply_render_options(SceneSpec& scene, const PlbRenderOptions* opt) {
   if (!opt) return;
-  if (opt->size < sizeof(PlbRenderOptions))
+  if (opt->size < kRenderOptionsSize010)
     fail(PLB_ERROR_INVALID_ARGUMENT, "PlbRenderOptions.size is too small: start from plbDefaultRenderOptions");
   if (opt->paperSize != 0) {
     if (!in_range(Field::PaperSize, opt->paperSize))
@@ -48,6 +48,20 @@ decltype(RenderCallbacks::progress) progress_of(const PlbRenderOptions* opt) {
   PlbProgressFunction f = opt->progress;
   void* user = opt->progressUserPtr;
   return [f, user](const std::string& stage, double frac) { return f(user, stage.c_str(), frac) != 0; };
+}
+
+decltype(RenderCallbacks::strokes) strokes_of(const PlbRenderOptions* opt) {
+  if (!opt || opt->size < offsetof(PlbRenderOptions, strokesUserPtr) + sizeof(void*) || !opt->strokes) return {};
+  PlbStrokesFunction f = opt->strokes;
+  void* user = opt->strokesUserPtr;
+  return [f, user](const DabBatch& b, const std::string& name) {
+    std::vector<PlbDab> dabs(b.dabs.size());
+    for (size_t i = 0; i < dabs.size(); ++i) dabs[i] = public_dab(b, i);
+    std::vector<PlbStroke> strokes;
+    strokes.reserve(b.strokes.size());
+    for (const StrokeRun& r : b.strokes) strokes.push_back(public_stroke(r));
+    return f(user, name.c_str(), strokes.data(), strokes.size(), dabs.data(), dabs.size()) != 0;
+  };
 }
 
 std::shared_ptr<const ToneChart> step_tone_chart(const std::shared_ptr<Device>& device,

@@ -1,6 +1,7 @@
 // What the C API's render and tone chart entry points ask of the scene layer: the scene from a
 // path, the caller's overrides (PlbRenderOptions) and a step's tone chart with its text.
 #pragma once
+#include <cstddef>
 #include <memory>
 #include <string>
 
@@ -12,12 +13,18 @@
 
 namespace plb {
 
+// The size of PlbRenderOptions in 0.1.0 (before strokes): options of that size are read up to it.
+constexpr size_t kRenderOptionsSize010 = offsetof(PlbRenderOptions, strokes);
+
 // A scene file (JSON) or, for .obj (any case), the default scene of that model.
 SceneSpec scene_from_path(const char* path);
 // Applies the options' paper size, dpi and seed (NULL: none); validates them.
 void apply_render_options(SceneSpec& scene, const PlbRenderOptions* options);
 // The progress callback of the options (empty when there is none).
 decltype(RenderCallbacks::progress) progress_of(const PlbRenderOptions* options);
+// The strokes callback of the options, handing out each batch's strokes and dabs in C form
+// (empty when there is none, or the options are of 0.1.0, which had none).
+decltype(RenderCallbacks::strokes) strokes_of(const PlbRenderOptions* options);
 // The tone value chart of a scene's step (0-based), on the scene's paper.
 std::shared_ptr<const ToneChart> step_tone_chart(const std::shared_ptr<Device>& device,
                                                  const SceneSpec& scene, int step);

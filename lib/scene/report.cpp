@@ -1,5 +1,7 @@
 #include "scene/report.h"
 
+#include <algorithm>
+#include <cstring>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -58,16 +60,20 @@ std::string report_json(const RenderReport& r, int indent) {
 }
 
 void export_report(const RenderReport& r, PlbRenderReport& out, ReportBuffers& buffers) {
+  // a caller of an earlier version has a shorter struct: only its size is written
   const size_t size = out.size;
-  out = PlbRenderReport{};
-  out.size = size;
-#define PLB_REPORT_EXPORT(c, cxx, cxx_type, c_type, json, meaning) out.c = convert<c_type>(r.cxx, buffers);
+  PlbRenderReport full{};
+#define PLB_REPORT_EXPORT(c, cxx, cxx_type, c_type, json, meaning) full.c = convert<c_type>(r.cxx, buffers);
   PLB_RENDER_REPORT_FIELDS(PLB_REPORT_EXPORT)
 #undef PLB_REPORT_EXPORT
-  out.areaToneCount = r.area_tones.size();
+  full.areaToneCount = r.area_tones.size();
+  full.size = size;
+  std::memcpy(&out, &full, std::min(size, sizeof full));
 }
 
-RenderReport import_report(const PlbRenderReport& in) {
+RenderReport import_report(const PlbRenderReport& caller) {
+  PlbRenderReport in{};  // the fields past a shorter struct's size read as 0
+  std::memcpy(&in, &caller, std::min(caller.size, sizeof in));
   RenderReport r;
   ReportBuffers unused;
 #define PLB_REPORT_IMPORT(c, cxx, cxx_type, c_type, json, meaning) r.cxx = convert<cxx_type>(in.c, unused);

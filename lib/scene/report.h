@@ -37,7 +37,9 @@
   X(deviceBytes, device_bytes, size_t, uint64_t, "device_bytes", "memory the paper holds at the end")   \
   X(areaTones, area_tones, std::vector<AreaTone>, const PlbAreaTone*, "area_tones",                    \
     "per shaded area: region, shadow, cells, target and achieved mean tone")                           \
-  X(areaToneCount, area_tone_count, size_t, uint64_t, "area_tone_count", "shaded areas in area_tones")
+  X(areaToneCount, area_tone_count, size_t, uint64_t, "area_tone_count", "shaded areas in area_tones") \
+  X(outlineStrokes, outline_strokes, size_t, uint64_t, "outline_strokes", "outline strokes drawn")    \
+  X(shadingStrokes, shading_strokes, size_t, uint64_t, "shading_strokes", "strokes of the shading marks")
 
 namespace plb {
 
@@ -60,6 +62,10 @@ struct RenderReport {
   PLB_RENDER_REPORT_FIELDS(PLB_REPORT_MEMBER)
 #undef PLB_REPORT_MEMBER
 };
+
+// The size of PlbRenderReport in 0.1.0 (before outlineStrokes): reports of that size are filled
+// up to it.
+constexpr size_t kReportSize010 = offsetof(PlbRenderReport, outlineStrokes);
 
 // The report as JSON (keys from the table), indented by `indent` (< 0: one line).
 std::string report_json(const RenderReport& r, int indent = 2);

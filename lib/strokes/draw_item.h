@@ -15,7 +15,10 @@ struct DrawItem {
   MarkSpec mark;
 };
 
-// Expands an item into the batch with the pencil; returns the number of dabs.
-size_t add_draw_item(DabBatch& batch, const DrawItem& item, const PencilState& pencil, uint64_t version);
+// Expands an item into the batch with the pencil, and records its strokes (DabBatch::strokes:
+// a stroke is one; a mark one per stroke piece its clip keeps), tagged with `tag` and the
+// item's kind; returns the number of dabs.
+size_t add_draw_item(DabBatch& batch, const DrawItem& item, const PencilState& pencil, uint64_t version,
+                     StrokeTag tag = {});
 
 }  // namespace plb

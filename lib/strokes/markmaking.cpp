@@ -127,7 +127,8 @@ bool inside_clip(const MarkSpec& m, double x, double y) {
   return true;
 }
 
-size_t expand_mark(const MarkSpec& m, const std::function<void(const float*, size_t)>& emit, size_t chunk) {
+size_t expand_mark(const MarkSpec& m, const std::function<void(const float*, size_t)>& emit, size_t chunk,
+                   const std::function<void()>& piece) {
   if (!m.clip_mask.empty() && m.clip_mask.size() != size_t(m.mask_width) * size_t(m.mask_height))
     fail(PLB_ERROR_INVALID_ARGUMENT, "the clip mask must hold mask_width x mask_height cells");
   const auto strokes = mark_strokes(m);
@@ -137,6 +138,7 @@ size_t expand_mark(const MarkSpec& m, const std::function<void(const float*, siz
   constexpr size_t kBlock = 256;
   size_t total = 0;
   std::vector<std::vector<float>> out(kBlock);
+  std::vector<std::vector<size_t>> starts(kBlock);  // per stroke: the floats where its pieces start
   for (size_t first = 0; first < strokes.size(); first += kBlock) {
     const size_t n = std::min(kBlock, strokes.size() - first);
     std::atomic<size_t> next{0};
@@ -149,9 +151,15 @@ size_t expand_mark(const MarkSpec& m, const std::function<void(const float*, siz
         s.character = m.character;
         s.seed = hash4(m.seed, uint32_t(first + i), 7, 603);  // each stroke its own a, b, c
         out[i].clear();
+        starts[i].clear();
+        bool inside = false;  // the previous dab was kept
         expand_stroke(s, [&](const float* r, size_t k) {
-          for (size_t j = 0; j < k; ++j)
-            if (inside_clip(m, r[7 * j], r[7 * j + 1])) out[i].insert(out[i].end(), r + 7 * j, r + 7 * j + 7);
+          for (size_t j = 0; j < k; ++j) {
+            const bool in = inside_clip(m, r[7 * j], r[7 * j + 1]);
+            if (in && !inside) starts[i].push_back(out[i].size());
+            if (in) out[i].insert(out[i].end(), r + 7 * j, r + 7 * j + 7);
+            inside = in;
+          }
         }, chunk);
       }
     };
@@ -160,10 +168,14 @@ size_t expand_mark(const MarkSpec& m, const std::function<void(const float*, siz
     work();
     for (auto& t : pool) t.join();
     for (size_t i = 0; i < n; ++i)
-      for (size_t j = 0; j < out[i].size(); j += chunk * 7) {
-        size_t k = std::min(out[i].size() - j, chunk * 7) / 7;
-        emit(out[i].data() + j, k);
-        total += k;
+      for (size_t p = 0; p < starts[i].size(); ++p) {
+        if (piece) piece();
+        const size_t end = p + 1 < starts[i].size() ? starts[i][p + 1] : out[i].size();
+        for (size_t j = starts[i][p]; j < end; j += chunk * 7) {
+          const size_t k = std::min(end - j, chunk * 7) / 7;
+          emit(out[i].data() + j, k);
+          total += k;
+        }
       }
   }
   return total;

@@ -36,9 +36,11 @@ struct MarkSpec {
 std::vector<std::vector<Vec2>> mark_strokes(const MarkSpec& m);
 
 // Expands a mark into dab records of 7 floats, stroke by stroke, in chunks (see expand_stroke);
-// dabs whose centre lies outside the clip region are dropped. Returns the number of dabs.
+// dabs whose centre lies outside the clip region are dropped. `piece`, if set, is called before
+// the first dab of each run of consecutive dabs the clip kept: one stroke of the hand, as the
+// clip lifts the pencil between them. Returns the number of dabs.
 size_t expand_mark(const MarkSpec& m, const std::function<void(const float*, size_t)>& emit,
-                   size_t chunk = 4096);
+                   size_t chunk = 4096, const std::function<void()>& piece = nullptr);
 
 // Whether (x, y) is inside the mark's clip region (always true without one).
 bool inside_clip(const MarkSpec& m, double x, double y);

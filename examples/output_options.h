@@ -1,0 +1,30 @@
+// What the commands that draw a paper may write besides the image: the image's depth, graphite
+// as alpha or on a tinted paper, the paper's fields (EXR) and the strokes (SVG).
+#pragma once
+#include <CLI/CLI.hpp>
+
+#include <string>
+
+#include "plumbago/plumbago.hpp"
+
+namespace plbcli {
+
+struct OutputOptions {
+  int bits = 0;             // 0: the format's depth
+  bool alpha = false;       // graphite as alpha over a transparent ground
+  std::string paper_color;  // RRGGBB: tint the paper (graphite a cool dark grey)
+  std::string fields;       // .exr that gets every field of the paper as a named channel
+  std::string svg;          // the strokes as SVG
+  std::string svg_units = "cells";  // the SVG's viewBox: paper cells or mm
+};
+
+// --bits, --alpha, --paper-color, --fields.
+void add_image_options(CLI::App* app, OutputOptions& o);
+// --svg, --svg-units.
+void add_svg_options(CLI::App* app, OutputOptions& o);
+// Writes the paper's image to `path` as the options ask, and its fields when asked.
+void save_paper(const plumbago::Paper& paper, const std::string& path, const OutputOptions& o);
+// Writes the strokes as SVG when asked (--svg), on the paper they were drawn on.
+void save_strokes(const plumbago::StrokeSet& strokes, const plumbago::Paper& paper, const OutputOptions& o);
+
+}  // namespace plbcli
