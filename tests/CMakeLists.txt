@@ -56,6 +56,14 @@ add_test(NAME test_capi COMMAND test_capi)
 set_tests_properties(test_capi PROPERTIES ENVIRONMENT
   "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/test_capi;PLUMBAGO_DEVICE=")
 
+# Strokes as data and image options through the public header and the shared library.
+add_executable(test_strokes_data test_strokes_data.cpp)
+target_link_libraries(test_strokes_data PRIVATE plumbago Catch2::Catch2WithMain)
+target_compile_options(test_strokes_data PRIVATE ${PLB_WARNINGS})
+add_test(NAME test_strokes_data COMMAND test_strokes_data)
+set_tests_properties(test_strokes_data PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} ENVIRONMENT
+  "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/test_strokes_data;PLUMBAGO_DEVICE=")
+
 # The public header is C99: compile a C program with -pedantic -Werror and run it.
 add_executable(test_c99 c99_api.c)
 target_link_libraries(test_c99 PRIVATE plumbago)

@@ -1,4 +1,5 @@
-// Image files: the three output formats with their bit depths, and height images that are missing, empty, truncated or not images at all.
+// Image files: the output formats with their bit depths, alpha, tint and the fields' EXR, and
+// height images that are missing, empty, truncated or not images at all.
 #include <catch2/catch.hpp>
 
 #include <OpenImageIO/imageio.h>
@@ -6,8 +7,12 @@
 #include <filesystem>
 #include <fstream>
 
+#include <algorithm>
+#include <cmath>
+
 #include "core/errors.h"
 #include "core/image_io.h"
+#include "image/api_ops.h"
 #include "support.h"
 
 using namespace plbtest;
@@ -94,4 +99,165 @@ TEST_CASE("height images: missing, zero bytes, truncated, not an image, tiled", 
   CHECK(h[3] == 0.f);                                     // x = 3 wraps to x = 0
   CHECK(h[16 + 1] == Approx(191.0 / 255).margin(1e-6));  // (1, 1): 0.75 stored as 191
   CHECK(h[2 * 16 + 2] == 1.f);                           // y = 2 wraps to y = 0
+}
+
+namespace {
+// The image's pixels as floats, with alpha as stored (unassociated formats are not premultiplied
+// on the way in), and its spec.
+std::vector<float> read_back(const std::string& path, OIIO::ImageSpec& spec) {
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  auto in = OIIO::ImageInput::open(path, &config);
+  REQUIRE(in);
+  spec = in->spec();
+  std::vector<float> px(size_t(spec.width) * size_t(spec.height) * size_t(spec.nchannels));
+  REQUIRE(in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, px.data()));
+  return px;
+}
+std::vector<float> ramp_values(int w, int h) {
+  std::vector<float> v(size_t(w) * size_t(h));
+  for (size_t i = 0; i < v.size(); ++i) v[i] = float(i % size_t(w)) / float(w - 1);
+  return v;
+}
+}  // namespace
+
+TEST_CASE("bits: 8 or 16 where the format has them, half and float in EXR, refused elsewhere", "[io]") {
+  const auto ramp = ramp_values(256, 4);
+  struct Case {
+    const char* name;
+    int bits;
+    OIIO::TypeDesc type;
+    double tol;  // the format's quantisation: half a step
+  } cases[] = {{"b8.png", 8, OIIO::TypeDesc::UINT8, 0.5 / 255 + 1e-6},
+               {"b16.png", 16, OIIO::TypeDesc::UINT16, 0.5 / 65535 + 1e-7},
+               {"b8.tif", 8, OIIO::TypeDesc::UINT8, 0.5 / 255 + 1e-6},
+               {"b16.tif", 16, OIIO::TypeDesc::UINT16, 0.5 / 65535 + 1e-7},
+               {"b32.tif", 32, OIIO::TypeDesc::FLOAT, 1e-7},
+               {"b16.exr", 16, OIIO::TypeDesc::HALF, 1.0 / 2048},  // half: 11 significant bits
+               {"b32.exr", 32, OIIO::TypeDesc::FLOAT, 1e-7},
+               {"b8.jpg", 8, OIIO::TypeDesc::UINT8, 2.0 / 255}};  // lossy, but a smooth ramp stays near
+  for (const auto& c : cases) {
+    INFO(c.name);
+    PlbSaveOptions o = plb::default_save_options();
+    o.bits = c.bits;
+    plb::write_intensity(scratch(c.name).string(), 256, 4, ramp, o);
+    OIIO::ImageSpec spec;
+    const auto back = read_back(scratch(c.name).string(), spec);
+    CHECK(spec.format == c.type);
+    REQUIRE(spec.nchannels == 1);
+    double worst = 0;
+    for (size_t i = 0; i < ramp.size(); ++i) worst = std::max(worst, double(std::fabs(back[i] - ramp[i])));
+    CHECK(worst <= c.tol);
+  }
+  for (const char* name : {"x16.jpg", "x16.webp", "x32.png", "x8.exr"}) {
+    INFO(name);
+    PlbSaveOptions o = plb::default_save_options();
+    o.bits = name[1] == '1' ? 16 : name[1] == '3' ? 32 : 8;
+    CHECK(code_of([&] { plb::write_intensity(scratch(name).string(), 256, 4, ramp, o); }) == PLB_ERROR_INVALID_ARGUMENT);
+    CHECK(!fs::exists(scratch(name)));
+  }
+  // WebP has no grey images: the grey is stored as RGB
+  plb::write_grey(scratch("grey.webp").string(), 256, 4, ramp);
+  OIIO::ImageSpec spec;
+  const auto back = read_back(scratch("grey.webp").string(), spec);
+  REQUIRE(spec.nchannels == 3);
+  CHECK(back[3 * 128] == Approx(back[3 * 128 + 2]).margin(1.0 / 255));
+}
+
+TEST_CASE("alpha: graphite over a transparent ground, alpha = 1 - I", "[io]") {
+  const auto I = ramp_values(256, 4);
+  const float* g = plb::kGraphiteColour;
+  struct Case {
+    const char* name;
+    int bits;
+    double step;  // one quantisation step: alpha and colour must be within half of it
+  } cases[] = {{"a8.png", 8, 1.0 / 255}, {"a16.png", 16, 1.0 / 65535}, {"a16.tif", 16, 1.0 / 65535},
+               {"a32.exr", 32, 1e-6}, {"a8.webp", 8, 1.0 / 255}};
+  for (const auto& c : cases) {
+    INFO(c.name);
+    PlbSaveOptions o = plb::default_save_options();
+    o.bits = c.bits;
+    o.alpha = 1;
+    plb::write_intensity(scratch(c.name).string(), 256, 4, I, o);
+    OIIO::ImageSpec spec;
+    const auto px = read_back(scratch(c.name).string(), spec);
+    REQUIRE(spec.nchannels == 4);
+    CHECK(spec.alpha_channel == 3);
+    const bool exr = std::string(c.name).find(".exr") != std::string::npos;
+    const bool lossy = std::string(c.name).find(".webp") != std::string::npos;  // colour lossy, alpha exact
+    double worst_alpha = 0, worst_colour = 0;
+    for (size_t i = 0; i < I.size(); ++i) {
+      const double a = 1 - I[i];
+      worst_alpha = std::max(worst_alpha, std::fabs(double(px[4 * i + 3]) - a));
+      for (int k = 0; k < 3; ++k) {
+        // OpenEXR holds the colour premultiplied; the others hold the graphite's colour as it is
+        // (where alpha is 0 too: a compositor may scale it, but nothing was multiplied in)
+        const double want = exr ? g[k] * a : g[k];
+        worst_colour = std::max(worst_colour, std::fabs(double(px[4 * i + size_t(k)]) - want));
+      }
+    }
+    CHECK(worst_alpha <= 0.5 * c.step + 1e-7);
+    if (!lossy) CHECK(worst_colour <= 0.5 * c.step + 1e-7);
+  }
+}
+
+TEST_CASE("tint: the paper in its colour, the graphite a cool dark grey", "[io]") {
+  const auto I = ramp_values(256, 4);
+  PlbSaveOptions o = plb::default_save_options();
+  o.tint = 1;
+  const float paper[3] = {0xf4 / 255.f, 0xef / 255.f, 0xe1 / 255.f};  // a cream paper
+  for (int k = 0; k < 3; ++k) o.paper[k] = paper[k];
+  for (int bits : {8, 16}) {
+    INFO(bits);
+    o.bits = bits;
+    const std::string path = scratch("tint" + std::to_string(bits) + ".png").string();
+    plb::write_intensity(path, 256, 4, I, o);
+    OIIO::ImageSpec spec;
+    const auto px = read_back(path, spec);
+    REQUIRE(spec.nchannels == 3);
+    const double half_step = 0.5 / (bits == 8 ? 255 : 65535) + 1e-7;
+    double worst = 0;
+    for (size_t i = 0; i < I.size(); ++i)
+      for (int k = 0; k < 3; ++k)
+        worst = std::max(worst, double(std::fabs(px[3 * i + size_t(k)] - (plb::kGraphiteColour[k] + (paper[k] - plb::kGraphiteColour[k]) * I[i]))));
+    CHECK(worst <= half_step);
+    // white paper (I = 1) is the paper's colour; no lead is darker than the graphite's
+    CHECK(px[3 * 255] == Approx(paper[0]).margin(half_step));
+    CHECK(px[0] == Approx(plb::kGraphiteColour[0]).margin(half_step));
+    CHECK(px[2] > px[0]);  // cool: more blue than red
+  }
+}
+
+TEST_CASE("fields: every field of the paper as a named float channel of one EXR", "[io]") {
+  auto dev = reference_device();
+  PaperSpec ps;
+  ps.width = 24, ps.height = 16;
+  auto paper = make_paper(dev, ps);
+  plb::DabBatch b;
+  const plb::PencilState pen = pencil_state("4B", "typical", 2.0);
+  for (int i = 0; i < 12; ++i) add_dab(b, pen, 1, 4.f + 1.5f * float(i), 8.f, 0.8f);
+  paper->apply(b);
+  const std::string path = scratch("fields.exr").string();
+  plb::save_fields(*paper, path.c_str());
+  OIIO::ImageSpec spec;
+  const auto px = read_back(path, spec);
+  CHECK(spec.format == OIIO::TypeDesc::FLOAT);
+  REQUIRE(spec.nchannels == 6);
+  const std::pair<const char*, PlbField> names[] = {{"intensity", PLB_FIELD_INTENSITY}, {"height", PLB_FIELD_HEIGHT},
+                                                    {"graphite", PLB_FIELD_GRAPHITE},   {"clay", PLB_FIELD_CLAY},
+                                                    {"wax", PLB_FIELD_WAX},             {"saturation", PLB_FIELD_SATURATION}};
+  for (const auto& [name, f] : names) {
+    INFO(name);
+    const auto it = std::find(spec.channelnames.begin(), spec.channelnames.end(), name);
+    REQUIRE(it != spec.channelnames.end());
+    const size_t ch = size_t(it - spec.channelnames.begin());
+    const auto want = field(*paper, f);
+    bool equal = true;
+    for (size_t i = 0; i < want.size(); ++i) equal = equal && px[i * 6 + ch] == want[i];  // float stored as float
+    CHECK(equal);
+  }
+  // the dabs laid graphite: the channel is not all zero
+  const auto G = field(*paper, PLB_FIELD_GRAPHITE);
+  CHECK(*std::max_element(G.begin(), G.end()) > 0.f);
+  CHECK(code_of([&] { plb::save_fields(*paper, scratch("fields.tif").string().c_str()); }) == PLB_ERROR_INVALID_ARGUMENT);
 }

@@ -6,9 +6,11 @@
 #include <cstring>
 
 #include "core/errors.h"
+#include "strokes/draw_item.h"
 #include "strokes/markmaking.h"
 #include "strokes/stroke.h"
 #include "strokes/stroke_json.h"
+#include "strokes/svg.h"
 #include "support.h"
 
 using namespace plbtest;
@@ -416,4 +418,99 @@ TEST_CASE("strokes beyond the documented limits are refused before they are expa
   fine.points = {{0, 0}, {1000, 0}};
   fine.spacing = 1;
   CHECK(plb::expand_stroke(fine, [](const float*, size_t) {}, 1024) == 1001);
+}
+
+TEST_CASE("a batch's strokes: kept dabs split them where dropped ones lifted the pencil", "[strokes]") {
+  const plb::PencilState pen = pencil_state("HB", "typical");
+  plb::DabBatch b;
+  add_dab(b, pen, 1, 1, 1, 0.5f);  // a loose dab: in no stroke
+  plb::DrawItem item;
+  item.stroke.points = {{0, 10}, {9, 10}};
+  item.stroke.path = plb::PathKind::Polyline;
+  plb::StrokeTag tag;
+  tag.region = 7;
+  REQUIRE(plb::add_draw_item(b, item, pen, 1, tag) == 10);
+  REQUIRE(b.strokes.size() == 1);
+  CHECK(b.strokes[0].first == 1);
+  CHECK(b.strokes[0].count == 10);
+  CHECK(b.strokes[0].tag.region == 7);
+  CHECK(b.strokes[0].tag.kind == PLB_STROKE_LINE);
+  // drop dabs 3 and 4 of the stroke (batch dabs 4, 5) and its last: two strokes of 3 and 4 dabs
+  std::vector<uint8_t> keep(b.dabs.size(), 1);
+  keep[4] = keep[5] = keep[10] = 0;
+  b.keep_dabs(0, keep);
+  REQUIRE(b.dabs.size() == 8);
+  REQUIRE(b.strokes.size() == 2);
+  CHECK((b.strokes[0].first == 1 && b.strokes[0].count == 3));
+  CHECK((b.strokes[1].first == 4 && b.strokes[1].count == 4));
+  CHECK(b.dabs[4].x == 5.f);  // the dab after the gap moved down
+  CHECK(b.strokes[1].tag.region == 7);
+  // a stroke cut by truncate keeps what is left of it; one past it goes
+  b.truncate(6);
+  REQUIRE(b.strokes.size() == 2);
+  CHECK(b.strokes[1].count == 2);
+  b.truncate(3);
+  REQUIRE(b.strokes.size() == 1);
+  CHECK(b.strokes[0].count == 2);
+  b.clear();
+  CHECK(b.strokes.empty());
+}
+
+TEST_CASE("a clipped mark's strokes break where the clip lifts them", "[marks]") {
+  plb::MarkSpec m;
+  m.kind = plb::MarkSpec::Kind::Hatching;
+  m.path = {{10, 20}, {30, 20}};
+  m.extent = 30, m.l = 1, m.d = 0.25, m.noise = 0;
+  // a band across the middle is outside: every stroke comes out in two pieces
+  m.clip_mask.assign(40 * 40, 1);
+  for (int y = 15; y < 25; ++y)
+    for (int x = 0; x < 40; ++x) m.clip_mask[size_t(y) * 40 + size_t(x)] = 0;
+  m.mask_width = m.mask_height = 40;
+  size_t pieces = 0, dabs = 0;
+  std::vector<size_t> sizes;
+  plb::expand_mark(m, [&](const float*, size_t n) { dabs += n, sizes.back() += n; }, 4096, [&] { ++pieces, sizes.push_back(0); });
+  CHECK(pieces == 2 * plb::mark_strokes(m).size());
+  size_t total = 0;
+  for (size_t s : sizes) {
+    CHECK(s > 0);
+    total += s;
+  }
+  CHECK(total == dabs);
+}
+
+TEST_CASE("SVG: paths clipped to the paper, simplified, in layers by step and kind", "[strokes]") {
+  // a straight stroke of 21 dabs that runs off the paper's right edge, and an outline of step 2
+  std::vector<PlbDab> d(24);
+  for (size_t i = 0; i < 21; ++i) {
+    d[i] = PlbDab{};
+    d[i].x = 5.f + float(i), d[i].y = 4.f, d[i].pressure = 0.5f, d[i].width = 0.5f;
+    std::strcpy(d[i].grade, "HB");
+  }
+  for (size_t i = 21; i < 24; ++i) d[i] = d[i - 21], d[i].y = 8.f;
+  PlbStroke s[2]{};
+  s[0].firstDab = 0, s[0].dabCount = 21, s[0].kind = PLB_STROKE_LINE, s[0].edge = -1, s[0].step = -1, s[0].region = -1;
+  s[1].firstDab = 21, s[1].dabCount = 3, s[1].kind = PLB_STROKE_OUTLINE, s[1].edge = PLB_EDGE_SILHOUETTE, s[1].step = 1;
+  PlbSvgOptions o{};
+  o.size = sizeof o;
+  const std::string svg = plb::strokes_svg(plb::SvgPaper{16, 12, 150}, s, 2, d.data(), d.size(), o);
+  // the collinear dabs reduce to their ends, the line ends at the paper's edge (x = 16)
+  CHECK(svg.find("<path d=\"M5 4L16 4\"") != std::string::npos);
+  CHECK(svg.find("<path d=\"M5 8L7 8\"") != std::string::npos);
+  CHECK(svg.find("inkscape:label=\"step 2\"") != std::string::npos);
+  CHECK(svg.find("inkscape:label=\"outline: silhouette\"") != std::string::npos);
+  CHECK(svg.find("inkscape:label=\"strokes\"") != std::string::npos);
+  // 16 x 12 cells at 150 dpi
+  CHECK(svg.find("width=\"2.709mm\" height=\"2.032mm\" viewBox=\"0 0 16 12\"") != std::string::npos);
+  // HB at pressure 0.5: opacity 0.25 * 0.5 * (0.68 / 0.90); width 0.5 mm * (0.8 + 0.1) in cells + 1
+  CHECK(svg.find("stroke-opacity=\"0.094\"") != std::string::npos);
+  CHECK(svg.find("stroke-width=\"3.66\"") != std::string::npos);
+  // in mm
+  o.millimetres = 1;
+  const std::string mm = plb::strokes_svg(plb::SvgPaper{16, 12, 150}, s, 2, d.data(), d.size(), o);
+  CHECK(mm.find("viewBox=\"0 0 2.709 2.032\"") != std::string::npos);
+  CHECK(mm.find("<path d=\"M0.847 0.677L2.709 0.677\"") != std::string::npos);
+  // a stroke wholly off the paper keeps its path, with nothing to draw
+  for (size_t i = 21; i < 24; ++i) d[i].x = 40.f + float(i);
+  const std::string off = plb::strokes_svg(plb::SvgPaper{16, 12, 150}, s, 2, d.data(), d.size(), PlbSvgOptions{sizeof o, 0, nullptr, 0});
+  CHECK(off.find("<path d=\"\"") != std::string::npos);
 }

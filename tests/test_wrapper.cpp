@@ -56,3 +56,56 @@ TEST_CASE("wrapper: properties, errors and a render with its report") {
   const std::string chart = plumbago::tone_chart(dev, "cube.obj", 1);
   CHECK(chart.rfind("# entry", 0) == 0);
 }
+
+TEST_CASE("wrapper: strokes as data, SVG, images for compositing") {
+  plumbago::Device dev("reference");
+  plumbago::Pencil pen(dev);
+  pen.set("grade", "HB").commit();
+  plumbago::Batch b(dev);
+  b.add_json(pen, R"({"points": [[2, 2], [30, 12]]})");
+  const auto strokes = b.strokes();
+  REQUIRE(strokes.size() == 1);
+  CHECK(strokes[0].dabCount == b.size());
+  CHECK(b.dabs().size() == b.size());
+  plumbago::StrokeSet set;
+  set.append(b);
+  set.append(b);  // the second copy's strokes index its own dabs
+  REQUIRE(set.strokes.size() == 2);
+  CHECK(set.strokes[1].firstDab == b.size());
+  set.write_svg("wrapper_strokes.svg", 32, 16, 150, true);
+  try {
+    set.write_svg("no/such/folder/s.svg", 32, 16, 150);
+    FAIL("no error");
+  } catch (const plumbago::ApiError& e) {
+    CHECK(e.code() == plumbago::ErrorCode::IO);
+  }
+
+  // a render's strokes gathered, with its step names
+  plumbago::write_demo_models(".");
+  plumbago::RenderOptions opt;
+  opt.paperSize = 48;
+  plumbago::StrokeSet drawn;
+  opt.record(drawn);
+  plumbago::RenderReport rep;
+  plumbago::Paper paper = plumbago::render_scene(dev, "cube.obj", &opt, &rep);
+  CHECK(drawn.strokes.size() == rep.outlineStrokes + rep.shadingStrokes);
+  REQUIRE(drawn.step_names.size() == 3);  // the default scene's steps: a sketch, mass shading, accents
+  CHECK(!drawn.step_names[0].empty());
+  drawn.write_svg("wrapper_render.svg", paper.width(), paper.height(), paper.number("dpi"));
+
+  plumbago::SaveOptions so;
+  CHECK(so.size == sizeof(PlbSaveOptions));
+  so.tint = 1;
+  so.paper[2] = 0.9f;
+  paper.save("wrapper_tint.png", so);
+  paper.save_fields("wrapper_fields.exr");
+  CHECK(plumbago::image_size("wrapper_tint.png").width == paper.width());
+  so.tint = 0;
+  so.alpha = 1;
+  CHECK_THROWS_AS(paper.save("wrapper_alpha.jpg", so), plumbago::ApiError);
+  plumbago::write_image("wrapper_alpha.png", 2, 1, {0.f, 1.f}, so);
+  CHECK_THROWS_AS(plumbago::write_image("wrapper_alpha.png", 2, 2, {0.f, 1.f}, so), plumbago::ApiError);
+  for (const char* f : {"wrapper_strokes.svg", "wrapper_render.svg", "wrapper_tint.png", "wrapper_fields.exr",
+                        "wrapper_alpha.png"})
+    std::remove(f);
+}

@@ -89,6 +89,7 @@ namespace {
 struct Expect {
   OIIO::TypeDesc type = OIIO::TypeDesc::UNKNOWN;  // the depth the caller asked for (UNKNOWN: any)
   int bits = 0;                                   // as the caller said it, for the message
+  bool grey_as_rgb = false;  // one channel of grey may be stored as RGB where the format has no grey
 };
 
 std::string format_of(const std::string& ext) { return ext.empty() ? "(none)" : ext; }
@@ -127,12 +128,26 @@ void write_verified(const std::string& path, OIIO::ImageSpec spec, const std::ve
                                          std::to_string(spec.nchannels) + " channels");
   const auto cleanup = [&] { fs::remove(tmp, ec); };
   spec.attribute("Software", "Plumbago");
-  if (!out->open(tmp.string(), spec)) {
-    const std::string err = out->geterror();
+  const std::vector<float>* data = &pixels;
+  std::vector<float> rgb;
+  bool opened = out->open(tmp.string(), spec);
+  std::string err = opened ? "" : out->geterror();
+  if (!opened && spec.nchannels == 1 && want.grey_as_rgb) {
+    // a format without grey images (WebP) takes the grey as RGB
+    spec.nchannels = 3;
+    spec.channelnames = {"R", "G", "B"};
+    rgb.resize(pixels.size() * 3);
+    for (size_t i = 0; i < pixels.size(); ++i) rgb[3 * i] = rgb[3 * i + 1] = rgb[3 * i + 2] = pixels[i];
+    data = &rgb;
+    out = OIIO::ImageOutput::create(tmp.string());
+    opened = out && out->open(tmp.string(), spec);
+    if (!opened && out) err = out->geterror();
+  }
+  if (!opened) {
     cleanup();
     fail(PLB_ERROR_IO, "cannot write '" + path + "': " + err);
   }
-  if (!out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) || !out->close()) {
+  if (!out->write_image(OIIO::TypeDesc::FLOAT, data->data()) || !out->close()) {
     const std::string err = out->geterror();
     cleanup();
     fail(PLB_ERROR_IO, "failed writing '" + path + "': " + err);
@@ -206,6 +221,7 @@ void write_intensity(const std::string& path, int width, int height, const std::
   if (!o.alpha && !o.tint) {
     OIIO::ImageSpec spec(width, height, 1, type);
     spec.channelnames = {"Y"};
+    want.grey_as_rgb = true;
     return write_verified(path, spec, values, want);
   }
   const int nc = o.alpha ? 4 : 3;
