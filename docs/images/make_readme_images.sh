@@ -1,5 +1,6 @@
 #!/bin/bash
-# Regenerates the README's images and docs/images/church.png with a build of the command line.
+# Regenerates the README's images, docs/images/church.png and church.svg with a build of the
+# command line.
 #   bash docs/images/make_readme_images.sh [CLI]   (from the repository root; needs oiiotool)
 set -euo pipefail
 cli=${1:-build/examples/plumbago}
@@ -7,6 +8,8 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 img=docs/images
 "$cli" render examples/scenes/church.json --size 768 -q -o "$img/church.png" --frames "$work/frames"
+# the church's strokes as SVG, small (one path per stroke: 256 cells give some 1,900 of them)
+"$cli" render examples/scenes/church.json --size 256 -q -o "$work/church256.png" --svg "$img/church.svg" --svg-units mm
 # the frames side by side, each 296 high, 8 white between
 . "$(dirname "$0")/panels.sh"
 frames=("$work"/frames/*.png)
@@ -15,4 +18,4 @@ row "$img/church_steps.png" 296 8 "${frames[@]}"
 "$cli" swatch -q -o "$img/swatch.png"
 "$cli" testimage sphere --size 256 -o "$img/sphere.png"
 "$cli" image "$img/sphere.png" --first-stage "$img/sphere_first_stage.png" -q -o "$img/sphere_pencil.png"
-echo "wrote $img/church.png, church_steps.png, swatch.png, sphere.png, sphere_first_stage.png, sphere_pencil.png"
+echo "wrote $img/church.png, church.svg, church_steps.png, swatch.png, sphere.png, sphere_first_stage.png, sphere_pencil.png"
