@@ -92,8 +92,6 @@ struct Expect {
   bool grey_as_rgb = false;  // one channel of grey may be stored as RGB where the format has no grey
 };
 
-std::string format_of(const std::string& ext) { return ext.empty() ? "(none)" : ext; }
-
 // Writes interleaved float pixels with `spec` beside the target, reads the file back (size,
 // channels and, when asked, depth), then renames it over the target: a full disk, a failed
 // write or a format that cannot store what was asked never leaves a broken file where a good
@@ -115,8 +113,9 @@ void write_verified(const std::string& path, OIIO::ImageSpec spec, const std::ve
   auto out = OIIO::ImageOutput::create(tmp.string());
   if (!out) {
     OIIO::geterror();  // consumed: the message below says it
-    fail(PLB_ERROR_INVALID_ARGUMENT, "cannot save '" + path + "': unknown extension " + format_of(ext) +
-                                         " (OpenImageIO writes none by that name; use .png, .tif, .exr, .jpg, .webp, ...)");
+    fail(PLB_ERROR_INVALID_ARGUMENT, "cannot save '" + path + "': unknown extension " + ext +
+                                         " (OpenImageIO writes none by that name; use .png, .tif, .exr, .jpg, .webp, ...)" +
+                                         (ext == ".svg" ? "; the strokes go to SVG with plbWriteStrokesSVG (--svg)" : ""));
   }
   const std::string format = out->format_name();
   if (format == "null" || format == "term")

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <vector>
 
@@ -160,8 +161,8 @@ std::vector<std::vector<Point>> clipped(const std::vector<Point>& p, double w, d
 }
 
 // How dark a grade's lead lays down: its graphite share over the softest grade's (table 3.2).
-double grade_darkness(const char* name) {
-  const int g = grade_index(name);
+double grade_darkness(const char (&name)[4]) {
+  const int g = grade_index(std::string(name, ::strnlen(name, sizeof name)));  // the caller's may lack its NUL
   return g < 0 ? 1.0 : grade(g).graphite / grade(kGradeCount - 1).graphite;
 }
 
