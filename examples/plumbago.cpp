@@ -115,11 +115,14 @@ Command render_command(CLI::App& app) {
   render->add_option("--report", ro.report, "also write the render report (counts, times) as JSON");
   render->add_option("--up", ro.up, "the model's up axis, turned to +y: x, y, z or auto (default: the scene's, else y)")
       ->check(CLI::IsMember({"x", "y", "z", "auto"}));
+  plbcli::add_image_options(render, ro.out);
+  plbcli::add_svg_options(render, ro.out);
   render->callback([seed_set, render]() { *seed_set = render->count("--seed") > 0; });
   return {render, [st, seed_set]() {
             st->o.input = plbcli::resolve_scene(st->o.input);
             plbcli::prepare_output(st->c.output, "the drawing");
             plbcli::prepare_output(st->o.report, "the report");
+            plbcli::prepare_outputs(st->o.out);
             if (!st->o.frames.empty()) plbcli::prepare_folder(st->o.frames, "the frames");
             st->o.quiet = st->c.quiet;
             plumbago::Device dev = open_device(st->c.device, st->c.quiet);
@@ -274,9 +277,11 @@ Command image_command(CLI::App& app) {
     if (st->o.input.empty() && st->o.paper_from.empty())
       throw CLI::ValidationError("input", "give a reference image, or --paper-from HEIGHTS for a rubbing");
   });
+  plbcli::add_image_options(image, io.out);
   return {image, [st]() {
             plbcli::prepare_output(st->c.output, "the drawing");
             plbcli::prepare_output(st->o.first_stage, "the first stage");
+            plbcli::prepare_outputs(st->o.out);
             st->o.quiet = st->c.quiet;
             plumbago::Device dev = open_device(st->c.device, st->c.quiet);
             st->o.output = st->c.output;
@@ -291,6 +296,7 @@ struct DrawState {
   std::string file, texture = "semi-rough";
   int w = 512, h = 512;
   float dpi = 150;
+  plbcli::OutputOptions out;
 };
 
 // The stroke file's "paper" object, if any, sets the paper; options are the defaults. Its
@@ -323,16 +329,21 @@ Command draw_command(CLI::App& app) {
   draw->add_option("--height", st->h, "paper height in cells")->capture_default_str()->check(CLI::Range(1, 1 << 20));
   draw->add_option("--dpi", st->dpi, "paper resolution")->capture_default_str()->check(library_range("paper", "dpi"));
   draw->add_option("--texture", st->texture, "paper texture")->capture_default_str()->check(CLI::IsMember({"flat", "smooth", "semi-rough", "rough"}));
+  plbcli::add_image_options(draw, st->out);
+  plbcli::add_svg_options(draw, st->out);
   return {draw, [st]() {
             plbcli::prepare_output(st->cdr.output, "the drawing");
+            plbcli::prepare_outputs(st->out);
             read_draw_paper(*st);
             plumbago::Device dev = open_device(st->cdr.device, st->cdr.quiet);
             plumbago::Paper paper(dev, st->w, st->h);
             paper.set("texture", st->texture).set("dpi", st->dpi).set("seed", int(st->cdr.seed & 0x7fffffff)).commit();
             auto t0 = std::chrono::steady_clock::now();
-            long n = plbcli::apply_stroke_file(dev, paper, st->file);
+            plumbago::StrokeSet strokes;
+            long n = plbcli::apply_stroke_file(dev, paper, st->file, &strokes);
             double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-            paper.save(st->cdr.output);
+            plbcli::save_paper(paper, st->cdr.output, st->out);
+            plbcli::save_strokes(strokes, paper, st->out);
             if (!st->cdr.quiet) std::fprintf(stderr, "draw: wrote %s (%ld dabs, %.3f s)\n", st->cdr.output.c_str(), n, s);
             return 0;
           }};

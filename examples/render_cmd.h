@@ -2,6 +2,7 @@
 #pragma once
 #include <string>
 
+#include "output_options.h"
 #include "plumbago/plumbago.hpp"
 
 namespace plbcli {
@@ -16,6 +17,7 @@ struct RenderOptions {
   long long seed = -1;        // < 0 = the scene's
   std::string up;             // the model's up axis (x, y, z, auto); empty = the scene's
   bool quiet = false;
+  OutputOptions out;          // image depth, alpha, tint, fields, strokes as SVG
 };
 
 // Renders and writes the image; prints a progress bar on stderr and a summary line.

@@ -57,6 +57,14 @@ add_test(NAME test_capi COMMAND test_capi)
 set_tests_properties(test_capi PROPERTIES ENVIRONMENT
   "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/test_capi;PLUMBAGO_DEVICE=")
 
+# Strokes as data and image options through the public header and the shared library.
+add_executable(test_strokes_data test_strokes_data.cpp)
+target_link_libraries(test_strokes_data PRIVATE plumbago Catch2::Catch2WithMain)
+target_compile_options(test_strokes_data PRIVATE ${PLB_WARNINGS})
+add_test(NAME test_strokes_data COMMAND test_strokes_data)
+set_tests_properties(test_strokes_data PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} ENVIRONMENT
+  "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/test_strokes_data;PLUMBAGO_DEVICE=")
+
 # The public header is C99: compile a C program with -pedantic -Werror and run it.
 add_executable(test_c99 c99_api.c)
 target_link_libraries(test_c99 PRIVATE plumbago)
@@ -97,6 +105,15 @@ if(PLB_PYTHON)
            ${PROJECT_SOURCE_DIR}/python/tests)
   set_tests_properties(python_package PROPERTIES ENVIRONMENT
     "PLUMBAGO_LIBRARY=$<TARGET_FILE:plumbago>;PYTHONPATH=${PROJECT_SOURCE_DIR}/python;PYTHONDONTWRITEBYTECODE=1;POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/python;PLUMBAGO_DEVICE=")
+endif()
+
+# Strokes as SVG: parsed, counted and rasterised (rsvg-convert, from librsvg2-bin).
+if(PLB_PYTHON AND PLUMBAGO_BUILD_EXAMPLES)
+  find_program(PLB_RSVG rsvg-convert)
+  add_test(NAME cli_svg COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:plumbago_cli> -DSRC=${PROJECT_SOURCE_DIR}
+           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/svg -DPYTHON=${PLB_PYTHON} -DRSVG=${PLB_RSVG}
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/svg_test.cmake)
+  set_tests_properties(cli_svg PROPERTIES ENVIRONMENT "${PLB_CLI_ENV}")
 endif()
 
 # Install rules, the exported CMake package and the pkg-config file, used from outside.
