@@ -263,11 +263,11 @@ TEST_CASE("options and reports of 0.1.0's size are read and filled up to their s
   } old_opt;
   std::memset(&old_opt, 0xab, sizeof old_opt);
   plbDefaultRenderOptions(&old_opt.o);
-  old_opt.o.size = offsetof(PlbRenderOptions, strokes);
+  old_opt.o.size = offsetof(PlbRenderOptions, up);
   old_opt.o.paperSize = 64;
   // garbage where a newer caller has its strokes callback: never read
-  std::memset(reinterpret_cast<unsigned char*>(&old_opt.o) + offsetof(PlbRenderOptions, strokes), 0xab,
-              sizeof(PlbRenderOptions) - offsetof(PlbRenderOptions, strokes));
+  std::memset(reinterpret_cast<unsigned char*>(&old_opt.o) + offsetof(PlbRenderOptions, up), 0xab,
+              sizeof(PlbRenderOptions) - offsetof(PlbRenderOptions, up));
   struct OldReport {
     PlbRenderReport r;
     unsigned char tail[64];
@@ -291,7 +291,7 @@ TEST_CASE("options and reports of 0.1.0's size are read and filled up to their s
   // smaller than 0.1.0's is still refused
   old_rep.r.size = offsetof(PlbRenderReport, outlineStrokes) - 1;
   CHECK(plbRenderScene(f.dev, "cube.obj", nullptr, &paper, &old_rep.r) == PLB_ERROR_INVALID_ARGUMENT);
-  old_opt.o.size = offsetof(PlbRenderOptions, strokes) - 1;
+  old_opt.o.size = offsetof(PlbRenderOptions, up) - 1;
   CHECK(plbRenderScene(f.dev, "cube.obj", &old_opt.o, &paper, nullptr) == PLB_ERROR_INVALID_ARGUMENT);
   take(f.dev);
 }
