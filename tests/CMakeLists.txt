@@ -19,6 +19,8 @@ plb_test(test_hard_cases test_hard_cases.cpp)
 plb_test(test_io test_io.cpp)
 plb_test(test_scheduler test_scheduler.cpp)
 plb_test(test_paper_texture test_paper_texture.cpp)
+# the definition per cell must round as the library does: no fused multiply-adds
+set_source_files_properties(test_paper_texture.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 plb_test(test_tools test_tools.cpp)
 plb_test(test_strokes test_strokes.cpp)
 plb_test(test_render3d test_render3d.cpp)
@@ -34,6 +36,10 @@ foreach(mode sparse:2 sparse:16)
   set_tests_properties(test_hard_cases_${tag} PROPERTIES ENVIRONMENT
     "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/test_hard_cases_${tag};PLUMBAGO_DEVICE=;PLB_TEST_ACCURACY=${mode}")
 endforeach()
+# the OpenCL papers in the device's own buffers (filled) instead of host memory on a CPU device
+add_test(NAME test_device_vs_reference_device_buffers COMMAND test_device_vs_reference)
+set_tests_properties(test_device_vs_reference_device_buffers PROPERTIES ENVIRONMENT
+  "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/test_device_vs_reference_db;PLUMBAGO_DEVICE=;PLUMBAGO_CL_HOST_FIELDS=0")
 target_compile_definitions(test_render3d PRIVATE PLB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_definitions(test_scene PRIVATE PLB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(test_errors test_errors.cpp)

@@ -99,7 +99,7 @@ plb::DabBatch random_batch(Rng& rng, int width, int height, int dabs) {
 
 std::unique_ptr<plb::ReferencePaper> run_reference(const PaperSpec& spec, const plb::DabBatch& batch) {
   auto ref = std::make_unique<plb::ReferencePaper>(spec.width, spec.height);
-  ref->reset(plb::procedural_heights(spec.texture, spec.width, spec.height, uint32_t(spec.seed)));
+  ref->reset(*plb::procedural_heights(spec.texture, spec.width, spec.height, uint32_t(spec.seed)));
   plb::PaperGeometry g{spec.width, spec.height, spec.dpi, spec.M};
   plb::PaperConstants k{spec.Fs, spec.Fv, spec.weight};
   plb::ReferencePaper* r = ref.get();

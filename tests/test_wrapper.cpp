@@ -56,3 +56,32 @@ TEST_CASE("wrapper: properties, errors and a render with its report") {
   const std::string chart = plumbago::tone_chart(dev, "cube.obj", 1);
   CHECK(chart.rfind("# entry", 0) == 0);
 }
+
+TEST_CASE("wrapper: a cleared paper is the fresh paper again, on both devices") {
+  // clear() puts the heights back and empties the lead. A fresh paper's lead starts as fresh
+  // zeroed memory (no fill); the clear after drawing must really empty it, and drawing again
+  // must give the first drawing's bits.
+  for (const char* config : {"reference", "opencl"}) {
+    INFO(config);
+    plumbago::Device dev(config);
+    plumbago::Pencil pen(dev);
+    pen.set("grade", "6B").commit();
+    plumbago::Paper paper(dev, 96, 64);
+    paper.set("texture", "semi-rough").set("seed", 3).set("M", 0.95).commit();
+    const auto h0 = paper.read(plumbago::Field::Height);
+    paper.rub(pen, 0.8f);
+    const auto G1 = paper.read(plumbago::Field::Graphite);
+    REQUIRE(*std::max_element(G1.begin(), G1.end()) > 0);
+    REQUIRE(paper.read(plumbago::Field::Height) != h0);  // the rub took some tooth
+    paper.clear();
+    for (auto f : {plumbago::Field::Graphite, plumbago::Field::Clay, plumbago::Field::Wax}) {
+      const auto v = paper.read(f);
+      CHECK(std::all_of(v.begin(), v.end(), [](float x) { return x == 0; }));
+    }
+    const auto S = paper.read(plumbago::Field::Saturation);
+    CHECK(std::all_of(S.begin(), S.end(), [](float x) { return x == 1; }));
+    CHECK(paper.read(plumbago::Field::Height) == h0);
+    paper.rub(pen, 0.8f);
+    CHECK(paper.read(plumbago::Field::Graphite) == G1);
+  }
+}

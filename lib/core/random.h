@@ -10,5 +10,8 @@ uint32_t hash4(uint32_t seed, uint32_t a, uint32_t b, uint32_t c);
 inline double unit_hash(uint32_t seed, uint32_t a, uint32_t b, uint32_t c) {
   return double(hash4(seed, a, b, c)) * (1.0 / 4294967296.0);
 }
+// Sets out[i] = hash4(seed, a0 + i, b, c) for i < count (a0 + i wraps modulo 2^32): a row of a
+// lattice at once, in vector registers where the machine has them (integers: the same bits).
+void hash4_row(uint32_t seed, uint32_t a0, uint32_t count, uint32_t b, uint32_t c, uint32_t* out);
 
 }  // namespace plb

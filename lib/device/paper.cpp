@@ -83,11 +83,11 @@ void Paper::commit() {
                       pending.get_string("height_image") != committed_.get_string("height_image");
   if (remake) {
     const std::string tex = pending.get_string("texture");
-    std::vector<float> h;
+    std::shared_ptr<const Heights> h;
     if (tex == "image") {
       if (pending.get_string("height_image").empty())
         fail(PLB_ERROR_INVALID_OPERATION, "texture = image needs height_image (a file path)");
-      h = image_heights(pending.get_string("height_image"), width_, height_);
+      h = std::make_shared<const Heights>(image_heights(pending.get_string("height_image"), width_, height_));
     } else {
       // Allocate the state first: a paper too big for the device fails before generating.
       if (!state_) state_ = device_->new_paper(width_, height_);
@@ -95,7 +95,7 @@ void Paper::commit() {
     }
     if (!state_) state_ = device_->new_paper(width_, height_);
     state_->configure(effects_of(pending, tex), true);
-    state_->reset(h);
+    state_->reset(*h);
     heights_ = std::move(h);
   } else {
     state_->configure(effects_of(pending, pending.get_string("texture")), false);
@@ -105,7 +105,7 @@ void Paper::commit() {
 
 void Paper::clear() {
   if (!state_) fail(PLB_ERROR_INVALID_OPERATION, "the paper is not committed yet");
-  state_->reset(heights_);
+  state_->reset(*heights_);
 }
 
 PaperConstants Paper::constants() const {
@@ -182,9 +182,10 @@ void Paper::set_heights(std::vector<float> h) {
     fail(PLB_ERROR_INVALID_ARGUMENT, "heights must hold width*height values");
   for (float v : h)
     if (!(v >= 0.f && v <= 1.f)) fail(PLB_ERROR_OUT_OF_RANGE, "heights must be in [0, 1]");
+  auto kept = std::make_shared<const Heights>(h.begin(), h.end());
   state_->configure(fx, true);
-  state_->reset(h);
-  heights_ = std::move(h);
+  state_->reset(*kept);
+  heights_ = std::move(kept);
 }
 
 void Paper::clear_tool_buffer(uint64_t id) {

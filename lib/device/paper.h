@@ -8,6 +8,7 @@
 
 #include "model/dab.h"
 #include "device/device.h"
+#include "model/paper_texture.h"
 #include "model/params.h"
 
 namespace plb {
@@ -80,7 +81,8 @@ class Paper {
   int width_, height_;
   ParamSet committed_{"paper"};
   std::unique_ptr<PaperState> state_;
-  std::vector<float> heights_;  // the undamaged heights, for clear()
+  // the undamaged heights, for clear(); shared with the texture cache (procedural_heights)
+  std::shared_ptr<const Heights> heights_;
   ApplyStats last_;
 };
 

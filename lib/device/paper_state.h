@@ -29,7 +29,7 @@ class PaperState {
   // Names the effects simulated and the buffers held, for the API.
   virtual std::string effects() const { return "all effects (host reference)"; }
   // Sets the heights and clears all lead (S = 1).
-  virtual void reset(const std::vector<float>& heights) = 0;
+  virtual void reset(const Heights& heights) = 0;
   // Applies prepared dabs in order.
   virtual void apply(const PreparedBatch& batch, const PaperConstants& k) = 0;
   // Copies a field (width*height floats) to out.

@@ -2,13 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <memory>
 #include <mutex>
 #include <thread>
 
 #include "core/errors.h"
 #include "core/image_io.h"
+#include "core/memory.h"
 #include "core/random.h"
+#include "core/vector_clones.h"
 
 namespace plb {
 
@@ -38,7 +41,8 @@ Preset preset_of(const std::string& name) {
 
 double smooth(double t) { return t * t * (3 - 2 * t); }
 
-// Runs body(first, last) over [0, n) in contiguous bands, one per thread.
+// Runs body(first, last) over [0, n) in contiguous bands, one per thread. Every caller's
+// results depend only on the item, never on the band that holds it.
 template <class F>
 void parallel_bands(size_t n, const F& body) {
   const size_t threads = std::max<size_t>(1, std::min<size_t>({8, std::thread::hardware_concurrency(), n / 64 + 1}));
@@ -48,170 +52,309 @@ void parallel_bands(size_t n, const F& body) {
   for (auto& th : pool) th.join();
 }
 
-// One octave of value noise with period p cells (lattice values from the hash): the lattice is
-// hashed once per point and the smoothstep weights once per offset. Per cell the arithmetic is
-// a + (b - a) fy with a, b interpolated along x, as one would write it per cell.
-struct Octave {
-  int p = 1, lw = 0;
-  double weight = 0;
-  std::vector<double> lattice, smooth_of;  // (lw x lh) values; smooth(k / p) for k < p
-  Octave(uint32_t seed, uint32_t o, int period, double w, int width, int height) : p(period), weight(w) {
-    lw = (width - 1) / p + 2;
-    const int lh = (height - 1) / p + 2;
-    lattice.resize(size_t(lw) * size_t(lh));
-    parallel_bands(size_t(lh), [&](size_t j0, size_t j1) {
-      for (size_t j = j0; j < j1; ++j)
-        for (int i = 0; i < lw; ++i) lattice[j * size_t(lw) + size_t(i)] = unit_hash(seed, uint32_t(i), uint32_t(j), o);
-    });
-    smooth_of.resize(size_t(p));
-    for (int k = 0; k < p; ++k) smooth_of[size_t(k)] = smooth(double(k) / p);
-  }
-  // Adds weight * noise(x, y) to row y of f, x in [0, width).
-  void add_row(int y, int width, double* f) const {
-    const int iy = y / p;
-    const double fy = smooth_of[size_t(y % p)];
-    const double* r0 = &lattice[size_t(iy) * size_t(lw)];
-    const double* r1 = r0 + lw;
-    // ix = x / p and k = x % p, counted along the row instead of divided per cell
-    for (int x = 0, ix = 0, k = 0; x < width; ++x) {
-      const double fx = smooth_of[size_t(k)];
-      const double a = r0[ix] + (r0[ix + 1] - r0[ix]) * fx;
-      const double b = r1[ix] + (r1[ix + 1] - r1[ix]) * fx;
-      f[x] += weight * (a + (b - a) * fy);
-      if (++k == p) k = 0, ++ix;
-    }
-  }
-};
+// The definition per cell, in float (the heights are floats; the mean and variance are summed
+// in double). Lattice values: L_o(i, j) = float(hash4(seed, i, j, o) >> 8) * float(w_o / 2^24),
+// the octave's weight times a uniform value in [0, 1). Octave o of period p at cell (x, y):
+// with fy = float(smooth((y % p) / p)) and fx likewise, the lattice column is interpolated down
+// first, c(i) = L(i, y/p) + (L(i, y/p + 1) - L(i, y/p)) * fy, then across,
+// c(x/p) + (c(x/p + 1) - c(x/p)) * fx. A cell sums its octaves in order from 0, then its fibres
+// in fibre order; tests/test_paper_texture.cpp writes this out cell by cell.
 
-struct Fibre {
-  double cx, cy, dx, dy, r, amp, l2;
-  int x0, x1, y0, y1;
-};
-}  // namespace
-
-namespace {
-std::vector<float> compute_heights(const std::string& name, int width, int height, uint32_t seed);
+// out[i] = float(hashes[i] >> 8) * scale: the top 24 bits, which a float holds exactly.
+PLB_VECTOR_CLONES void lattice_values(const uint32_t* hashes, int n, float scale, float* out) {
+  for (int i = 0; i < n; ++i) out[i] = float(int32_t(hashes[i] >> 8)) * scale;
 }
 
+// c[i] = r0[i] + (r1[i] - r0[i]) * fy: two lattice rows interpolated down to a cell row.
+PLB_VECTOR_CLONES void column_values(const float* r0, const float* r1, float fy, int n, float* c) {
+  for (int i = 0; i < n; ++i) c[i] = r0[i] + (r1[i] - r0[i]) * fy;
+}
+
+// f[x] += c[x/P] + (c[x/P + 1] - c[x/P]) * s[x % P] for x < width: one lattice interval at a
+// time, P cells of one difference (whole vectors for P >= 8).
+template <int P>
+inline void add_intervals(const float* c, const float* s, int width, float* f) {
+  const int whole = width / P;
+  for (int ix = 0; ix < whole; ++ix) {
+    const float a = c[ix], d = c[ix + 1] - c[ix];
+    float* fx = f + ix * P;
+    for (int k = 0; k < P; ++k) fx[k] += a + d * s[k];
+  }
+  if (whole * P == width) return;  // no part interval (c[whole + 1] would be past the lattice)
+  const float a = c[whole], d = c[whole + 1] - c[whole];
+  for (int x = whole * P; x < width; ++x) f[x] += a + d * s[x - whole * P];
+}
+
+PLB_VECTOR_CLONES void add_octave_row(int p, const float* c, const float* s, int width, float* f) {
+  switch (p) {
+    case 2: add_intervals<2>(c, s, width, f); break;
+    case 4: add_intervals<4>(c, s, width, f); break;
+    case 8: add_intervals<8>(c, s, width, f); break;
+    case 16: add_intervals<16>(c, s, width, f); break;
+    case 32: add_intervals<32>(c, s, width, f); break;
+    default: add_intervals<64>(c, s, width, f); break;
+  }
+}
+
+// The mean and variance are summed per row in 8 lanes (lane k takes the cells x = k mod 8 in
+// order, then the lanes are added 0 to 7), of d = f - shift and d * d, shift being near the
+// mean so that the variance E[d^2] - E[d]^2 keeps its digits. Fixed lanes, not a reduction the
+// compiler may reorder: the same bits at any vector width.
+constexpr int kSumLanes = 8;
+PLB_VECTOR_CLONES void row_sums(const float* f, int width, double shift, double* sum, double* sum2) {
+  double s[kSumLanes] = {}, s2[kSumLanes] = {};
+  int x = 0;
+  for (; x + kSumLanes <= width; x += kSumLanes)
+    for (int k = 0; k < kSumLanes; ++k) {
+      const double d = double(f[x + k]) - shift;
+      s[k] += d;
+      s2[k] += d * d;
+    }
+  for (int k = 0; x < width; ++x, ++k) {
+    const double d = double(f[x]) - shift;
+    s[k] += d;
+    s2[k] += d * d;
+  }
+  double a = 0, b = 0;
+  for (int k = 0; k < kSumLanes; ++k) a += s[k], b += s2[k];
+  *sum = a, *sum2 = b;
+}
+
+// tanh(u) within 2e-8 (and monotonic, |value| < 1): an odd rational x P(x^2) / Q(x^2) of
+// degrees 9 and 8 on [-9, 9], fitted (minimax, Lawson's iteration) to tanh; beyond 9 tanh is 1
+// to within 3e-8, so u is clamped there. Plain arithmetic: the same bits on every machine,
+// which a library's tanh does not promise.
+inline double soft_tanh(double u) {
+  const double x = std::min(9.0, std::max(-9.0, u)), z = x * x;
+  const double p = (((1.318426417874538e-08 * z + 2.047186845583341e-05) * z + 0.003486584594359809) * z +
+                    0.13373200114568154) * z + 0.9999999063686724;
+  const double q = (((7.702682587547614e-07 * z + 0.00032713895202700555) * z + 0.025841989906157267) * z +
+                    0.46706496985432033) * z + 1.0;
+  return x * p / q;
+}
+
+// The soft limit, in place: f = float(clamp(lo + (hi - lo) (0.5 + 0.5 tanh((f - mean) k)), 0, 1)),
+// k = 1 / (2 sigma). A soft limit, not a clamp: clamped extremes would be plateaus of exactly
+// equal heights, i.e. flat grains, which take the jump to F_s (docs/model.md, step 2).
+PLB_VECTOR_CLONES void soft_limit(float* f, size_t n, double mean, double k, double lo, double hi) {
+  for (size_t i = 0; i < n; ++i) {
+    const double t = 0.5 + 0.5 * soft_tanh((double(f[i]) - mean) * k);
+    f[i] = float(std::min(1.0, std::max(0.0, lo + (hi - lo) * t)));
+  }
+}
+
+// A fibre in the terms its cells use: floats, relative to the cell (x0, y0) so they stay small.
+// One cache line: the bands read their fibres in fibre order, scattered over memory.
+struct alignas(64) Fibre {
+  int x0, x1, y0, y1;  // box of cells
+  float ox, oy;        // (x0, y0) + 0.5 - the fibre's start
+  float ux, uy;        // the segment, start to end
+  float tx, ty;        // the segment / its squared length
+  float ir2, amp;      // 1 / r^2, ridge height
+  float a0, ay, ib, reach;  // the rows' reach: A = a0 - (y - y0) ay, cells x0 + (+-reach - A) ib
+};
+
+// A fibre's ridge at cell x of a row: with px = float(x - x0) + ox and py likewise,
+// t = clamp(px tx + py ty, 0, 1), e = p - t u, d2 = (ex ex + ey ey) ir2, the cell takes
+// amp (1 - d2) where d2 < 1. Adding 0 elsewhere changes nothing (heights are never -0), and lets
+// the cells run in vector registers.
+inline void fibre_cell(const Fibre& b, int x, float py, float pyt, float* row) {
+  const float px = float(x - b.x0) + b.ox;
+  const float t = std::min(1.f, std::max(0.f, px * b.tx + pyt));
+  const float ex = px - t * b.ux, ey = py - t * b.uy;
+  const float d2 = (ex * ex + ey * ey) * b.ir2, v = b.amp * (1.f - d2);
+  row[x] += d2 < 1.f ? v : 0.f;
+}
+
+// Draws the fibres list[0, count) into rows [y0, y1) of f (width cells a row), in list order.
+constexpr int kChunk = 8;
+PLB_VECTOR_CLONES void draw_fibres(const Fibre* fib, const uint32_t* list, size_t count, int y0, int y1,
+                                   float* f, int width) {
+  const size_t W = size_t(width);
+  for (size_t j = 0; j < count; ++j) {
+    if (j + 4 < count) __builtin_prefetch(&fib[list[j + 4]]);
+    const Fibre& b = fib[list[j]];
+    const int ya = std::max(b.y0, y0), yb = std::min(b.y1, y1 - 1), last = b.x1 - b.x0;
+    for (int y = ya; y <= yb; ++y) {
+      // The ridge only reaches cells within r of the fibre's line: per row, the cells whose
+      // centres lie within r + 0.01 of it (with a cell to spare each side); the others have
+      // d2 >= ((r + 0.01) / r)^2 > 1.005, far beyond rounding (the slack of 0.01 / r in the
+      // reach is 500 times a float's error in the range), so they are skipped, not changed.
+      int xa = 0, xb = last;
+      if (b.ib != 0) {
+        const float A = b.a0 - float(y - b.y0) * b.ay, u = (-b.reach - A) * b.ib, v = (b.reach - A) * b.ib;
+        const float lo = -2.f, hi = float(last + 2);  // clamped before they become ints
+        xa = std::max(xa, int(std::floor(std::min(hi, std::max(lo, std::min(u, v))))) - 1);
+        xb = std::min(xb, int(std::ceil(std::min(hi, std::max(lo, std::max(u, v))))) + 1);
+      }
+      xa += b.x0, xb += b.x0;
+      if (xa > xb) continue;
+      float* row = f + size_t(y) * W;
+      const float py = float(y - b.y0) + b.oy, pyt = py * b.ty;
+      // whole chunks of kChunk cells, shifted left to stay in the row, unless the row is too
+      // short for them: any cell of the row may be computed, as those beyond the reach, or
+      // beyond the box (at least r + 0.5 from the fibre), take 0
+      const int chunks = (xb - xa) / kChunk + 1, x_first = std::min(xa, width - chunks * kChunk);
+      if (x_first >= 0) {
+        for (int c = 0; c < chunks; ++c) {
+          const int x0 = x_first + c * kChunk;
+          for (int i = 0; i < kChunk; ++i) fibre_cell(b, x0 + i, py, pyt, row);
+        }
+      } else {
+        for (int x = xa; x <= xb; ++x) fibre_cell(b, x, py, pyt, row);
+      }
+    }
+  }
+}
+
+Heights compute_heights(const std::string& name, int width, int height, uint32_t seed);
+}  // namespace
+
 // The last procedural field made is kept (one entry, keyed by preset, size and seed): papers
-// committed again with the same texture, as every mode of a benchmark or a re-render does, copy
-// it instead of computing it again.
-std::vector<float> procedural_heights(const std::string& name, int width, int height,
-                                      uint32_t seed) {
-  if (name == "flat") return std::vector<float>(size_t(width) * size_t(height), flat_paper_height());
+// committed again with the same texture, as every mode of a benchmark or a re-render does,
+// share it instead of computing it again.
+std::shared_ptr<const Heights> procedural_heights(const std::string& name, int width, int height, uint32_t seed) {
+  if (name == "flat") return std::make_shared<const Heights>(size_t(width) * size_t(height), flat_paper_height());
   struct Cached {
     std::string name;
     int width = 0, height = 0;
     uint32_t seed = 0;
-    std::shared_ptr<const std::vector<float>> heights;
+    std::shared_ptr<const Heights> heights;
   };
   static std::mutex mutex;
   static Cached last;
   {
     std::lock_guard<std::mutex> g(mutex);
     if (last.heights && last.name == name && last.width == width && last.height == height && last.seed == seed)
-      return *last.heights;
+      return last.heights;
   }
-  auto h = std::make_shared<const std::vector<float>>(compute_heights(name, width, height, seed));
+  auto h = std::make_shared<const Heights>(compute_heights(name, width, height, seed));
   std::lock_guard<std::mutex> g(mutex);
   last = Cached{name, width, height, seed, h};
-  return *h;
+  return h;
 }
 
 namespace {
-std::vector<float> compute_heights(const std::string& name, int width, int height, uint32_t seed) {
-  const size_t n = size_t(width) * size_t(height);
+Heights compute_heights(const std::string& name, int width, int height, uint32_t seed) {
+  const size_t n = size_t(width) * size_t(height), W = size_t(width);
   const Preset pr = preset_of(name);
-  std::vector<double> f(n, 0.0);
-  static const int periods[7] = {1, 2, 4, 8, 16, 32, 64};
+  Heights f;
+  f.resize(n);  // zeros not yet touched: the bands' threads touch their rows first
+
+  struct Octave {
+    int p;
+    uint32_t o;
+    float scale;           // weight / 2^24
+    std::vector<float> s;  // float(smooth(k / p)), k < p
+  };
   std::vector<Octave> octaves;
-  for (int o = 0; o < 7; ++o)
-    if (pr.octave[o] != 0) octaves.emplace_back(seed, uint32_t(o), periods[o], pr.octave[o], width, height);
-  // Every cell sums its octaves in order, so rows can run on any thread.
-  parallel_bands(size_t(height), [&](size_t y0, size_t y1) {
-    for (size_t y = y0; y < y1; ++y)
-      for (const Octave& oc : octaves) oc.add_row(int(y), width, &f[y * size_t(width)]);
-  });
+  static const int periods[7] = {1, 2, 4, 8, 16, 32, 64};
+  double shift = 0;  // the noise's mean, near the field's
+  for (int o = 0; o < 7; ++o) {
+    if (pr.octave[o] == 0) continue;
+    Octave oc{periods[o], uint32_t(o), float(pr.octave[o] / 16777216.0), {}};
+    for (int k = 0; k < oc.p; ++k) oc.s.push_back(float(smooth(double(k) / oc.p)));
+    octaves.push_back(std::move(oc));
+    shift += 0.5 * pr.octave[o];
+  }
+
   // Fibres: thin ridges along random segments, the structure that paper's felted fibres give.
   const size_t fibres = size_t(pr.fibre_density * double(n)) + 1;
-  std::vector<Fibre> fib(fibres);
+  std::vector<Fibre, ZeroedAllocator<Fibre>> fib(fibres);  // written by the threads, not before
   parallel_bands(fibres, [&](size_t i0, size_t i1) {
     for (size_t i = i0; i < i1; ++i) {
       uint32_t k = uint32_t(i);
       Fibre& b = fib[i];
-      b.cx = unit_hash(seed, k, 1, 100) * width, b.cy = unit_hash(seed, k, 2, 100) * height;
-      double ang = unit_hash(seed, k, 3, 100) * 3.14159265358979;
-      double len = pr.fibre_length * (0.5 + unit_hash(seed, k, 4, 100));
-      b.r = 0.8 + 1.2 * unit_hash(seed, k, 5, 100);
-      b.amp = pr.fibre_height * (0.1 + 0.15 * unit_hash(seed, k, 6, 100));
-      b.dx = std::cos(ang) * len / 2, b.dy = std::sin(ang) * len / 2;
-      b.x0 = std::max(0, int(std::floor(b.cx - std::fabs(b.dx) - b.r)));
-      b.x1 = std::min(width - 1, int(std::ceil(b.cx + std::fabs(b.dx) + b.r)));
-      b.y0 = std::max(0, int(std::floor(b.cy - std::fabs(b.dy) - b.r)));
-      b.y1 = std::min(height - 1, int(std::ceil(b.cy + std::fabs(b.dy) + b.r)));
-      b.l2 = 4 * (b.dx * b.dx + b.dy * b.dy);
+      const double cx = unit_hash(seed, k, 1, 100) * width, cy = unit_hash(seed, k, 2, 100) * height;
+      const double ang = unit_hash(seed, k, 3, 100) * 3.14159265358979;
+      const double len = pr.fibre_length * (0.5 + unit_hash(seed, k, 4, 100));
+      const double r = 0.8 + 1.2 * unit_hash(seed, k, 5, 100);
+      const double amp = pr.fibre_height * (0.1 + 0.15 * unit_hash(seed, k, 6, 100));
+      const double dx = std::cos(ang) * len / 2, dy = std::sin(ang) * len / 2;
+      b.x0 = std::max(0, int(std::floor(cx - std::fabs(dx) - r)));
+      b.x1 = std::min(width - 1, int(std::ceil(cx + std::fabs(dx) + r)));
+      b.y0 = std::max(0, int(std::floor(cy - std::fabs(dy) - r)));
+      b.y1 = std::min(height - 1, int(std::ceil(cy + std::fabs(dy) + r)));
+      const double l2 = 4 * (dx * dx + dy * dy);
+      b.ox = float(b.x0 + 0.5 - (cx - dx)), b.oy = float(b.y0 + 0.5 - (cy - dy));
+      b.ux = float(2 * dx), b.uy = float(2 * dy);
+      b.tx = l2 > 0 ? float(2 * dx / l2) : 0.f, b.ty = l2 > 0 ? float(2 * dy / l2) : 0.f;
+      b.ir2 = float(1 / (r * r)), b.amp = float(amp);
+      // the centre of cell (x0 + i, y0 + j) lies on the fibre's line where a0 - j ay + i B = 0
+      const double B = 2 * dy;
+      b.a0 = float((b.x0 + 0.5 - (cx - dx)) * B - (b.y0 + 0.5 - (cy - dy)) * 2 * dx), b.ay = float(2 * dx);
+      b.ib = std::fabs(B) > 1e-6 ? float(1 / B) : 0.f, b.reach = float((r + 0.01) * std::sqrt(l2));
     }
   });
-  // A cell takes its fibres in fibre order whichever band of rows holds it. The rows go in
-  // bands of kFibreBand (the band's cells stay in cache while its fibres are drawn), each with
-  // the list of the fibres that reach it, in fibre order.
-  constexpr int kFibreBand = 32;
-  const size_t bands = size_t((height + kFibreBand - 1) / kFibreBand);
-  std::vector<std::vector<uint32_t>> reach_band(bands);
+  // The rows go in bands of kBand: a band's cells take their octaves, then the fibres that
+  // reach the band (listed in fibre order, so a cell adds its fibres in the same order
+  // whichever band holds it), then give their sums, all while the band is in cache.
+  constexpr int kBand = 32;
+  const size_t bands = size_t((height + kBand - 1) / kBand);
+  // every band's list of the fibres that reach it, in fibre order, one after another
+  std::vector<uint32_t> first(bands + 1, 0);
+  for (const Fibre& b : fib)
+    for (int k = b.y0 / kBand; k <= b.y1 / kBand && b.y0 <= b.y1; ++k) ++first[size_t(k) + 1];
+  for (size_t k = 0; k < bands; ++k) first[k + 1] += first[k];
+  std::vector<uint32_t> reach(first[bands]), fill_at(first.begin(), first.end() - 1);
   for (size_t i = 0; i < fibres; ++i)
-    for (int k = fib[i].y0 / kFibreBand; k <= fib[i].y1 / kFibreBand && fib[i].y0 <= fib[i].y1; ++k)
-      reach_band[size_t(k)].push_back(uint32_t(i));
+    for (int k = fib[i].y0 / kBand; k <= fib[i].y1 / kBand && fib[i].y0 <= fib[i].y1; ++k)
+      reach[fill_at[size_t(k)]++] = uint32_t(i);
+  std::vector<double> sums(2 * size_t(height));
   parallel_bands(bands, [&](size_t k0, size_t k1) {
-    for (size_t k = k0; k < k1; ++k)
-    for (uint32_t fi : reach_band[k]) {
-      const Fibre& b = fib[fi];
-      const int band0 = int(k) * kFibreBand, band1 = std::min(height, band0 + kFibreBand);
-      const int y0 = std::max(b.y0, band0), y1 = std::min(b.y1, band1 - 1);
-      // The ridge only reaches cells within r of the fibre's line: per row, the cells whose
-      // centres lie within r + 0.01 of it (with a cell to spare each side); the others have
-      // d2 >= ((r + 0.01) / r)^2 > 1.005, far beyond rounding, so they are skipped, not changed.
-      const double B = 2 * b.dy, reach = (b.r + 0.01) * std::sqrt(b.l2);
-      for (int y = y0; y <= y1; ++y) {
-        int xa = b.x0, xb = b.x1;
-        if (std::fabs(B) > 1e-6) {
-          const double A = (0.5 - (b.cx - b.dx)) * B - (y + 0.5 - (b.cy - b.dy)) * 2 * b.dx;
-          const double u = (-reach - A) / B, v = (reach - A) / B;
-          xa = std::max(xa, int(std::floor(std::min(u, v))) - 1);
-          xb = std::min(xb, int(std::ceil(std::max(u, v))) + 1);
-        }
-        for (int x = xa; x <= xb; ++x) {
-          double px = x + 0.5 - (b.cx - b.dx), py = y + 0.5 - (b.cy - b.dy);
-          double t = b.l2 > 0 ? std::clamp((px * 2 * b.dx + py * 2 * b.dy) / b.l2, 0.0, 1.0) : 0.0;
-          double ex = px - t * 2 * b.dx, ey = py - t * 2 * b.dy;
-          double d2 = (ex * ex + ey * ey) / (b.r * b.r);
-          if (d2 < 1) f[size_t(y) * width + x] += b.amp * (1 - d2);
+    // this thread's scratch: a row of hashes, each octave's lattice rows for a band and the
+    // interpolated column values of one row
+    std::vector<uint32_t> hashes(W + 2);
+    std::vector<std::vector<float>> lattice(octaves.size()), column(octaves.size());
+    for (size_t k = k0; k < k1; ++k) {
+      const int y0 = int(k) * kBand, y1 = std::min(height, y0 + kBand);
+      for (size_t o = 0; o < octaves.size(); ++o) {
+        const Octave& oc = octaves[o];
+        if (oc.p == 1) continue;  // white noise: hashed straight into the row
+        const int lw = (width - 1) / oc.p + 2, j0 = y0 / oc.p, j1 = (y1 - 1) / oc.p + 1;
+        lattice[o].resize(size_t(j1 - j0 + 1) * size_t(lw));
+        column[o].resize(size_t(lw));
+        for (int j = j0; j <= j1; ++j) {
+          hash4_row(seed, 0, uint32_t(lw), uint32_t(j), oc.o, hashes.data());
+          lattice_values(hashes.data(), lw, oc.scale, &lattice[o][size_t(j - j0) * size_t(lw)]);
         }
       }
+      for (int y = y0; y < y1; ++y) {
+        float* row = &f[size_t(y) * W];
+        // A period-1 octave (white noise) has fx = fy = 0: its value is the lattice's, and as
+        // the first octave it is the row's start (0 + v = v).
+        if (octaves.empty() || octaves[0].p != 1) std::fill(row, row + W, 0.f);
+        for (size_t o = 0; o < octaves.size(); ++o) {
+          const Octave& oc = octaves[o];
+          if (oc.p == 1) {
+            hash4_row(seed, 0, uint32_t(width), uint32_t(y), oc.o, hashes.data());
+            lattice_values(hashes.data(), width, oc.scale, row);
+            continue;
+          }
+          const int lw = (width - 1) / oc.p + 2, j0 = y0 / oc.p, iy = y / oc.p;
+          const float* r0 = &lattice[o][size_t(iy - j0) * size_t(lw)];
+          column_values(r0, r0 + lw, oc.s[size_t(y % oc.p)], lw, column[o].data());
+          add_octave_row(oc.p, column[o].data(), oc.s.data(), width, row);
+        }
+      }
+      draw_fibres(fib.data(), &reach[first[k]], first[k + 1] - first[k], y0, y1, f.data(), width);
+      for (int y = y0; y < y1; ++y) row_sums(&f[size_t(y) * W], width, shift, &sums[2 * size_t(y)], &sums[2 * size_t(y) + 1]);
     }
   });
-  std::vector<std::vector<uint32_t>>().swap(reach_band);
-  // The sums in sequence, cell by cell (their order fixes the bits). The terms' divisions do not
-  // wait on the sum, so the loop runs at the additions' latency; no array of terms is needed.
-  double mean = 0, var = 0;
-  for (size_t i = 0; i < n; ++i) mean += f[i] / double(n);
-  for (size_t i = 0; i < n; ++i) var += (f[i] - mean) * (f[i] - mean) / double(n);
-  const double sigma = std::sqrt(var);
-  std::vector<float> h(n);
-  parallel_bands(n, [&](size_t i0, size_t i1) {
-    for (size_t i = i0; i < i1; ++i) {
-      // a soft limit, not a clamp: clamped extremes would be plateaus of exactly equal heights,
-      // i.e. flat grains, which take the jump to F_s (docs/model.md, step 2)
-      double t = sigma > 0 ? 0.5 + 0.5 * std::tanh((f[i] - mean) / (2 * sigma)) : 0.5;
-      h[i] = float(std::clamp(pr.lo + (pr.hi - pr.lo) * t, 0.0, 1.0));
-    }
-  });
-  return h;
+  // the rows' sums in row order: the same bits whatever the threads
+  double s = 0, s2 = 0;
+  for (int y = 0; y < height; ++y) s += sums[2 * size_t(y)], s2 += sums[2 * size_t(y) + 1];
+  const double m = s / double(n), var = std::max(0.0, s2 / double(n) - m * m), sigma = std::sqrt(var);
+  const double k = sigma > 0 ? 1 / (2 * sigma) : 0;  // no spread: every cell at the middle
+  parallel_bands(n, [&](size_t i0, size_t i1) { soft_limit(&f[i0], i1 - i0, shift + m, k, pr.lo, pr.hi); });
+  return f;
 }
 }  // namespace
 
-std::vector<float> image_heights(const std::string& path, int width, int height) {
+Heights image_heights(const std::string& path, int width, int height) {
   GreyImage img = read_luminance(path);
-  std::vector<float> h(size_t(width) * size_t(height));
+  Heights h;
+  h.resize(size_t(width) * size_t(height));
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x)
       h[size_t(y) * width + x] =

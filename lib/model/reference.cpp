@@ -15,19 +15,33 @@ constexpr double kLeadMargin = 1e-4;
 constexpr double kDivergedMargin = 0.05;
 }  // namespace
 
+namespace {
+// Makes v n zeros in fresh memory (the old block is given back, the new one untouched).
+template <class T>
+void zeroed_field(HostField<T>& v, size_t n) {
+  HostField<T>().swap(v);
+  v.resize(n);
+}
+}  // namespace
+
 ReferencePaper::ReferencePaper(int w, int hgt) : width(w), height(hgt) {
-  reset(std::vector<float>(size_t(w) * size_t(hgt), 0.f));
+  const size_t n = size_t(w) * size_t(hgt);
+  zeroed_field(h, n);
+  clear_fields(n);
 }
 
-void ReferencePaper::reset(const std::vector<float>& heights) {
-  size_t n = size_t(width) * size_t(height);
+void ReferencePaper::reset(const Heights& heights) {
   h.assign(heights.begin(), heights.end());
-  G.assign(n, 0);
-  C.assign(n, 0);
-  W.assign(n, 0);
+  clear_fields(size_t(width) * size_t(height));
+}
+
+void ReferencePaper::clear_fields(size_t n) {
+  zeroed_field(G, n);
+  zeroed_field(C, n);
+  zeroed_field(W, n);
   S.assign(n, 1);
-  near_flat.assign(n, 0);
-  near_saturation.assign(n, 0);
+  zeroed_field(near_flat, n);
+  zeroed_field(near_saturation, n);
 }
 
 ToolSlot ReferencePaper::tool_slot(uint64_t id, int R) {

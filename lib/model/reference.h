@@ -6,9 +6,16 @@
 #include <map>
 #include <vector>
 
+#include "core/memory.h"
 #include "model/dab.h"
+#include "model/paper_texture.h"
 
 namespace plb {
+
+// The reference's fields: a fresh field of zeros costs nothing until written (a 4096² paper's
+// five fields are 640 MiB).
+template <class T>
+using HostField = ZeroedVector<T>;
 
 struct PaperConstants {
   double Fs = 500, Fv = 2000, weight = 0.3;
@@ -20,7 +27,7 @@ class ReferencePaper {
   // Applies dabs [0, batch.count) in order.
   void apply(const PreparedBatch& batch, const PaperConstants& k);
   // Sets heights and clears lead, saturation and the ambiguity marks (tool buffers stay).
-  void reset(const std::vector<float>& heights);
+  void reset(const Heights& heights);
   // The slot of a tool's buffer (made or resized on demand), see ToolSlotFn.
   ToolSlot tool_slot(uint64_t id, int R);
   // Returns a tool's buffer, 3 values (G, C, W) per entry, or nullptr if it has none.
@@ -28,16 +35,20 @@ class ReferencePaper {
   void clear_tool_buffer(uint64_t id);
 
   int width, height;
-  std::vector<double> h, G, C, W, S;
+  HostField<double> h, G, C, W, S;
   // Threshold decisions taken within rounding distance of the threshold, where float and double
   // may branch differently, so the device tests compare those cells more loosely:
   // near_flat marks cells next to a zero-height-sum decision (eq. 3.6); near_saturation
   // counts the saturation tests (T >= L) that were close. Once a cell's lead may have diverged,
   // "close" widens from 1e-4 to 5% relative, the most one flip (one factor M^p) moves it.
-  std::vector<uint8_t> near_flat;
-  std::vector<uint16_t> near_saturation;
+  HostField<uint8_t> near_flat;
+  HostField<uint16_t> near_saturation;
   std::vector<double> tools;             // every tool buffer, one after another
   std::map<uint64_t, ToolSlot> slots;
+
+ private:
+  // Clears lead, saturation and the marks of n cells.
+  void clear_fields(size_t n);
 };
 
 }  // namespace plb

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <string>
 
 #include "core/errors.h"
 #include "device/opencl/cl_device.h"
@@ -30,6 +31,14 @@ int fused_vector_width(const ClDeviceInfo& info) {
   return v;
 }
 
+// Whether the paper's fields live in host memory the state maps (ClBuffer::host_zeros): on CPU
+// devices, unless PLUMBAGO_CL_HOST_FIELDS=0 (a test knob: the device's own buffers, filled).
+bool host_fields(const ClDeviceInfo& info) {
+  const char* e = std::getenv("PLUMBAGO_CL_HOST_FIELDS");
+  if (e && std::string(e) == "0") return false;
+  return (info.type & CL_DEVICE_TYPE_CPU) && ClBuffer::host_zeros_available();
+}
+
 class ClPaper final : public PaperState {
  public:
   ClPaper(std::shared_ptr<ClContext> ctx, int w, int h) : ctx_(std::move(ctx)), w_(w), h_(h) {
@@ -40,7 +49,8 @@ class ClPaper final : public PaperState {
            "a " + std::to_string(w) + "x" + std::to_string(h) + " paper needs " +
                std::to_string(total >> 20) + " MiB but '" + ctx_->info.name + "' has " +
                std::to_string(ctx_->info.global_mem >> 20) + " MiB");
-    for (auto* b : {&hgt_, &G_, &C_, &W_, &S_}) *b = ClBuffer(*ctx_, field + kSlack);
+    for (auto* b : {&hgt_, &G_, &C_, &W_, &S_}) *b = new_field(field + kSlack);
+    lead_zero_ = host_fields_;
     dummy_ = ClBuffer(*ctx_, 4);
   }
 
@@ -51,11 +61,11 @@ class ClPaper final : public PaperState {
     const bool want_h = fx.all || fx.textured || fx.damage, want_s = fx.all || fx.saturation;
     // a buffer that appears stands for the constant it replaced
     if (want_h && !hgt_.get()) {
-      hgt_ = ClBuffer(*ctx_, bytes + kSlack);
+      hgt_ = new_field(bytes + kSlack);
       fill(hgt_, const_h_, 0, bytes, "fill heights");
     }
     if (want_s && !S_.get()) {
-      S_ = ClBuffer(*ctx_, bytes + kSlack);
+      S_ = new_field(bytes + kSlack);
       fill(S_, 1.f, 0, bytes, "fill saturation");
     }
     if (fresh) {
@@ -74,7 +84,7 @@ class ClPaper final : public PaperState {
     return e;
   }
 
-  void reset(const std::vector<float>& heights) override {
+  void reset(const Heights& heights) override {
     std::lock_guard<std::mutex> g(ctx_->lock());
     const size_t bytes = heights.size() * sizeof(float);
     if (hgt_.get())
@@ -82,7 +92,9 @@ class ClPaper final : public PaperState {
                                     nullptr, nullptr),
                "upload heights");
     const_h_ = heights.empty() ? fx_.flat_height : heights[0];
-    for (auto* b : {&G_, &C_, &W_}) fill(*b, 0.f, 0, bytes, "clear lead");
+    if (!lead_zero_)
+      for (auto* b : {&G_, &C_, &W_}) fill(*b, 0.f, 0, bytes, "clear lead");
+    lead_zero_ = false;
     if (S_.get()) fill(S_, 1.f, 0, bytes, "clear saturation");
     // Finishing here makes a device that cannot back the buffers fail now, at commit.
     cl_check(clFinish(ctx_->queue), "clFinish");
@@ -281,6 +293,11 @@ class ClPaper final : public PaperState {
   }
 
  private:
+  // A field's buffer: on a CPU device fresh host memory, zeros that cost nothing until written
+  // (the first commit of a large paper then fills only S and uploads only the heights).
+  ClBuffer new_field(size_t bytes) {
+    return host_fields_ ? ClBuffer::host_zeros(*ctx_, bytes) : ClBuffer(*ctx_, bytes);
+  }
   // A buffer the state holds, or a stand-in where it holds a constant instead.
   const ClBuffer& field(const ClBuffer& b) const { return b.get() ? b : dummy_; }
   void fill(const ClBuffer& b, float value, size_t offset, size_t bytes, const char* what) {
@@ -299,6 +316,8 @@ class ClPaper final : public PaperState {
 
   std::shared_ptr<ClContext> ctx_;
   int w_, h_;
+  const bool host_fields_ = host_fields(ctx_->info);
+  bool lead_zero_ = false;  // G, C and W are fresh zeros: the next reset need not clear them
   ClBuffer hgt_, G_, C_, W_, S_;
   ClBuffer di_, df_, vxy_, vv_, order_, start_, count_, clip_, scratch_, dummy_;
   PaperEffects fx_;

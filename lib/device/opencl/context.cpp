@@ -4,8 +4,13 @@
 #include <chrono>
 #include <sstream>
 
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
 #include "device/opencl/cl_sources.h"
 #include "core/errors.h"
+#include "core/memory.h"
 
 namespace plb {
 
@@ -182,6 +187,59 @@ ClBuffer::ClBuffer(ClContext& ctx, size_t bytes, cl_mem_flags flags) : bytes_(by
   mem_ = clCreateBuffer(ctx.context, flags, std::max<size_t>(bytes, 4), nullptr, &err);
   cl_check(err, "clCreateBuffer");
 }
+bool ClBuffer::host_zeros_available() {
+#if defined(__linux__)
+  return true;
+#else
+  return false;
+#endif
+}
+
+ClBuffer ClBuffer::host_zeros(ClContext& ctx, size_t bytes) {
+  bytes = std::max<size_t>(bytes, 4);
+  if (bytes > ctx.info.max_alloc)
+    fail(PLB_ERROR_OUT_OF_MEMORY, "a buffer of " + std::to_string(bytes >> 20) +
+                                      " MiB exceeds the device's largest allocation (" +
+                                      std::to_string(ctx.info.max_alloc >> 20) + " MiB)");
+  ClBuffer b;
+#if defined(__linux__)
+  struct Region {
+    void* p;
+    size_t bytes;
+  };
+  void* p = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (p == MAP_FAILED) fail(PLB_ERROR_OUT_OF_MEMORY, "cannot map " + std::to_string(bytes >> 20) + " MiB for a buffer");
+  advise_huge_pages(p, bytes);
+  cl_int err = CL_SUCCESS;
+  cl_mem mem = clCreateBuffer(ctx.context, CL_MEM_READ_WRITE | CL_MEM_USE_HOST_PTR, bytes, p, &err);
+  if (err != CL_SUCCESS) {
+    munmap(p, bytes);
+    cl_check(err, "clCreateBuffer");
+  }
+  auto* region = new Region{p, bytes};
+  err = clSetMemObjectDestructorCallback(
+      mem,
+      [](cl_mem, void* user) {
+        auto* r = static_cast<Region*>(user);
+        munmap(r->p, r->bytes);
+        delete r;
+      },
+      region);
+  if (err != CL_SUCCESS) {
+    clReleaseMemObject(mem);  // nothing used it: the mapping may go now
+    munmap(p, bytes);
+    delete region;
+    cl_check(err, "clSetMemObjectDestructorCallback");
+  }
+  b.mem_ = mem;
+  b.bytes_ = bytes;
+#else
+  (void)ctx;
+  fail(PLB_ERROR_UNKNOWN, "host-backed buffers are not available on this system");
+#endif
+  return b;
+}
+
 ClBuffer::~ClBuffer() {
   if (mem_) clReleaseMemObject(mem_);
 }

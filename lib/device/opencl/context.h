@@ -69,6 +69,12 @@ class ClBuffer {
  public:
   ClBuffer() = default;
   ClBuffer(ClContext& ctx, size_t bytes, cl_mem_flags flags = CL_MEM_READ_WRITE);
+  // A buffer on fresh host memory, all zeros (CL_MEM_USE_HOST_PTR on an anonymous mapping, given
+  // back when the implementation destroys the buffer), for devices that compute in the host's
+  // memory (CPU devices): no page is touched before the device writes it, so a field of zeros
+  // needs no fill, and a large one is advised onto 2 MiB pages. Needs host_zeros_available().
+  static ClBuffer host_zeros(ClContext& ctx, size_t bytes);
+  static bool host_zeros_available();
   ~ClBuffer();
   ClBuffer(ClBuffer&& o) noexcept : mem_(o.mem_), bytes_(o.bytes_) { o.mem_ = nullptr; o.bytes_ = 0; }
   ClBuffer& operator=(ClBuffer&& o) noexcept;

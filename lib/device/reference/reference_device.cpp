@@ -14,11 +14,11 @@ namespace {
 class ReferenceState final : public PaperState {
  public:
   ReferenceState(int w, int h) : ref_(w, h) {}
-  void reset(const std::vector<float>& heights) override { ref_.reset(heights); }
+  void reset(const Heights& heights) override { ref_.reset(heights); }
   void apply(const PreparedBatch& b, const PaperConstants& k) override { ref_.apply(b, k); }
   void read(PlbField field, float* out, double Ft) override {
     const size_t n = ref_.h.size();
-    const std::vector<double>* src = nullptr;
+    const HostField<double>* src = nullptr;
     switch (field) {
       case PLB_FIELD_HEIGHT: src = &ref_.h; break;
       case PLB_FIELD_GRAPHITE: src = &ref_.G; break;
