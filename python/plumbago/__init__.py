@@ -17,10 +17,12 @@ Batches of renders, locally or on a Dask cluster: plumbago.batch (docs/python.md
 
 from __future__ import annotations
 
-from ._core import (Batch, Device, DeviceInfo, Field, Paper, Parameter, Pencil, ToneResult, default_device,
-                    devices, field_range, parameter_markdown, parameters, version, version_info)
+from ._core import (DAB_DTYPE, Batch, Device, DeviceInfo, EdgeKind, Field, Paper, Parameter, Pencil, Stroke,
+                    StrokeKind, ToneResult, Tool, default_device, devices, field_range, parameter_markdown,
+                    parameters, version, version_info)
 from ._render import (Anisotropy, AreaTone, ImageMetrics, RenderReport, ToneChartEntry, anisotropy, measure,
                       read_image, render, render_paper, tone_chart, write_demo_models, write_image)
+from ._strokes import StrokeSet, write_svg
 from .errors import (BuildFailed, Cancelled, DeviceFailure, Error, FileError, FileNotFound, InvalidArgument,
                      InvalidHandle, InvalidOperation, NoDevice, OutOfMemory, OutOfRange, UnknownError,
                      UnknownParameter, WrongType)
@@ -36,6 +38,8 @@ __all__ = [
     # rendering and images
     "render", "render_paper", "RenderReport", "AreaTone", "tone_chart", "ToneChartEntry", "write_demo_models",
     "read_image", "write_image", "measure", "ImageMetrics", "anisotropy", "Anisotropy", "ToneResult",
+    # strokes as data
+    "Stroke", "StrokeSet", "StrokeKind", "EdgeKind", "Tool", "DAB_DTYPE", "write_svg",
     # errors
     "Error", "UnknownError", "InvalidArgument", "InvalidHandle", "UnknownParameter", "WrongType", "OutOfRange",
     "InvalidOperation", "OutOfMemory", "NoDevice", "BuildFailed", "FileError", "FileNotFound", "DeviceFailure",

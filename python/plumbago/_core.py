@@ -363,7 +363,143 @@ class Pencil(_Handle):
 
 
 DabArray = ArrayLike  # (n, 5..7) records: x, y, pressure, slant, rotation[, size scale[, c scale]]
-Stroke = Union[str, Mapping[str, Any]]
+StrokeSpec = Union[str, Mapping[str, Any]]  # a stroke or mark to draw, as docs/strokes.md describes it
+
+
+# ---- strokes as data (docs/strokes.md, "Strokes as data") ------------------------------------
+
+class Tool(enum.IntEnum):
+    """What a dab is laid with (PlbTool; the "tool" of DAB_DTYPE)."""
+
+    PENCIL = 0
+    TORTILLON = 1
+    STUMP = 2
+    ERASER = 3
+
+
+class StrokeKind(enum.IntEnum):
+    """What drew a stroke (PlbStrokeKind)."""
+
+    LINE = 0
+    HATCHING = 1
+    ZIGZAG = 2
+    FEATHERING = 3
+    OUTLINE = 4
+
+
+class EdgeKind(enum.IntEnum):
+    """The edges an outline stroke follows (PlbEdgeKind)."""
+
+    BOUNDARY = 0
+    CREASE = 1
+    SILHOUETTE = 2
+    POLYGON = 3
+    SHADOW = 4
+
+
+# PlbDab as a numpy record, field for field (x, y, pressure, slant, rotation, size,
+# coefficients, width, pencil, tool, grade): dabs are copied straight into such arrays.
+# (grade as one S4 bytes field, where numpy's own reading of the Structure gives 4 S1s).
+DAB_DTYPE = np.dtype({"names": [n for n, _ in _lib.Dab._fields_],
+                      "formats": [np.float32] * 8 + [np.int32] * 2 + ["S4"],
+                      "offsets": [getattr(_lib.Dab, n).offset for n, _ in _lib.Dab._fields_],
+                      "itemsize": ctypes.sizeof(_lib.Dab)})
+_STROKE_DTYPE = np.dtype(_lib.Stroke)
+_DAB_P, _STROKE_P = ctypes.POINTER(_lib.Dab), ctypes.POINTER(_lib.Stroke)
+
+
+def _kind(cls: Any, v: int) -> Any:
+    """v as a member of enum cls, or the plain int for a value a newer library added."""
+    try:
+        return cls(v)
+    except ValueError:
+        return int(v)
+
+
+@dataclass(frozen=True)
+class Stroke:
+    """One stroke (PlbStroke): dab_count consecutive dabs from first_dab (an index into the
+    dabs it came with, the path's points) and what drew it. edge is None but for outlines;
+    step, repeat and region are -1 outside a render's steps and shading."""
+
+    first_dab: int
+    dab_count: int
+    kind: StrokeKind
+    edge: Optional[EdgeKind]
+    step: int
+    repeat: int
+    region: int
+    shadow: bool
+
+    @property
+    def dab_slice(self) -> slice:
+        """The slice of the dabs array that holds this stroke's dabs."""
+        return slice(self.first_dab, self.first_dab + self.dab_count)
+
+
+def _strokes_from(records: np.ndarray, base: int = 0) -> list[Stroke]:
+    """Stroke dataclasses from PlbStroke records, their first dabs moved by base."""
+    return [Stroke(int(f) + base, int(n), _kind(StrokeKind, k), None if e < 0 else _kind(EdgeKind, e),
+                   int(st), int(r), int(g), bool(sh))
+            for f, n, k, e, st, r, g, sh in records.tolist()]
+
+
+def _stroke_records(strokes: Sequence[Stroke]) -> np.ndarray:
+    """PlbStroke records of Stroke dataclasses, for the C library."""
+    return np.array([(s.first_dab, s.dab_count, int(s.kind), -1 if s.edge is None else int(s.edge), s.step,
+                      s.repeat, s.region, int(s.shadow)) for s in strokes], dtype=_STROKE_DTYPE)
+
+
+def _dab_array(dabs: Optional[ArrayLike]) -> np.ndarray:
+    """dabs as a C-contiguous DAB_DTYPE array (empty for None)."""
+    if dabs is None:
+        return np.empty(0, DAB_DTYPE)
+    a = np.ascontiguousarray(dabs)
+    if a.dtype != DAB_DTYPE or a.ndim != 1:
+        raise InvalidArgument(f"dabs must be a 1-D array of plumbago.DAB_DTYPE (Batch.dabs()), not {a.dtype} "
+                              f"of shape {a.shape}", 2)
+    return a
+
+
+# ---- image saving options (PlbSaveOptions) ------------------------------------------------
+
+Color = Union[str, Sequence[float]]  # "#rrggbb" or (r, g, b) in [0, 1]
+
+
+def _color(c: Color, what: str) -> tuple[float, float, float]:
+    if isinstance(c, str):
+        h = c.lstrip("#")
+        if len(h) != 6:
+            raise InvalidArgument(f"{what} must be \"#rrggbb\" or (r, g, b), not {c!r}", 2)
+        try:
+            return tuple(int(h[i:i + 2], 16) / 255.0 for i in (0, 2, 4))  # type: ignore[return-value]
+        except ValueError:
+            raise InvalidArgument(f"{what} must be \"#rrggbb\" or (r, g, b), not {c!r}", 2) from None
+    v = [float(x) for x in c]
+    if len(v) != 3:
+        raise InvalidArgument(f"{what} must have 3 components (r, g, b), not {len(v)}", 2)
+    return v[0], v[1], v[2]
+
+
+def _save_options(bits: Optional[int], alpha: bool, tint: Optional[bool], paper_color: Optional[Color],
+                  graphite_color: Optional[Color]) -> Optional[_lib.SaveOptions]:
+    """The PlbSaveOptions the keywords ask for, from the library's defaults; None when they ask
+    for nothing but the defaults. tint None: tinted when a colour is given without alpha."""
+    if bits is None and not alpha and not tint and paper_color is None and graphite_color is None:
+        return None
+    o = _lib.SaveOptions()
+    _L.plbDefaultSaveOptions(ctypes.byref(o))
+    if bits is not None:
+        o.bits = int(bits)
+    o.alpha = 1 if alpha else 0
+    if tint is None:
+        tint = not alpha and (paper_color is not None or graphite_color is not None)
+    o.tint = 1 if tint else 0
+    if paper_color is not None:
+        o.paper[:] = _color(paper_color, "paper_color")
+    if graphite_color is not None:
+        o.graphite[:] = _color(graphite_color, "graphite_color")
+    return o
 
 
 class Batch(_Handle):
@@ -395,7 +531,7 @@ class Batch(_Handle):
                                   f"rotation[, size[, c]], not shape {a.shape}", 2)
         self._check(_L.plbBatchAddDabs(self._h, pencil._h, _fptr(a), a.shape[0], a.shape[1]))
 
-    def add_stroke(self, pencil: Pencil, stroke: Stroke) -> None:
+    def add_stroke(self, pencil: Pencil, stroke: StrokeSpec) -> None:
         """Appends a stroke or mark (hatching, zigzag, feathering) given as a dict or JSON text
         (docs/strokes.md), expanded into dabs from its seed."""
         text = stroke if isinstance(stroke, str) else json.dumps(stroke)
@@ -411,6 +547,32 @@ class Batch(_Handle):
     def clear(self) -> None:
         """Removes all dabs."""
         self._check(_L.plbClearBatch(self._h))
+
+    def dabs(self, first: int = 0, count: Optional[int] = None) -> np.ndarray:
+        """The batch's dabs from index first (count of them, default to the end) as a numpy
+        array of DAB_DTYPE records (PlbDab: x, y, pressure, slant, rotation, size, coefficients,
+        width in mm, pencil, tool, grade), copied straight into the array's memory."""
+        n = len(self) - int(first) if count is None else int(count)
+        arr = np.empty(max(n, 0), DAB_DTYPE)
+        # a 1-record buffer when none are asked for: the library still checks handle and range
+        buf = arr if arr.size else np.empty(1, DAB_DTYPE)
+        self._check(_L.plbGetBatchDabs(self._h, int(first), buf.ctypes.data_as(_DAB_P), n))
+        return arr
+
+    def stroke_count(self) -> int:
+        """The number of strokes: one per stroke added, one per stroke of a mark (more where its
+        clip lifts it); dabs added alone are in none."""
+        n = int(_L.plbGetBatchStrokeCount(self._h))
+        if n == 0 and self._h is None:
+            fail(self._dev)
+        return n
+
+    def strokes(self) -> list[Stroke]:
+        """The batch's strokes as Stroke dataclasses; their first_dab index dabs()."""
+        n = self.stroke_count()
+        rec = np.empty(max(n, 1), _STROKE_DTYPE)
+        self._check(_L.plbGetBatchStrokes(self._h, 0, rec.ctypes.data_as(_STROKE_P), n))
+        return _strokes_from(rec[:n])
 
 
 @dataclass(frozen=True)
@@ -527,9 +689,27 @@ class Paper(_Handle):
         self._check(_L.plbReadPaperIntensity16(self._h, arr.ctypes.data_as(ctypes.POINTER(ctypes.c_uint16)), arr.size))
         return arr
 
-    def save(self, path: PathLike) -> None:
-        """Writes the intensity to an image file: .png (8-bit), .tif/.tiff (16-bit), .exr (float)."""
-        self._check(_L.plbSavePaperImage(self._h, _b(path)), os.fspath(path))
+    def save(self, path: PathLike, *, bits: Optional[int] = None, alpha: bool = False, tint: Optional[bool] = None,
+             paper_color: Optional[Color] = None, graphite_color: Optional[Color] = None) -> None:
+        """Writes the intensity to an image file in any format OpenImageIO writes: by default
+        .png (8-bit), .tif/.tiff (16-bit), .exr (float).
+
+        bits: 8 or 16 (integers; .exr 16 = half float) or 32 (float formats). alpha: graphite
+        over a transparent ground (alpha = 1 - I) in graphite_color. tint: RGB, the paper in
+        paper_color and the graphite in graphite_color (default: on when a colour is given
+        without alpha). Colours are "#rrggbb" or (r, g, b) in [0, 1]. What the format cannot
+        store (alpha in a .jpg) is InvalidArgument.
+        """
+        o = _save_options(bits, alpha, tint, paper_color, graphite_color)
+        if o is None:
+            self._check(_L.plbSavePaperImage(self._h, _b(path)), os.fspath(path))
+        else:
+            self._check(_L.plbSavePaperImageWithOptions(self._h, _b(path), ctypes.byref(o)), os.fspath(path))
+
+    def save_fields(self, path: PathLike) -> None:
+        """Writes every field as a float channel of one OpenEXR file (.exr): "intensity",
+        "height", "graphite", "clay", "wax" and "saturation"."""
+        self._check(_L.plbSavePaperFields(self._h, _b(path)), os.fspath(path))
 
     def set_heights(self, heights: ArrayLike) -> None:
         """Replaces the heights with a (height, width) array in [0, 1] and clears the lead."""
@@ -569,7 +749,7 @@ class Paper(_Handle):
             b.add_dabs(what, dabs)
             self._check(_L.plbApplyBatch(self._h, b._h))
 
-    def draw(self, pencil: Pencil, strokes: Union[Stroke, Iterable[Stroke]]) -> None:
+    def draw(self, pencil: Pencil, strokes: Union[StrokeSpec, Iterable[StrokeSpec]]) -> None:
         """Draws a stroke or mark (a dict or JSON text, docs/strokes.md), or a list of them."""
         items = [strokes] if isinstance(strokes, (str, Mapping)) else list(strokes)
         with Batch(self.device) as b:

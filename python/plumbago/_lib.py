@@ -42,12 +42,50 @@ class ImageToneOptions(ctypes.Structure):
                 ("darkestPencil", ctypes.c_float), ("darkest", ctypes.c_float), ("darkLayer", ctypes.c_int)]
 
 
+class Dab(ctypes.Structure):
+    """PlbDab: one dab as a batch holds it (never changes)."""
+
+    _fields_ = [("x", ctypes.c_float), ("y", ctypes.c_float), ("pressure", ctypes.c_float),
+                ("slant", ctypes.c_float), ("rotation", ctypes.c_float), ("size", ctypes.c_float),
+                ("coefficients", ctypes.c_float), ("width", ctypes.c_float), ("pencil", ctypes.c_int32),
+                ("tool", ctypes.c_int32), ("grade", ctypes.c_char * 4)]
+
+
+class Stroke(ctypes.Structure):
+    """PlbStroke: a run of consecutive dabs and what drew it (never changes)."""
+
+    _fields_ = [("firstDab", ctypes.c_uint64), ("dabCount", ctypes.c_uint64), ("kind", ctypes.c_int),
+                ("edge", ctypes.c_int), ("step", ctypes.c_int), ("repeat", ctypes.c_int),
+                ("region", ctypes.c_int), ("shadow", ctypes.c_int)]
+
+
+STROKES_FUNCTION = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_char_p, ctypes.POINTER(Stroke),
+                                    ctypes.c_size_t, ctypes.POINTER(Dab), ctypes.c_size_t)
+
+
+class SvgOptions(ctypes.Structure):
+    """PlbSvgOptions."""
+
+    _fields_ = [("size", ctypes.c_size_t), ("millimetres", ctypes.c_int),
+                ("stepNames", ctypes.POINTER(ctypes.c_char_p)), ("stepNameCount", ctypes.c_size_t)]
+
+
+class SaveOptions(ctypes.Structure):
+    """PlbSaveOptions."""
+
+    _fields_ = [("size", ctypes.c_size_t), ("bits", ctypes.c_int), ("alpha", ctypes.c_int), ("tint", ctypes.c_int),
+                ("paper", ctypes.c_float * 3), ("graphite", ctypes.c_float * 3)]
+
+
 class RenderOptions(ctypes.Structure):
     """PlbRenderOptions."""
 
+    # the whole C struct: plbDefaultRenderOptions fills sizeof(PlbRenderOptions) bytes, so a
+    # shorter Structure would be written past its end
     _fields_ = [("size", ctypes.c_size_t), ("paperSize", ctypes.c_int), ("dpi", ctypes.c_float),
                 ("seed", ctypes.c_int64), ("framesDir", ctypes.c_char_p), ("progress", PROGRESS),
-                ("progressUserPtr", ctypes.c_void_p), ("up", ctypes.c_char_p)]
+                ("progressUserPtr", ctypes.c_void_p), ("up", ctypes.c_char_p),
+                ("strokes", STROKES_FUNCTION), ("strokesUserPtr", ctypes.c_void_p)]
 
 
 class AreaTone(ctypes.Structure):
@@ -86,6 +124,8 @@ class RenderReport(ctypes.Structure):
         ("deviceBytes", ctypes.c_uint64),
         ("areaTones", ctypes.POINTER(AreaTone)),
         ("areaToneCount", ctypes.c_uint64),
+        ("outlineStrokes", ctypes.c_uint64),
+        ("shadingStrokes", ctypes.c_uint64),
     ]
 
 
@@ -147,6 +187,10 @@ SIGNATURES: dict[str, tuple[object, list[object]]] = {
     "plbReadPaperIntensity8": (_i, [_v, _P(ctypes.c_uint8), _z]),
     "plbReadPaperIntensity16": (_i, [_v, _P(ctypes.c_uint16), _z]),
     "plbSavePaperImage": (_i, [_v, _s]),
+    "plbDefaultSaveOptions": (None, [_P(SaveOptions)]),
+    "plbSavePaperImageWithOptions": (_i, [_v, _s, _P(SaveOptions)]),
+    "plbWriteImage": (_i, [_s, _i, _i, _fp, _P(SaveOptions)]),
+    "plbSavePaperFields": (_i, [_v, _s]),
     # dab batches
     "plbNewBatch": (_v, [_v]),
     "plbRetainBatch": (None, [_v]),
@@ -157,6 +201,12 @@ SIGNATURES: dict[str, tuple[object, list[object]]] = {
     "plbGetBatchSize": (_z, [_v]),
     "plbClearBatch": (_i, [_v]),
     "plbApplyBatch": (_i, [_v, _v]),
+    # strokes as data
+    "plbGetBatchDabs": (_i, [_v, _z, _P(Dab), _z]),
+    "plbGetBatchStrokeCount": (_z, [_v]),
+    "plbGetBatchStrokes": (_i, [_v, _z, _P(Stroke), _z]),
+    "plbDefaultSvgOptions": (None, [_P(SvgOptions)]),
+    "plbWriteStrokesSVG": (_i, [_s, _i, _i, _f, _P(Stroke), _z, _P(Dab), _z, _P(SvgOptions)]),
     # image-based rendering
     "plbDefaultSmudgeOptions": (None, [_P(SmudgeOptions)]),
     "plbDrawImageTone": (_i, [_v, _v, _fp, _z, _f]),

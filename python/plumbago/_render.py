@@ -12,12 +12,15 @@ from typing import Any, Callable, Mapping, Optional, Union
 import numpy as np
 
 from . import _lib
-from ._core import ArrayLike, Device, Paper, PathLike, _b, _floats, _fptr, _str, default_device
+from ._core import (ArrayLike, Color, Device, Paper, PathLike, _b, _floats, _fptr, _save_options, _str,
+                    default_device)
+from ._strokes import StrokeSet
 from .errors import InvalidArgument, check, keep
 
 _L = _lib.lib
 Scene = Union[PathLike, Mapping[str, Any]]
 Progress = Callable[[str, float], Any]
+StrokesCallback = Callable[[str, StrokeSet], Any]  # (step name, that batch's strokes and dabs)
 
 
 def _snake(name: str) -> str:
@@ -64,7 +67,10 @@ class RenderReport:
     device_bytes: int
     area_tones: list[AreaTone] = field(repr=False)
     area_tone_count: int
+    outline_strokes: int
+    shading_strokes: int
     json_text: str = field(default="", repr=False)
+    strokes: Optional[StrokeSet] = field(default=None, repr=False)  # render(..., strokes=True)
 
     def to_dict(self) -> dict[str, Any]:
         """The report's JSON form (plbGetRenderReportJSON: snake_case keys, the stage times
@@ -112,7 +118,8 @@ def _model_path(text: Optional[str], base: Optional[str]) -> Optional[str]:
 
 def render_paper(scene: Scene, *, device: Optional[Device] = None, size: int = 0, dpi: float = 0.0,
                  seed: int = -1, frames: Optional[PathLike] = None, progress: Optional[Progress] = None,
-                 base_dir: Optional[PathLike] = None, up: Optional[str] = None) -> tuple[Paper, RenderReport]:
+                 base_dir: Optional[PathLike] = None, up: Optional[str] = None,
+                 strokes: Union[None, bool, StrokeSet, StrokesCallback] = None) -> tuple[Paper, RenderReport]:
     """As render(), but returns the Paper (to draw on or read further) instead of its intensity."""
     dev = device if device is not None else default_device()
     opt = _lib.RenderOptions()
@@ -131,6 +138,26 @@ def render_paper(scene: Scene, *, device: Optional[Device] = None, size: int = 0
                 return 0
         cb = _lib.PROGRESS(trampoline)
         opt.progress = cb
+    gathered: Optional[StrokeSet] = None
+    if strokes is not None and strokes is not False:
+        gathered = strokes if isinstance(strokes, StrokeSet) else StrokeSet() if strokes is True else None
+        func = None if gathered is not None else strokes
+        if func is not None and not callable(func):
+            raise InvalidArgument("strokes must be True, a StrokeSet or a callable(step_name, strokes)", 2)
+
+        def strokes_trampoline(_user: Any, step: Optional[bytes], sp: Any, n: int, dp: Any, m: int) -> int:
+            try:
+                if gathered is not None:
+                    gathered._append_c(_str(step), sp, n, dp, m)
+                    return 1
+                chunk = StrokeSet()
+                chunk._append_c(_str(step), sp, n, dp, m)
+                return 0 if func(_str(step), chunk) is False else 1  # type: ignore[misc]
+            except BaseException as e:  # noqa: B902 - cancel, and re-raise it to the caller
+                keep(e)
+                return 0
+        scb = _lib.STROKES_FUNCTION(strokes_trampoline)  # alive until the render returns
+        opt.strokes = scb
     rep = _lib.RenderReport()
     rep.size = ctypes.sizeof(_lib.RenderReport)
     h = ctypes.c_void_p()
@@ -144,12 +171,17 @@ def render_paper(scene: Scene, *, device: Optional[Device] = None, size: int = 0
     paper = Paper._wrap(dev, h.value) if h.value else None  # owned before anything can raise
     check(code, dev._dev, model, reading=True)
     assert paper is not None
-    return paper, RenderReport._from_c(rep)
+    report = RenderReport._from_c(rep)
+    if gathered is not None:
+        gathered.width, gathered.height, gathered.dpi = rep.width, rep.height, float(paper.get("dpi"))
+        report.strokes = gathered
+    return paper, report
 
 
 def render(scene: Scene, *, device: Optional[Device] = None, size: int = 0, dpi: float = 0.0,
            seed: int = -1, frames: Optional[PathLike] = None, progress: Optional[Progress] = None,
-           base_dir: Optional[PathLike] = None, up: Optional[str] = None) -> tuple[np.ndarray, RenderReport]:
+           base_dir: Optional[PathLike] = None, up: Optional[str] = None,
+           strokes: Union[None, bool, StrokeSet, StrokesCallback] = None) -> tuple[np.ndarray, RenderReport]:
     """Draws a 3D model in pencil; returns the intensity as a (height, width) float32 array and
     the report.
 
@@ -160,9 +192,15 @@ def render(scene: Scene, *, device: Optional[Device] = None, size: int = 0, dpi:
     scene's; docs/scenes.md). frames: a folder (made if missing) that gets one PNG per step. progress(stage,
     fraction) is called along the way: returning False cancels (Cancelled), and an exception it
     raises ends the render and is re-raised here.
+
+    strokes: True gathers the render's strokes and dabs into report.strokes, a StrokeSet (its
+    write_svg() writes them as SVG on the render's paper); a StrokeSet gathers into that one;
+    a callable strokes(step_name, chunk) gets each batch as it is drawn, before it is applied
+    (chunk a StrokeSet of that batch alone), and cancels the render by returning False; an
+    exception it raises is re-raised here, as with progress.
     """
     paper, report = render_paper(scene, device=device, size=size, dpi=dpi, seed=seed, frames=frames,
-                                 progress=progress, base_dir=base_dir, up=up)
+                                 progress=progress, base_dir=base_dir, up=up, strokes=strokes)
     with paper:
         return paper.intensity(), report
 
@@ -217,13 +255,21 @@ def read_image(path: PathLike) -> np.ndarray:
     return arr
 
 
-def write_image(path: PathLike, values: ArrayLike) -> None:
-    """Writes a (height, width) array of grey values in [0, 1] (row 0 at the top): .png
-    (8-bit), .tif/.tiff (16-bit) or .exr (float)."""
+def write_image(path: PathLike, values: ArrayLike, *, bits: Optional[int] = None, alpha: bool = False,
+                tint: Optional[bool] = None, paper_color: Optional[Color] = None,
+                graphite_color: Optional[Color] = None) -> None:
+    """Writes a (height, width) array of grey values in [0, 1] (row 0 at the top) in any format
+    OpenImageIO writes: by default .png (8-bit), .tif/.tiff (16-bit) or .exr (float). The
+    keywords are Paper.save's (plbWriteImage): a bit depth, the values as intensities drawn in
+    graphite over a transparent ground (alpha), or on a tinted paper."""
     a = _floats(values)
     if a.ndim != 2:
         raise InvalidArgument(f"the image must be a 2-D array, not shape {a.shape}", 2)
-    check(_L.plbWriteGreyImage(_b(path), a.shape[1], a.shape[0], _fptr(a)), None, os.fspath(path))
+    o = _save_options(bits, alpha, tint, paper_color, graphite_color)
+    if o is None:
+        check(_L.plbWriteGreyImage(_b(path), a.shape[1], a.shape[0], _fptr(a)), None, os.fspath(path))
+    else:
+        check(_L.plbWriteImage(_b(path), a.shape[1], a.shape[0], _fptr(a), ctypes.byref(o)), None, os.fspath(path))
 
 
 @dataclass(frozen=True)
@@ -281,4 +327,4 @@ def anisotropy(image: ArrayLike, x0: int, y0: int, size: int) -> Anisotropy:
 
 
 # the dataclass mirrors the C struct: one field per struct field (tests/test_binding.py)
-REPORT_FIELDS = [f.name for f in fields(RenderReport) if f.name != "json_text"]
+REPORT_FIELDS = [f.name for f in fields(RenderReport) if f.name not in ("json_text", "strokes")]

@@ -64,7 +64,7 @@ def test_the_library_is_the_one_beside_the_package():
 def test_report_dataclass_has_every_struct_field():
     c_fields = [n for n, _ in _lib.RenderReport._fields_ if n != "size"]
     snake = [re.sub(r"(?<!^)(?=[A-Z])", "_", n).lower() for n in c_fields]
-    py = [f.name for f in dataclasses.fields(plumbago.RenderReport) if f.name != "json_text"]
+    py = [f.name for f in dataclasses.fields(plumbago.RenderReport) if f.name not in ("json_text", "strokes")]
     assert py == snake
     assert [f.name for f in dataclasses.fields(plumbago.AreaTone)] == [n for n, _ in _lib.AreaTone._fields_]
     metrics = [re.sub(r"(?<!^)(?=[A-Z])", "_", n).lower() for n, _ in _lib.ImageMetrics._fields_ if n != "size"]
@@ -75,8 +75,14 @@ def test_struct_sizes_match_the_library():
     # the library refuses a report or metrics struct whose size field is below its sizeof; a
     # smaller ctypes struct would fail every render and measure
     import ctypes
-    assert ctypes.sizeof(_lib.RenderOptions) == 8 + 4 + 4 + 8 + 8 + 8 + 8 + 8  # ... up (after 0.1.0)
+    # ... up, strokes, strokesUserPtr (after 0.1.0): plbDefaultRenderOptions writes all of it
+    assert ctypes.sizeof(_lib.RenderOptions) == 8 + 4 + 4 + 8 + 8 + 8 + 8 + 8 + 8 + 8
     assert ctypes.sizeof(_lib.AreaTone) == 4 + 4 + 8 + 8 + 8
+    assert ctypes.sizeof(_lib.Dab) == 8 * 4 + 4 + 4 + 4
+    assert ctypes.sizeof(_lib.Stroke) == 8 + 8 + 6 * 4
+    assert ctypes.sizeof(_lib.SaveOptions) == 8 + 3 * 4 + 6 * 4 + 4  # padded to size_t's alignment
+    assert ctypes.sizeof(_lib.SvgOptions) == 8 + 8 + 8 + 8
+    assert plumbago.DAB_DTYPE.itemsize == ctypes.sizeof(_lib.Dab)
 
 
 def public_objects():
