@@ -9,7 +9,7 @@ trap 'rm -rf "$work"' EXIT
 img=docs/images
 "$cli" render examples/scenes/church.json --size 768 -q -o "$img/church.png" --frames "$work/frames"
 # the church's strokes as SVG, small (one path per stroke: 256 cells give some 1,900 of them)
-"$cli" render examples/scenes/church.json --size 256 -q -o "$work/church256.png" --svg "$img/church.svg" --svg-units mm
+"$cli" render examples/scenes/church.json --size 512 -q -o "$work/church512.png" --svg "$img/church.svg" --svg-units mm
 # the frames side by side, each 296 high, 8 white between
 . "$(dirname "$0")/panels.sh"
 frames=("$work"/frames/*.png)
