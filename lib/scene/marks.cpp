@@ -162,7 +162,7 @@ std::vector<OutlineChain> outline_chains(const std::vector<VisibleSegment>& segm
     std::vector<double> light{s0.ea, s0.eb};
     EdgeKind kind_front = s0.kind, kind_back = s0.kind;
     size_t count = 1, first = use[u0];
-    double length_of[5] = {0, 0, 0, 0, 0};  // per EdgeKind
+    double length_of[kEdgeKinds] = {};  // per EdgeKind
     const auto add_length = [&](const VisibleSegment& s) { length_of[int(s.kind)] += std::hypot(s.b.x - s.a.x, s.b.y - s.a.y); };
     add_length(s0);
     for (int side = 0; side < 2; ++side) {
@@ -202,7 +202,7 @@ std::vector<OutlineChain> outline_chains(const std::vector<VisibleSegment>& segm
     // slightly simplified: points within a third of a cell of the line through their neighbours go
     OutlineChain ch;
     ch.segments = count, ch.first = first;
-    ch.kind = EdgeKind(std::max_element(length_of, length_of + 5) - length_of);
+    ch.kind = EdgeKind(std::max_element(length_of, length_of + kEdgeKinds) - length_of);
     for (size_t i = 0; i < pts.size(); ++i) {
       if (i > 0 && i + 1 < pts.size()) {
         const Vec2 a = ch.points.back(), b = pts[i + 1];

@@ -20,6 +20,7 @@ constexpr size_t kMaxStepPasses = 256;
 // Material: between faces of different materials (the OBJ file's usemtl names).
 enum class EdgeKind : int { Boundary = 0, Crease = 1, Silhouette = 2, Polygon = 3, Shadow = 4, Material = 5 };
 constexpr EdgeKind kLastEdgeKind = EdgeKind::Material;
+constexpr int kEdgeKinds = int(kLastEdgeKind) + 1;
 constexpr unsigned edge_bit(EdgeKind k) { return 1u << unsigned(k); }
 constexpr unsigned kAllEdges = (edge_bit(kLastEdgeKind) << 1) - 1;
 constexpr unsigned kDefaultEdges = kAllEdges & ~edge_bit(EdgeKind::Polygon);
