@@ -26,7 +26,27 @@ struct ErrorSlot {
   std::string message;
   std::string returned;  // the message handed out by the last take_error
 };
-thread_local std::map<const void*, ErrorSlot> t_errors;
+// This thread's error slots. The map is a thread_local with a destructor, destroyed when the
+// thread ends (for the main thread: at exit, before static objects): a device released after
+// that (a static C++ wrapper object, an atexit handler) must not touch it. The flag and pointer
+// are trivially destructible, so they stay readable to the very end of the thread.
+using ErrorMap = std::map<const void*, ErrorSlot>;
+thread_local ErrorMap* t_errors_ptr = nullptr;
+thread_local bool t_errors_gone = false;
+struct ErrorMapOwner {
+  ErrorMap map;
+  ErrorMapOwner() { t_errors_ptr = &map; }
+  ~ErrorMapOwner() {
+    t_errors_ptr = nullptr;
+    t_errors_gone = true;
+  }
+};
+// The map, or nullptr once the thread's thread_local objects are being destroyed.
+ErrorMap* thread_errors() {
+  if (t_errors_gone) return nullptr;
+  static thread_local ErrorMapOwner owner;
+  return t_errors_ptr;
+}
 
 std::mutex g_callback_mutex;
 PlbErrorFunction g_callback = nullptr;
@@ -109,10 +129,12 @@ void release_handle(const void* handle, Tag tag, const char* what) {
 }
 
 void record_error(PlbDeviceImpl* device, PlbError code, const std::string& message) {
-  ErrorSlot& slot = t_errors[device];
-  if (slot.code == PLB_ERROR_NONE) {
-    slot.code = code;
-    slot.message = message;
+  if (ErrorMap* errors = thread_errors()) {  // else the thread is ending: the callback still sees it
+    ErrorSlot& slot = (*errors)[device];
+    if (slot.code == PLB_ERROR_NONE) {
+      slot.code = code;
+      slot.message = message;
+    }
   }
   PlbErrorFunction f = nullptr;
   void* user = nullptr;
@@ -129,7 +151,12 @@ void record_error(PlbDeviceImpl* device, PlbError code, const std::string& messa
 }
 
 PlbError take_error(PlbDeviceImpl* device, const char** message) {
-  ErrorSlot& slot = t_errors[device];
+  ErrorMap* errors = thread_errors();
+  if (!errors) {  // the thread is ending: nothing was recorded since
+    if (message) *message = "";
+    return PLB_ERROR_NONE;
+  }
+  ErrorSlot& slot = (*errors)[device];
   PlbError code = slot.code;
   slot.returned = slot.message;
   slot.code = PLB_ERROR_NONE;
@@ -138,6 +165,8 @@ PlbError take_error(PlbDeviceImpl* device, const char** message) {
   return code;
 }
 
-void forget_device(PlbDeviceImpl* device) { t_errors.erase(device); }
+void forget_device(PlbDeviceImpl* device) {
+  if (ErrorMap* errors = thread_errors()) errors->erase(device);
+}
 
 }  // namespace plb

@@ -1,9 +1,7 @@
 #include "image_cmd.h"
-#include "json_file.h"
+#include "stroke_file.h"
 #include "swatch.h"
 #include "still_life.h"
-
-#include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <cmath>
@@ -103,46 +101,6 @@ void run_image(const plumbago::Device& dev, const ImageOptions& opt) {
   }
   paper.save(opt.output);
   if (!opt.quiet) std::fprintf(stderr, "image: wrote %s\n", opt.output.c_str());
-}
-
-long apply_stroke_file(const plumbago::Device& dev, plumbago::Paper& paper, const std::string& path) {
-  using nlohmann::json;
-  const json doc = read_json_file(path, "stroke file");
-  if (!doc.is_object() || !doc.contains("items") || !doc["items"].is_array())
-    throw std::runtime_error(path + ": expected an object with an \"items\" array (docs/strokes.md)");
-  long total = 0;
-  const auto& items = doc["items"];
-  for (size_t i = 0; i < items.size(); ++i) {
-    const std::string where = "items[" + std::to_string(i) + "]";
-    const auto& it = items[i];
-    // the item's pencil, blender or eraser
-    plumbago::Pencil pen(dev);
-    plumbago::Batch b(dev);
-    try {
-      if (!it.is_object()) throw std::runtime_error("expected an object");
-      for (const char* k : {"tool", "grade", "tip"})
-        if (it.contains(k)) pen.set(k, it[k].get<std::string>());
-      for (const char* k : {"point_size", "width_mm", "t"})
-        if (it.contains(k)) pen.set(k, it[k].get<double>());
-      pen.commit();
-      const std::string text = it.dump();
-      try {
-        b.add_json(pen, text);
-      } catch (const plumbago::ApiError& e) {
-        std::string m = e.what();
-        if (m.rfind("item", 0) == 0) m = m.substr(4);  // "item.points[1]: ..." -> ".points[1]: ..."
-        else m = ": " + m;
-        throw std::runtime_error(path + ": " + where + m);
-      }
-    } catch (const plumbago::ApiError& e) {
-      throw std::runtime_error(path + ": " + where + ": " + e.what());
-    } catch (const json::exception& e) {
-      throw std::runtime_error(path + ": " + where + ": " + e.what());
-    }
-    paper.apply(b);
-    total += long(b.size());
-  }
-  return total;
 }
 
 void write_test_image(const std::string& kind, int size, const std::string& path) {

@@ -34,8 +34,4 @@ void run_image(const plumbago::Device& dev, const ImageOptions& opt);
 // "still-life" / "dark-still-life" (the image tests' still lifes, size wide and 2/3 as high).
 void write_test_image(const std::string& kind, int size, const std::string& path);
 
-// Applies the strokes and marks of a JSON stroke file (docs/strokes.md) to the paper, item by
-// item; errors name the file and the element.
-long apply_stroke_file(const plumbago::Device& dev, plumbago::Paper& paper, const std::string& path);
-
 }  // namespace plbcli

@@ -23,7 +23,7 @@ inline nlohmann::json read_json_file(const std::string& path, const std::string&
     });
   } catch (const TooDeep&) {
     throw std::runtime_error("'" + path + "' is nested more than " + std::to_string(kMaxJsonDepth) + " deep");
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse errors and numbers beyond a double (1e400)
     throw std::runtime_error("'" + path + "' is not valid JSON: " + e.what());
   }
 }

@@ -11,15 +11,14 @@
 #include <functional>
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "plumbago/plumbago.hpp"
 #include "bench_cmd.h"
 #include "image_cmd.h"
-#include "json_file.h"
 #include "inspect_cmd.h"
 #include "render_cmd.h"
+#include "stroke_file.h"
 #include "swatch.h"
 
 namespace {
@@ -257,41 +256,25 @@ Command image_command(CLI::App& app) {
 
 struct DrawState {
   Common cdr;
-  std::string file, texture = "semi-rough";
-  int w = 512, h = 512;
-  float dpi = 150;
+  std::string file;
+  plbcli::StrokeFilePaper paper;  // the options' values; the stroke file's "paper" overrides
 };
-
-// The stroke file's "paper" object, if any, sets the paper; options are the defaults.
-void read_draw_paper(DrawState& d) {
-  const nlohmann::json doc = plbcli::read_json_file(d.file, "stroke file");
-  if (doc.is_object() && doc.contains("paper")) {
-    const auto& p = doc["paper"];
-    try {
-      d.w = p.value("width", d.w);
-      d.h = p.value("height", d.h);
-      d.dpi = p.value("dpi", d.dpi);
-      d.texture = p.value("texture", d.texture);
-    } catch (const nlohmann::json::exception& e) {
-      throw std::runtime_error(d.file + ": paper: " + e.what());
-    }
-  }
-}
 
 Command draw_command(CLI::App& app) {
   auto* draw = app.add_subcommand("draw", "replay a stroke file (strokes and marks, docs/strokes.md)");
   auto st = std::make_shared<DrawState>();
   add_common(draw, st->cdr, "drawing.png");
   draw->add_option("file", st->file, "the stroke file (JSON)")->required();
-  draw->add_option("--width", st->w, "paper width in cells (the file's \"paper\" overrides)")->capture_default_str()->check(CLI::Range(1, 1 << 20));
-  draw->add_option("--height", st->h, "paper height in cells")->capture_default_str()->check(CLI::Range(1, 1 << 20));
-  draw->add_option("--dpi", st->dpi, "paper resolution")->capture_default_str()->check(library_range("paper", "dpi"));
-  draw->add_option("--texture", st->texture, "paper texture")->capture_default_str()->check(CLI::IsMember({"flat", "smooth", "semi-rough", "rough"}));
+  draw->add_option("--width", st->paper.width, "paper width in cells (the file's \"paper\" overrides)")->capture_default_str()->check(CLI::Range(1, 1 << 20));
+  draw->add_option("--height", st->paper.height, "paper height in cells")->capture_default_str()->check(CLI::Range(1, 1 << 20));
+  draw->add_option("--dpi", st->paper.dpi, "paper resolution")->capture_default_str()->check(library_range("paper", "dpi"));
+  draw->add_option("--texture", st->paper.texture, "paper texture")->capture_default_str()->check(CLI::IsMember({"flat", "smooth", "semi-rough", "rough"}));
   return {draw, [st]() {
             plumbago::Device dev = open_device(st->cdr.device);
-            read_draw_paper(*st);
-            plumbago::Paper paper(dev, st->w, st->h);
-            paper.set("texture", st->texture).set("dpi", st->dpi).set("seed", int(st->cdr.seed & 0x7fffffff)).commit();
+            plbcli::read_stroke_file_paper(st->file, st->paper);
+            const plbcli::StrokeFilePaper& sp = st->paper;
+            plumbago::Paper paper(dev, sp.width, sp.height);
+            paper.set("texture", sp.texture).set("dpi", sp.dpi).set("seed", int(st->cdr.seed & 0x7fffffff)).commit();
             auto t0 = std::chrono::steady_clock::now();
             long n = plbcli::apply_stroke_file(dev, paper, st->file);
             double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

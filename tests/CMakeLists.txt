@@ -56,6 +56,14 @@ add_test(NAME test_capi COMMAND test_capi)
 set_tests_properties(test_capi PROPERTIES ENVIRONMENT
   "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/test_capi;PLUMBAGO_DEVICE=")
 
+# Devices released at exit, after the per-thread error state is gone (found by fuzzing); under
+# .ci/sanitizers AddressSanitizer checks that nothing freed is touched.
+add_executable(test_exit_release exit_release.cpp)
+target_link_libraries(test_exit_release PRIVATE plumbago Threads::Threads)
+target_compile_options(test_exit_release PRIVATE ${PLB_WARNINGS})
+add_test(NAME test_exit_release COMMAND test_exit_release)
+set_tests_properties(test_exit_release PROPERTIES ENVIRONMENT "PLUMBAGO_DEVICE=reference")
+
 # The public header is C99: compile a C program with -pedantic -Werror and run it.
 add_executable(test_c99 c99_api.c)
 target_link_libraries(test_c99 PRIVATE plumbago)

@@ -2,9 +2,12 @@
 #include <catch2/catch.hpp>
 
 #include <OpenImageIO/imageio.h>
+#include <sys/resource.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "core/errors.h"
 #include "core/image_io.h"
@@ -94,4 +97,108 @@ TEST_CASE("height images: missing, zero bytes, truncated, not an image, tiled", 
   CHECK(h[3] == 0.f);                                     // x = 3 wraps to x = 0
   CHECK(h[16 + 1] == Approx(191.0 / 255).margin(1e-6));  // (1, 1): 0.75 stored as 191
   CHECK(h[2 * 16 + 2] == 1.f);                           // y = 2 wraps to y = 0
+}
+
+TEST_CASE("OpenEXR attributes and PNG chunks larger than their file are refused at once (fuzzing)", "[io][hostile]") {
+  // what fuzz_image found (fuzz/crashes/image/): 8 bytes of magic and version, then a string
+  // attribute that declares 1.6 GB. OpenEXR 3.1 filled it byte by byte past the end of the file
+  // for minutes; the header walk refuses it before OpenEXR sees it.
+  const auto bytes = [](const auto& literal) { return std::string(literal, sizeof literal - 1); };
+  std::string exr = bytes("\x76\x2f\x31\x01\x02\x00\x00\x00");
+  exr += bytes("Software\0string\0\x08\0\0\0Plumbago");
+  exr += bytes("capDate\0string\0umba");  // size "umba": 1,633,840,501 bytes
+  exr += std::string(40, '\0');
+  const auto path = scratch("huge_attribute.exr");
+  std::ofstream(path, std::ios::binary) << exr;
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    plb::read_luminance(path.string());
+    FAIL("read an OpenEXR file whose attribute is larger than the file");
+  } catch (const plb::Error& e) {
+    CHECK(e.code() == PLB_ERROR_IO);
+    CHECK(std::string(e.what()).find("attribute 'capDate' declares 1633840501 bytes") != std::string::npos);
+  }
+  // before: minutes; the walk reads 120 bytes (2 s is far above any machine's time for that)
+  CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 2.0);
+  // the same file named .png is still found out (OpenImageIO tries every reader)
+  const auto renamed = scratch("huge_attribute.png");
+  std::ofstream(renamed, std::ios::binary) << exr;
+  CHECK(code_of([&] { plb::read_luminance(renamed.string()); }) == PLB_ERROR_IO);
+  // a PNG whose text chunk declares 1.6 GB: libpng allocated it, 1.7 GB and 3 s a read
+  const auto png = scratch("huge_chunk.png");
+  plb::write_grey(png.string(), 4, 3, std::vector<float>(12, 0.5f));
+  std::string data;
+  {
+    std::ifstream in(png, std::ios::binary);
+    data.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  REQUIRE(data.compare(12, 4, "IHDR") == 0);
+  // after the signature (8) and IHDR (4 + 4 + 13 + 4): a tEXt chunk of length 0x64000000
+  data = data.substr(0, 33) + bytes("\x64\0\0\0tEXtSoftware\0Plumbago") + data.substr(33);
+  std::ofstream(png, std::ios::binary | std::ios::trunc) << data;
+  const auto t1 = std::chrono::steady_clock::now();
+  int w = 0, h = 0;
+  try {
+    plb::image_dimensions(png.string(), w, h);
+    FAIL("read a PNG whose chunk is larger than the file");
+  } catch (const plb::Error& e) {
+    CHECK(e.code() == PLB_ERROR_IO);
+    CHECK(std::string(e.what()).find("chunk 'tEXt' declares 1677721600 bytes") != std::string::npos);
+  }
+  CHECK(code_of([&] { plb::read_luminance(png.string()); }) == PLB_ERROR_IO);
+  CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count() < 2.0);
+  // real OpenEXR files, single-part as written here, pass the walk and read back
+  const auto good = scratch("good.exr");
+  plb::write_grey(good.string(), 5, 3, std::vector<float>(15, 0.25f));
+  const plb::GreyImage img = plb::read_luminance(good.string());
+  CHECK(img.width == 5);
+  CHECK(img.pixels[7] == 0.25f);
+}
+
+TEST_CASE("images are read a strip at a time: tiled files, hostile sizes, volumes (fuzzing)", "[io][hostile]") {
+  // a tiled TIFF (16 x 16 tiles) of 40 x 21 pixels reads back as written
+  const auto tiled = scratch("tiled.tif");
+  {
+    auto out = OIIO::ImageOutput::create(tiled.string());
+    REQUIRE(out);
+    OIIO::ImageSpec spec(40, 21, 1, OIIO::TypeDesc::FLOAT);
+    spec.tile_width = spec.tile_height = 16;
+    REQUIRE(out->open(tiled.string(), spec));
+    std::vector<float> v(40 * 21);
+    for (size_t i = 0; i < v.size(); ++i) v[i] = float(i % 97) / 96.f;
+    REQUIRE(out->write_image(OIIO::TypeDesc::FLOAT, v.data()));
+    REQUIRE(out->close());
+  }
+  const plb::GreyImage t = plb::read_luminance(tiled.string());
+  REQUIRE(t.pixels.size() == 40u * 21u);
+  for (size_t i = 0; i < t.pixels.size(); ++i) REQUIRE(t.pixels[i] == float(i % 97) / 96.f);  // floats stored exactly
+  // a 21-byte PPM that claims 16384 x 16384 RGB pixels (2^28, the limit): before, 3 GB of floats
+  // were allocated before its first row failed; now one strip of about 2^20 values
+  const auto ppm = scratch("claims_2_28.ppm");
+  std::ofstream(ppm, std::ios::binary) << "P6\n16384 16384\n255\nabc";
+  struct rusage before {}, after {};
+  getrusage(RUSAGE_SELF, &before);
+  CHECK(code_of([&] { plb::read_luminance(ppm.string()); }) == PLB_ERROR_IO);
+  getrusage(RUSAGE_SELF, &after);
+  CHECK(after.ru_maxrss - before.ru_maxrss < 256 * 1024);  // KiB: far below the 3 GB of before
+  // a DDS volume texture of 4 x 4 x 2: OpenImageIO reads both slices into the buffer of one
+  // (16 floats past its end, unseen by AddressSanitizer inside the uninstrumented reader);
+  // volumes are refused
+  const auto dds = scratch("volume.dds");
+  {
+    const auto u32 = [](uint32_t v) { return std::string{char(v), char(v >> 8), char(v >> 16), char(v >> 24)}; };
+    std::string d = "DDS " + u32(124) + u32(0x801007) + u32(4) + u32(4) + u32(4) + u32(2) + u32(0) + std::string(44, '\0');
+    d += u32(32) + u32(0x20000) + u32(0) + u32(8) + u32(0xff) + u32(0) + u32(0) + u32(0);  // 8-bit luminance
+    d += u32(0x1008) + u32(0x200000) + u32(0) + u32(0) + u32(0) + std::string(32, '\x80');  // caps2: volume
+    std::ofstream(dds, std::ios::binary) << d;
+  }
+  int w = 0, h = 0;
+  try {
+    plb::image_dimensions(dds.string(), w, h);
+    FAIL("took a volume for an image");
+  } catch (const plb::Error& e) {
+    CHECK(e.code() == PLB_ERROR_IO);
+    CHECK(std::string(e.what()).find("is a volume (2 slices)") != std::string::npos);
+  }
+  CHECK(code_of([&] { plb::read_luminance(dds.string()); }) == PLB_ERROR_IO);
 }

@@ -190,6 +190,19 @@ TEST_CASE("deeply nested scene JSON is a clear error, not a stack overflow (issu
   }
 }
 
+TEST_CASE("a number beyond a double is invalid JSON, not an internal error (fuzzing)", "[scene][hostile]") {
+  // found by fuzz_scene (fuzz/crashes/scene/): the JSON reader threw its out_of_range exception,
+  // which the C API reported as PLB_ERROR_UNKNOWN "internal error"
+  try {
+    plb::parse_scene(R"({"model": "cube.obj", "camera": {"elevation": 1e40025}})", ".");
+    FAIL("accepted 1e40025");
+  } catch (const plb::Error& e) {
+    CHECK(e.code() == PLB_ERROR_INVALID_ARGUMENT);
+    CHECK(std::string(e.what()).find("scene: not valid JSON") != std::string::npos);
+    CHECK(std::string(e.what()).find("1e40025") != std::string::npos);
+  }
+}
+
 TEST_CASE("scenes beyond the documented limits are refused before any work (issue 12)", "[scene][hostile]") {
   // before: 1,000 steps x repeat 100 ran for minutes
   plb::SceneSpec scene;

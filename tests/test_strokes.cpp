@@ -393,6 +393,17 @@ TEST_CASE("deeply nested stroke JSON is a clear error, not a stack overflow (iss
   }
 }
 
+TEST_CASE("a number beyond a double in stroke JSON is invalid JSON (fuzzing)", "[strokes][hostile]") {
+  // the JSON reader's out_of_range exception was an internal error (PLB_ERROR_UNKNOWN)
+  try {
+    plb::parse_draw_item(R"({"points": [[0, 0], [1e400, 2]]})");
+    FAIL("accepted 1e400");
+  } catch (const plb::Error& e) {
+    CHECK(e.code() == PLB_ERROR_INVALID_ARGUMENT);
+    CHECK(std::string(e.what()).find("item: not valid JSON") != std::string::npos);
+  }
+}
+
 TEST_CASE("strokes beyond the documented limits are refused before they are expanded (issue 12)", "[strokes][hostile]") {
   // before: 2 points 2e7 cells apart at spacing 0.05 expanded into 5.7e8 dabs (4.3 GB, 78 s)
   plb::StrokeSpec s;

@@ -56,3 +56,22 @@ TEST_CASE("wrapper: properties, errors and a render with its report") {
   const std::string chart = plumbago::tone_chart(dev, "cube.obj", 1);
   CHECK(chart.rfind("# entry", 0) == 0);
 }
+
+TEST_CASE("wrapper: doubles beyond the float range are out of range, not undefined (fuzzing)") {
+  // set(name, double) converted with float(v): undefined for 1e300 (UBSan, .ci/sanitizers);
+  // now an infinity, which the setters refuse
+  plumbago::Device dev("reference");
+  plumbago::Pencil pen(dev);
+  plumbago::Paper paper(dev, 8, 8);
+  for (double v : {1e300, -1e300}) {
+    try {
+      pen.set("point_size", v);
+      FAIL("accepted a point size of " << v);
+    } catch (const plumbago::ApiError& e) {
+      CHECK(e.code() == plumbago::ErrorCode::OutOfRange);
+    }
+    CHECK_THROWS_AS(paper.set("dpi", v), plumbago::ApiError);
+  }
+  pen.set("point_size", 2.0).commit();  // ordinary doubles as before
+  CHECK(pen.number("point_size") == 2.0f);
+}

@@ -73,7 +73,8 @@ PLB_API const char* plbGetVersionString(void);
 /*
  * Reads an image file's luminance (Rec. 709 weights for colour) through OpenImageIO. Call with
  * dst NULL to get *width and *height, then with count = width*height values. Missing, empty,
- * truncated or oversized (over 2^28 pixels) files are PLB_ERROR_IO; errors go to the NULL device.
+ * truncated, corrupt, volume or oversized (over 2^28 pixels) files are PLB_ERROR_IO; errors go
+ * to the NULL device.
  */
 PLB_API PlbError plbReadImageLuminance(const char* path, int* width, int* height, float* dst,
                                        size_t count);

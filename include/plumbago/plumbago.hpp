@@ -2,6 +2,7 @@
 // plumbago::ApiError carrying the C error code and message.
 #pragma once
 #include <cstdint>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -50,6 +51,13 @@ class ApiError : public std::runtime_error {
 };
 
 namespace detail {
+// A double as the float the C setters take, without the undefined behaviour of converting one
+// beyond the float range: those become infinities, which the setters refuse as out of range.
+inline float to_float(double v) {
+  if (v > double(std::numeric_limits<float>::max())) return std::numeric_limits<float>::infinity();
+  if (v < -double(std::numeric_limits<float>::max())) return -std::numeric_limits<float>::infinity();
+  return float(v);  // NaN stays NaN
+}
 // Throws the device's pending error (or the device-less one when dev is NULL).
 inline void throw_pending(PlbDevice dev) {
   const char* msg = nullptr;
@@ -209,7 +217,7 @@ class Pencil : public detail::Handle<PlbPencil, plbRetainPencil, plbReleasePenci
   // Sets a parameter (takes effect at commit()); returns *this for chaining.
   Pencil& set(const char* name, int v) { return done(plbSetPencilInt(h_, name, v)); }
   Pencil& set(const char* name, float v) { return done(plbSetPencilFloat(h_, name, v)); }
-  Pencil& set(const char* name, double v) { return set(name, float(v)); }
+  Pencil& set(const char* name, double v) { return set(name, detail::to_float(v)); }
   Pencil& set(const char* name, const char* v) { return done(plbSetPencilString(h_, name, v)); }
   Pencil& set(const char* name, const std::string& v) { return set(name, v.c_str()); }
   Pencil& set(const char* name, const std::vector<float>& v) {
@@ -275,7 +283,7 @@ class Paper : public detail::Handle<PlbPaper, plbRetainPaper, plbReleasePaper> {
   }
   Paper& set(const char* name, int v) { return done(plbSetPaperInt(h_, name, v)); }
   Paper& set(const char* name, float v) { return done(plbSetPaperFloat(h_, name, v)); }
-  Paper& set(const char* name, double v) { return set(name, float(v)); }
+  Paper& set(const char* name, double v) { return set(name, detail::to_float(v)); }
   Paper& set(const char* name, const char* v) { return done(plbSetPaperString(h_, name, v)); }
   Paper& set(const char* name, const std::string& v) { return set(name, v.c_str()); }
   // Validates and applies the pending parameters (the first commit makes the heights).

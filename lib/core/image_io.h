@@ -16,7 +16,9 @@ struct GreyImage {
 constexpr uint64_t kMaxImagePixels = uint64_t(1) << 28;
 
 // Reads an image and returns its luminance (Rec. 709 weights on RGB, the channel itself for
-// grey). Throws PLB_ERROR_IO for missing, unreadable, empty or oversized files.
+// grey), a strip of rows at a time. Throws PLB_ERROR_IO for missing, unreadable, empty,
+// truncated, oversized or volume (3D) files, and for OpenEXR and PNG files whose header declares
+// a part larger than the file.
 GreyImage read_luminance(const std::string& path);
 // The image's size from its header only (no pixels decoded); same errors as read_luminance.
 void image_dimensions(const std::string& path, int& width, int& height);

@@ -32,7 +32,8 @@ nlohmann::json parse_json(const std::string& text, const std::string& what) {
     });
   } catch (const TooDeep&) {
     fail(PLB_ERROR_INVALID_ARGUMENT, what + ": nested more than " + std::to_string(kMaxJsonDepth) + " deep");
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
+    // parse errors, and numbers beyond a double (1e400: out_of_range.406)
     fail(PLB_ERROR_INVALID_ARGUMENT, what + ": not valid JSON: " + e.what());
   }
 }
