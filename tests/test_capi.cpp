@@ -573,6 +573,17 @@ TEST_CASE("image pipeline: 1x1, truncated and empty images are clear errors", "[
   plbDefaultSmudgeOptions(&so);
   so.spacing = 0;
   CHECK(plbSmudgeImage(two, stump, nullptr, ok, 4, &so) == PLB_ERROR_OUT_OF_RANGE);
+  // found by fuzz_capi: a length of 1e20 overflowed the streamlines' int step count
+  // (undefined); an infinite length or spacing passed the old "at least 1" check
+  plbDefaultSmudgeOptions(&so);
+  for (float length : {1e20f, INFINITY, 1000.5f}) {
+    so.length = length;
+    CHECK(plbSmudgeImage(two, stump, nullptr, ok, 4, &so) == PLB_ERROR_OUT_OF_RANGE);
+  }
+  so.length = 1000;  // the largest length is still drawn
+  CHECK(plbSmudgeImage(two, stump, nullptr, ok, 4, &so) == PLB_ERROR_NONE);
+  so.spacing = INFINITY;
+  CHECK(plbSmudgeImage(two, stump, nullptr, ok, 4, &so) == PLB_ERROR_OUT_OF_RANGE);
   so.size = 4;
   CHECK(plbSmudgeImage(two, stump, nullptr, ok, 4, &so) == PLB_ERROR_INVALID_ARGUMENT);
   CHECK(plbSmudgeImage(two, stump, nullptr, ok, 4, nullptr) == PLB_ERROR_NONE);

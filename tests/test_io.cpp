@@ -181,6 +181,23 @@ TEST_CASE("images are read a strip at a time: tiled files, hostile sizes, volume
   CHECK(code_of([&] { plb::read_luminance(ppm.string()); }) == PLB_ERROR_IO);
   getrusage(RUSAGE_SELF, &after);
   CHECK(after.ru_maxrss - before.ru_maxrss < 256 * 1024);  // KiB: far below the 3 GB of before
+  // sides: 65536 pixels are read, 65537 refused (an OpenEXR file claiming 6.9 million x 17
+  // pixels decoded each 16-row block once per row: 3 s)
+  for (int side : {65536, 65537}) {
+    const auto pgm = scratch("wide.pgm");
+    std::ofstream(pgm, std::ios::binary) << "P5\n" << side << " 1\n255\n" << std::string(size_t(side), '\x40');
+    if (side == 65536) {
+      CHECK(plb::read_luminance(pgm.string()).pixels.size() == 65536u);
+    } else {
+      try {
+        plb::read_luminance(pgm.string());
+        FAIL("read an image 65537 pixels wide");
+      } catch (const plb::Error& e) {
+        CHECK(e.code() == PLB_ERROR_IO);
+        CHECK(std::string(e.what()).find("too large (65537x1x1)") != std::string::npos);
+      }
+    }
+  }
   // a DDS volume texture of 4 x 4 x 2: OpenImageIO reads both slices into the buffer of one
   // (16 floats past its end, unseen by AddressSanitizer inside the uninstrumented reader);
   // volumes are refused

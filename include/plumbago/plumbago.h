@@ -73,8 +73,8 @@ PLB_API const char* plbGetVersionString(void);
 /*
  * Reads an image file's luminance (Rec. 709 weights for colour) through OpenImageIO. Call with
  * dst NULL to get *width and *height, then with count = width*height values. Missing, empty,
- * truncated, corrupt, volume or oversized (over 2^28 pixels) files are PLB_ERROR_IO; errors go
- * to the NULL device.
+ * truncated, corrupt, volume or oversized (over 2^28 pixels or 65536 a side) files are
+ * PLB_ERROR_IO; errors go to the NULL device.
  */
 PLB_API PlbError plbReadImageLuminance(const char* path, int* width, int* height, float* dst,
                                        size_t count);
@@ -279,8 +279,8 @@ PLB_API PlbError plbApplyBatch(PlbPaper paper, PlbBatch batch);
    plbDefaultSmudgeOptions(), so that later versions can add fields. */
 typedef struct PlbSmudgeOptions {
   size_t size;          /* sizeof(PlbSmudgeOptions) */
-  float spacing;        /* cells between blender stroke seeds (default 6) */
-  float length;         /* cells of one blender stroke along the isophote (default 24) */
+  float spacing;        /* cells between blender stroke seeds, 1 to 2^20 (default 6) */
+  float length;         /* cells of one blender stroke along the isophote, 1 to 1000 (default 24) */
   float blendPressure;  /* blender pressure = intensity * this (default 0.3; 4.4.2: p = i) */
   float highlight;      /* the eraser lifts only where its whole footprint is this light (0.95) */
   float erasePressure;  /* eraser pressure = intensity * this (default 0.6) */

@@ -93,7 +93,8 @@ void check_declared_sizes(const std::string& path) {
   }
 }
 
-// Opens an image and checks its header: not empty, not larger than kMaxImagePixels.
+// Opens an image and checks its header: not empty, not larger than kMaxImagePixels or
+// kMaxImageSide, one slice.
 std::unique_ptr<OIIO::ImageInput> open_checked(const std::string& path) {
   check_declared_sizes(path);
   auto in = OIIO::ImageInput::open(path);
@@ -107,7 +108,9 @@ std::unique_ptr<OIIO::ImageInput> open_checked(const std::string& path) {
   // a volume's slices would be read as more rows than the image has (the reader takes one)
   if (spec.depth > 1) fail(PLB_ERROR_IO, "image '" + path + "' is a volume (" + std::to_string(spec.depth) + " slices)");
   const uint64_t pixels = uint64_t(spec.width) * uint64_t(spec.height);
-  if (pixels > kMaxImagePixels || spec.nchannels > 64)
+  // a side beyond kMaxImageSide: an EXR that claimed 6.9 million x 17 pixels took 3 s decoding
+  // its 16-row blocks of 28 MB rows once per row (found by fuzz_image)
+  if (pixels > kMaxImagePixels || spec.width > kMaxImageSide || spec.height > kMaxImageSide || spec.nchannels > 64)
     fail(PLB_ERROR_IO, "image '" + path + "' is too large (" + std::to_string(spec.width) + "x" +
                            std::to_string(spec.height) + "x" + std::to_string(spec.nchannels) + ")");
   return in;

@@ -14,6 +14,8 @@ struct GreyImage {
 
 // Largest image read_luminance accepts (pixels), so a hostile header cannot exhaust memory.
 constexpr uint64_t kMaxImagePixels = uint64_t(1) << 28;
+// Longest side accepted (pixels): a row is read at once, and readers decode blocks of rows.
+constexpr int kMaxImageSide = 1 << 16;
 
 // Reads an image and returns its luminance (Rec. 709 weights on RGB, the channel itself for
 // grey), a strip of rows at a time. Throws PLB_ERROR_IO for missing, unreadable, empty,

@@ -165,10 +165,13 @@ void image_smudge_dabs(DabBatch& batch, const PencilState& blender, const Pencil
                        const std::vector<float>& img, int w, int h, const SmudgeOptions& opt,
                        uint64_t version) {
   check_image_size(w, h);
-  if (!(opt.spacing >= 1) || !(opt.length >= 1) || !std::isfinite(opt.blend_pressure) ||
-      !std::isfinite(opt.highlight) || !std::isfinite(opt.erase_pressure))
-    fail(PLB_ERROR_OUT_OF_RANGE, "smudge options: spacing and length must be at least 1 cell, "
-                                 "pressures and highlight finite");
+  // a length beyond the paper's reach made the streamlines' step count an int overflow (1e20:
+  // undefined, found by fuzz_capi) or a walk of billions of dabs: both are bounded
+  if (!(opt.spacing >= 1 && opt.spacing <= kMaxSmudgeSpacing) || !(opt.length >= 1 && opt.length <= kMaxSmudgeLength) ||
+      !std::isfinite(opt.blend_pressure) || !std::isfinite(opt.highlight) || !std::isfinite(opt.erase_pressure))
+    fail(PLB_ERROR_OUT_OF_RANGE, "smudge options: spacing must be in [1, " + std::to_string(int(kMaxSmudgeSpacing)) +
+                                     "] cells, length in [1, " + std::to_string(int(kMaxSmudgeLength)) +
+                                     "], pressures and highlight finite");
   Structure s(img, w, h);
   std::vector<float> rec;
   const double fallback = kPi / 4;

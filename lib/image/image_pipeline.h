@@ -22,6 +22,10 @@ void image_tone_dabs(DabBatch& batch, const PencilState& one_cell, const std::ve
                      const std::vector<float>& now, int width, int height, double extra_pressure,
                      uint64_t version);
 
+// The ranges of SmudgeOptions' spacing and length (cells).
+constexpr double kMaxSmudgeSpacing = 1 << 20;  // one seed on the largest paper
+constexpr double kMaxSmudgeLength = 1000;      // 40 times the default stroke
+
 struct SmudgeOptions {
   double spacing = 6;         // cells between stroke seeds
   double length = 24;         // cells of a blender stroke (along the isophote, both ways)
