@@ -14,6 +14,7 @@ endif()
 option(PLUMBAGO_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(PLUMBAGO_BUILD_TESTS "Build the Catch2 tests" ON)
 option(PLUMBAGO_BUILD_EXAMPLES "Build the command-line program and examples" ON)
+option(PLUMBAGO_FUZZ "Build the libFuzzer targets of fuzz/ (clang; everything under ASan and UBSan)" OFF)
 
 include(GNUInstallDirs)
 
@@ -41,6 +42,18 @@ find_package(Threads REQUIRED)
 set(PLB_WARNINGS -Wall -Wextra)
 if(PLUMBAGO_WERROR)
   list(APPEND PLB_WARNINGS -Werror)
+endif()
+
+# The fuzz build (.ci/fuzz, docs/robustness.md): every object instrumented for libFuzzer's
+# coverage and checked by AddressSanitizer and UndefinedBehaviorSanitizer.
+if(PLUMBAGO_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "PLUMBAGO_FUZZ needs clang (libFuzzer): configure with "
+                        "-DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++, as .ci/fuzz does")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 # ---- version header -------------------------------------------------------------------------
@@ -103,4 +116,7 @@ endif()
 if(PLUMBAGO_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(PLUMBAGO_BUILD_TESTS OR PLUMBAGO_FUZZ)
+  add_subdirectory(fuzz)
 endif()
