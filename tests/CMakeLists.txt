@@ -70,6 +70,13 @@ target_compile_options(test_strokes_data PRIVATE ${PLB_WARNINGS})
 add_test(NAME test_strokes_data COMMAND test_strokes_data)
 set_tests_properties(test_strokes_data PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} ENVIRONMENT
   "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/test_strokes_data;PLUMBAGO_DEVICE=")
+# Devices released at exit, after the per-thread error state is gone (found by fuzzing); under
+# .ci/sanitizers AddressSanitizer checks that nothing freed is touched.
+add_executable(test_exit_release exit_release.cpp)
+target_link_libraries(test_exit_release PRIVATE plumbago Threads::Threads)
+target_compile_options(test_exit_release PRIVATE ${PLB_WARNINGS})
+add_test(NAME test_exit_release COMMAND test_exit_release)
+set_tests_properties(test_exit_release PROPERTIES ENVIRONMENT "PLUMBAGO_DEVICE=reference")
 
 # The public header is C99: compile a C program with -pedantic -Werror and run it.
 add_executable(test_c99 c99_api.c)
