@@ -606,6 +606,92 @@ bool step(Reader& r) {
       if (plbGetVersion() <= 0 || !plbGetVersionString()) broken("no version");
       break;
     }
+    case 33: {  // strokes as data: the batch's dabs and strokes read back
+      PlbBatch b = choose(r, g.bat, 3, v1);
+      const size_t n = plbGetBatchSize(b), ns = plbGetBatchStrokeCount(b);
+      if (!v1 && (n != 0 || ns != 0)) broken("plbGetBatchSize/StrokeCount accepted an invalid handle");
+      const size_t first = r.byte() % 4 ? 0 : size_t(r.byte() % 8);
+      const bool null = r.byte() % 16 == 0;
+      if (r.byte() & 1) {
+        const size_t count = count_near(r, n > first ? n - first : 0);
+        std::vector<PlbDab> dst(count + 1);
+        const PlbError e = plbGetBatchDabs(b, first, null ? nullptr : dst.data(), count);
+        check(e, v1);
+        if (v1 && !null && first + count <= n && e != PLB_ERROR_NONE) broken("plbGetBatchDabs refused a range inside the batch");
+        if (v1 && first + count > n && e == PLB_ERROR_NONE) broken("plbGetBatchDabs read past the batch");
+      } else {
+        const size_t count = count_near(r, ns > first ? ns - first : 0);
+        std::vector<PlbStroke> dst(count + 1);
+        const PlbError e = plbGetBatchStrokes(b, first, null ? nullptr : dst.data(), count);
+        check(e, v1);
+        if (v1 && first + count > ns && e == PLB_ERROR_NONE) broken("plbGetBatchStrokes read past the strokes");
+        if (e == PLB_ERROR_NONE && !null)
+          for (size_t k = 0; k < count; ++k)
+            if (dst[k].firstDab + dst[k].dabCount > n) broken("a stroke indexes dabs outside its batch");
+      }
+      break;
+    }
+    case 34:
+    case 35: {  // files with options: images, fields, strokes as SVG (no other handles than a paper/batch)
+      static const char* const names[] = {"o.png", "o.tif", "o.exr", "o.jpg", "o.webp", "o.svg", "o.xyz", "no/dir/o.png"};
+      const std::string path = plbfuzz::scratch_dir() + "/" + r.pick(names);
+      PlbSaveOptions so;
+      plbDefaultSaveOptions(&so);
+      static const int bits[] = {0, 8, 16, 32, 12, -1};
+      so.bits = r.pick(bits);
+      so.alpha = r.byte() & 1;
+      so.tint = r.byte() & 1;
+      if (r.byte() % 4 == 0) so.paper[r.pick(3)] = r.number();
+      if (r.byte() % 4 == 0) so.graphite[r.pick(3)] = r.number();
+      if (r.byte() % 8 == 0) so.size = r.byte();  // a size of another version (or none)
+      const PlbSaveOptions* opt = r.byte() % 8 ? &so : nullptr;
+      switch (r.byte() % 4) {
+        case 0: {
+          PlbPaper p = choose(r, g.pap, 2, v1);
+          check(plbSavePaperImageWithOptions(p, path.c_str(), opt), v1);
+          break;
+        }
+        case 1: {
+          PlbPaper p = choose(r, g.pap, 2, v1);
+          check(plbSavePaperFields(p, path.c_str()), v1);
+          break;
+        }
+        case 2: {
+          static const int sides[] = {1, 3, 16, 0, -1};
+          const int w = r.pick(sides), h = r.pick(sides);
+          const Values x = values(r, size_t(std::max(w, 0)) * size_t(std::max(h, 0)), true);
+          plbWriteImage(path.c_str(), w, h, x.data(), opt);
+          break;
+        }
+        default: {  // a batch's strokes, or strokes made up from the input
+          PlbBatch b = choose(r, g.bat, 3, v1);
+          std::vector<PlbDab> dabs(v1 ? plbGetBatchSize(b) : 0);
+          std::vector<PlbStroke> strokes(v1 ? plbGetBatchStrokeCount(b) : 0);
+          if (!dabs.empty() && plbGetBatchDabs(b, 0, dabs.data(), dabs.size()) != PLB_ERROR_NONE) broken("plbGetBatchDabs");
+          if (!strokes.empty() && plbGetBatchStrokes(b, 0, strokes.data(), strokes.size()) != PLB_ERROR_NONE)
+            broken("plbGetBatchStrokes");
+          if (r.byte() % 4 == 0 && !strokes.empty()) {  // a stroke pointing elsewhere, or of another kind
+            PlbStroke& st = strokes[r.pick(strokes.size())];
+            switch (r.byte() % 4) {
+              case 0: st.firstDab = r.u32(); break;
+              case 1: st.dabCount = uint64_t(r.u32()) << 32 | r.u32(); break;
+              case 2: st.kind = int(r.u32()); break;
+              default: st.step = int(r.u32()); break;
+            }
+          }
+          if (r.byte() % 8 == 0 && !dabs.empty()) dabs[r.pick(dabs.size())].x = r.number();
+          PlbSvgOptions sv;
+          plbDefaultSvgOptions(&sv);
+          sv.millimetres = r.byte() & 1;
+          static const char* const steps[] = {"sketch", "", "a <layer> & \"name\""};
+          if (r.byte() & 1) sv.stepNames = steps, sv.stepNameCount = r.byte() % 4;  // 0..3 names
+          static const int sides[] = {48, 1, 0, -4, 1 << 21};
+          plbWriteStrokesSVG(path.c_str(), r.pick(sides), r.pick(sides), r.number(), r.byte() % 16 ? strokes.data() : nullptr,
+                             strokes.size(), dabs.data(), dabs.size(), r.byte() % 8 ? &sv : nullptr);
+        }
+      }
+      break;
+    }
     default: {  // the most common calls again: commit, a dab, an apply
       PlbPencil p = choose(r, g.pen, 1, v1);
       check(plbCommitPencil(p), v1);

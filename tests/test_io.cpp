@@ -313,6 +313,29 @@ TEST_CASE("OpenEXR attributes and PNG chunks larger than their file are refused 
   }
   CHECK(code_of([&] { plb::read_luminance(png.string()); }) == PLB_ERROR_IO);
   CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count() < 2.0);
+  // a PNG cut before its IEND chunk is refused by the walk (OpenImageIO's reader leaked its
+  // message on the short read: fuzz_image under LeakSanitizer); the whole file still reads
+  const auto whole = scratch("whole.png");
+  plb::write_grey(whole.string(), 6, 5, std::vector<float>(30, 0.5f));
+  std::string full;
+  {
+    std::ifstream in(whole, std::ios::binary);
+    full.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  CHECK(plb::read_luminance(whole.string()).pixels.size() == 30u);
+  const auto cut = scratch("cut.png");
+  for (size_t keep : {full.size() - 12, full.size() - 1, size_t(40)}) {  // IEND gone, its CRC short, inside IDAT
+    INFO(keep);
+    std::ofstream(cut, std::ios::binary | std::ios::trunc) << full.substr(0, keep);
+    try {
+      plb::read_luminance(cut.string());
+      FAIL("read a truncated PNG");
+    } catch (const plb::Error& e) {
+      CHECK(e.code() == PLB_ERROR_IO);
+      const std::string m = e.what();
+      CHECK((m.find("truncated") != std::string::npos || m.find("declares") != std::string::npos));
+    }
+  }
   // real OpenEXR files, single-part as written here, pass the walk and read back
   const auto good = scratch("good.exr");
   plb::write_grey(good.string(), 5, 3, std::vector<float>(15, 0.25f));

@@ -34,7 +34,8 @@ namespace {
 // attribute took minutes, a 428-byte PNG with a 1.6 GB text chunk 3 s and 1.7 GB (both found by
 // fuzz_image, even for the header alone). So OpenEXR and PNG files (known by their magic
 // numbers, whatever their extensions) are walked first: each attribute or chunk must fit in the
-// file. Only the headers are read; the readers check the rest.
+// file, and a PNG must reach its IEND chunk. Only the headers are read; the readers check the
+// rest.
 void check_declared_sizes(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
   unsigned char head[8];
@@ -63,7 +64,10 @@ void check_declared_sizes(const std::string& path) {
       if (type == "IEND") return;
       f.seekg(std::streamoff(size) + 4, std::ios::cur);
     }
-    return;  // ends without IEND: the reader says what is missing
+    // a PNG that ends before its IEND chunk is truncated: refused here, because libpng reports
+    // the short read by longjmp out of OpenImageIO's read callback, which loses the message it
+    // has just built (a leak in OpenImageIO 2.4 under fuzz_image)
+    corrupt("it ends before its IEND chunk: truncated");
   }
   // OpenEXR: the version's bit 12 marks a multi-part file, whose headers end with an empty one;
   // a header is attributes (name, type name, little-endian int32 size, value) up to an empty name
