@@ -13,7 +13,6 @@
 #include <sys/resource.h>
 
 #include "cli_paths.h"
-#include "font.h"
 #include "image_cmd.h"
 #include "swatch.h"
 #include "plumbago/plumbago.hpp"
@@ -206,59 +205,6 @@ double cpu_seconds() {
   return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
-// Error against time, one panel per workload (docs/images/accuracy.png).
-void draw_plot(const std::vector<Row>& rows, const std::vector<std::string>& workloads, const std::string& path) {
-  const int pw = 360, ph = 260, cols = std::min<int>(3, int(workloads.size()));
-  const int nrows = (int(workloads.size()) + cols - 1) / cols;
-  const int W = pw * cols, H = ph * nrows + 30;
-  std::vector<float> img(size_t(W) * size_t(H), 1.f);
-  auto dot = [&](int x, int y, int r, float ink) {
-    for (int dy = -r; dy <= r; ++dy)
-      for (int dx = -r; dx <= r; ++dx)
-        if (x + dx >= 0 && y + dy >= 0 && x + dx < W && y + dy < H) img[size_t(y + dy) * W + size_t(x + dx)] = ink;
-  };
-  draw_text(img, W, H, 10, 8, "MEAN ERROR OF THE BLURRED TONE (SIGMA 3) AGAINST EXACT (Y), TIME / EXACT TIME (X)", 2, 0.f);
-  for (size_t k = 0; k < workloads.size(); ++k) {
-    const int ox = int(k % size_t(cols)) * pw, oy = 30 + int(k / size_t(cols)) * ph;
-    const int x0 = ox + 50, x1 = ox + pw - 20, y0 = oy + ph - 40, y1 = oy + 30;  // axes box
-    double tmax = 0, emax = 0, texact = 0;
-    for (const auto& r : rows)
-      if (r.workload == workloads[k]) {
-        if (r.mode == "exact" && r.device != "reference") texact = r.r.seconds;
-      }
-    for (const auto& r : rows)
-      if (r.workload == workloads[k] && texact > 0) tmax = std::max(tmax, r.r.seconds / texact), emax = std::max(emax, r.blur_mean);
-    tmax = std::max(1.0, std::ceil(tmax * 1.15 * 2) / 2);
-    emax = emax > 0 ? emax * 1.2 : 0.01;
-    draw_text(img, W, H, ox + 50, oy + 8, workloads[k], 2, 0.f);
-    for (int x = x0; x <= x1; ++x) img[size_t(y0) * W + size_t(x)] = 0.f;
-    for (int y = y1; y <= y0; ++y) img[size_t(y) * W + size_t(x0)] = 0.f;
-    char lab[32];
-    std::snprintf(lab, sizeof lab, "%.3g", emax);
-    draw_text(img, W, H, ox + 4, y1, lab, 1, 0.f);
-    draw_text(img, W, H, ox + 30, y0 - 4, "0", 1, 0.f);
-    std::snprintf(lab, sizeof lab, "%.1fX", tmax);
-    draw_text(img, W, H, x1 - 24, y0 + 6, lab, 1, 0.f);
-    draw_text(img, W, H, x0 - 2, y0 + 6, "0", 1, 0.f);
-    // the exact time
-    const int xe = x0 + int(double(x1 - x0) * (1.0 / tmax));
-    for (int y = y1; y <= y0; y += 3) img[size_t(y) * W + size_t(xe)] = 0.6f;
-    for (const auto& r : rows) {
-      if (r.workload != workloads[k] || texact <= 0) continue;
-      const int x = x0 + int(double(x1 - x0) * (r.r.seconds / texact / tmax));
-      const int y = y0 - int(double(y0 - y1) * (r.blur_mean / emax));
-      const bool ref = r.device == "reference";
-      dot(x, y, ref ? 4 : 3, ref ? 0.45f : 0.f);
-      draw_text(img, W, H, std::min(x + 6, x1 - 60), y - 10, ref ? "REFERENCE" : r.mode, 1, 0.f);
-    }
-  }
-  try {
-    plumbago::write_image(path, W, H, img);
-  } catch (const plumbago::ApiError&) {
-    throw std::runtime_error("bench: cannot write " + path);
-  }
-}
-
 const std::vector<std::string> kWorkloads = {"hatching-200", "hatching-10k", "mass", "church-2048", "desk-2048", "image-1mp"};
 const std::vector<std::string> kFigureScenes = {"church", "cube_mass", "cube_hatching", "cube_feathering",
                                                 "parallelepipeds", "desk", "chair", "sphere"};
@@ -437,7 +383,6 @@ int run_bench(const BenchOptions& o) {
       throw std::runtime_error("bench: unknown workload '" + w + "' (hatching-200, hatching-10k, mass, church-2048, desk-2048, image-1mp)");
   const std::string scenes = check_scenes(o, workloads);
   prepare_output(o.json, "the results");
-  prepare_output(o.plot, "the plot");
   std::vector<std::string> modes = o.modes;
   modes.erase(std::remove(modes.begin(), modes.end(), "exact"), modes.end());
   modes.insert(modes.begin(), "exact");  // every error is measured against exact
@@ -464,7 +409,6 @@ int run_bench(const BenchOptions& o) {
   if (o.scaling && !o.quick) scaling = run_scaling(o, dev, name);  // --quick: the figures, not the curves
   const nlohmann::json figures = o.figures ? run_figures(dev, name, o.seed, scenes) : nlohmann::json::object();
   if (!o.json.empty()) write_json(o, name, rows, scaling, figures);
-  if (!o.plot.empty()) draw_plot(rows, workloads, o.plot);
   return 0;
 }
 

@@ -15,7 +15,6 @@ struct BenchOptions {
   bool quick = false;                // smaller workloads (a smoke run)
   bool figures = true;               // commit 4096², swatch sheet, scenes at 768 and church at 2048
   std::string json;                  // write the results here too
-  std::string plot;                  // draw error against time here (PNG)
   std::string scenes;                // the scene files' folder ("" = the bundled scenes)
   unsigned seed = 1;
 };

@@ -231,7 +231,6 @@ Command bench_command(CLI::App& app) {
   bench_cmd->add_flag("!--no-scaling", bo.scaling, "skip the scaling runs");
   bench_cmd->add_flag("!--no-figures", bo.figures, "skip the figures (4096² commit, swatch sheet, scenes at 768, church at 2048)");
   bench_cmd->add_option("--json", bo.json, "also write the results as JSON");
-  bench_cmd->add_option("--plot", bo.plot, "draw error against time (PNG)");
   bench_cmd->add_option("--scenes", bo.scenes, "folder of the scene files (church.json, desk.json, ...; default: the bundled scenes)");
   return {bench_cmd, [st]() {
             plbcli::BenchOptions& bo = st->bo;

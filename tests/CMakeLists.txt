@@ -120,6 +120,12 @@ if(PLB_PYTHON)
     "PLUMBAGO_LIBRARY=$<TARGET_FILE:plumbago>;PYTHONPATH=${PROJECT_SOURCE_DIR}/python;PYTHONDONTWRITEBYTECODE=1;POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/python;PLUMBAGO_DEVICE=")
 endif()
 
+# The accuracy plot (docs/images/accuracy.png) drawn from the bench's JSON with matplotlib.
+if(PLB_PYTHON)
+  add_test(NAME plot_accuracy COMMAND ${PLB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/plot_test.py ${PROJECT_SOURCE_DIR})
+  set_tests_properties(plot_accuracy PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg")
+endif()
+
 # Strokes as SVG: parsed, counted and rasterised (rsvg-convert, from librsvg2-bin).
 if(PLB_PYTHON AND PLUMBAGO_BUILD_EXAMPLES)
   find_program(PLB_RSVG rsvg-convert)

@@ -131,7 +131,6 @@ opt(bench --no-reference install_consumer 2 "--no-reference" ${B} --no-reference
 opt(bench --no-scaling cli_swatch 2 "--no-scaling" ${B} --no-scaling=maybe)
 opt(bench --no-figures cli_swatch 2 "--no-figures" ${B} --no-figures=maybe)
 opt(bench --json cli_swatch 1 "cannot write the results" ${B} --json ${NOWRITE}/b.json)
-opt(bench --plot cli_swatch 1 "cannot write the plot" ${B} --plot ${NOWRITE}/b.png)
 opt(bench --scenes cli_swatch 1 "no scene '.*church.json'; give the folder of the scenes with --scenes"
     bench --quick --workloads church-2048 --no-figures --scenes ${W}/empty)
 

@@ -264,21 +264,18 @@ run(2 render ${WORK}/cube.obj --paper-color beige)
 run(2 render ${WORK}/cube.obj --alpha --paper-color ffffff)
 run(2 draw ${WORK}/strokes.json --svg-units inches --svg ${WORK}/x.svg)
 
-# the accuracy benchmark, as a smoke run: a table, its JSON and the plot
-run(0 bench --quick --workloads hatching-200,image-1mp --modes sparse:4 --no-scaling --no-figures --json ${WORK}/bench.json
-    --plot ${WORK}/bench.png)
+# the accuracy benchmark, as a smoke run: a table and its JSON (tools/plot_accuracy.py draws
+# from it: the ctest plot_accuracy)
+run(0 bench --quick --workloads hatching-200,image-1mp --modes sparse:4 --no-scaling --no-figures --json ${WORK}/bench.json)
 if(NOT last_out MATCHES "sparse:4" OR NOT last_out MATCHES "reference")
   message(FATAL_ERROR "bench printed no table:\n${last_out}")
 endif()
 file(READ ${WORK}/bench.json bench)
-foreach(key "\"error_mean\"" "\"grains_per_second\"" "\"psnr\"" "\"memory_mb\"" "\"blurred_error_mean\"" "\"cpu_per_wall\"")
+foreach(key "\"workload\"" "\"mode\"" "\"device\"" "\"seconds\"" "\"error_mean\"" "\"grains_per_second\"" "\"psnr\"" "\"memory_mb\"" "\"blurred_error_mean\"" "\"cpu_per_wall\"")
   if(NOT bench MATCHES "${key}")
     message(FATAL_ERROR "bench.json lacks ${key}:\n${bench}")
   endif()
 endforeach()
-if(NOT EXISTS ${WORK}/bench.png)
-  message(FATAL_ERROR "bench wrote no plot")
-endif()
 run(1 bench --quick --workloads nothing --no-scaling)
 # the scenes from a folder given, by exact on the device alone; a folder without them fails at once
 run(0 bench --quick --workloads church-2048 --modes exact --no-reference --no-scaling --no-figures --device opencl --seed 3
