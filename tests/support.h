@@ -3,10 +3,12 @@
 #pragma once
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "core/errors.h"
 #include "model/dab.h"
 #include "device/device.h"
 #include "model/grades.h"
@@ -16,6 +18,17 @@
 #include "scene/render.h"
 
 namespace plbtest {
+
+// The library error code f throws (PLB_ERROR_NONE if none), and its message if asked.
+inline PlbError error_of(const std::function<void()>& f, std::string* message = nullptr) {
+  try {
+    f();
+  } catch (const plb::Error& e) {
+    if (message) *message = e.what();
+    return e.code();
+  }
+  return PLB_ERROR_NONE;
+}
 
 // A small deterministic generator for test inputs (not the library's hash, so tests do not
 // depend on what they test).

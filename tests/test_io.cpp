@@ -27,14 +27,6 @@ fs::path scratch(const std::string& name) {
   fs::create_directories(d);
   return d / name;
 }
-PlbError code_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const plb::Error& e) {
-    return e.code();
-  }
-  return PLB_ERROR_NONE;
-}
 }  // namespace
 
 TEST_CASE("PNG is 8-bit, TIFF 16-bit, EXR float, and they hold the intensity", "[io]") {
@@ -63,8 +55,8 @@ TEST_CASE("PNG is 8-bit, TIFF 16-bit, EXR float, and they hold the intensity", "
 
 TEST_CASE("bad output paths", "[io]") {
   std::vector<float> v(4, 0.5f);
-  CHECK(code_of([&] { plb::write_grey("out.jpeg2", 2, 2, v); }) == PLB_ERROR_INVALID_ARGUMENT);
-  CHECK(code_of([&] { plb::write_grey("/proc/plumbago/none.png", 2, 2, v); }) == PLB_ERROR_IO);
+  CHECK(error_of([&] { plb::write_grey("out.jpeg2", 2, 2, v); }) == PLB_ERROR_INVALID_ARGUMENT);
+  CHECK(error_of([&] { plb::write_grey("/proc/plumbago/none.png", 2, 2, v); }) == PLB_ERROR_IO);
 }
 
 TEST_CASE("height images: missing, zero bytes, truncated, not an image, tiled", "[io]") {
@@ -76,10 +68,10 @@ TEST_CASE("height images: missing, zero bytes, truncated, not an image, tiled", 
     p.commit();
     return field(p, PLB_FIELD_HEIGHT);
   };
-  CHECK(code_of([&] { commit_with(scratch("missing.png").string()); }) == PLB_ERROR_IO);
+  CHECK(error_of([&] { commit_with(scratch("missing.png").string()); }) == PLB_ERROR_IO);
   auto empty = scratch("empty.png");
   std::ofstream(empty).close();
-  CHECK(code_of([&] { commit_with(empty.string()); }) == PLB_ERROR_IO);
+  CHECK(error_of([&] { commit_with(empty.string()); }) == PLB_ERROR_IO);
   // a real PNG cut in half
   auto good = scratch("good.png");
   std::vector<float> img(40 * 30);
@@ -90,10 +82,10 @@ TEST_CASE("height images: missing, zero bytes, truncated, not an image, tiled", 
   std::ifstream(good, std::ios::binary).read(data.data(), std::streamsize(bytes));
   auto cut = scratch("truncated.png");
   std::ofstream(cut, std::ios::binary).write(data.data(), std::streamsize(bytes / 2));
-  CHECK(code_of([&] { commit_with(cut.string()); }) == PLB_ERROR_IO);
+  CHECK(error_of([&] { commit_with(cut.string()); }) == PLB_ERROR_IO);
   auto text = scratch("notes.png");
   std::ofstream(text) << "this is not a picture";
-  CHECK(code_of([&] { commit_with(text.string()); }) == PLB_ERROR_IO);
+  CHECK(error_of([&] { commit_with(text.string()); }) == PLB_ERROR_IO);
   // a good image smaller than the paper is tiled; heights equal the stored 8-bit luminance
   auto tiny = scratch("tiny.png");
   plb::write_grey(tiny.string(), 3, 2, {0.f, 0.5f, 1.f, 0.25f, 0.75f, 1.f});
@@ -156,7 +148,7 @@ TEST_CASE("bits: 8 or 16 where the format has them, half and float in EXR, refus
     INFO(name);
     PlbSaveOptions o = plb::default_save_options();
     o.bits = name[1] == '1' ? 16 : name[1] == '3' ? 32 : 8;
-    CHECK(code_of([&] { plb::write_intensity(scratch(name).string(), 256, 4, ramp, o); }) == PLB_ERROR_INVALID_ARGUMENT);
+    CHECK(error_of([&] { plb::write_intensity(scratch(name).string(), 256, 4, ramp, o); }) == PLB_ERROR_INVALID_ARGUMENT);
     CHECK(!fs::exists(scratch(name)));
   }
   // WebP has no grey images: the grey is stored as RGB
@@ -262,7 +254,7 @@ TEST_CASE("fields: every field of the paper as a named float channel of one EXR"
   // the dabs laid graphite: the channel is not all zero
   const auto G = field(*paper, PLB_FIELD_GRAPHITE);
   CHECK(*std::max_element(G.begin(), G.end()) > 0.f);
-  CHECK(code_of([&] { plb::save_fields(*paper, scratch("fields.tif").string().c_str()); }) == PLB_ERROR_INVALID_ARGUMENT);
+  CHECK(error_of([&] { plb::save_fields(*paper, scratch("fields.tif").string().c_str()); }) == PLB_ERROR_INVALID_ARGUMENT);
 }
 
 TEST_CASE("OpenEXR attributes and PNG chunks larger than their file are refused at once (fuzzing)", "[io][hostile]") {
@@ -289,7 +281,7 @@ TEST_CASE("OpenEXR attributes and PNG chunks larger than their file are refused 
   // the same file named .png is still found out (OpenImageIO tries every reader)
   const auto renamed = scratch("huge_attribute.png");
   std::ofstream(renamed, std::ios::binary) << exr;
-  CHECK(code_of([&] { plb::read_luminance(renamed.string()); }) == PLB_ERROR_IO);
+  CHECK(error_of([&] { plb::read_luminance(renamed.string()); }) == PLB_ERROR_IO);
   // a PNG whose text chunk declares 1.6 GB: libpng allocated it, 1.7 GB and 3 s a read
   const auto png = scratch("huge_chunk.png");
   plb::write_grey(png.string(), 4, 3, std::vector<float>(12, 0.5f));
@@ -311,7 +303,7 @@ TEST_CASE("OpenEXR attributes and PNG chunks larger than their file are refused 
     CHECK(e.code() == PLB_ERROR_IO);
     CHECK(std::string(e.what()).find("chunk 'tEXt' declares 1677721600 bytes") != std::string::npos);
   }
-  CHECK(code_of([&] { plb::read_luminance(png.string()); }) == PLB_ERROR_IO);
+  CHECK(error_of([&] { plb::read_luminance(png.string()); }) == PLB_ERROR_IO);
   CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count() < 2.0);
   // a PNG cut before its IEND chunk is refused by the walk (OpenImageIO's reader leaked its
   // message on the short read: fuzz_image under LeakSanitizer); the whole file still reads
@@ -367,7 +359,7 @@ TEST_CASE("images are read a strip at a time: tiled files, hostile sizes, volume
   std::ofstream(ppm, std::ios::binary) << "P6\n16384 16384\n255\nabc";
   struct rusage before {}, after {};
   getrusage(RUSAGE_SELF, &before);
-  CHECK(code_of([&] { plb::read_luminance(ppm.string()); }) == PLB_ERROR_IO);
+  CHECK(error_of([&] { plb::read_luminance(ppm.string()); }) == PLB_ERROR_IO);
   getrusage(RUSAGE_SELF, &after);
   CHECK(after.ru_maxrss - before.ru_maxrss < 256 * 1024);  // KiB: far below the 3 GB of before
   // sides: 65536 pixels are read, 65537 refused (an OpenEXR file claiming 6.9 million x 17
@@ -406,5 +398,5 @@ TEST_CASE("images are read a strip at a time: tiled files, hostile sizes, volume
     CHECK(e.code() == PLB_ERROR_IO);
     CHECK(std::string(e.what()).find("is a volume (2 slices)") != std::string::npos);
   }
-  CHECK(code_of([&] { plb::read_luminance(dds.string()); }) == PLB_ERROR_IO);
+  CHECK(error_of([&] { plb::read_luminance(dds.string()); }) == PLB_ERROR_IO);
 }

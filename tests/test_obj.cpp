@@ -25,16 +25,6 @@ std::string temp_file(const std::string& name, const std::string& text) {
   return path;
 }
 
-PlbError error_of(const std::function<void()>& f, std::string* message = nullptr) {
-  try {
-    f();
-  } catch (const plb::Error& e) {
-    if (message) *message = e.what();
-    return e.code();
-  }
-  return PLB_ERROR_NONE;
-}
-
 double triangle_area(const plb::Mesh& m, const plb::Triangle& t) {
   const Vec3 a = m.positions[size_t(t.v[0])], b = m.positions[size_t(t.v[1])], c = m.positions[size_t(t.v[2])];
   return 0.5 * plb::length(plb::cross(b - a, c - a));

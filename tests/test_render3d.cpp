@@ -31,16 +31,6 @@ std::string temp_file(const std::string& name, const std::string& text) {
   return path;
 }
 
-PlbError error_of(const std::function<void()>& f, std::string* message = nullptr) {
-  try {
-    f();
-  } catch (const plb::Error& e) {
-    if (message) *message = e.what();
-    return e.code();
-  }
-  return PLB_ERROR_NONE;
-}
-
 plb::Mesh boxes(const std::vector<std::pair<Vec3, Vec3>>& list) {
   plb::PolyModel m;
   for (const auto& b : list) m.box(b.first, b.second);
