@@ -153,11 +153,60 @@ if(PLUMBAGO_BUILD_EXAMPLES)
   set_tests_properties(golden_renders PROPERTIES ENVIRONMENT "${PLB_CLI_ENV}")
 endif()
 
-# The layers of lib/ use only the layers below them; examples use only the public API.
-get_property(PLB_LAYER_RULES GLOBAL PROPERTY PLB_LAYER_RULES)
-string(REPLACE ";" "|" PLB_LAYER_RULES_ARG "${PLB_LAYER_RULES}")
-add_test(NAME layers COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} "-DRULES=${PLB_LAYER_RULES_ARG}"
-         -P ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.cmake)
+# The layers of lib/ use only the layers below them; examples and the programs of the public
+# API use only the public headers; tests of the internals use lib/'s layers, not capi/. The
+# rules are the build's: each layer's DEPS, and which library each program of tests/ and fuzz/
+# links, written into layers/rules.cmake once every folder is configured.
+function(plb_write_layer_rules file)
+  get_property(rules GLOBAL PROPERTY PLB_LAYER_RULES)
+  set(programs "")
+  foreach(dir tests fuzz)
+    get_property(targets DIRECTORY ${PROJECT_SOURCE_DIR}/${dir} PROPERTY BUILDSYSTEM_TARGETS)
+    foreach(t IN LISTS targets)
+      # internal when it links plumbago_internal or a layer, directly or through a library here
+      set(kind public)
+      set(todo ${t})
+      set(seen "")
+      while(todo)
+        list(POP_FRONT todo one)
+        if(one IN_LIST seen OR NOT TARGET ${one})
+          continue()
+        endif()
+        list(APPEND seen ${one})
+        if(one STREQUAL "plumbago_internal" OR one MATCHES "^plb_")
+          set(kind internal)
+          break()
+        endif()
+        get_target_property(imported ${one} IMPORTED)
+        if(NOT imported)
+          get_target_property(links ${one} LINK_LIBRARIES)
+          if(links)
+            list(APPEND todo ${links})
+          endif()
+        endif()
+      endwhile()
+      get_target_property(srcs ${t} SOURCES)
+      get_target_property(base ${t} SOURCE_DIR)
+      get_target_property(incs ${t} INCLUDE_DIRECTORIES)
+      if(NOT incs)
+        set(incs "")
+      endif()
+      string(REPLACE ";" "," incs "${incs}")
+      foreach(s IN LISTS srcs)
+        cmake_path(ABSOLUTE_PATH s BASE_DIRECTORY ${base} NORMALIZE)
+        list(APPEND programs "${s}=${kind}=${incs}")
+      endforeach()
+    endforeach()
+  endforeach()
+  file(WRITE ${file} "# Written by tests/CMakeLists.txt for tests/layers_test.cmake.\n"
+       "set(PLB_LAYER_RULES \"${rules}\")\nset(PLB_PROGRAM_SOURCES \"${programs}\")\n")
+endfunction()
+cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL plb_write_layer_rules ${CMAKE_BINARY_DIR}/layers/rules.cmake)
+add_test(NAME layers COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/layers
+         -DRULES=${CMAKE_BINARY_DIR}/layers/rules.cmake -P ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.cmake)
+# The repository's root holds only what belongs there: no fuzzer artefacts, no stray outputs.
+add_test(NAME root_entries COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DBUILD=${CMAKE_BINARY_DIR}
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/root_test.cmake)
 
 # docs/architecture.md's thesis index names files and functions that exist.
 add_test(NAME docs_index COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/docs_index_test.cmake)

@@ -4,7 +4,7 @@
 
 #include "device/reference/reference_device.h"
 #include "model/model_host.h"  // PLB_REAL = double for cl/triangle.h
-#include "../../../cl/triangle.h"
+#include "cl/triangle.h"
 
 namespace plb {
 
