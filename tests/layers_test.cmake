@@ -124,7 +124,7 @@ function(plb_check_file root file allowed why dirs)
       plb_layer_of(${target} in)
       if(in)
         if(NOT in STREQUAL own)
-          plb_fail("${rel}: ${shown} (reaches ${folder_${in}}/ by a relative path; write \"${prefix_${in}}/...\")")
+          plb_fail("${rel}: ${shown} (reaches ${folder_${in}}/ by a relative path: write \"${prefix_${in}}/...\")")
         endif()
       elseif(target MATCHES "^include/")
         if(NOT "public" IN_LIST allowed)
@@ -159,8 +159,8 @@ endfunction()
 function(plb_check_tree root rules programs)
   plb_read_layers(${rules})
   set(internal public)
-  foreach(l IN LISTS layers)
-    if(NOT l STREQUAL "capi")
+  foreach(l IN LISTS layers)  # the layers of lib/ and cl/, not capi/
+    if(folder_${l} MATCHES "^lib/" OR l STREQUAL "cl")
       list(APPEND internal ${l})
     endif()
   endforeach()
@@ -231,7 +231,7 @@ plb_check_tree(${fx} fx_rules fx_programs)
 get_property(found GLOBAL PROPERTY PLB_FAILURES)
 set(expected
   "lib/low/a.h: #include \"mid/m.h\" (layer low may use: low)"
-  "lib/low/b.h: #  include \"../mid/m.h\" (reaches lib/mid/ by a relative path; write \"mid/...\")"
+  "lib/low/b.h: #  include \"../mid/m.h\" (reaches lib/mid/ by a relative path: write \"mid/...\")"
   "lib/mid/m.h: #include \"../../tests/helpers/h.h\" (a layer includes only layers and the public header)"
   "lib/mid/m.h: #include \"nowhere.h\" (found neither"
   "lib/stray.h: in lib/ but in no layer's folder"
