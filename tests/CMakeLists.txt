@@ -87,9 +87,11 @@ add_test(NAME test_c99 COMMAND test_c99)
 set_tests_properties(test_c99 PROPERTIES ENVIRONMENT
   "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/test_c99;PLUMBAGO_DEVICE=reference")
 
-# The parameter docs are generated from the table that validates the setters: they must match.
+# The parameter docs are generated from the table that validates the setters: they must match,
+# and each range, printed in its type, is what the setters (model/params.h) accept.
 add_executable(test_docs test_docs.cpp)
-target_link_libraries(test_docs PRIVATE plumbago Catch2::Catch2WithMain)
+target_link_libraries(test_docs PRIVATE plumbago_internal Catch2::Catch2WithMain)
+target_compile_options(test_docs PRIVATE ${PLB_WARNINGS})
 target_compile_definitions(test_docs PRIVATE PLB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME test_docs COMMAND test_docs)
 
@@ -208,7 +210,8 @@ add_test(NAME layers COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DWORK
 add_test(NAME root_entries COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DBUILD=${CMAKE_BINARY_DIR}
          -P ${CMAKE_CURRENT_SOURCE_DIR}/root_test.cmake)
 
-# docs/architecture.md's thesis index names files and functions that exist.
+# docs/architecture.md names only what exists: its files and folders, functions, constants and
+# record fields, and every folder of the root.
 add_test(NAME docs_index COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/docs_index_test.cmake)
 
 # The render report's table against plumbago.h's struct, the Python Structure and the JSON form.

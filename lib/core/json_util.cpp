@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/errors.h"
+#include "core/number_text.h"
 
 namespace plb {
 
@@ -14,8 +15,8 @@ double json_number(const nlohmann::json& j, const std::string& where, double lo,
   if (!j.is_number()) json_bad(where, "expected a number");
   double v = j.get<double>();
   if (!std::isfinite(v) || v < lo || v > hi)
-    fail(PLB_ERROR_OUT_OF_RANGE, where + ": " + std::to_string(v) + " is outside [" + std::to_string(lo) + ", " +
-                                     std::to_string(hi) + "]");
+    fail(PLB_ERROR_OUT_OF_RANGE, where + ": " + number_text(v) + " is outside [" + number_text(lo) + ", " +
+                                     number_text(hi) + "]");
   return v;
 }
 

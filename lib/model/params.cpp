@@ -4,18 +4,42 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "core/number_text.h"
 #include "model/grades.h"
 
 namespace plb {
 
 namespace {
 constexpr double kIntMax = 2147483647.0;
+constexpr int kMaxSparse = 16;  // accuracy sparse:K takes K in 1..kMaxSparse
 const char* type_name(ParamType t) {
   switch (t) {
     case ParamType::Int: return "int";
     case ParamType::Float: return "float";
     case ParamType::String: return "string";
     case ParamType::Floats: return "floats";
+  }
+  return "?";
+}
+
+// A parameter's range and default as docs/parameters.md prints them, in its type: integers as
+// integers, a string's values as a list (accuracy's as its pattern).
+std::string range_text(const ParamSpec& p) {
+  const std::string lo = number_text(p.min), hi = number_text(p.max);
+  switch (p.type) {
+    case ParamType::Int:
+    case ParamType::Float: return lo + " .. " + hi + " | " + number_text(p.def);
+    case ParamType::String: {
+      std::string ch = p.choices ? p.choices
+                     : std::string(p.name) == "accuracy"
+                         ? "exact|sparse:K (K = 1.." + std::to_string(kMaxSparse) + ")"
+                         : "any path";
+      for (size_t i = 0; (i = ch.find('|', i)) != std::string::npos;) ch.replace(i, 1, ", ");
+      return ch + " | " + (*p.def_string ? p.def_string : "\"\"");
+    }
+    case ParamType::Floats:
+      return std::to_string(p.min_count) + " to " + std::to_string(p.max_count) + " values in " + lo +
+             " .. " + hi + " | empty";
   }
   return "?";
 }
@@ -113,22 +137,8 @@ std::string params_markdown() {
       o << "\n## " << object << "\n\n| name | type | range | default | meaning |\n"
         << "|---|---|---|---|---|\n";
     }
-    o << "| `" << p.name << "` | " << type_name(p.type) << " | ";
-    switch (p.type) {
-      case ParamType::Int:
-      case ParamType::Float: o << p.min << " .. " << p.max << " | " << p.def; break;
-      case ParamType::String: {
-        std::string ch = p.choices ? p.choices : "any path";
-        for (size_t i = 0; (i = ch.find('|', i)) != std::string::npos;) ch.replace(i, 1, ", ");
-        o << ch << " | " << (*p.def_string ? p.def_string : "\"\"");
-        break;
-      }
-      case ParamType::Floats:
-        o << p.min_count << " to " << p.max_count << " values in " << p.min << " .. " << p.max
-          << " | empty";
-        break;
-    }
-    o << " | " << p.doc << " |\n";
+    o << "| `" << p.name << "` | " << type_name(p.type) << " | " << range_text(p) << " | " << p.doc
+      << " |\n";
   }
   return o.str();
 }
@@ -157,10 +167,9 @@ const ParamSpec& ParamSet::spec(const std::string& name, ParamType want) const {
 
 static void check_number(const ParamSpec& p, double v, const std::string& object) {
   if (!std::isfinite(v) || v < p.min || v > p.max) {
-    std::ostringstream o;
-    o << object << " parameter '" << p.name << "' = " << v << " is out of range [" << p.min
-      << ", " << p.max << "]";
-    fail(PLB_ERROR_OUT_OF_RANGE, o.str());
+    fail(PLB_ERROR_OUT_OF_RANGE, object + " parameter '" + p.name + "' = " + number_text(v) +
+                                     " is out of range [" + number_text(p.min) + ", " +
+                                     number_text(p.max) + "]");
   }
 }
 
@@ -242,8 +251,9 @@ AccuracyMode accuracy_mode(const std::string& mode) {
   };
   AccuracyMode m;
   if (mode == "exact") return m;
-  if (mode.rfind("sparse:", 0) == 0 && (m.sparse = k_of(7, 16)) > 0) return m;
-  fail(PLB_ERROR_OUT_OF_RANGE, "accuracy '" + mode + "' is not exact or sparse:K with K in 1..16");
+  if (mode.rfind("sparse:", 0) == 0 && (m.sparse = k_of(7, kMaxSparse)) > 0) return m;
+  fail(PLB_ERROR_OUT_OF_RANGE, "accuracy '" + mode + "' is not exact or sparse:K with K in 1.." +
+                                   std::to_string(kMaxSparse));
 }
 
 }  // namespace plb

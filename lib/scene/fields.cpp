@@ -1,19 +1,11 @@
 #include "scene/fields.h"
 
 #include <cmath>
-#include <cstdio>
 
 #include "core/errors.h"
+#include "core/number_text.h"
 
 namespace plb {
-
-namespace {
-std::string number_text(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.10g", v);
-  return b;
-}
-}  // namespace
 
 bool in_range(Field f, double v) {
   const FieldSpec& s = field(f);
