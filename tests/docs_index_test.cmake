@@ -3,7 +3,8 @@
 #   - `path: name` (the thesis index): the file exists and defines or calls name; a bare `name`
 #     after it in the same table row is in that file too;
 #   - a path (`lib/model/dab.h`, `opencl/`, `render.cpp`): it exists, from the root when its
-#     first folder is one of the root's, else as the end of some path of the tree;
+#     first folder is one of the root's, else as the end of some path of the tree (on a line
+#     that says what a new back end would add, its first two folders exist: `lib/device/cuda/`);
 #   - an identifier (`plbBatchAddDab`, `prepare_batch`, `PLB_VW`, `Device::open`, the function
 #     and the capital constants of `plbReadPaperField(..., PLB_FIELD_INTENSITY)`): a whole word
 #     of the code (lib/, capi/, include/, cl/, python/, examples/, fuzz/, and the CMake files);
@@ -147,6 +148,12 @@ foreach(line IN LISTS lines)
       continue()
     elseif(tok MATCHES "^[A-Za-z0-9_.-]*/[A-Za-z0-9_./-]*$" OR tok MATCHES "^[A-Za-z0-9_-]+\\.(h|hpp|cpp|c|cl|cmake|md|txt|py|toml|json)$")
       plb_check_path("${tok}" ok)
+      if(NOT ok AND line MATCHES "[^a-z]would[^a-z]" AND tok MATCHES "^([^/]+/[^/]+)/")
+        # what a new back end would add: a file to come, in a folder that is there
+        if(IS_DIRECTORY ${SRC}/${CMAKE_MATCH_1})
+          set(ok ON)
+        endif()
+      endif()
       if(NOT ok)
         string(APPEND failures "\n  ${tok}: no such file or folder")
       endif()
