@@ -21,12 +21,17 @@ if(PLUMBAGO_WHEEL)
   set(PLUMBAGO_BUILD_TESTS OFF)
   set(PLUMBAGO_BUILD_EXAMPLES OFF)
 endif()
+# Without OpenCL the library has the host reference alone (docs/architecture.md, back ends):
+# no OpenCL headers or loader needed, "auto" opens the reference, "opencl..." is an error.
+option(PLUMBAGO_OPENCL "Build the OpenCL back end" ON)
 option(PLUMBAGO_FUZZ "Build the libFuzzer targets of fuzz/ (clang; everything under ASan and UBSan)" OFF)
 
 include(GNUInstallDirs)
 
-set(CL_TARGET_OPENCL_VERSION 120)
-find_package(OpenCL REQUIRED)
+if(PLUMBAGO_OPENCL)
+  set(CL_TARGET_OPENCL_VERSION 120)
+  find_package(OpenCL REQUIRED)
+endif()
 find_package(OpenImageIO REQUIRED)
 # Debian 12's OpenImageIO config lists /usr/include/opencv4 even without OpenCV installed;
 # drop include directories that do not exist so the imported target is usable.
@@ -76,7 +81,8 @@ foreach(t IN LISTS PLB_LAYER_TARGETS)
 endforeach()
 
 add_library(plumbago SHARED ${PLB_OBJECTS})
-target_link_libraries(plumbago PRIVATE OpenCL::OpenCL OpenImageIO::OpenImageIO Threads::Threads
+get_property(PLB_BACK_END_LIBS GLOBAL PROPERTY PLB_BACK_END_LIBS)  # lib/device/CMakeLists.txt
+target_link_libraries(plumbago PRIVATE ${PLB_BACK_END_LIBS} OpenImageIO::OpenImageIO Threads::Threads
                       tinyobjloader::tinyobjloader)
 target_include_directories(plumbago PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -14,7 +14,7 @@
 #include "model/grades.h"
 #include "device/paper.h"
 #include "model/paper_texture.h"
-#include "model/reference.h"
+#include "device/reference/reference_paper.h"
 #include "scene/render.h"
 
 namespace plbtest {

@@ -3,11 +3,9 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
-#include <sstream>
 
 #include "core/errors.h"
-#include "device/opencl/cl_device.h"
-#include "device/reference/reference_device.h"
+#include "device/back_end.h"
 
 namespace plb {
 
@@ -17,29 +15,77 @@ std::string lower(std::string s) {
   return s;
 }
 
-// Higher is better: GPUs before accelerators before CPUs, then more compute units.
-int64_t rank(const ClDeviceInfo& d) {
-  int64_t kind = (d.type & CL_DEVICE_TYPE_GPU) ? 3 : (d.type & CL_DEVICE_TYPE_ACCELERATOR) ? 2 : 1;
-  return kind * 100000 + d.compute_units;
+// Whether a config (lower case) is one of a back end's: its word, or its word and a colon.
+bool is_config_of(const BackEnd& b, const std::string& lc) {
+  return lc == b.word || lc.rfind(b.word + ":", 0) == 0;
 }
 
-std::string describe(const ClDeviceInfo& d) {
-  std::ostringstream o;
-  o << d.name << " [" << d.platform_name << "; " << d.version << "; " << d.compute_units
-    << " compute units; " << (d.global_mem >> 20) << " MiB]";
-  return o.str();
+// Every device of every back end that was built (those matched by name only, if asked).
+std::vector<DeviceCandidate> all_devices(bool by_name_only) {
+  std::vector<DeviceCandidate> out;
+  for (const auto& b : back_ends()) {
+    if (!b.devices || (by_name_only && !b.by_name)) continue;
+    for (auto& d : b.devices()) out.push_back(std::move(d));
+  }
+  return out;
+}
+
+// "auto, reference, opencl, opencl:platform=N,device=M or a part of a device name"
+std::string usage_hint() {
+  std::vector<std::string> items{"auto"};
+  bool by_name = false;
+  for (const auto& b : back_ends()) {
+    if (!b.left_out_by.empty()) continue;
+    if (!b.syntax.empty()) items.push_back(b.syntax);
+    by_name = by_name || b.by_name;
+  }
+  if (by_name) items.push_back("a part of a device name");
+  std::string s = items.front();
+  for (size_t i = 1; i < items.size(); ++i) s += (i + 1 == items.size() ? " or " : ", ") + items[i];
+  return s;
+}
+
+// auto: the device of the highest rank; the reference, with the reasons, when no other back
+// end has one.
+std::shared_ptr<Device> open_auto() {
+  auto all = all_devices(false);
+  if (all.empty()) fail(PLB_ERROR_NO_DEVICE, "no back end can open a device");
+  auto best = std::max_element(all.begin(), all.end(), [](const DeviceCandidate& a, const DeviceCandidate& b) {
+    return a.rank < b.rank;
+  });
+  if (best->rank > 0) return best->open("auto chose " + best->description);
+  std::string why;
+  for (const auto& b : back_ends())
+    if (!b.none_found.empty()) why += (why.empty() ? "" : "; ") + b.none_found;
+  return best->open(why.empty() ? "" : why + "; using the " + best->name);
+}
+
+// A part of a device name, in the back ends' order.
+std::shared_ptr<Device> open_by_name(const std::string& config, const std::string& lc) {
+  auto all = all_devices(true);
+  for (auto& d : all)
+    if (lower(d.name).find(lc) != std::string::npos) return d.open("");
+  if (all.empty())
+    for (const auto& b : back_ends())
+      if (b.no_device_error) fail(PLB_ERROR_NO_DEVICE, b.no_device_error(config));
+  fail(PLB_ERROR_NO_DEVICE, "no device matches '" + config + "': use " + usage_hint() +
+                                " (`plumbago devices` lists them)");
 }
 
 }  // namespace
 
+BackEnd left_out_back_end(const std::string& word, const std::string& title, const std::string& option) {
+  BackEnd b;
+  b.word = word;
+  b.title = title;
+  b.none_found = "this library was built without " + title;
+  b.left_out_by = option;
+  return b;
+}
+
 std::vector<DeviceEntry> Device::list() {
   std::vector<DeviceEntry> out;
-  out.push_back({"reference", "Host reference (double precision, one thread)"});
-  for (const auto& d : cl_enumerate()) {
-    std::ostringstream c;
-    c << "opencl:platform=" << d.platform << ",device=" << d.device;
-    out.push_back({c.str(), describe(d)});
-  }
+  for (const auto& d : all_devices(false)) out.push_back({d.config, d.description});
   return out;
 }
 
@@ -49,52 +95,17 @@ std::shared_ptr<Device> Device::open(const std::string& config_in) {
     const char* env = std::getenv("PLUMBAGO_DEVICE");
     config = (env && *env) ? env : "auto";
   }
-  auto make_reference = [](const std::string& notice) -> std::shared_ptr<Device> {
-    return std::make_shared<ReferenceDevice>(notice);
-  };
-  auto make_cl = [](const ClDeviceInfo& info, const std::string& notice) -> std::shared_ptr<Device> {
-    return std::make_shared<ClDevice>(info, notice);
-  };
   const std::string lc = lower(config);
-  if (lc == "reference") return make_reference("");
-  auto all = cl_enumerate();
-  auto best = std::max_element(all.begin(), all.end(),
-                               [](const ClDeviceInfo& a, const ClDeviceInfo& b) { return rank(a) < rank(b); });
-  if (lc == "auto") {
-    if (all.empty())
-      return make_reference("no OpenCL platform or device found; using the host reference");
-    return make_cl(*best, "auto chose " + describe(*best));
+  for (const auto& b : back_ends()) {
+    if (!is_config_of(b, lc)) continue;
+    if (!b.left_out_by.empty())
+      fail(PLB_ERROR_NO_DEVICE, "device '" + config + "' needs " + b.title +
+                                    ", but this library was built without it (-D" + b.left_out_by +
+                                    "=OFF): use " + usage_hint());
+    if (auto d = b.open(config, lc)) return d;
   }
-  if (all.empty())
-    fail(PLB_ERROR_NO_DEVICE, "no OpenCL platform found for device '" + config +
-                                  "' (install an OpenCL driver, e.g. pocl-opencl-icd, or use "
-                                  "--device reference)");
-  if (lc == "opencl") return make_cl(*best, "");
-  if (lc.rfind("opencl:", 0) == 0) {
-    int plat = -1, devi = 0;
-    std::stringstream ss(lc.substr(7));
-    std::string item;
-    while (std::getline(ss, item, ',')) {
-      auto eq = item.find('=');
-      std::string key = item.substr(0, eq), val = eq == std::string::npos ? "" : item.substr(eq + 1);
-      char* end = nullptr;
-      long v = std::strtol(val.c_str(), &end, 10);
-      if (eq == std::string::npos || val.empty() || *end || v < 0 || (key != "platform" && key != "device"))
-        fail(PLB_ERROR_INVALID_ARGUMENT, "bad device config '" + config +
-                                             "': expected opencl:platform=N,device=M");
-      (key == "platform" ? plat : devi) = int(v);
-    }
-    if (plat < 0) plat = 0;
-    for (const auto& d : all)
-      if (d.platform == plat && d.device == devi) return make_cl(d, "");
-    fail(PLB_ERROR_NO_DEVICE, "no OpenCL device " + std::to_string(devi) + " on platform " +
-                                  std::to_string(plat) + " (`plumbago devices` lists them)");
-  }
-  for (const auto& d : all)
-    if (lower(d.name).find(lc) != std::string::npos) return make_cl(d, "");
-  fail(PLB_ERROR_NO_DEVICE, "no device matches '" + config +
-                                "': use auto, reference, opencl, opencl:platform=N,device=M or a "
-                                "part of a device name (`plumbago devices` lists them)");
+  if (lc == "auto") return open_auto();
+  return open_by_name(config, lc);
 }
 
 }  // namespace plb

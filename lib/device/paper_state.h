@@ -5,10 +5,16 @@
 #include <vector>
 
 #include "model/dab.h"
+#include "model/paper_texture.h"
 #include "plumbago/plumbago.h"
-#include "model/reference.h"
 
 namespace plb {
+
+// The paper parameters a batch of dabs reads: the lead that fills a grain's surface (Fs) and
+// volume (Fv), and the damage weight (lib/model/params.cpp).
+struct PaperConstants {
+  double Fs = 500, Fv = 2000, weight = 0.3;
+};
 
 // The effects a paper can show, worked out from its parameters at commit (docs/accuracy.md).
 // Devices allocate only the buffers these need and compile kernels with only these.

@@ -1,5 +1,5 @@
 plb_layer(model
-  SOURCES params.cpp params_json.cpp grades.cpp tip.cpp paper_texture.cpp dab.cpp reference.cpp scheduler.cpp
+  SOURCES params.cpp params_json.cpp grades.cpp tip.cpp paper_texture.cpp dab.cpp scheduler.cpp
   DEPS core)
 # The texture is the same bits on every machine (core/vector_clones.h): no fused multiply-adds.
 # No trapping math: the selects and clamps of its loops may run in vector registers (FP exceptions

@@ -5,7 +5,8 @@
 #include <algorithm>
 
 #include "core/errors.h"
-#include "model/reference.h"
+#include "device/back_end.h"
+#include "device/reference/reference_paper.h"
 
 namespace plb {
 
@@ -83,6 +84,26 @@ std::unique_ptr<PaperState> ReferenceDevice::new_paper(int width, int height) co
 
 VisibilityResult ReferenceDevice::compute_visibility(const VisibilityInput& in) const {
   return compute_visibility_host(in);
+}
+
+// The reference's factory: always there, rank 0 (auto's fallback), opened by "reference" alone.
+BackEnd reference_back_end() {
+  BackEnd b;
+  b.word = "reference";
+  b.title = "the host reference";
+  b.syntax = "reference";
+  b.by_name = false;
+  b.devices = [] {
+    auto open = [](const std::string& notice) -> std::shared_ptr<Device> {
+      return std::make_shared<ReferenceDevice>(notice);
+    };
+    return std::vector<DeviceCandidate>{
+        {"reference", "host reference", "Host reference (double precision, one thread)", 0, open}};
+  };
+  b.open = [](const std::string&, const std::string& lc) -> std::shared_ptr<Device> {
+    return lc == "reference" ? std::make_shared<ReferenceDevice>("") : nullptr;
+  };
+  return b;
 }
 
 }  // namespace plb

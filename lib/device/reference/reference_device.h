@@ -1,4 +1,4 @@
-// The host reference back end: papers in double precision (model/reference.h) and visibility
+// The host reference back end: papers in double precision (reference_paper.h) and visibility
 // on the host, one thread.
 #pragma once
 #include <memory>

@@ -1,4 +1,4 @@
-#include "model/reference.h"
+#include "device/reference/reference_paper.h"
 
 #include <algorithm>
 #include <cmath>

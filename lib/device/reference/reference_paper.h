@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/memory.h"
+#include "device/paper_state.h"
 #include "model/dab.h"
 #include "model/paper_texture.h"
 
@@ -16,10 +17,6 @@ namespace plb {
 // five fields are 640 MiB).
 template <class T>
 using HostField = ZeroedVector<T>;
-
-struct PaperConstants {
-  double Fs = 500, Fv = 2000, weight = 0.3;
-};
 
 class ReferencePaper {
  public:
