@@ -1,9 +1,10 @@
 /*
  * The pencil-and-paper equations of chapter 3, written once in the subset of C that is both
  * OpenCL C 1.2 and C++17. The OpenCL kernels include this text with PLB_REAL = float; the host
- * reference (lib/model/reference.cpp) includes it with PLB_REAL = double. Keeping one text means the
- * device and the reference cannot drift apart in the equations; they differ only in precision
- * and in how the work is scheduled (gather per cell on the device, scatter per grain on the host).
+ * reference (lib/device/reference/reference_paper.cpp) includes it with PLB_REAL = double.
+ * Keeping one text means the device and the reference cannot drift apart in the equations; they
+ * differ only in precision and in how the work is scheduled (gather per cell on the device,
+ * scatter per grain on the host).
  *
  * The includer defines PLB_REAL, PLB_LONG, PLB_INLINE, PLB_FMIN/FMAX and includes cl/shared.h first.
  * plb_grain and plb_cell_deposit compute in PLB_GREAL, which defaults to PLB_REAL; the device's

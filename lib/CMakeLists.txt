@@ -1,8 +1,9 @@
 # The library in layers, each an object library that may use only the layers named in its
 # DEPS (tests/layers_test.cmake checks the includes against the same list):
 #   core     errors, geometry, projection, random, JSON helpers, image files
-#   model    chapters 3-4 on the host: parameters, grades, tip, dabs, paper texture, reference
-#   device   one Device interface; back ends in reference/ and opencl/; papers and pencils
+#   model    chapters 3-4 on the host: parameters, grades, tip, dabs, paper texture, scheduler
+#   device   one Device interface; back ends in reference/ and opencl/ (they register in
+#            device/CMakeLists.txt); papers and pencils
 #   strokes  chapter 5: strokes, mark-making, the stroke JSON
 #   image    4.4.2: photographs in pencil
 #   scene    chapter 6: models, camera, visibility, analysis, tone charts, outline, shading

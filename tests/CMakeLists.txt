@@ -4,12 +4,32 @@ add_library(plumbago_test_support STATIC support.cpp)
 target_link_libraries(plumbago_test_support PUBLIC plumbago_internal Catch2::Catch2)
 target_compile_options(plumbago_test_support PRIVATE ${PLB_WARNINGS})
 
+# A build without OpenCL (-DPLUMBAGO_OPENCL=OFF, .ci/no-opencl) runs every test that does not
+# need it. A Catch2 program's cases tagged [opencl] are left out of its run and registered apart
+# as <test>_opencl, disabled; tests that need OpenCL throughout are registered disabled. ctest
+# lists both as not run ("Disabled", label needs_opencl), never as passed.
+function(plb_needs_opencl)
+  if(NOT PLUMBAGO_OPENCL)
+    set_tests_properties(${ARGN} PROPERTIES DISABLED ON LABELS needs_opencl)
+  endif()
+endfunction()
+# Registers test `name` running Catch2 program `exe` (arguments after it), as said above.
+function(plb_catch name exe)
+  if(PLUMBAGO_OPENCL)
+    add_test(NAME ${name} COMMAND ${exe} ${ARGN})
+  else()
+    add_test(NAME ${name} COMMAND ${exe} ${ARGN} "~[opencl]")
+    add_test(NAME ${name}_opencl COMMAND ${exe} "[opencl]")
+    plb_needs_opencl(${name}_opencl)
+  endif()
+endfunction()
+
 # Each test program gets its own PoCL cache directory, so parallel ctest runs never race on it.
 function(plb_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE plumbago_test_support Catch2::Catch2WithMain)
   target_compile_options(${name} PRIVATE ${PLB_WARNINGS})
-  add_test(NAME ${name} COMMAND ${name})
+  plb_catch(${name} ${name})
   set_tests_properties(${name} PROPERTIES
     ENVIRONMENT "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/${name};PLUMBAGO_DEVICE=")
 endfunction()
@@ -32,7 +52,7 @@ target_compile_definitions(test_look PRIVATE PLB_SOURCE_DIR="${PROJECT_SOURCE_DI
 # stability under every mode: the core hard cases again, with each paper in an approximate mode
 foreach(mode sparse:2 sparse:16)
   string(REPLACE ":" "_" tag ${mode})
-  add_test(NAME test_hard_cases_${tag} COMMAND test_hard_cases)
+  plb_catch(test_hard_cases_${tag} test_hard_cases)
   set_tests_properties(test_hard_cases_${tag} PROPERTIES ENVIRONMENT
     "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/test_hard_cases_${tag};PLUMBAGO_DEVICE=;PLB_TEST_ACCURACY=${mode}")
 endforeach()
@@ -40,11 +60,16 @@ endforeach()
 add_test(NAME test_device_vs_reference_device_buffers COMMAND test_device_vs_reference)
 set_tests_properties(test_device_vs_reference_device_buffers PROPERTIES ENVIRONMENT
   "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/test_device_vs_reference_db;PLUMBAGO_DEVICE=;PLUMBAGO_CL_HOST_FIELDS=0")
+# every case of it compares the OpenCL device with the reference
+plb_needs_opencl(test_device_vs_reference test_device_vs_reference_device_buffers)
 target_compile_definitions(test_render3d PRIVATE PLB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_definitions(test_scene PRIVATE PLB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_executable(test_errors test_errors.cpp)
-target_link_libraries(test_errors PRIVATE plumbago_test_support Catch2::Catch2WithMain)
-target_compile_options(test_errors PRIVATE ${PLB_WARNINGS})
+# OpenCL's program builds and its missing platform: built only with OpenCL.
+if(PLUMBAGO_OPENCL)
+  add_executable(test_errors test_errors.cpp)
+  target_link_libraries(test_errors PRIVATE plumbago_test_support Catch2::Catch2WithMain)
+  target_compile_options(test_errors PRIVATE ${PLB_WARNINGS})
+endif()
 add_test(NAME test_errors COMMAND test_errors "~[noplatform]")
 set_tests_properties(test_errors PROPERTIES ENVIRONMENT
   "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/test_errors;PLUMBAGO_DEVICE=")
@@ -53,23 +78,32 @@ file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/no-opencl-vendors)
 add_test(NAME test_no_platform COMMAND test_errors "[noplatform]")
 set_tests_properties(test_no_platform PROPERTIES ENVIRONMENT
   "OCL_ICD_VENDORS=${CMAKE_BINARY_DIR}/no-opencl-vendors;OPENCL_VENDOR_PATH=${CMAKE_BINARY_DIR}/no-opencl-vendors;PLUMBAGO_DEVICE=")
+plb_needs_opencl(test_errors test_no_platform)
 
-# The C API tests use only the public header and the shared library.
+# The C API tests use only the public header and the shared library. Their fixture's device is
+# "opencl", or $PLB_TEST_DEVICE: the reference in a build without OpenCL.
+function(plb_fixture_on_reference name)
+  if(NOT PLUMBAGO_OPENCL)
+    set_property(TEST ${name} APPEND PROPERTY ENVIRONMENT "PLB_TEST_DEVICE=reference")
+  endif()
+endfunction()
 add_executable(test_capi test_capi.cpp)
 target_link_libraries(test_capi PRIVATE plumbago Catch2::Catch2WithMain)
 target_compile_options(test_capi PRIVATE ${PLB_WARNINGS})
 target_compile_definitions(test_capi PRIVATE PLB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_test(NAME test_capi COMMAND test_capi)
+plb_catch(test_capi test_capi)
 set_tests_properties(test_capi PROPERTIES ENVIRONMENT
   "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/test_capi;PLUMBAGO_DEVICE=")
+plb_fixture_on_reference(test_capi)
 
 # Strokes as data and image options through the public header and the shared library.
 add_executable(test_strokes_data test_strokes_data.cpp)
 target_link_libraries(test_strokes_data PRIVATE plumbago Catch2::Catch2WithMain)
 target_compile_options(test_strokes_data PRIVATE ${PLB_WARNINGS})
-add_test(NAME test_strokes_data COMMAND test_strokes_data)
+plb_catch(test_strokes_data test_strokes_data)
 set_tests_properties(test_strokes_data PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} ENVIRONMENT
   "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/test_strokes_data;PLUMBAGO_DEVICE=")
+plb_fixture_on_reference(test_strokes_data)
 # Devices released at exit, after the per-thread error state is gone (found by fuzzing); under
 # .ci/sanitizers AddressSanitizer checks that nothing freed is touched.
 add_executable(test_exit_release exit_release.cpp)
@@ -171,7 +205,7 @@ add_test(NAME wrapper_coverage COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_D
 add_executable(test_wrapper test_wrapper.cpp)
 target_link_libraries(test_wrapper PRIVATE plumbago Catch2::Catch2WithMain)
 target_compile_options(test_wrapper PRIVATE ${PLB_WARNINGS})
-add_test(NAME test_wrapper COMMAND test_wrapper)
+plb_catch(test_wrapper test_wrapper)
 set_tests_properties(test_wrapper PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} ENVIRONMENT
   "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/test_wrapper;PLUMBAGO_DEVICE=")
 plb_test(test_smooth test_smooth.cpp)
