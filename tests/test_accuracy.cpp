@@ -56,7 +56,7 @@ double mean_abs(const std::vector<float>& a, const std::vector<float>& b) {
 
 }  // namespace
 
-TEST_CASE("sparse:1 equals exact, bit for bit, in every field", "[accuracy]") {
+TEST_CASE("sparse:1 equals exact, bit for bit, in every field", "[accuracy][opencl]") {
   const plb::DabBatch b = hatching(96);
   for (PlbField f : {PLB_FIELD_INTENSITY, PLB_FIELD_HEIGHT, PLB_FIELD_GRAPHITE, PLB_FIELD_CLAY, PLB_FIELD_SATURATION}) {
     const auto e = run("exact", b, 96, f), k1 = run("sparse:1", b, 96, f);
@@ -64,7 +64,7 @@ TEST_CASE("sparse:1 equals exact, bit for bit, in every field", "[accuracy]") {
   }
 }
 
-TEST_CASE("every mode is deterministic", "[accuracy]") {
+TEST_CASE("every mode is deterministic", "[accuracy][opencl]") {
   const plb::DabBatch b = hatching(96);
   for (const char* mode : {"exact", "sparse:2", "sparse:8", "sparse:16"}) {
     INFO(mode);
@@ -73,7 +73,7 @@ TEST_CASE("every mode is deterministic", "[accuracy]") {
   }
 }
 
-TEST_CASE("accuracy modes are validated", "[accuracy]") {
+TEST_CASE("accuracy modes are validated", "[accuracy][opencl]") {
   auto p = make_paper(opencl_device(), {16, 16, "flat", 1, 100, 0.3, 500, 2000, 0.98});
   for (const char* bad : {"batched:8", "fast", "sparse", "sparse:0", "sparse:17", "sparse:2x", "sparse:-1", "exact "}) {
     try {
@@ -115,7 +115,7 @@ TEST_CASE("sparse:K keeps every K-th dab of a stroke; each stands for those it r
 }
 
 TEST_CASE("sparse:K trades error for time: the tone holds at K = 2, the device agrees with the reference",
-          "[accuracy][sparse]") {
+          "[accuracy][sparse][opencl]") {
   const plb::DabBatch b = hatching(96);
   const auto exact = run("exact", b, 96);
   double last = 0;
@@ -185,7 +185,7 @@ std::pair<size_t, Run> effects_saved(const PaperSpec& spec, const plb::DabBatch&
 }
 }  // namespace
 
-TEST_CASE("effects switched off give the same bits where they are zero, in less memory", "[effects]") {
+TEST_CASE("effects switched off give the same bits where they are zero, in less memory", "[effects][opencl]") {
   const plb::DabBatch b = hatching(96);
   SECTION("no damage: weight 0 compiles the damage out") {
     const PaperSpec spec{96, 96, "rough", 3, 100, 0.0, 500, 2000, 0.98};
@@ -216,7 +216,7 @@ TEST_CASE("effects switched off give the same bits where they are zero, in less 
   }
 }
 
-TEST_CASE("a buffer that appears later stands for the constant it replaced", "[effects]") {
+TEST_CASE("a buffer that appears later stands for the constant it replaced", "[effects][opencl]") {
   // flat paper without damage, then the weight is raised: the heights buffer appears, flat
   auto p = make_paper(opencl_device(), {64, 64, "flat", 1, 100, 0.0, 500, 2000, 1.0});
   const size_t small = p->bytes();
@@ -239,7 +239,7 @@ TEST_CASE("a buffer that appears later stands for the constant it replaced", "[e
   }
 }
 
-TEST_CASE("effects on whole scenes: no damage, no blenders, flat paper", "[effects][scene]") {
+TEST_CASE("effects on whole scenes: no damage, no blenders, flat paper", "[effects][scene][opencl]") {
   plb::write_demo_model("accuracy_cube.obj", "cube");
   auto render = [](const std::string& texture, double weight, const std::string& effects, size_t* bytes) {
     plb::SceneSpec s = quick_scene("accuracy_cube.obj", 128, "hatching", 4, 2);

@@ -260,7 +260,7 @@ TEST_CASE("parameters: unknown names, wrong types, out-of-range values", "[capi]
   plbReleasePaper(paper);
 }
 
-TEST_CASE("papers: bad sizes, too large for the device, not committed", "[capi]") {
+TEST_CASE("papers: bad sizes, too large for the device, not committed", "[capi][opencl]") {
   Fixture f;
   CHECK(plbNewPaper(f.dev, 0, 10) == nullptr);
   CHECK(take(f.dev) == PLB_ERROR_OUT_OF_RANGE);
@@ -322,7 +322,7 @@ TEST_CASE("bad dabs are rejected whole and leave the paper unchanged", "[capi]")
   plbReleasePaper(paper);
 }
 
-TEST_CASE("device configs", "[capi]") {
+TEST_CASE("device configs", "[capi][opencl]") {
   take(nullptr);
   CHECK(plbNewDevice("opencl:platform=99,device=0") == nullptr);
   CHECK(take(nullptr) == PLB_ERROR_NO_DEVICE);

@@ -121,7 +121,7 @@ plb::DabBatch long_stroke(int size, double gap, const char* grade, bool blend) {
 }
 }  // namespace
 
-TEST_CASE("device matches the reference on 240 seeded random batches", "[device]") {
+TEST_CASE("device matches the reference on 240 seeded random batches", "[device][opencl]") {
   Stats st;
   for (uint64_t seed = 1; seed <= 240; ++seed) compare_case(seed, st);
   std::printf("device vs reference: %zu cells, max |dh| %.3g, max lead rel %.3g, max |dI| %.3g, "
@@ -130,7 +130,7 @@ TEST_CASE("device matches the reference on 240 seeded random batches", "[device]
   CHECK(double(st.near_height) < 0.02 * double(st.cells));
 }
 
-TEST_CASE("device matches the reference on long single strokes, damaged and undamaged, with a blender", "[device]") {
+TEST_CASE("device matches the reference on long single strokes, damaged and undamaged, with a blender", "[device][opencl]") {
   Stats st;
   uint64_t seed = 1000;
   for (double weight : {0.0, 0.5})

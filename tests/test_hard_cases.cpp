@@ -40,7 +40,7 @@ std::vector<std::vector<float>> all_fields(plb::Paper& p) {
 }
 }  // namespace
 
-TEST_CASE("flat paper takes a surface layer F_s P_a per grain, spread evenly (D_k = 1/4)", "[hard]") {
+TEST_CASE("flat paper takes a surface layer F_s P_a per grain, spread evenly (D_k = 1/4)", "[hard][opencl]") {
   for (auto& dev : devices()) {
     INFO(dev->kind);
     PaperSpec s;
@@ -67,7 +67,7 @@ TEST_CASE("flat paper takes a surface layer F_s P_a per grain, spread evenly (D_
   }
 }
 
-TEST_CASE("all-zero heights distribute lead evenly and stay finite", "[hard]") {
+TEST_CASE("all-zero heights distribute lead evenly and stay finite", "[hard][opencl]") {
   const std::string path = (std::filesystem::temp_directory_path() / "plb_zero_heights.png").string();
   plb::write_grey(path, 8, 8, std::vector<float>(64, 0.f));
   for (auto& dev : devices()) {
@@ -93,7 +93,7 @@ TEST_CASE("all-zero heights distribute lead evenly and stay finite", "[hard]") {
   std::filesystem::remove(path);
 }
 
-TEST_CASE("pressure 0 changes nothing", "[hard]") {
+TEST_CASE("pressure 0 changes nothing", "[hard][opencl]") {
   for (auto& dev : devices()) {
     INFO(dev->kind);
     PaperSpec s;
@@ -109,7 +109,7 @@ TEST_CASE("pressure 0 changes nothing", "[hard]") {
   }
 }
 
-TEST_CASE("10,000 dabs on one spot stay finite, in range, and only darken", "[hard]") {
+TEST_CASE("10,000 dabs on one spot stay finite, in range, and only darken", "[hard][opencl]") {
   for (auto& dev : devices()) {
     INFO(dev->kind);
     PaperSpec s;
@@ -136,7 +136,7 @@ TEST_CASE("10,000 dabs on one spot stay finite, in range, and only darken", "[ha
   }
 }
 
-TEST_CASE("degenerate tips deposit nothing and break nothing", "[hard]") {
+TEST_CASE("degenerate tips deposit nothing and break nothing", "[hard][opencl]") {
   for (auto& dev : devices()) {
     INFO(dev->kind);
     auto paper = make_paper(dev, PaperSpec{});
@@ -167,7 +167,7 @@ TEST_CASE("degenerate tips deposit nothing and break nothing", "[hard]") {
   }
 }
 
-TEST_CASE("1x1 and 2x2 papers", "[hard]") {
+TEST_CASE("1x1 and 2x2 papers", "[hard][opencl]") {
   for (auto& dev : devices()) {
     INFO(dev->kind);
     auto pen = pencil_state("4B", "broad", 2.0);
@@ -191,7 +191,7 @@ TEST_CASE("1x1 and 2x2 papers", "[hard]") {
   }
 }
 
-TEST_CASE("dabs entirely off the paper change nothing", "[hard]") {
+TEST_CASE("dabs entirely off the paper change nothing", "[hard][opencl]") {
   for (auto& dev : devices()) {
     INFO(dev->kind);
     auto paper = make_paper(dev, PaperSpec{});
@@ -225,7 +225,7 @@ TEST_CASE("NaN or infinite pressure or position is an error and adds nothing", "
   }
 }
 
-TEST_CASE("the same batch twice gives identical bytes", "[determinism]") {
+TEST_CASE("the same batch twice gives identical bytes", "[determinism][opencl]") {
   for (auto& dev : devices()) {
     INFO(dev->kind);
     Rng rng(77);
@@ -243,7 +243,7 @@ TEST_CASE("the same batch twice gives identical bytes", "[determinism]") {
   }
 }
 
-TEST_CASE("the model darkens with pressure and softness, and damage flattens", "[model]") {
+TEST_CASE("the model darkens with pressure and softness, and damage flattens", "[model][opencl]") {
   auto dev = opencl_device();
   auto tone = [&](const std::string& grade, float pressure, double weight) {
     PaperSpec s;

@@ -72,7 +72,7 @@ Rendered render_768(const std::shared_ptr<plb::Device>& dev, const char* name) {
 
 }  // namespace
 
-TEST_CASE("no black specks on any bundled scene at 768 px", "[look]") {
+TEST_CASE("no black specks on any bundled scene at 768 px", "[look][opencl]") {
   auto dev = plbtest::opencl_device();
   for (const char* name : {"cube_mass", "cube_hatching", "cube_feathering", "parallelepipeds", "church", "desk", "chair", "sphere"}) {
     plb::SceneSpec scene = plb::load_scene_file(kScenes + name + ".json");
@@ -86,7 +86,7 @@ TEST_CASE("no black specks on any bundled scene at 768 px", "[look]") {
   }
 }
 
-TEST_CASE("hatched faces show their strokes' directions", "[look]") {
+TEST_CASE("hatched faces show their strokes' directions", "[look][opencl]") {
   auto dev = plbtest::opencl_device();
   const Rendered r = render_768(dev, "cube_hatching");
   int faces = 0, crossed = 0;
@@ -109,7 +109,7 @@ TEST_CASE("hatched faces show their strokes' directions", "[look]") {
   CHECK(crossed >= 1);  // the darker faces are cross-hatched
 }
 
-TEST_CASE("mass shading has no direction", "[look]") {
+TEST_CASE("mass shading has no direction", "[look][opencl]") {
   // Mass is an even tone: inside each face, no direction stands out of the power spectrum more
   // than the paper's own grain lets it (white noise gives about 1.2 in a 128-px window, the
   // semi-rough paper's heights 1.3-1.6; hatching gives 3 and more).
@@ -127,7 +127,7 @@ TEST_CASE("mass shading has no direction", "[look]") {
   CHECK(faces >= 3);  // the cube's three visible faces
 }
 
-TEST_CASE("after every step, each region's tone is near its target, darker targets darker", "[look][tone]") {
+TEST_CASE("after every step, each region's tone is near its target, darker targets darker", "[look][tone][opencl]") {
   auto dev = plbtest::opencl_device();
   for (const char* name : {"cube_mass", "parallelepipeds", "church"}) {
     plb::SceneSpec scene = plb::load_scene_file(kScenes + name + ".json");
@@ -186,7 +186,7 @@ TEST_CASE("after every step, each region's tone is near its target, darker targe
   }
 }
 
-TEST_CASE("damage fades the grain; it never darkens a patch (fig. 3.27)", "[look][damage]") {
+TEST_CASE("damage fades the grain; it never darkens a patch (fig. 3.27)", "[look][damage][opencl]") {
   auto dev = plbtest::opencl_device();
   const int n = 96;
   const plb::PencilState firm = plbtest::pencil_state("8H", "broad");

@@ -194,7 +194,7 @@ TEST_CASE("bridged polygons: two holes in a concave outline, in a file", "[obj][
   CHECK(m.edges.size() == 6 + 4 + 4);  // neither bridge is an edge
 }
 
-TEST_CASE("up axis: a Z-up or X-up model turned up is the Y-up model", "[obj][up]") {
+TEST_CASE("up axis: a Z-up or X-up model turned up is the Y-up model", "[obj][up][opencl]") {
   // the demo chair (Y-up, standing on y = 0, its back on one side) written the other ways: the
   // turn maps Z-up (x, y, z) to (x, z, -y) and X-up to (-y, x, z), so the file has (x, -z, y) and
   // (y, -x, z). Quarter turns only move and negate numbers: the results are exactly equal.

@@ -200,7 +200,7 @@ TEST_CASE("OBJ files: polygons kept, indices checked, points and lines ignored",
   }
 }
 
-TEST_CASE("visibility of a cube seen from a corner: 3 faces and 9 edges", "[render3d][visibility]") {
+TEST_CASE("visibility of a cube seen from a corner: 3 faces and 9 edges", "[render3d][visibility][opencl]") {
   const plb::Mesh m = boxes({{{-1, -1, -1}, {1, 1, 1}}});
   const plb::View v = corner_view(m, 160);
   for (auto dev : {reference_device(), opencl_device()}) {
@@ -213,7 +213,7 @@ TEST_CASE("visibility of a cube seen from a corner: 3 faces and 9 edges", "[rend
   }
 }
 
-TEST_CASE("the device's visibility agrees with the host reference", "[render3d][visibility]") {
+TEST_CASE("the device's visibility agrees with the host reference", "[render3d][visibility][opencl]") {
   // the church from the default camera, with shadows: depth, faces, edge samples and shadow mask
   const plb::Mesh m = plb::demo_mesh("church");
   plb::CameraSpec cam;
@@ -241,7 +241,7 @@ TEST_CASE("the device's visibility agrees with the host reference", "[render3d][
   CHECK(ref.visible_faces == dev.visible_faces);
 }
 
-TEST_CASE("a box hidden behind another shows nothing", "[render3d][visibility]") {
+TEST_CASE("a box hidden behind another shows nothing", "[render3d][visibility][opencl]") {
   // the small box (faces 6..11) is right behind the big one along the view axis
   const plb::Mesh m = boxes({{{-2, -2, -1}, {2, 2, 1}}, {{-0.5, -0.5, -4}, {0.5, 0.5, -3}}});
   for (bool persp : {true, false}) {
@@ -257,7 +257,7 @@ TEST_CASE("a box hidden behind another shows nothing", "[render3d][visibility]")
   }
 }
 
-TEST_CASE("an edge half behind a wall is cut where the wall is", "[render3d][visibility]") {
+TEST_CASE("an edge half behind a wall is cut where the wall is", "[render3d][visibility][opencl]") {
   // a thin horizontal plank far back, crossing x = 0; a wall in front covers x < 0
   plb::PolyModel pm;
   pm.box({-3, -0.1, -3}, {3, 0.1, -2.8});  // plank
@@ -289,7 +289,7 @@ TEST_CASE("an edge half behind a wall is cut where the wall is", "[render3d][vis
   }
 }
 
-TEST_CASE("edge classes on a cube, a cylinder and an open box; triangulated quads merge", "[render3d][edges]") {
+TEST_CASE("edge classes on a cube, a cylinder and an open box; triangulated quads merge", "[render3d][edges][opencl]") {
   auto kinds = [](const plb::SceneAnalysis& a) {
     std::map<plb::EdgeKind, int> k;
     for (auto e : a.edge_kind) ++k[e];
@@ -373,7 +373,7 @@ TEST_CASE("edge classes on a cube, a cylinder and an open box; triangulated quad
   }
 }
 
-TEST_CASE("tone value charts are monotone; targets outside clamp to the ends", "[render3d][chart]") {
+TEST_CASE("tone value charts are monotone; targets outside clamp to the ends", "[render3d][chart][opencl]") {
   auto dev = opencl_device();
   plb::ParamSet paper("paper");
   paper.set_float("dpi", 100);
@@ -409,7 +409,7 @@ TEST_CASE("tone value charts are monotone; targets outside clamp to the ends", "
   }
 }
 
-TEST_CASE("tone fidelity: each region's mean is near its target, darker targets darker", "[render3d][tone]") {
+TEST_CASE("tone fidelity: each region's mean is near its target, darker targets darker", "[render3d][tone][opencl]") {
   auto dev = opencl_device();
   for (const char* model : {"cube", "parallelepipeds"}) {
     plb::SceneSpec scene = shading_scene(demo_obj(model), "mass", std::string(model) == "cube" ? 320 : 560);
@@ -463,7 +463,7 @@ TEST_CASE("tone fidelity: each region's mean is near its target, darker targets 
   }
 }
 
-TEST_CASE("shading strokes stay inside their region, dilated by the tip", "[render3d][clip]") {
+TEST_CASE("shading strokes stay inside their region, dilated by the tip", "[render3d][clip][opencl]") {
   auto dev = opencl_device();
   const plb::Mesh m = plb::demo_mesh("parallelepipeds");
   plb::CameraSpec cam;
@@ -513,7 +513,7 @@ TEST_CASE("shading strokes stay inside their region, dilated by the tip", "[rend
   }
 }
 
-TEST_CASE("every assimp test model renders or gives a clear error", "[render3d][robust]") {
+TEST_CASE("every assimp test model renders or gives a clear error", "[render3d][robust][opencl]") {
   std::vector<std::string> files;
   for (std::string dir : {"/usr/share/assimp/models/OBJ", "/usr/share/assimp/models/OBJ/invalid"}) {
     DIR* d = opendir(dir.c_str());
@@ -540,7 +540,7 @@ TEST_CASE("every assimp test model renders or gives a clear error", "[render3d][
   CHECK(rendered >= files.size() / 2);
 }
 
-TEST_CASE("hard scenes: camera inside the model, model behind the camera", "[render3d][robust]") {
+TEST_CASE("hard scenes: camera inside the model, model behind the camera", "[render3d][robust][opencl]") {
   auto dev = opencl_device();
   const std::string cube = demo_obj("cube");
   plb::SceneSpec s = quick_scene(cube, 96, "hatching", 3, 1);
@@ -569,7 +569,7 @@ TEST_CASE("hard scenes: camera inside the model, model behind the camera", "[ren
   }
 }
 
-TEST_CASE("the same scene and seed give identical bytes; progress reports and cancels", "[render3d][determinism]") {
+TEST_CASE("the same scene and seed give identical bytes; progress reports and cancels", "[render3d][determinism][opencl]") {
   auto dev = opencl_device();
   plb::SceneSpec s = plb::load_scene_file(std::string(PLB_SOURCE_DIR) + "/examples/scenes/church.json");
   s.size = 160;
@@ -636,7 +636,7 @@ TEST_CASE("the bundled demo models are what the generator writes", "[render3d][m
 // the host from the same inputs), so a whole render differs only where float and double
 // deposits round apart. Measured at the church's own size (1024 px): 0.007% of pixels differ by
 // more than 8/255, the largest difference is 13/255; the bound is 0.2% (the issue's figure).
-TEST_CASE("the church on the reference and on PoCL differs only by rounding", "[render3d][devices]") {
+TEST_CASE("the church on the reference and on PoCL differs only by rounding", "[render3d][devices][opencl]") {
   plb::SceneSpec s = plb::load_scene_file(std::string(PLB_SOURCE_DIR) + "/examples/scenes/church.json");
   auto a = plb::render_scene(opencl_device(), s, {}, nullptr);
   auto b = plb::render_scene(reference_device(), s, {}, nullptr);

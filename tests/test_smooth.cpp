@@ -92,7 +92,7 @@ double dihedral_deg(const plb::Mesh& m, const plb::Edge& e) {
 
 }  // namespace
 
-TEST_CASE("a smooth sphere is shaded without face borders, lit to dark", "[smooth]") {
+TEST_CASE("a smooth sphere is shaded without face borders, lit to dark", "[smooth][opencl]") {
   const SphereRender& s = sphere_render();
   REQUIRE(s.mesh.faces.size() >= 1000);
   // Every edge between two faces of the smooth surface (dihedral below the crease angle): cells
@@ -164,7 +164,7 @@ TEST_CASE("a smooth sphere is shaded without face borders, lit to dark", "[smoot
   CHECK(walk.front() - walk.back() > 0.3);
 }
 
-TEST_CASE("a smooth sphere's silhouette is drawn as long strokes, darker than its shading", "[smooth]") {
+TEST_CASE("a smooth sphere's silhouette is drawn as long strokes, darker than its shading", "[smooth][opencl]") {
   const SphereRender& s = sphere_render();
   size_t silhouette = 0;
   for (const plb::VisibleSegment& g : s.an.segments) silhouette += g.kind == plb::EdgeKind::Silhouette;
@@ -206,7 +206,7 @@ TEST_CASE("a smooth sphere's silhouette is drawn as long strokes, darker than it
   CHECK(line / n <= shade / n);
 }
 
-TEST_CASE("a file's vertex normals decide smooth and hard edges", "[smooth]") {
+TEST_CASE("a file's vertex normals decide smooth and hard edges", "[smooth][opencl]") {
   // two quads folded along x = 0 by `fold` degrees; vn either shared along the fold (one
   // normal per fold vertex, the mean of the faces') or split (each face its own)
   const auto regions = [](double fold, bool shared) {

@@ -117,7 +117,7 @@ TEST_CASE("zero-length, repeated, empty and NaN paths", "[strokes]") {
   }
 }
 
-TEST_CASE("character parameters change the stroke the way the thesis says", "[strokes]") {
+TEST_CASE("character parameters change the stroke the way the thesis says", "[strokes][opencl]") {
   auto dev = opencl_device();
   auto pen = pencil_state("4B", "typical", 1.0);
   auto with = [&](auto change) {
@@ -177,7 +177,7 @@ TEST_CASE("character parameters change the stroke the way the thesis says", "[st
   CHECK(hi - lo > 0.5f);
 }
 
-TEST_CASE("hatching at spacing d gives parallel strokes d apart", "[marks]") {
+TEST_CASE("hatching at spacing d gives parallel strokes d apart", "[marks][opencl]") {
   auto dev = opencl_device();
   for (double d : {0.1, 0.2}) {
     plb::DrawItem it;
@@ -241,7 +241,7 @@ TEST_CASE("zigzag connects at t1 and t2; feathering breaks at c", "[marks]") {
   for (size_t i = 7; i < r.size(); i += 7) REQUIRE(std::hypot(r[i] - r[i - 7], r[i + 1] - r[i - 6]) <= 1.0 + 1e-4);  // float positions
 }
 
-TEST_CASE("clipped marks leave no lead outside the region dilated by the tip", "[marks]") {
+TEST_CASE("clipped marks leave no lead outside the region dilated by the tip", "[marks][opencl]") {
   auto dev = opencl_device();
   plb::DrawItem it;
   it.is_mark = true;
@@ -310,7 +310,7 @@ TEST_CASE("a cell mask clips a mark like a polygon does", "[marks]") {
   CHECK_THROWS_AS(plb::expand_mark(m, [](const float*, size_t) {}), plb::Error);
 }
 
-TEST_CASE("stroke batches: device matches reference, the same seed gives the same bytes", "[strokes]") {
+TEST_CASE("stroke batches: device matches reference, the same seed gives the same bytes", "[strokes][opencl]") {
   plb::DrawItem it = plb::parse_draw_item(std::string(R"({"type": "feathering", "path": [[4, 30], [60, 10], [90, 40]],
       "extent": 30, "d": 0.05, "noise": 0.4, "turbulence": 0.5, "seed": 9,
       "character": {"pressure": {"wave": 4, "value": 0.6, "amplitude": 0.3, "wavelength": 0.3, "noise": 0.1},

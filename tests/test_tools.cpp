@@ -79,7 +79,7 @@ void circles(plb::DabBatch& b, const plb::PencilState& tool, float cx, float cy,
 }
 }  // namespace
 
-TEST_CASE("blenders and erasers: device matches the reference on 120 random batches", "[tools]") {
+TEST_CASE("blenders and erasers: device matches the reference on 120 random batches", "[tools][opencl]") {
   static const char* kinds[] = {"tortillon", "stump", "eraser"};
   double max_rel = 0;
   for (uint64_t seed = 1; seed <= 120; ++seed) {
@@ -156,7 +156,7 @@ TEST_CASE("blenders and erasers: device matches the reference on 120 random batc
   std::printf("tools: device vs reference max lead rel %.3g\n", max_rel);
 }
 
-TEST_CASE("100,000 blender dabs conserve paper plus buffer lead", "[tools][conservation]") {
+TEST_CASE("100,000 blender dabs conserve paper plus buffer lead", "[tools][conservation][opencl]") {
   for (auto dev : {reference_device(), opencl_device()}) {
     INFO(dev->kind);
     auto paper = toned_paper(dev, 96, 20, 56);
@@ -181,7 +181,7 @@ TEST_CASE("100,000 blender dabs conserve paper plus buffer lead", "[tools][conse
   }
 }
 
-TEST_CASE("the eraser only lifts: lifted plus paper equals the start", "[tools][conservation]") {
+TEST_CASE("the eraser only lifts: lifted plus paper equals the start", "[tools][conservation][opencl]") {
   for (auto dev : {reference_device(), opencl_device()}) {
     INFO(dev->kind);
     auto paper = toned_paper(dev, 64, 8, 48);
@@ -201,7 +201,7 @@ TEST_CASE("the eraser only lifts: lifted plus paper equals the start", "[tools][
   }
 }
 
-TEST_CASE("transfer hard cases: t and plr at 0 and 1, empty paper, zero-area tools", "[tools][hard]") {
+TEST_CASE("transfer hard cases: t and plr at 0 and 1, empty paper, zero-area tools", "[tools][hard][opencl]") {
   for (auto dev : {reference_device(), opencl_device()}) {
     INFO(dev->kind);
     PaperSpec s;
@@ -272,7 +272,7 @@ TEST_CASE("transfer hard cases: t and plr at 0 and 1, empty paper, zero-area too
   }
 }
 
-TEST_CASE("a buffer decaying over 10^6 dabs stays finite, non-negative and never subnormal", "[tools][hard]") {
+TEST_CASE("a buffer decaying over 10^6 dabs stays finite, non-negative and never subnormal", "[tools][hard][opencl]") {
   for (auto dev : {reference_device(), opencl_device()}) {
     INFO(dev->kind);
     auto paper = toned_paper(dev, 64, 4, 12);

@@ -110,7 +110,7 @@ TEST_CASE("wrapper: strokes as data, SVG, images for compositing") {
     std::remove(f);
 }
 
-TEST_CASE("wrapper: a cleared paper is the fresh paper again, on both devices") {
+TEST_CASE("wrapper: a cleared paper is the fresh paper again, on both devices", "[opencl]") {
   // clear() puts the heights back and empties the lead. A fresh paper's lead starts as fresh
   // zeroed memory (no fill); the clear after drawing must really empty it, and drawing again
   // must give the first drawing's bits.

@@ -75,12 +75,8 @@ std::shared_ptr<Device> open_by_name(const std::string& config, const std::strin
 }  // namespace
 
 BackEnd left_out_back_end(const std::string& word, const std::string& title, const std::string& option) {
-  BackEnd b;
-  b.word = word;
-  b.title = title;
-  b.none_found = "this library was built without " + title;
-  b.left_out_by = option;
-  return b;
+  return {word, title, "", /*by_name=*/false, nullptr, nullptr, "this library was built without " + title,
+          nullptr, option};
 }
 
 std::vector<DeviceEntry> Device::list() {

@@ -83,15 +83,8 @@ std::shared_ptr<Device> open(const std::string& config, const std::string& lc) {
 }  // namespace
 
 BackEnd opencl_back_end() {
-  BackEnd b;
-  b.word = "opencl";
-  b.title = "OpenCL";
-  b.syntax = "opencl, opencl:platform=N,device=M";
-  b.devices = devices;
-  b.open = open;
-  b.none_found = "no OpenCL platform or device found";
-  b.no_device_error = no_platform;
-  return b;
+  return {"opencl", "OpenCL", "opencl, opencl:platform=N,device=M", /*by_name=*/true, devices, open,
+          "no OpenCL platform or device found", no_platform, /*left_out_by=*/""};
 }
 
 }  // namespace plb

@@ -88,22 +88,17 @@ VisibilityResult ReferenceDevice::compute_visibility(const VisibilityInput& in) 
 
 // The reference's factory: always there, rank 0 (auto's fallback), opened by "reference" alone.
 BackEnd reference_back_end() {
-  BackEnd b;
-  b.word = "reference";
-  b.title = "the host reference";
-  b.syntax = "reference";
-  b.by_name = false;
-  b.devices = [] {
+  auto devices = [] {
     auto open = [](const std::string& notice) -> std::shared_ptr<Device> {
       return std::make_shared<ReferenceDevice>(notice);
     };
     return std::vector<DeviceCandidate>{
         {"reference", "host reference", "Host reference (double precision, one thread)", 0, open}};
   };
-  b.open = [](const std::string&, const std::string& lc) -> std::shared_ptr<Device> {
+  auto open = [](const std::string&, const std::string& lc) -> std::shared_ptr<Device> {
     return lc == "reference" ? std::make_shared<ReferenceDevice>("") : nullptr;
   };
-  return b;
+  return {"reference", "the host reference", "reference", /*by_name=*/false, devices, open, "", nullptr, ""};
 }
 
 }  // namespace plb
