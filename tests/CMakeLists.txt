@@ -13,9 +13,11 @@ function(plb_needs_opencl)
     set_tests_properties(${ARGN} PROPERTIES DISABLED ON LABELS needs_opencl)
   endif()
 endfunction()
-# Registers test `name` running Catch2 program `exe` (arguments after it), as said above.
+# Registers test `name` running Catch2 program `exe` (arguments after it; its source is
+# exe.cpp), as said above.
 function(plb_catch name exe)
-  if(PLUMBAGO_OPENCL)
+  file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/${exe}.cpp tagged REGEX "\\[opencl\\]")
+  if(PLUMBAGO_OPENCL OR NOT tagged)
     add_test(NAME ${name} COMMAND ${exe} ${ARGN})
   else()
     add_test(NAME ${name} COMMAND ${exe} ${ARGN} "~[opencl]")
@@ -137,6 +139,7 @@ if(PLUMBAGO_BUILD_EXAMPLES)
   add_test(NAME cli_options COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:plumbago_cli> -DSRC=${PROJECT_SOURCE_DIR}
            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-options -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_options_test.cmake)
   set_tests_properties(cli_options PROPERTIES ENVIRONMENT "${PLB_CLI_ENV}")
+  plb_needs_opencl(cli_swatch cli_options)  # `bench` measures the OpenCL device
   add_test(NAME example_c COMMAND plumbago_hello_c ${CMAKE_CURRENT_BINARY_DIR}/hello.png)
   set_tests_properties(example_c PROPERTIES ENVIRONMENT "${PLB_CLI_ENV};PLUMBAGO_DEVICE=reference"
                        PASS_REGULAR_EXPRESSION "wrote .*hello.png")
@@ -152,6 +155,7 @@ if(PLB_PYTHON)
            ${PROJECT_SOURCE_DIR}/python/tests)
   set_tests_properties(python_package PROPERTIES ENVIRONMENT
     "PLUMBAGO_LIBRARY=$<TARGET_FILE:plumbago>;PYTHONPATH=${PROJECT_SOURCE_DIR}/python;PYTHONDONTWRITEBYTECODE=1;POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/python;PLUMBAGO_DEVICE=")
+  plb_needs_opencl(python_package)  # its fixtures open "opencl" (.ci/python runs it all)
 endif()
 
 # The accuracy plot (docs/images/accuracy.png) drawn from the bench's JSON with matplotlib.
@@ -175,6 +179,7 @@ add_test(NAME install_consumer COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_D
          -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
 set_tests_properties(install_consumer PROPERTIES RUN_SERIAL ON ENVIRONMENT
   "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/install;PLUMBAGO_DEVICE=")
+plb_needs_opencl(install_consumer)  # the installed `bench` measures the OpenCL device
 
 # Only plb* symbols leave the shared library.
 add_test(NAME exported_symbols COMMAND ${CMAKE_COMMAND} -DLIB=$<TARGET_FILE:plumbago>
@@ -185,6 +190,7 @@ if(PLUMBAGO_BUILD_EXAMPLES)
   add_test(NAME golden_renders COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:plumbago_cli> -DSRC=${PROJECT_SOURCE_DIR}
            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/golden -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_test.cmake)
   set_tests_properties(golden_renders PROPERTIES ENVIRONMENT "${PLB_CLI_ENV}")
+  plb_needs_opencl(golden_renders)  # most stored images are PoCL's renders
 endif()
 
 # The layers of lib/ use only the layers below them; examples use only the public API.

@@ -744,7 +744,7 @@ TEST_CASE("3D scenes through the C API: render, report, progress, cancel, errors
   CHECK(plbRenderScene(fx.dev, "chair.obj", &turned, &paper, nullptr) == PLB_ERROR_INVALID_ARGUMENT);
 }
 
-TEST_CASE("paper strings: parameters, effects, bad names", "[capi][effects]") {
+TEST_CASE("paper strings: parameters, effects, bad names", "[capi][effects][opencl]") {
   Fixture fx;
   CHECK(plbGetPaperString(nullptr, "effects") == nullptr);
   CHECK(take(nullptr) == PLB_ERROR_INVALID_HANDLE);
