@@ -17,8 +17,14 @@ endfunction()
 # exe.cpp), as said above.
 function(plb_catch name exe)
   file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/${exe}.cpp tagged REGEX "\\[opencl\\]")
-  if(PLUMBAGO_OPENCL OR NOT tagged)
+  file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/${exe}.cpp cases REGEX "^TEST_CASE\\(")
+  list(LENGTH tagged n_tagged)
+  list(LENGTH cases n_cases)
+  if(PLUMBAGO_OPENCL OR n_tagged EQUAL 0)
     add_test(NAME ${name} COMMAND ${exe} ${ARGN})
+  elseif(n_tagged EQUAL n_cases)  # every case: the program needs OpenCL
+    add_test(NAME ${name} COMMAND ${exe} ${ARGN})
+    plb_needs_opencl(${name})
   else()
     add_test(NAME ${name} COMMAND ${exe} ${ARGN} "~[opencl]")
     add_test(NAME ${name}_opencl COMMAND ${exe} "[opencl]")
@@ -62,8 +68,7 @@ endforeach()
 add_test(NAME test_device_vs_reference_device_buffers COMMAND test_device_vs_reference)
 set_tests_properties(test_device_vs_reference_device_buffers PROPERTIES ENVIRONMENT
   "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/test_device_vs_reference_db;PLUMBAGO_DEVICE=;PLUMBAGO_CL_HOST_FIELDS=0")
-# every case of it compares the OpenCL device with the reference
-plb_needs_opencl(test_device_vs_reference test_device_vs_reference_device_buffers)
+plb_needs_opencl(test_device_vs_reference_device_buffers)
 target_compile_definitions(test_render3d PRIVATE PLB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_definitions(test_scene PRIVATE PLB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # OpenCL's program builds and its missing platform: built only with OpenCL.
