@@ -1,5 +1,5 @@
 // Dab batches: dabs, strokes and marks added with a pencil's committed state, then applied.
-#include "image/api_ops.h"
+#include "strokes/stroke_json.h"
 #include "entry.h"
 
 using namespace plb;

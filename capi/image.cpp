@@ -1,7 +1,12 @@
 // Image files and image-based rendering (3.5.3, 4.4.2): tone, smudging, frottage.
+#include <algorithm>
+#include <vector>
+
 #include "core/image_io.h"
-#include "image/api_ops.h"
+#include "device/paper_io.h"
+#include "image/image_ops.h"
 #include "image/metrics.h"
+#include "checks.h"
 #include "entry.h"
 
 using namespace plb;
@@ -13,9 +18,73 @@ void check_measured_size(int width, int height) {
     fail(PLB_ERROR_OUT_OF_RANGE, "the image to measure must have 1 to 2^28 pixels, not " + std::to_string(width) + "x" +
                                      std::to_string(height));
 }
-}  // namespace
 
-namespace {
+// Reads an image's size and, when dst is not NULL, its luminance (count must be width*height).
+void read_luminance_into(const char* path, int* width, int* height, float* dst, size_t count) {
+  // the size alone from the header: a 68-byte file that claims 16384 x 16384 allocates nothing
+  if (!dst) return image_dimensions(path, *width, *height);
+  GreyImage img = read_luminance(path);
+  *width = img.width;
+  *height = img.height;
+  if (count != img.pixels.size())
+    fail(PLB_ERROR_INVALID_ARGUMENT, "the destination holds " + std::to_string(count) +
+                                         " values; the image has " + std::to_string(img.pixels.size()));
+  std::copy(img.pixels.begin(), img.pixels.end(), dst);
+}
+
+// The caller's intensities for the paper's cells, each in [0, 1].
+std::vector<float> intensities(const Paper& p, const float* intensity, size_t count) {
+  check_cells(p, intensity, count);
+  std::vector<float> img(intensity, intensity + count);
+  for (float v : img)
+    if (!(v >= 0.f && v <= 1.f)) fail(PLB_ERROR_OUT_OF_RANGE, "intensities must be in [0, 1]");
+  return img;
+}
+
+// One field of a C options struct and its library twin, copied either way.
+template <class C, class L>
+void pass(C& c, L& lib, bool to_c) {
+  if (to_c) c = C(lib);
+  else lib = L(c);
+}
+
+// The inputs of PlbImageToneOptions beside ImageToneOptions's, and PlbSmudgeOptions beside
+// SmudgeOptions, each field once.
+void tone_fields(PlbImageToneOptions& c, ImageToneOptions& lib, bool to_c) {
+  pass(c.extraPressure, lib.extra_pressure, to_c);
+  pass(c.passes, lib.passes, to_c);
+  pass(c.tooth, lib.tooth, to_c);
+  pass(c.calibrate, lib.calibrate, to_c);
+}
+void smudge_fields(PlbSmudgeOptions& c, SmudgeOptions& lib, bool to_c) {
+  pass(c.spacing, lib.spacing, to_c);
+  pass(c.length, lib.length, to_c);
+  pass(c.blendPressure, lib.blend_pressure, to_c);
+  pass(c.highlight, lib.highlight, to_c);
+  pass(c.erasePressure, lib.erase_pressure, to_c);
+  pass(c.seed, lib.seed, to_c);
+}
+
+// The library's options from the caller's C struct (NULL: the defaults), its size checked.
+template <class L, class C>
+L options_of(const C* options, void (*fields)(C&, L&, bool), const char* name, const char* defaults) {
+  L lib;
+  if (!options) return lib;
+  check_size(*options, name, defaults);
+  C c = *options;
+  fields(c, lib, false);
+  return lib;
+}
+// The library's defaults in C form.
+template <class C, class L>
+C c_defaults(void (*fields)(C&, L&, bool)) {
+  L lib;
+  C c{};
+  c.size = sizeof(C);
+  fields(c, lib, true);
+  return c;
+}
+
 // A pencil or tool of another device than the paper's is refused, as plbBatchAddDab refuses it.
 void same_device(const PlbPencilImpl* pen, const PlbPaperImpl& paper, const char* what) {
   if (pen && pen->owner->device != paper.owner->device)
@@ -100,7 +169,7 @@ PLB_API PlbError plbMeasureAnisotropy(const float* image, int width, int height,
 }
 
 PLB_API void plbDefaultSmudgeOptions(PlbSmudgeOptions* o) {
-  if (o) *o = default_smudge_options();
+  if (o) *o = c_defaults(smudge_fields);
   else record_error(nullptr, PLB_ERROR_INVALID_ARGUMENT, "plbDefaultSmudgeOptions: options is NULL");
 }
 
@@ -108,13 +177,15 @@ PLB_API PlbError plbDrawImageTone(PlbPaper h, PlbPencil hp, const float* intensi
   return paper_call("plbDrawImageTone", h, [&](Paper& p, PlbPencilImpl& pen, PlbPaperImpl& o) {
     same_device(&pen, o, "the pencil");
     std::lock_guard<std::mutex> gp(pen.mutex);
-    draw_image_tone(p, pen.pencil.state(), pen.pencil.version(), intensity, count, extra);
+    require_committed(p);
+    draw_image_tone(p, pen.pencil.state(), pen.pencil.version(), intensities(p, intensity, count), extra);
   }, hp);
 }
 
 PLB_API void plbDefaultImageToneOptions(PlbImageToneOptions* o) {
-  if (o) *o = default_image_tone_options();
-  else record_error(nullptr, PLB_ERROR_INVALID_ARGUMENT, "plbDefaultImageToneOptions: options is NULL");
+  if (!o) return record_error(nullptr, PLB_ERROR_INVALID_ARGUMENT, "plbDefaultImageToneOptions: options is NULL");
+  *o = c_defaults(tone_fields);
+  o->darkestPencil = o->darkest = 1.f;
 }
 
 PLB_API PlbError plbDrawImage(PlbPaper h, PlbPencil hp, PlbPencil hd, const float* intensity, size_t count,
@@ -125,7 +196,15 @@ PLB_API PlbError plbDrawImage(PlbPaper h, PlbPencil hp, PlbPencil hd, const floa
     uint64_t version = 0, dark_version = 0;
     const PencilState ps = snapshot(pen, &version);
     const PencilState ds = dark ? snapshot(*dark, &dark_version) : PencilState{};
-    draw_image(p, ps, version, dark ? &ds : nullptr, dark_version, intensity, count, options);
+    require_committed(p);
+    const auto opt = options_of(options, tone_fields, "PlbImageToneOptions", "plbDefaultImageToneOptions");
+    const ImageToneReport r =
+        draw_image(p, ps, version, dark ? &ds : nullptr, dark_version, intensities(p, intensity, count), opt);
+    if (options) {
+      options->darkestPencil = float(r.darkest_pencil);
+      options->darkest = float(r.darkest);
+      options->darkLayer = r.dark_layer ? 1 : 0;
+    }
   }, hp, maybe(hd));
 }
 
@@ -137,7 +216,9 @@ PLB_API PlbError plbSmudgeImage(PlbPaper h, PlbPencil hb, PlbPencil he, const fl
     uint64_t version = 0;
     const PencilState bl = snapshot(blender, &version);
     const PencilState er = eraser ? snapshot(*eraser) : PencilState{};
-    smudge_image(p, bl, eraser ? &er : nullptr, version, intensity, count, options);
+    require_committed(p);
+    const auto opt = options_of(options, smudge_fields, "PlbSmudgeOptions", "plbDefaultSmudgeOptions");
+    smudge_image(p, bl, eraser ? &er : nullptr, version, intensities(p, intensity, count), opt);
   }, hb, maybe(he));
 }
 

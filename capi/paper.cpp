@@ -1,10 +1,47 @@
 // Papers: parameters, commit, read-outs, heights and tool buffers. Every call holds the paper's
 // lock.
-#include "image/api_ops.h"
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "device/paper_io.h"
+#include "checks.h"
 #include "entry.h"
 
 using namespace plb;
 using namespace plb::capi;
+
+namespace {
+
+void check_path(const char* path) {
+  if (!path || !*path) fail(PLB_ERROR_INVALID_ARGUMENT, "the path is NULL or empty");
+}
+
+// Component of a tool buffer: graphite 0, clay 1, wax 2.
+int tool_component_of(int field) {
+  const int k = field == PLB_FIELD_GRAPHITE ? 0 : field == PLB_FIELD_CLAY ? 1 : field == PLB_FIELD_WAX ? 2 : -1;
+  if (k < 0) fail(PLB_ERROR_OUT_OF_RANGE, "a tool buffer holds graphite, clay and wax only");
+  return k;
+}
+
+void read_tool_buffer(Paper& p, uint64_t tool, int field, float* dst, size_t count) {
+  const int k = tool_component_of(field);
+  if (!dst) fail(PLB_ERROR_INVALID_ARGUMENT, "the destination is NULL");
+  int side = 0;
+  const std::vector<float> values = tool_component(p, tool, k, &side);
+  if (count != values.size())
+    fail(PLB_ERROR_INVALID_ARGUMENT, "the destination holds " + std::to_string(count) +
+                                         " values; the buffer has " + std::to_string(side * side));
+  std::copy(values.begin(), values.end(), dst);
+}
+
+void save_image(Paper& p, const char* path, const PlbSaveOptions* options) {
+  check_path(path);
+  require_committed(p);
+  save_intensity(p, path, save_options_of(options));
+}
+
+}  // namespace
 
 extern "C" {
 
@@ -53,11 +90,20 @@ PLB_API PlbError plbClearPaper(PlbPaper h) {
 }
 
 PLB_API PlbError plbReadPaperField(PlbPaper h, PlbField field, float* dst, size_t count) {
-  return paper_call("plbReadPaperField", h, [&](Paper& p, auto&&...) { read_field_checked(p, field_code(field), dst, count); });
+  return paper_call("plbReadPaperField", h, [&](Paper& p, auto&&...) {
+    check_cells(p, dst, count);
+    const int f = field_code(field);
+    if (f < 0 || f > int(PLB_FIELD_SATURATION)) fail(PLB_ERROR_OUT_OF_RANGE, "unknown field " + std::to_string(f));
+    p.read(PlbField(f), dst);
+  });
 }
 
 PLB_API PlbError plbSetPaperHeights(PlbPaper h, const float* heights, size_t count) {
-  return paper_call("plbSetPaperHeights", h, [&](Paper& p, auto&&...) { set_heights_checked(p, heights, count); });
+  return paper_call("plbSetPaperHeights", h, [&](Paper& p, auto&&...) {
+    if (!heights) fail(PLB_ERROR_INVALID_ARGUMENT, "heights is NULL");
+    check_cells(p, heights, count);
+    p.set_heights(std::vector<float>(heights, heights + count));
+  });
 }
 
 PLB_API int plbGetToolBufferSide(PlbPaper h, PlbPencil t) {
@@ -71,7 +117,7 @@ PLB_API int plbGetToolBufferSide(PlbPaper h, PlbPencil t) {
 
 PLB_API PlbError plbReadToolBuffer(PlbPaper h, PlbPencil t, PlbField field, float* dst, size_t count) {
   return paper_call("plbReadToolBuffer", h, [&](Paper& p, PlbPencilImpl& tool, auto&&...) {
-    read_tool_component(p, tool.pencil.id(), field_code(field), dst, count);
+    read_tool_buffer(p, tool.pencil.id(), field_code(field), dst, count);
   }, t);
 }
 
@@ -82,23 +128,32 @@ PLB_API PlbError plbClearToolBuffer(PlbPaper h, PlbPencil t) {
 }
 
 PLB_API PlbError plbReadPaperIntensity8(PlbPaper h, uint8_t* dst, size_t count) {
-  return paper_call("plbReadPaperIntensity8", h, [&](Paper& p, auto&&...) { read_intensity8(p, dst, count); });
+  return paper_call("plbReadPaperIntensity8", h, [&](Paper& p, auto&&...) {
+    check_cells(p, dst, count);
+    read_intensity8(p, dst);
+  });
 }
 
 PLB_API PlbError plbReadPaperIntensity16(PlbPaper h, uint16_t* dst, size_t count) {
-  return paper_call("plbReadPaperIntensity16", h, [&](Paper& p, auto&&...) { read_intensity16(p, dst, count); });
+  return paper_call("plbReadPaperIntensity16", h, [&](Paper& p, auto&&...) {
+    check_cells(p, dst, count);
+    read_intensity16(p, dst);
+  });
 }
 
 PLB_API PlbError plbSavePaperImage(PlbPaper h, const char* path) {
-  return paper_call("plbSavePaperImage", h, [&](Paper& p, auto&&...) { save_intensity(p, path); });
+  return paper_call("plbSavePaperImage", h, [&](Paper& p, auto&&...) { save_image(p, path, nullptr); });
 }
 
 PLB_API PlbError plbSavePaperImageWithOptions(PlbPaper h, const char* path, const PlbSaveOptions* options) {
-  return paper_call("plbSavePaperImageWithOptions", h, [&](Paper& p, auto&&...) { save_intensity(p, path, options); });
+  return paper_call("plbSavePaperImageWithOptions", h, [&](Paper& p, auto&&...) { save_image(p, path, options); });
 }
 
 PLB_API PlbError plbSavePaperFields(PlbPaper h, const char* path) {
-  return paper_call("plbSavePaperFields", h, [&](Paper& p, auto&&...) { save_fields(p, path); });
+  return paper_call("plbSavePaperFields", h, [&](Paper& p, auto&&...) {
+    check_path(path);
+    save_fields(p, path);
+  });
 }
 
 }  // extern "C"

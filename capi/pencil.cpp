@@ -1,5 +1,7 @@
 // Pencils (and blenders, erasers): parameters and commit.
-#include "image/api_ops.h"
+#include <vector>
+
+#include "device/paper_io.h"
 #include "entry.h"
 
 using namespace plb;
@@ -29,7 +31,9 @@ PLB_API PlbError plbSetPencilString(PlbPencil h, const char* name, const char* v
 
 PLB_API PlbError plbSetPencilFloats(PlbPencil h, const char* name, const float* values, size_t count) {
   return set_param("plbSetPencilFloats", h, name, [&](PlbPencilImpl& o, const std::string& n) {
-    set_pencil_floats(o.pencil, n, values, count);
+    if (count && !values) fail(PLB_ERROR_INVALID_ARGUMENT, "values is NULL");
+    if (count > 4096) fail(PLB_ERROR_INVALID_ARGUMENT, "too many values");
+    set_pencil_floats(o.pencil, n, std::vector<float>(values, values + count));
   });
 }
 

@@ -1,5 +1,4 @@
 // 3D models in pencil (chapter 6): renders, the render report, tone charts, demo models.
-#include "image/api_ops.h"
 #include "scene/demo_models.h"
 #include "scene/render_request.h"
 #include "scene/report.h"

@@ -225,481 +225,554 @@ std::string stroke_json(Reader& r) {
   }
 }
 
-// One call. Returns false at the end of the program.
-bool step(Reader& r) {
-  if (r.done()) return false;
-  bool v1 = false, v2 = false, v3 = false;
-  const int op = r.byte() % 40;
-  if (g_trace) std::fprintf(stderr, "call %d\n", op);
-  switch (op) {
-    case 0: {  // a device
-      static const char* const configs[] = {"reference", "REFERENCE", "", nullptr};
-      const size_t i = r.pick(kDevices);
-      drop(g.dev, i, plbReleaseDevice);
-      PlbDevice d = plbNewDevice(r.pick(configs));
-      if (!d) broken("the reference device did not open");
-      g.dev[i] = {d, 1};
+// Retains or releases a handle chosen from table t (type index `self`), counting the program's
+// references to a valid one.
+template <class H, int N>
+void retain_or_release(Reader& r, Slot<H> (&t)[N], int self, void (*retain)(H), void (*release)(H)) {
+  bool valid = false;
+  H h = choose(r, t, self, valid);
+  const bool more = r.byte() & 1;
+  more ? retain(h) : release(h);
+  for (auto& s : t)
+    if (valid && s.h == h) s.refs += more ? 1 : -1;
+}
+
+// A new pencil or batch of a chosen device into a slot of table t (what the slot held dropped).
+template <class H, int N>
+void new_object(Reader& r, Slot<H> (&t)[N], H (*make)(PlbDevice), void (*release)(H), const char* broken_when) {
+  bool valid = false;
+  const size_t i = r.pick(N);
+  PlbDevice d = choose(r, g.dev, 0, valid);
+  H h = make(d);
+  if (valid != (h != nullptr)) broken(broken_when);
+  if (h) drop(t, i, release), t[i] = {h, 1};
+}
+
+// The operations: each reads its operands from the input, makes one or a few calls and checks
+// the handle contract of each.
+
+// A device, in one of the device slots.
+void new_device(Reader& r) {
+  static const char* const configs[] = {"reference", "REFERENCE", "", nullptr};
+  const size_t i = r.pick(kDevices);
+  drop(g.dev, i, plbReleaseDevice);
+  PlbDevice d = plbNewDevice(r.pick(configs));
+  if (!d) broken("the reference device did not open");
+  g.dev[i] = {d, 1};
+}
+
+void retain_release_device(Reader& r) { retain_or_release(r, g.dev, 0, plbRetainDevice, plbReleaseDevice); }
+
+void device_error(Reader& r) {
+  bool v1 = false;
+  PlbDevice d = r.byte() & 1 ? nullptr : choose(r, g.dev, 0, v1);
+  const char* msg = nullptr;
+  const bool want = r.byte() & 1;
+  const PlbError e = plbGetDeviceError(d, want ? &msg : nullptr);
+  if (int(e) < 0 || int(e) > int(PLB_ERROR_CANCELLED)) broken("plbGetDeviceError: an unknown code");
+  if (want && !msg) broken("plbGetDeviceError: a NULL message");
+}
+
+void device_error_function(Reader& r) {
+  bool v1 = false;
+  PlbDevice d = r.byte() & 1 ? nullptr : choose(r, g.dev, 0, v1);
+  plbSetDeviceErrorFunction(d, r.byte() & 1 ? on_error : nullptr, &g);
+}
+
+void device_property(Reader& r) {
+  bool v1 = false;
+  PlbDevice d = choose(r, g.dev, 0, v1);
+  const char* name = r.pick(kDeviceNames);
+  if (r.byte() & 1) {
+    const char* s = plbGetDeviceString(d, name);
+    if (!v1 && s) broken("plbGetDeviceString accepted an invalid handle");
+  } else {
+    const int64_t n = plbGetDeviceInt(d, name);
+    if (!v1 && n != -1) broken("plbGetDeviceInt accepted an invalid handle");
+  }
+}
+
+// A pencil.
+void new_pencil(Reader& r) {
+  new_object(r, g.pen, plbNewPencil, plbReleasePencil, "plbNewPencil: NULL exactly for an invalid device");
+}
+
+void retain_release_pencil(Reader& r) { retain_or_release(r, g.pen, 1, plbRetainPencil, plbReleasePencil); }
+
+void set_pencil(Reader& r) {
+  bool v1 = false;
+  PlbPencil p = choose(r, g.pen, 1, v1);
+  const char* name = r.pick(kPencilNames);
+  switch (r.byte() % 4) {
+    case 0: check(plbSetPencilInt(p, name, int(r.u32())), v1); break;
+    case 1: check(plbSetPencilFloat(p, name, r.number()), v1); break;
+    case 2: check(plbSetPencilString(p, name, pencil_string(r)), v1); break;
+    default: {
+      const size_t n = r.byte() % 4 == 0 ? 4097 : r.byte() % 72;
+      Values x = values(r, n, false);
+      for (size_t k = 0; k < n && r.byte() % 2; ++k) x.v[k] = x.v[k] * 8 - 4;  // tip coordinates
+      check(plbSetPencilFloats(p, name, x.data(), n), v1);
+    }
+  }
+}
+
+void get_pencil_float(Reader& r) {
+  bool v1 = false;
+  PlbPencil p = choose(r, g.pen, 1, v1);
+  const float f = plbGetPencilFloat(p, r.pick(kPencilNames));
+  if (!v1 && !std::isnan(f)) broken("plbGetPencilFloat accepted an invalid handle");
+}
+
+void commit_pencil(Reader& r) {
+  bool v1 = false;
+  PlbPencil p = choose(r, g.pen, 1, v1);
+  check(plbCommitPencil(p), v1);
+}
+
+// A paper.
+void new_paper(Reader& r) {
+  bool v1 = false;
+  const size_t i = r.pick(kPapers);
+  PlbDevice d = choose(r, g.dev, 0, v1);
+  const int w = side(r), h = side(r);
+  PlbPaper p = plbNewPaper(d, w, h);
+  if (g_trace) std::fprintf(stderr, "  paper %dx%d\n", w, h);
+  if (!v1 && p) broken("plbNewPaper accepted an invalid device");
+  if (p) {
+    drop(g.pap, i, plbReleasePaper);
+    g.pap[i] = {p, 1, w, h};
+  }
+}
+
+void retain_release_paper(Reader& r) { retain_or_release(r, g.pap, 2, plbRetainPaper, plbReleasePaper); }
+
+void set_paper(Reader& r) {
+  bool v1 = false;
+  PlbPaper p = choose(r, g.pap, 2, v1);
+  const char* name = r.pick(kPaperNames);
+  switch (r.byte() % 3) {
+    case 0: check(plbSetPaperInt(p, name, int(r.u32())), v1); break;
+    case 1: check(plbSetPaperFloat(p, name, r.number()), v1); break;
+    default: check(plbSetPaperString(p, name, paper_string(r)), v1); break;
+  }
+}
+
+void get_paper(Reader& r) {
+  bool v1 = false;
+  PlbPaper p = choose(r, g.pap, 2, v1);
+  const char* name = r.pick(kPaperNames);
+  if (r.byte() & 1) {
+    const float f = plbGetPaperFloat(p, name);
+    if (!v1 && !std::isnan(f)) broken("plbGetPaperFloat accepted an invalid handle");
+    const Slot<PlbPaper>* s = paper_slot(p);
+    if (s && name && std::string(name) == "width" && f != float(s->width)) broken("the paper's width changed");
+  } else {
+    const char* s = plbGetPaperString(p, name);
+    if (!v1 && s) broken("plbGetPaperString accepted an invalid handle");
+  }
+}
+
+void commit_or_clear_paper(Reader& r) {
+  bool v1 = false;
+  PlbPaper p = choose(r, g.pap, 2, v1);
+  check(r.byte() % 4 ? plbCommitPaper(p) : plbClearPaper(p), v1);
+}
+
+// Read-outs.
+void read_paper(Reader& r) {
+  bool v1 = false;
+  PlbPaper p = choose(r, g.pap, 2, v1);
+  const Slot<PlbPaper>* s = paper_slot(p);
+  const size_t n = count_near(r, s ? paper_cells(*s) : 16);
+  const bool null = r.byte() % 16 == 0;
+  switch (r.byte() % 3) {
+    case 0: {
+      std::vector<float> dst(n);
+      const int field = int(r.byte() % 9) - 1;  // -1 .. 7: two outside the enum
+      check(plbfuzz_read_paper_field(p, field, null ? nullptr : dst.data(), n), v1);
       break;
     }
     case 1: {
-      PlbDevice d = choose(r, g.dev, 0, v1);
-      if (r.byte() & 1) {
-        plbRetainDevice(d);
-        for (auto& s : g.dev)
-          if (v1 && s.h == d) ++s.refs;
-      } else {
-        plbReleaseDevice(d);
-        for (auto& s : g.dev)
-          if (v1 && s.h == d) --s.refs;
-      }
+      std::vector<uint8_t> dst(n);
+      check(plbReadPaperIntensity8(p, null ? nullptr : dst.data(), n), v1);
+      break;
+    }
+    default: {
+      std::vector<uint16_t> dst(n);
+      check(plbReadPaperIntensity16(p, null ? nullptr : dst.data(), n), v1);
+    }
+  }
+}
+
+void set_paper_heights(Reader& r) {
+  bool v1 = false;
+  PlbPaper p = choose(r, g.pap, 2, v1);
+  const Slot<PlbPaper>* s = paper_slot(p);
+  const size_t n = count_near(r, s ? paper_cells(*s) : 16);
+  const Values x = values(r, n, true);
+  check(plbSetPaperHeights(p, x.data(), n), v1);
+}
+
+// Tool buffers.
+void tool_buffer(Reader& r) {
+  bool v1 = false, v2 = false;
+  PlbPaper p = choose(r, g.pap, 2, v1);
+  PlbPencil t = choose(r, g.pen, 1, v2);
+  switch (r.byte() % 3) {
+    case 0: {
+      const int side = plbGetToolBufferSide(p, t);
+      if (!(v1 && v2) && side != -1) broken("plbGetToolBufferSide accepted an invalid handle");
+      break;
+    }
+    case 1: {
+      const int side = (v1 && v2) ? plbGetToolBufferSide(p, t) : 3;
+      const size_t n = count_near(r, size_t(std::max(side, 0)) * size_t(std::max(side, 0)));
+      std::vector<float> dst(n);
+      const int field = int(r.byte() % 8) - 1;
+      check(plbfuzz_read_tool_buffer(p, t, field, r.byte() % 16 ? dst.data() : nullptr, n), v1 && v2);
+      break;
+    }
+    default: check(plbClearToolBuffer(p, t), v1 && v2);
+  }
+}
+
+void save_paper_image(Reader& r) {
+  bool v1 = false;
+  PlbPaper p = choose(r, g.pap, 2, v1);
+  static const char* const names[] = {"out.png", "out.tif", "out.exr", "out.bmp", "out", "", "missing/out.png",
+                                      ".", nullptr};
+  const char* name = r.pick(names);
+  std::string path = name ? plbfuzz::scratch_dir() + "/" + name : "";
+  if (name && !*name) path = "";
+  check(plbSavePaperImage(p, name ? path.c_str() : nullptr), v1);
+}
+
+// A batch.
+void new_batch(Reader& r) {
+  new_object(r, g.bat, plbNewBatch, plbReleaseBatch, "plbNewBatch: NULL exactly for an invalid device");
+}
+
+void retain_release_batch(Reader& r) { retain_or_release(r, g.bat, 3, plbRetainBatch, plbReleaseBatch); }
+
+// Dabs.
+void add_dab(Reader& r) {
+  bool v1 = false, v2 = false;
+  PlbBatch b = choose(r, g.bat, 3, v1);
+  PlbPencil p = choose(r, g.pen, 1, v2);
+  const size_t before = plbGetBatchSize(b);
+  const float x = r.number(), y = r.number(), pr = r.number(), sl = r.number(), ro = r.number();
+  const PlbError e = plbBatchAddDab(b, p, x, y, pr, sl, ro);
+  check(e, v1 && v2);
+  if (v1 && plbGetBatchSize(b) != before + (e == PLB_ERROR_NONE ? 1 : 0))
+    broken("plbBatchAddDab added other than one dab (or any on failure)");
+}
+
+void add_dabs(Reader& r) {
+  bool v1 = false, v2 = false;
+  PlbBatch b = choose(r, g.bat, 3, v1);
+  PlbPencil p = choose(r, g.pen, 1, v2);
+  const size_t count = r.byte() % 24, stride = r.byte() % 10;
+  Values x = values(r, count * stride, false);
+  for (size_t k = 0; k < x.v.size(); ++k)
+    if (k % std::max<size_t>(stride, 1) < 2) x.v[k] *= 48;  // positions on the paper
+  const size_t before = plbGetBatchSize(b);
+  const PlbError e = plbBatchAddDabs(b, p, x.data(), count, stride);
+  check(e, v1 && v2);
+  if (v1 && plbGetBatchSize(b) != before + (e == PLB_ERROR_NONE ? count : 0))
+    broken("plbBatchAddDabs added a part of the records");
+}
+
+void add_stroke_json(Reader& r) {
+  bool v1 = false, v2 = false;
+  PlbBatch b = choose(r, g.bat, 3, v1);
+  PlbPencil p = choose(r, g.pen, 1, v2);
+  const std::string json = stroke_json(r);
+  const size_t before = plbGetBatchSize(b);
+  const PlbError e = plbBatchAddStrokeJSON(b, p, r.byte() % 16 ? json.c_str() : nullptr);
+  check(e, v1 && v2);
+  if (v1 && e != PLB_ERROR_NONE && plbGetBatchSize(b) != before) broken("a failed stroke left dabs");
+}
+
+void clear_or_size_batch(Reader& r) {
+  bool v1 = false;
+  PlbBatch b = choose(r, g.bat, 3, v1);
+  if (r.byte() & 1) {
+    check(plbClearBatch(b), v1);
+    if (v1 && plbGetBatchSize(b) != 0) broken("plbClearBatch left dabs");
+  } else {
+    const size_t n = plbGetBatchSize(b);
+    if (!v1 && n != 0) broken("plbGetBatchSize accepted an invalid handle");
+  }
+}
+
+void apply_batch(Reader& r) {
+  bool v1 = false, v2 = false;
+  PlbPaper p = choose(r, g.pap, 2, v1);
+  PlbBatch b = choose(r, g.bat, 3, v2);
+  check(plbApplyBatch(p, b), v1 && v2);
+}
+
+// Image-based rendering.
+void draw_image(Reader& r) {
+  bool v1 = false, v2 = false, v3 = false;
+  PlbPaper p = choose(r, g.pap, 2, v1);
+  PlbPencil pen = choose(r, g.pen, 1, v2);
+  const Slot<PlbPaper>* s = paper_slot(p);
+  const size_t n = count_near(r, s ? paper_cells(*s) : 16);
+  const Values x = values(r, n, true);
+  switch (r.byte() % 3) {
+    case 0: check(plbDrawImageTone(p, pen, x.data(), n, r.number()), v1 && v2); break;
+    case 1: check(plbRubPaper(p, pen, r.number()), v1 && v2); break;
+    default: {
+      PlbPencil dark = r.byte() & 1 ? nullptr : choose(r, g.pen, 1, v3);
+      if (!dark) v3 = true;
+      PlbImageToneOptions o;
+      plbDefaultImageToneOptions(&o);
+      // passes 1 and 2 and a calibration now and then keep a call in milliseconds (the
+      // defaults, 16 passes calibrated, take a third of a second here: options are never NULL)
+      o.passes = int(r.byte() % 3);  // 0 is refused
+      o.calibrate = r.byte() % 4 == 0;
+      if (r.byte() % 4 == 0) o.tooth = r.number();
+      if (r.byte() % 4 == 0) o.extraPressure = r.number();
+      if (r.byte() % 16 == 0) o.size = 0;
+      check(plbDrawImage(p, pen, dark, x.data(), n, &o), v1 && v2 && v3);
+    }
+  }
+}
+
+void smudge_image(Reader& r) {
+  bool v1 = false, v2 = false, v3 = false;
+  PlbPaper p = choose(r, g.pap, 2, v1);
+  PlbPencil bl = choose(r, g.pen, 1, v2);
+  PlbPencil er = r.byte() & 1 ? nullptr : choose(r, g.pen, 1, v3);
+  if (!er) v3 = true;
+  const Slot<PlbPaper>* s = paper_slot(p);
+  const size_t n = count_near(r, s ? paper_cells(*s) : 16);
+  const Values x = values(r, n, true);
+  PlbSmudgeOptions o;
+  plbDefaultSmudgeOptions(&o);
+  // valid spacings and lengths that keep a call short on a small paper, and invalid ones
+  // (valid lengths up to 1000 are left out: spacing 1 and length 1000 on a 28 x 48 paper are
+  // 1.3 million blender dabs, 1.3 s in a release build and over 10 s here: slow, not wrong)
+  static const float spacings[] = {6, 1, 2.5f, 48, 0.5f, 0, -3, 1e7f, __builtin_inff(), __builtin_nanf("")};
+  static const float lengths[] = {24, 1, 64, 0.5f, 1000.5f, 1e20f, -__builtin_inff(), __builtin_nanf("")};
+  if (r.byte() % 2) o.spacing = r.pick(spacings);
+  if (r.byte() % 2) o.length = r.pick(lengths);
+  if (r.byte() % 4 == 0) o.blendPressure = r.number();
+  if (r.byte() % 4 == 0) o.highlight = r.number();
+  if (r.byte() % 4 == 0) o.erasePressure = r.number();
+  o.seed = r.byte();
+  if (r.byte() % 16 == 0) o.size = 1;
+  if (g_trace)
+    std::fprintf(stderr, "  smudge %dx%d spacing %g length %g eraser %d\n", s ? s->width : 0, s ? s->height : 0,
+                 double(o.spacing), double(o.length), er != nullptr);
+  check(plbSmudgeImage(p, bl, er, x.data(), n, r.byte() % 8 ? &o : nullptr), v1 && v2 && v3);
+}
+
+// Measuring (no handles).
+void measure_image(Reader& r) {
+  static const int sides[] = {1, 2, 7, 16, 40, 0, -3};
+  const int w = r.pick(sides), h = r.pick(sides);
+  const size_t n = size_t(std::max(w, 0)) * size_t(std::max(h, 0));
+  const Values img = values(r, n, true), ref = values(r, n, true);
+  if (r.byte() & 1) {
+    PlbImageMetrics m{};
+    m.size = r.byte() % 8 ? sizeof m : 8;
+    plbMeasureImage(img.data(), w, h, r.byte() & 1 ? ref.data() : nullptr, r.byte() % 16 ? &m : nullptr);
+  } else {
+    double a, b, c, d;
+    static const int sizes[] = {8, 16, 32, 4, 12, 0, -8, 1024, 2048};
+    plbMeasureAnisotropy(img.data(), w, h, int(r.byte() % 40) - 4, int(r.byte() % 40) - 4, r.pick(sizes), &a,
+                         &b, &c, r.byte() % 16 ? &d : nullptr);
+  }
+}
+
+// Image files (no handles).
+void image_files(Reader& r) {
+  static const char* const names[] = {"tooth.png", "out.png", "out.tif", "out.exr", "text.png", "missing.png",
+                                      "grey.png", "grey.exr", "grey.xyz"};
+  const std::string path = plbfuzz::scratch_dir() + "/" + r.pick(names);
+  if (r.byte() & 1) {
+    int w = -1, h = -1;
+    if (plbReadImageLuminance(path.c_str(), &w, &h, nullptr, 0) == PLB_ERROR_NONE) {
+      if (w < 1 || h < 1 || int64_t(w) * h > 4096) return;  // images here are small: a bigger one is the harness's
+      const size_t n = count_near(r, size_t(w) * size_t(h));
+      std::vector<float> dst(n);
+      plbReadImageLuminance(path.c_str(), &w, &h, dst.data(), n);
+    }
+  } else {
+    static const int sides[] = {1, 3, 16, 0, -1};
+    const int w = r.pick(sides), h = r.pick(sides);
+    const Values x = values(r, size_t(std::max(w, 0)) * size_t(std::max(h, 0)), true);
+    plbWriteGreyImage(path.c_str(), w, h, x.data());
+  }
+}
+
+// The library's tables (no handles).
+void library_tables(Reader& r) {
+  static const char* const objects[] = {"pencil", "paper", "scene", "device", nullptr};
+  static const char* const names[] = {"dpi", "point_size", "grade", "paper.size", "repeat", "seed",
+                                      "outline.pressure", "nonsense", nullptr};
+  double lo = 0, hi = 0;
+  plbGetFieldRange(r.pick(objects), r.pick(names), &lo, r.byte() % 16 ? &hi : nullptr);
+  if (plbGetVersion() <= 0 || !plbGetVersionString()) broken("no version");
+}
+
+// Strokes as data: the batch's dabs and strokes read back.
+void read_batch(Reader& r) {
+  bool v1 = false;
+  PlbBatch b = choose(r, g.bat, 3, v1);
+  const size_t n = plbGetBatchSize(b), ns = plbGetBatchStrokeCount(b);
+  if (!v1 && (n != 0 || ns != 0)) broken("plbGetBatchSize/StrokeCount accepted an invalid handle");
+  const size_t first = r.byte() % 4 ? 0 : size_t(r.byte() % 8);
+  const bool null = r.byte() % 16 == 0;
+  if (r.byte() & 1) {
+    const size_t count = count_near(r, n > first ? n - first : 0);
+    std::vector<PlbDab> dst(count + 1);
+    const PlbError e = plbGetBatchDabs(b, first, null ? nullptr : dst.data(), count);
+    check(e, v1);
+    if (v1 && !null && first + count <= n && e != PLB_ERROR_NONE) broken("plbGetBatchDabs refused a range inside the batch");
+    if (v1 && first + count > n && e == PLB_ERROR_NONE) broken("plbGetBatchDabs read past the batch");
+  } else {
+    const size_t count = count_near(r, ns > first ? ns - first : 0);
+    std::vector<PlbStroke> dst(count + 1);
+    const PlbError e = plbGetBatchStrokes(b, first, null ? nullptr : dst.data(), count);
+    check(e, v1);
+    if (v1 && first + count > ns && e == PLB_ERROR_NONE) broken("plbGetBatchStrokes read past the strokes");
+    if (e == PLB_ERROR_NONE && !null)
+      for (size_t k = 0; k < count; ++k)
+        if (dst[k].firstDab + dst[k].dabCount > n) broken("a stroke indexes dabs outside its batch");
+  }
+}
+
+// Files with options: images, fields, strokes as SVG (no other handles than a paper/batch).
+void write_files(Reader& r) {
+  bool v1 = false;
+  static const char* const names[] = {"o.png", "o.tif", "o.exr", "o.jpg", "o.webp", "o.svg", "o.xyz", "no/dir/o.png"};
+  const std::string path = plbfuzz::scratch_dir() + "/" + r.pick(names);
+  PlbSaveOptions so;
+  plbDefaultSaveOptions(&so);
+  static const int bits[] = {0, 8, 16, 32, 12, -1};
+  so.bits = r.pick(bits);
+  so.alpha = r.byte() & 1;
+  so.tint = r.byte() & 1;
+  if (r.byte() % 4 == 0) so.paper[r.pick(3)] = r.number();
+  if (r.byte() % 4 == 0) so.graphite[r.pick(3)] = r.number();
+  if (r.byte() % 8 == 0) so.size = r.byte();  // a size of another version (or none)
+  const PlbSaveOptions* opt = r.byte() % 8 ? &so : nullptr;
+  switch (r.byte() % 4) {
+    case 0: {
+      PlbPaper p = choose(r, g.pap, 2, v1);
+      check(plbSavePaperImageWithOptions(p, path.c_str(), opt), v1);
+      break;
+    }
+    case 1: {
+      PlbPaper p = choose(r, g.pap, 2, v1);
+      check(plbSavePaperFields(p, path.c_str()), v1);
       break;
     }
     case 2: {
-      PlbDevice d = r.byte() & 1 ? nullptr : choose(r, g.dev, 0, v1);
-      const char* msg = nullptr;
-      const bool want = r.byte() & 1;
-      const PlbError e = plbGetDeviceError(d, want ? &msg : nullptr);
-      if (int(e) < 0 || int(e) > int(PLB_ERROR_CANCELLED)) broken("plbGetDeviceError: an unknown code");
-      if (want && !msg) broken("plbGetDeviceError: a NULL message");
-      break;
-    }
-    case 3: {
-      PlbDevice d = r.byte() & 1 ? nullptr : choose(r, g.dev, 0, v1);
-      plbSetDeviceErrorFunction(d, r.byte() & 1 ? on_error : nullptr, &g);
-      break;
-    }
-    case 4: {
-      PlbDevice d = choose(r, g.dev, 0, v1);
-      const char* name = r.pick(kDeviceNames);
-      if (r.byte() & 1) {
-        const char* s = plbGetDeviceString(d, name);
-        if (!v1 && s) broken("plbGetDeviceString accepted an invalid handle");
-      } else {
-        const int64_t n = plbGetDeviceInt(d, name);
-        if (!v1 && n != -1) broken("plbGetDeviceInt accepted an invalid handle");
-      }
-      break;
-    }
-    case 5: {  // a pencil
-      const size_t i = r.pick(kPencils);
-      PlbDevice d = choose(r, g.dev, 0, v1);
-      PlbPencil p = plbNewPencil(d);
-      if (v1 != (p != nullptr)) broken("plbNewPencil: NULL exactly for an invalid device");
-      if (p) drop(g.pen, i, plbReleasePencil), g.pen[i] = {p, 1};
-      break;
-    }
-    case 6: {
-      PlbPencil p = choose(r, g.pen, 1, v1);
-      const bool retain = r.byte() & 1;
-      retain ? plbRetainPencil(p) : plbReleasePencil(p);
-      for (auto& s : g.pen)
-        if (v1 && s.h == p) s.refs += retain ? 1 : -1;
-      break;
-    }
-    case 7: {
-      PlbPencil p = choose(r, g.pen, 1, v1);
-      const char* name = r.pick(kPencilNames);
-      switch (r.byte() % 4) {
-        case 0: check(plbSetPencilInt(p, name, int(r.u32())), v1); break;
-        case 1: check(plbSetPencilFloat(p, name, r.number()), v1); break;
-        case 2: check(plbSetPencilString(p, name, pencil_string(r)), v1); break;
-        default: {
-          const size_t n = r.byte() % 4 == 0 ? 4097 : r.byte() % 72;
-          Values x = values(r, n, false);
-          for (size_t k = 0; k < n && r.byte() % 2; ++k) x.v[k] = x.v[k] * 8 - 4;  // tip coordinates
-          check(plbSetPencilFloats(p, name, x.data(), n), v1);
-        }
-      }
-      break;
-    }
-    case 8: {
-      PlbPencil p = choose(r, g.pen, 1, v1);
-      const float f = plbGetPencilFloat(p, r.pick(kPencilNames));
-      if (!v1 && !std::isnan(f)) broken("plbGetPencilFloat accepted an invalid handle");
-      break;
-    }
-    case 9: {
-      PlbPencil p = choose(r, g.pen, 1, v1);
-      check(plbCommitPencil(p), v1);
-      break;
-    }
-    case 10: {  // a paper
-      const size_t i = r.pick(kPapers);
-      PlbDevice d = choose(r, g.dev, 0, v1);
-      const int w = side(r), h = side(r);
-      PlbPaper p = plbNewPaper(d, w, h);
-      if (g_trace) std::fprintf(stderr, "  paper %dx%d\n", w, h);
-      if (!v1 && p) broken("plbNewPaper accepted an invalid device");
-      if (p) {
-        drop(g.pap, i, plbReleasePaper);
-        g.pap[i] = {p, 1, w, h};
-      }
-      break;
-    }
-    case 11: {
-      PlbPaper p = choose(r, g.pap, 2, v1);
-      const bool retain = r.byte() & 1;
-      retain ? plbRetainPaper(p) : plbReleasePaper(p);
-      for (auto& s : g.pap)
-        if (v1 && s.h == p) s.refs += retain ? 1 : -1;
-      break;
-    }
-    case 12: {
-      PlbPaper p = choose(r, g.pap, 2, v1);
-      const char* name = r.pick(kPaperNames);
-      switch (r.byte() % 3) {
-        case 0: check(plbSetPaperInt(p, name, int(r.u32())), v1); break;
-        case 1: check(plbSetPaperFloat(p, name, r.number()), v1); break;
-        default: check(plbSetPaperString(p, name, paper_string(r)), v1); break;
-      }
-      break;
-    }
-    case 13: {
-      PlbPaper p = choose(r, g.pap, 2, v1);
-      const char* name = r.pick(kPaperNames);
-      if (r.byte() & 1) {
-        const float f = plbGetPaperFloat(p, name);
-        if (!v1 && !std::isnan(f)) broken("plbGetPaperFloat accepted an invalid handle");
-        const Slot<PlbPaper>* s = paper_slot(p);
-        if (s && name && std::string(name) == "width" && f != float(s->width)) broken("the paper's width changed");
-      } else {
-        const char* s = plbGetPaperString(p, name);
-        if (!v1 && s) broken("plbGetPaperString accepted an invalid handle");
-      }
-      break;
-    }
-    case 14: {
-      PlbPaper p = choose(r, g.pap, 2, v1);
-      check(r.byte() % 4 ? plbCommitPaper(p) : plbClearPaper(p), v1);
-      break;
-    }
-    case 15: {  // read-outs
-      PlbPaper p = choose(r, g.pap, 2, v1);
-      const Slot<PlbPaper>* s = paper_slot(p);
-      const size_t n = count_near(r, s ? paper_cells(*s) : 16);
-      const bool null = r.byte() % 16 == 0;
-      switch (r.byte() % 3) {
-        case 0: {
-          std::vector<float> dst(n);
-          const int field = int(r.byte() % 9) - 1;  // -1 .. 7: two outside the enum
-          check(plbfuzz_read_paper_field(p, field, null ? nullptr : dst.data(), n), v1);
-          break;
-        }
-        case 1: {
-          std::vector<uint8_t> dst(n);
-          check(plbReadPaperIntensity8(p, null ? nullptr : dst.data(), n), v1);
-          break;
-        }
-        default: {
-          std::vector<uint16_t> dst(n);
-          check(plbReadPaperIntensity16(p, null ? nullptr : dst.data(), n), v1);
-        }
-      }
-      break;
-    }
-    case 16: {
-      PlbPaper p = choose(r, g.pap, 2, v1);
-      const Slot<PlbPaper>* s = paper_slot(p);
-      const size_t n = count_near(r, s ? paper_cells(*s) : 16);
-      const Values x = values(r, n, true);
-      check(plbSetPaperHeights(p, x.data(), n), v1);
-      break;
-    }
-    case 17: {  // tool buffers
-      PlbPaper p = choose(r, g.pap, 2, v1);
-      PlbPencil t = choose(r, g.pen, 1, v2);
-      switch (r.byte() % 3) {
-        case 0: {
-          const int side = plbGetToolBufferSide(p, t);
-          if (!(v1 && v2) && side != -1) broken("plbGetToolBufferSide accepted an invalid handle");
-          break;
-        }
-        case 1: {
-          const int side = (v1 && v2) ? plbGetToolBufferSide(p, t) : 3;
-          const size_t n = count_near(r, size_t(std::max(side, 0)) * size_t(std::max(side, 0)));
-          std::vector<float> dst(n);
-          const int field = int(r.byte() % 8) - 1;
-          check(plbfuzz_read_tool_buffer(p, t, field, r.byte() % 16 ? dst.data() : nullptr, n), v1 && v2);
-          break;
-        }
-        default: check(plbClearToolBuffer(p, t), v1 && v2);
-      }
-      break;
-    }
-    case 18: {
-      PlbPaper p = choose(r, g.pap, 2, v1);
-      static const char* const names[] = {"out.png", "out.tif", "out.exr", "out.bmp", "out", "", "missing/out.png",
-                                          ".", nullptr};
-      const char* name = r.pick(names);
-      std::string path = name ? plbfuzz::scratch_dir() + "/" + name : "";
-      if (name && !*name) path = "";
-      check(plbSavePaperImage(p, name ? path.c_str() : nullptr), v1);
-      break;
-    }
-    case 19: {  // a batch
-      const size_t i = r.pick(kBatches);
-      PlbDevice d = choose(r, g.dev, 0, v1);
-      PlbBatch b = plbNewBatch(d);
-      if (v1 != (b != nullptr)) broken("plbNewBatch: NULL exactly for an invalid device");
-      if (b) drop(g.bat, i, plbReleaseBatch), g.bat[i] = {b, 1};
-      break;
-    }
-    case 20: {
-      PlbBatch b = choose(r, g.bat, 3, v1);
-      const bool retain = r.byte() & 1;
-      retain ? plbRetainBatch(b) : plbReleaseBatch(b);
-      for (auto& s : g.bat)
-        if (v1 && s.h == b) s.refs += retain ? 1 : -1;
-      break;
-    }
-    case 21:
-    case 22: {  // dabs
-      PlbBatch b = choose(r, g.bat, 3, v1);
-      PlbPencil p = choose(r, g.pen, 1, v2);
-      const size_t before = plbGetBatchSize(b);
-      const float x = r.number(), y = r.number(), pr = r.number(), sl = r.number(), ro = r.number();
-      const PlbError e = plbBatchAddDab(b, p, x, y, pr, sl, ro);
-      check(e, v1 && v2);
-      if (v1 && plbGetBatchSize(b) != before + (e == PLB_ERROR_NONE ? 1 : 0))
-        broken("plbBatchAddDab added other than one dab (or any on failure)");
-      break;
-    }
-    case 23: {
-      PlbBatch b = choose(r, g.bat, 3, v1);
-      PlbPencil p = choose(r, g.pen, 1, v2);
-      const size_t count = r.byte() % 24, stride = r.byte() % 10;
-      Values x = values(r, count * stride, false);
-      for (size_t k = 0; k < x.v.size(); ++k)
-        if (k % std::max<size_t>(stride, 1) < 2) x.v[k] *= 48;  // positions on the paper
-      const size_t before = plbGetBatchSize(b);
-      const PlbError e = plbBatchAddDabs(b, p, x.data(), count, stride);
-      check(e, v1 && v2);
-      if (v1 && plbGetBatchSize(b) != before + (e == PLB_ERROR_NONE ? count : 0))
-        broken("plbBatchAddDabs added a part of the records");
-      break;
-    }
-    case 24: {
-      PlbBatch b = choose(r, g.bat, 3, v1);
-      PlbPencil p = choose(r, g.pen, 1, v2);
-      const std::string json = stroke_json(r);
-      const size_t before = plbGetBatchSize(b);
-      const PlbError e = plbBatchAddStrokeJSON(b, p, r.byte() % 16 ? json.c_str() : nullptr);
-      check(e, v1 && v2);
-      if (v1 && e != PLB_ERROR_NONE && plbGetBatchSize(b) != before) broken("a failed stroke left dabs");
-      break;
-    }
-    case 25: {
-      PlbBatch b = choose(r, g.bat, 3, v1);
-      if (r.byte() & 1) {
-        check(plbClearBatch(b), v1);
-        if (v1 && plbGetBatchSize(b) != 0) broken("plbClearBatch left dabs");
-      } else {
-        const size_t n = plbGetBatchSize(b);
-        if (!v1 && n != 0) broken("plbGetBatchSize accepted an invalid handle");
-      }
-      break;
-    }
-    case 26:
-    case 27: {
-      PlbPaper p = choose(r, g.pap, 2, v1);
-      PlbBatch b = choose(r, g.bat, 3, v2);
-      check(plbApplyBatch(p, b), v1 && v2);
-      break;
-    }
-    case 28: {  // image-based rendering
-      PlbPaper p = choose(r, g.pap, 2, v1);
-      PlbPencil pen = choose(r, g.pen, 1, v2);
-      const Slot<PlbPaper>* s = paper_slot(p);
-      const size_t n = count_near(r, s ? paper_cells(*s) : 16);
-      const Values x = values(r, n, true);
-      switch (r.byte() % 3) {
-        case 0: check(plbDrawImageTone(p, pen, x.data(), n, r.number()), v1 && v2); break;
-        case 1: check(plbRubPaper(p, pen, r.number()), v1 && v2); break;
-        default: {
-          PlbPencil dark = r.byte() & 1 ? nullptr : choose(r, g.pen, 1, v3);
-          if (!dark) v3 = true;
-          PlbImageToneOptions o;
-          plbDefaultImageToneOptions(&o);
-          // passes 1 and 2 and a calibration now and then keep a call in milliseconds (the
-          // defaults, 16 passes calibrated, take a third of a second here: options are never NULL)
-          o.passes = int(r.byte() % 3);  // 0 is refused
-          o.calibrate = r.byte() % 4 == 0;
-          if (r.byte() % 4 == 0) o.tooth = r.number();
-          if (r.byte() % 4 == 0) o.extraPressure = r.number();
-          if (r.byte() % 16 == 0) o.size = 0;
-          check(plbDrawImage(p, pen, dark, x.data(), n, &o), v1 && v2 && v3);
-        }
-      }
-      break;
-    }
-    case 29: {
-      PlbPaper p = choose(r, g.pap, 2, v1);
-      PlbPencil bl = choose(r, g.pen, 1, v2);
-      PlbPencil er = r.byte() & 1 ? nullptr : choose(r, g.pen, 1, v3);
-      if (!er) v3 = true;
-      const Slot<PlbPaper>* s = paper_slot(p);
-      const size_t n = count_near(r, s ? paper_cells(*s) : 16);
-      const Values x = values(r, n, true);
-      PlbSmudgeOptions o;
-      plbDefaultSmudgeOptions(&o);
-      // valid spacings and lengths that keep a call short on a small paper, and invalid ones
-      // (valid lengths up to 1000 are left out: spacing 1 and length 1000 on a 28 x 48 paper are
-      // 1.3 million blender dabs, 1.3 s in a release build and over 10 s here: slow, not wrong)
-      static const float spacings[] = {6, 1, 2.5f, 48, 0.5f, 0, -3, 1e7f, __builtin_inff(), __builtin_nanf("")};
-      static const float lengths[] = {24, 1, 64, 0.5f, 1000.5f, 1e20f, -__builtin_inff(), __builtin_nanf("")};
-      if (r.byte() % 2) o.spacing = r.pick(spacings);
-      if (r.byte() % 2) o.length = r.pick(lengths);
-      if (r.byte() % 4 == 0) o.blendPressure = r.number();
-      if (r.byte() % 4 == 0) o.highlight = r.number();
-      if (r.byte() % 4 == 0) o.erasePressure = r.number();
-      o.seed = r.byte();
-      if (r.byte() % 16 == 0) o.size = 1;
-      if (g_trace)
-        std::fprintf(stderr, "  smudge %dx%d spacing %g length %g eraser %d\n", s ? s->width : 0, s ? s->height : 0,
-                     double(o.spacing), double(o.length), er != nullptr);
-      check(plbSmudgeImage(p, bl, er, x.data(), n, r.byte() % 8 ? &o : nullptr), v1 && v2 && v3);
-      break;
-    }
-    case 30: {  // measuring (no handles)
-      static const int sides[] = {1, 2, 7, 16, 40, 0, -3};
+      static const int sides[] = {1, 3, 16, 0, -1};
       const int w = r.pick(sides), h = r.pick(sides);
-      const size_t n = size_t(std::max(w, 0)) * size_t(std::max(h, 0));
-      const Values img = values(r, n, true), ref = values(r, n, true);
-      if (r.byte() & 1) {
-        PlbImageMetrics m{};
-        m.size = r.byte() % 8 ? sizeof m : 8;
-        plbMeasureImage(img.data(), w, h, r.byte() & 1 ? ref.data() : nullptr, r.byte() % 16 ? &m : nullptr);
-      } else {
-        double a, b, c, d;
-        static const int sizes[] = {8, 16, 32, 4, 12, 0, -8, 1024, 2048};
-        plbMeasureAnisotropy(img.data(), w, h, int(r.byte() % 40) - 4, int(r.byte() % 40) - 4, r.pick(sizes), &a,
-                             &b, &c, r.byte() % 16 ? &d : nullptr);
-      }
+      const Values x = values(r, size_t(std::max(w, 0)) * size_t(std::max(h, 0)), true);
+      plbWriteImage(path.c_str(), w, h, x.data(), opt);
       break;
     }
-    case 31: {  // image files (no handles)
-      static const char* const names[] = {"tooth.png", "out.png", "out.tif", "out.exr", "text.png", "missing.png",
-                                          "grey.png", "grey.exr", "grey.xyz"};
-      const std::string path = plbfuzz::scratch_dir() + "/" + r.pick(names);
-      if (r.byte() & 1) {
-        int w = -1, h = -1;
-        if (plbReadImageLuminance(path.c_str(), &w, &h, nullptr, 0) == PLB_ERROR_NONE) {
-          if (w < 1 || h < 1 || int64_t(w) * h > 4096) break;  // images here are small: a bigger one is the harness's
-          const size_t n = count_near(r, size_t(w) * size_t(h));
-          std::vector<float> dst(n);
-          plbReadImageLuminance(path.c_str(), &w, &h, dst.data(), n);
-        }
-      } else {
-        static const int sides[] = {1, 3, 16, 0, -1};
-        const int w = r.pick(sides), h = r.pick(sides);
-        const Values x = values(r, size_t(std::max(w, 0)) * size_t(std::max(h, 0)), true);
-        plbWriteGreyImage(path.c_str(), w, h, x.data());
-      }
-      break;
-    }
-    case 32: {  // the library's tables (no handles)
-      static const char* const objects[] = {"pencil", "paper", "scene", "device", nullptr};
-      static const char* const names[] = {"dpi", "point_size", "grade", "paper.size", "repeat", "seed",
-                                          "outline.pressure", "nonsense", nullptr};
-      double lo = 0, hi = 0;
-      plbGetFieldRange(r.pick(objects), r.pick(names), &lo, r.byte() % 16 ? &hi : nullptr);
-      if (plbGetVersion() <= 0 || !plbGetVersionString()) broken("no version");
-      break;
-    }
-    case 33: {  // strokes as data: the batch's dabs and strokes read back
+    default: {  // a batch's strokes, or strokes made up from the input
       PlbBatch b = choose(r, g.bat, 3, v1);
-      const size_t n = plbGetBatchSize(b), ns = plbGetBatchStrokeCount(b);
-      if (!v1 && (n != 0 || ns != 0)) broken("plbGetBatchSize/StrokeCount accepted an invalid handle");
-      const size_t first = r.byte() % 4 ? 0 : size_t(r.byte() % 8);
-      const bool null = r.byte() % 16 == 0;
-      if (r.byte() & 1) {
-        const size_t count = count_near(r, n > first ? n - first : 0);
-        std::vector<PlbDab> dst(count + 1);
-        const PlbError e = plbGetBatchDabs(b, first, null ? nullptr : dst.data(), count);
-        check(e, v1);
-        if (v1 && !null && first + count <= n && e != PLB_ERROR_NONE) broken("plbGetBatchDabs refused a range inside the batch");
-        if (v1 && first + count > n && e == PLB_ERROR_NONE) broken("plbGetBatchDabs read past the batch");
-      } else {
-        const size_t count = count_near(r, ns > first ? ns - first : 0);
-        std::vector<PlbStroke> dst(count + 1);
-        const PlbError e = plbGetBatchStrokes(b, first, null ? nullptr : dst.data(), count);
-        check(e, v1);
-        if (v1 && first + count > ns && e == PLB_ERROR_NONE) broken("plbGetBatchStrokes read past the strokes");
-        if (e == PLB_ERROR_NONE && !null)
-          for (size_t k = 0; k < count; ++k)
-            if (dst[k].firstDab + dst[k].dabCount > n) broken("a stroke indexes dabs outside its batch");
-      }
-      break;
-    }
-    case 34:
-    case 35: {  // files with options: images, fields, strokes as SVG (no other handles than a paper/batch)
-      static const char* const names[] = {"o.png", "o.tif", "o.exr", "o.jpg", "o.webp", "o.svg", "o.xyz", "no/dir/o.png"};
-      const std::string path = plbfuzz::scratch_dir() + "/" + r.pick(names);
-      PlbSaveOptions so;
-      plbDefaultSaveOptions(&so);
-      static const int bits[] = {0, 8, 16, 32, 12, -1};
-      so.bits = r.pick(bits);
-      so.alpha = r.byte() & 1;
-      so.tint = r.byte() & 1;
-      if (r.byte() % 4 == 0) so.paper[r.pick(3)] = r.number();
-      if (r.byte() % 4 == 0) so.graphite[r.pick(3)] = r.number();
-      if (r.byte() % 8 == 0) so.size = r.byte();  // a size of another version (or none)
-      const PlbSaveOptions* opt = r.byte() % 8 ? &so : nullptr;
-      switch (r.byte() % 4) {
-        case 0: {
-          PlbPaper p = choose(r, g.pap, 2, v1);
-          check(plbSavePaperImageWithOptions(p, path.c_str(), opt), v1);
-          break;
-        }
-        case 1: {
-          PlbPaper p = choose(r, g.pap, 2, v1);
-          check(plbSavePaperFields(p, path.c_str()), v1);
-          break;
-        }
-        case 2: {
-          static const int sides[] = {1, 3, 16, 0, -1};
-          const int w = r.pick(sides), h = r.pick(sides);
-          const Values x = values(r, size_t(std::max(w, 0)) * size_t(std::max(h, 0)), true);
-          plbWriteImage(path.c_str(), w, h, x.data(), opt);
-          break;
-        }
-        default: {  // a batch's strokes, or strokes made up from the input
-          PlbBatch b = choose(r, g.bat, 3, v1);
-          std::vector<PlbDab> dabs(v1 ? plbGetBatchSize(b) : 0);
-          std::vector<PlbStroke> strokes(v1 ? plbGetBatchStrokeCount(b) : 0);
-          if (!dabs.empty() && plbGetBatchDabs(b, 0, dabs.data(), dabs.size()) != PLB_ERROR_NONE) broken("plbGetBatchDabs");
-          if (!strokes.empty() && plbGetBatchStrokes(b, 0, strokes.data(), strokes.size()) != PLB_ERROR_NONE)
-            broken("plbGetBatchStrokes");
-          if (r.byte() % 4 == 0 && !strokes.empty()) {  // a stroke pointing elsewhere, or of another kind
-            PlbStroke& st = strokes[r.pick(strokes.size())];
-            switch (r.byte() % 4) {
-              case 0: st.firstDab = r.u32(); break;
-              case 1: st.dabCount = uint64_t(r.u32()) << 32 | r.u32(); break;
-              case 2: st.kind = int(r.u32()); break;
-              default: st.step = int(r.u32()); break;
-            }
-          }
-          if (r.byte() % 8 == 0 && !dabs.empty()) dabs[r.pick(dabs.size())].x = r.number();
-          PlbSvgOptions sv;
-          plbDefaultSvgOptions(&sv);
-          sv.millimetres = r.byte() & 1;
-          static const char* const steps[] = {"sketch", "", "a <layer> & \"name\""};
-          if (r.byte() & 1) sv.stepNames = steps, sv.stepNameCount = r.byte() % 4;  // 0..3 names
-          static const int sides[] = {48, 1, 0, -4, 1 << 21};
-          plbWriteStrokesSVG(path.c_str(), r.pick(sides), r.pick(sides), r.number(), r.byte() % 16 ? strokes.data() : nullptr,
-                             strokes.size(), dabs.data(), dabs.size(), r.byte() % 8 ? &sv : nullptr);
+      std::vector<PlbDab> dabs(v1 ? plbGetBatchSize(b) : 0);
+      std::vector<PlbStroke> strokes(v1 ? plbGetBatchStrokeCount(b) : 0);
+      if (!dabs.empty() && plbGetBatchDabs(b, 0, dabs.data(), dabs.size()) != PLB_ERROR_NONE) broken("plbGetBatchDabs");
+      if (!strokes.empty() && plbGetBatchStrokes(b, 0, strokes.data(), strokes.size()) != PLB_ERROR_NONE)
+        broken("plbGetBatchStrokes");
+      if (r.byte() % 4 == 0 && !strokes.empty()) {  // a stroke pointing elsewhere, or of another kind
+        PlbStroke& st = strokes[r.pick(strokes.size())];
+        switch (r.byte() % 4) {
+          case 0: st.firstDab = r.u32(); break;
+          case 1: st.dabCount = uint64_t(r.u32()) << 32 | r.u32(); break;
+          case 2: st.kind = int(r.u32()); break;
+          default: st.step = int(r.u32()); break;
         }
       }
-      break;
-    }
-    default: {  // the most common calls again: commit, a dab, an apply
-      PlbPencil p = choose(r, g.pen, 1, v1);
-      check(plbCommitPencil(p), v1);
-      PlbPaper pp = choose(r, g.pap, 2, v2);
-      check(plbCommitPaper(pp), v2);
-      break;
+      if (r.byte() % 8 == 0 && !dabs.empty()) dabs[r.pick(dabs.size())].x = r.number();
+      PlbSvgOptions sv;
+      plbDefaultSvgOptions(&sv);
+      sv.millimetres = r.byte() & 1;
+      static const char* const steps[] = {"sketch", "", "a <layer> & \"name\""};
+      if (r.byte() & 1) sv.stepNames = steps, sv.stepNameCount = r.byte() % 4;  // 0..3 names
+      static const int sides[] = {48, 1, 0, -4, 1 << 21};
+      plbWriteStrokesSVG(path.c_str(), r.pick(sides), r.pick(sides), r.number(), r.byte() % 16 ? strokes.data() : nullptr,
+                         strokes.size(), dabs.data(), dabs.size(), r.byte() % 8 ? &sv : nullptr);
     }
   }
+}
+
+// The most common calls again: commit, a dab, an apply.
+void commit_pencil_and_paper(Reader& r) {
+  bool v1 = false, v2 = false;
+  PlbPencil p = choose(r, g.pen, 1, v1);
+  check(plbCommitPencil(p), v1);
+  PlbPaper pp = choose(r, g.pap, 2, v2);
+  check(plbCommitPaper(pp), v2);
+}
+
+// The operations by opcode (the input byte modulo 40). The order is the stored corpus's
+// (fuzz/corpus/capi): an entry moved sends those inputs to other calls.
+struct Operation {
+  const char* name;
+  void (*run)(Reader& r);
+};
+const Operation kOperations[] = {
+    {"new_device", new_device},  // 0
+    {"retain_release_device", retain_release_device},  // 1
+    {"device_error", device_error},  // 2
+    {"device_error_function", device_error_function},  // 3
+    {"device_property", device_property},  // 4
+    {"new_pencil", new_pencil},  // 5
+    {"retain_release_pencil", retain_release_pencil},  // 6
+    {"set_pencil", set_pencil},  // 7
+    {"get_pencil_float", get_pencil_float},  // 8
+    {"commit_pencil", commit_pencil},  // 9
+    {"new_paper", new_paper},  // 10
+    {"retain_release_paper", retain_release_paper},  // 11
+    {"set_paper", set_paper},  // 12
+    {"get_paper", get_paper},  // 13
+    {"commit_or_clear_paper", commit_or_clear_paper},  // 14
+    {"read_paper", read_paper},  // 15
+    {"set_paper_heights", set_paper_heights},  // 16
+    {"tool_buffer", tool_buffer},  // 17
+    {"save_paper_image", save_paper_image},  // 18
+    {"new_batch", new_batch},  // 19
+    {"retain_release_batch", retain_release_batch},  // 20
+    {"add_dab", add_dab},  // 21
+    {"add_dab", add_dab},  // 22
+    {"add_dabs", add_dabs},  // 23
+    {"add_stroke_json", add_stroke_json},  // 24
+    {"clear_or_size_batch", clear_or_size_batch},  // 25
+    {"apply_batch", apply_batch},  // 26
+    {"apply_batch", apply_batch},  // 27
+    {"draw_image", draw_image},  // 28
+    {"smudge_image", smudge_image},  // 29
+    {"measure_image", measure_image},  // 30
+    {"image_files", image_files},  // 31
+    {"library_tables", library_tables},  // 32
+    {"read_batch", read_batch},  // 33
+    {"write_files", write_files},  // 34
+    {"write_files", write_files},  // 35
+    {"commit_pencil_and_paper", commit_pencil_and_paper},  // 36
+    {"commit_pencil_and_paper", commit_pencil_and_paper},  // 37
+    {"commit_pencil_and_paper", commit_pencil_and_paper},  // 38
+    {"commit_pencil_and_paper", commit_pencil_and_paper},  // 39
+};
+constexpr int kOperationCount = int(sizeof kOperations / sizeof kOperations[0]);
+static_assert(kOperationCount == 40, "the opcodes of the stored corpus: 40 operations");
+
+// One call. Returns false at the end of the program.
+bool step(Reader& r) {
+  if (r.done()) return false;
+  const int op = r.byte() % kOperationCount;
+  if (g_trace) std::fprintf(stderr, "call %d (%s)\n", op, kOperations[op].name);
+  kOperations[op].run(r);
   return true;
 }
 

@@ -14,6 +14,16 @@ function(plb_test name)
     ENVIRONMENT "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/${name};PLUMBAGO_DEVICE=")
 endfunction()
 
+# A test of the public headers through the shared library alone.
+function(plb_public_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE plumbago Catch2::Catch2WithMain)
+  target_compile_options(${name} PRIVATE ${PLB_WARNINGS})
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} ENVIRONMENT
+    "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/${name};PLUMBAGO_DEVICE=")
+endfunction()
+
 plb_test(test_device_vs_reference test_device_vs_reference.cpp)
 plb_test(test_hard_cases test_hard_cases.cpp)
 plb_test(test_io test_io.cpp)
@@ -55,21 +65,11 @@ set_tests_properties(test_no_platform PROPERTIES ENVIRONMENT
   "OCL_ICD_VENDORS=${CMAKE_BINARY_DIR}/no-opencl-vendors;OPENCL_VENDOR_PATH=${CMAKE_BINARY_DIR}/no-opencl-vendors;PLUMBAGO_DEVICE=")
 
 # The C API tests use only the public header and the shared library.
-add_executable(test_capi test_capi.cpp)
-target_link_libraries(test_capi PRIVATE plumbago Catch2::Catch2WithMain)
-target_compile_options(test_capi PRIVATE ${PLB_WARNINGS})
+plb_public_test(test_capi test_capi.cpp)
 target_compile_definitions(test_capi PRIVATE PLB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_test(NAME test_capi COMMAND test_capi)
-set_tests_properties(test_capi PROPERTIES ENVIRONMENT
-  "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/test_capi;PLUMBAGO_DEVICE=")
 
 # Strokes as data and image options through the public header and the shared library.
-add_executable(test_strokes_data test_strokes_data.cpp)
-target_link_libraries(test_strokes_data PRIVATE plumbago Catch2::Catch2WithMain)
-target_compile_options(test_strokes_data PRIVATE ${PLB_WARNINGS})
-add_test(NAME test_strokes_data COMMAND test_strokes_data)
-set_tests_properties(test_strokes_data PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} ENVIRONMENT
-  "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/test_strokes_data;PLUMBAGO_DEVICE=")
+plb_public_test(test_strokes_data test_strokes_data.cpp)
 # Devices released at exit, after the per-thread error state is gone (found by fuzzing); under
 # .ci/sanitizers AddressSanitizer checks that nothing freed is touched.
 add_executable(test_exit_release exit_release.cpp)
@@ -168,12 +168,7 @@ target_compile_definitions(test_report_table PRIVATE PLB_SOURCE_DIR="${PROJECT_S
 # The C++ wrapper covers every function of the C API.
 add_test(NAME wrapper_coverage COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}
          -P ${CMAKE_CURRENT_SOURCE_DIR}/wrapper_coverage_test.cmake)
-add_executable(test_wrapper test_wrapper.cpp)
-target_link_libraries(test_wrapper PRIVATE plumbago Catch2::Catch2WithMain)
-target_compile_options(test_wrapper PRIVATE ${PLB_WARNINGS})
-add_test(NAME test_wrapper COMMAND test_wrapper)
-set_tests_properties(test_wrapper PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} ENVIRONMENT
-  "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/test_wrapper;PLUMBAGO_DEVICE=")
+plb_public_test(test_wrapper test_wrapper.cpp)
 plb_test(test_smooth test_smooth.cpp)
 target_compile_definitions(test_smooth PRIVATE PLB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # OBJ as people write it (issue 12): faces with holes, up axes, material edges.

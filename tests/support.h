@@ -3,6 +3,7 @@
 #pragma once
 #include <cmath>
 #include <cstdint>
+#include <fstream>
 #include <functional>
 #include <memory>
 #include <string>
@@ -21,6 +22,7 @@ namespace plbtest {
 
 // The library error code f throws (PLB_ERROR_NONE if none), and its message if asked.
 inline PlbError error_of(const std::function<void()>& f, std::string* message = nullptr) {
+  if (message) message->clear();
   try {
     f();
   } catch (const plb::Error& e) {
@@ -28,6 +30,12 @@ inline PlbError error_of(const std::function<void()>& f, std::string* message = 
     return e.code();
   }
   return PLB_ERROR_NONE;
+}
+
+// Writes text to a file (a path in the test's working folder) and returns the path.
+inline std::string write_text(const std::string& path, const std::string& text) {
+  std::ofstream(path) << text;
+  return path;
 }
 
 // A small deterministic generator for test inputs (not the library's hash, so tests do not

@@ -7,16 +7,18 @@
 #include "device/opencl/cl_device.h"
 #include "support.h"
 
+using plbtest::error_of;
+
 TEST_CASE("a failed program build returns its build log", "[errors]") {
   auto dev = plbtest::opencl_device();
-  try {
-    plb::cl_context(*dev).program(plb::kDabProgram, "#define PLB_DAMAGE 0\n#define PLB_LOCAL 64", "__kernel void broken(__global float* p) { p[0] = undeclared_name; }\n");
-    FAIL("the broken program built");
-  } catch (const plb::Error& e) {
-    CHECK(e.code() == PLB_ERROR_BUILD_FAILED);
-    CHECK(std::string(e.what()).find("Build log") != std::string::npos);
-    CHECK(std::string(e.what()).find("undeclared_name") != std::string::npos);
-  }
+  std::string message;
+  const auto build = [&] {
+    plb::cl_context(*dev).program(plb::kDabProgram, "#define PLB_DAMAGE 0\n#define PLB_LOCAL 64",
+                                  "__kernel void broken(__global float* p) { p[0] = undeclared_name; }\n");
+  };
+  CHECK(error_of(build, &message) == PLB_ERROR_BUILD_FAILED);
+  CHECK(message.find("Build log") != std::string::npos);
+  CHECK(message.find("undeclared_name") != std::string::npos);
 }
 
 TEST_CASE("programs are built once per device and option set", "[errors]") {
@@ -32,13 +34,9 @@ TEST_CASE("programs are built once per device and option set", "[errors]") {
 // Run by ctest with OCL_ICD_VENDORS pointing at an empty folder: no platform at all.
 TEST_CASE("no OpenCL platform: opencl is an error, auto falls back", "[noplatform]") {
   CHECK(plb::cl_enumerate().empty());
-  try {
-    plb::Device::open("opencl");
-    FAIL("opened opencl without a platform");
-  } catch (const plb::Error& e) {
-    CHECK(e.code() == PLB_ERROR_NO_DEVICE);
-    CHECK(std::string(e.what()).find("no OpenCL platform") != std::string::npos);
-  }
+  std::string message;
+  CHECK(error_of([&] { plb::Device::open("opencl"); }, &message) == PLB_ERROR_NO_DEVICE);
+  CHECK(message.find("no OpenCL platform") != std::string::npos);
   auto d = plb::Device::open("auto");
   CHECK(d->is_reference());
   CHECK(d->notice.find("host reference") != std::string::npos);

@@ -153,12 +153,7 @@ TEST_CASE("degenerate tips deposit nothing and break nothing", "[hard]") {
       plb::ParamSet ps("pencil");
       ps.set_floats("tip_polygon", poly);
       ps.set_string("tip", "custom");
-      try {
-        plb::make_pencil_state(ps);
-        FAIL("a tip polygon without area was accepted");
-      } catch (const plb::Error& e) {
-        CHECK(e.code() == PLB_ERROR_INVALID_ARGUMENT);
-      }
+      CHECK(error_of([&] { plb::make_pencil_state(ps); }) == PLB_ERROR_INVALID_ARGUMENT);
     }
     auto zero = pencil_state("HB", "broad", 0.0);  // point size 0
     for (int i = 0; i < 20; ++i) add_dab(b, zero, key, 16.f, 16.f, 1.f);
@@ -215,12 +210,7 @@ TEST_CASE("NaN or infinite pressure or position is an error and adds nothing", "
                           {1, 1, 0.5f, 80, 0},  {1, 1, 0.5f, 0, nan}};
   for (auto& r : bad) {
     const float recs[10] = {1, 1, 0.5f, 0, 0, r[0], r[1], r[2], r[3], r[4]};  // a good one first
-    try {
-      b.add(pen, 1, recs, 2, 5);
-      FAIL("accepted a bad dab");
-    } catch (const plb::Error& e) {
-      CHECK(e.code() == PLB_ERROR_OUT_OF_RANGE);
-    }
+    CHECK(error_of([&] { b.add(pen, 1, recs, 2, 5); }) == PLB_ERROR_OUT_OF_RANGE);
     CHECK(b.dabs.size() == 1);
   }
 }

@@ -15,7 +15,7 @@
 
 #include "core/errors.h"
 #include "core/image_io.h"
-#include "image/api_ops.h"
+#include "device/paper_io.h"
 #include "support.h"
 
 using namespace plbtest;
@@ -269,13 +269,9 @@ TEST_CASE("OpenEXR attributes and PNG chunks larger than their file are refused 
   const auto path = scratch("huge_attribute.exr");
   std::ofstream(path, std::ios::binary) << exr;
   const auto t0 = std::chrono::steady_clock::now();
-  try {
-    plb::read_luminance(path.string());
-    FAIL("read an OpenEXR file whose attribute is larger than the file");
-  } catch (const plb::Error& e) {
-    CHECK(e.code() == PLB_ERROR_IO);
-    CHECK(std::string(e.what()).find("attribute 'capDate' declares 1633840501 bytes") != std::string::npos);
-  }
+  std::string message;
+  CHECK(error_of([&] { plb::read_luminance(path.string()); }, &message) == PLB_ERROR_IO);
+  CHECK(message.find("attribute 'capDate' declares 1633840501 bytes") != std::string::npos);
   // before: minutes; the walk reads 120 bytes (2 s is far above any machine's time for that)
   CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 2.0);
   // the same file named .png is still found out (OpenImageIO tries every reader)
@@ -296,13 +292,8 @@ TEST_CASE("OpenEXR attributes and PNG chunks larger than their file are refused 
   std::ofstream(png, std::ios::binary | std::ios::trunc) << data;
   const auto t1 = std::chrono::steady_clock::now();
   int w = 0, h = 0;
-  try {
-    plb::image_dimensions(png.string(), w, h);
-    FAIL("read a PNG whose chunk is larger than the file");
-  } catch (const plb::Error& e) {
-    CHECK(e.code() == PLB_ERROR_IO);
-    CHECK(std::string(e.what()).find("chunk 'tEXt' declares 1677721600 bytes") != std::string::npos);
-  }
+  CHECK(error_of([&] { plb::image_dimensions(png.string(), w, h); }, &message) == PLB_ERROR_IO);
+  CHECK(message.find("chunk 'tEXt' declares 1677721600 bytes") != std::string::npos);
   CHECK(error_of([&] { plb::read_luminance(png.string()); }) == PLB_ERROR_IO);
   CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count() < 2.0);
   // a PNG cut before its IEND chunk is refused by the walk (OpenImageIO's reader leaked its
@@ -370,13 +361,9 @@ TEST_CASE("images are read a strip at a time: tiled files, hostile sizes, volume
     if (side == 65536) {
       CHECK(plb::read_luminance(pgm.string()).pixels.size() == 65536u);
     } else {
-      try {
-        plb::read_luminance(pgm.string());
-        FAIL("read an image 65537 pixels wide");
-      } catch (const plb::Error& e) {
-        CHECK(e.code() == PLB_ERROR_IO);
-        CHECK(std::string(e.what()).find("too large (65537x1x1)") != std::string::npos);
-      }
+      std::string message;
+      CHECK(error_of([&] { plb::read_luminance(pgm.string()); }, &message) == PLB_ERROR_IO);
+      CHECK(message.find("too large (65537x1x1)") != std::string::npos);
     }
   }
   // a DDS volume texture of 4 x 4 x 2: OpenImageIO reads both slices into the buffer of one
@@ -391,12 +378,8 @@ TEST_CASE("images are read a strip at a time: tiled files, hostile sizes, volume
     std::ofstream(dds, std::ios::binary) << d;
   }
   int w = 0, h = 0;
-  try {
-    plb::image_dimensions(dds.string(), w, h);
-    FAIL("took a volume for an image");
-  } catch (const plb::Error& e) {
-    CHECK(e.code() == PLB_ERROR_IO);
-    CHECK(std::string(e.what()).find("is a volume (2 slices)") != std::string::npos);
-  }
+  std::string message;
+  CHECK(error_of([&] { plb::image_dimensions(dds.string(), w, h); }, &message) == PLB_ERROR_IO);
+  CHECK(message.find("is a volume (2 slices)") != std::string::npos);
   CHECK(error_of([&] { plb::read_luminance(dds.string()); }) == PLB_ERROR_IO);
 }

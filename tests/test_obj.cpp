@@ -19,11 +19,7 @@ using plb::Vec3;
 
 namespace {
 
-std::string temp_file(const std::string& name, const std::string& text) {
-  const std::string path = "obj_" + name;
-  std::ofstream(path) << text;
-  return path;
-}
+std::string temp_file(const std::string& name, const std::string& text) { return write_text("obj_" + name, text); }
 
 double triangle_area(const plb::Mesh& m, const plb::Triangle& t) {
   const Vec3 a = m.positions[size_t(t.v[0])], b = m.positions[size_t(t.v[1])], c = m.positions[size_t(t.v[2])];

@@ -35,15 +35,7 @@ float value_noise(uint32_t seed, uint32_t octave, int x, int y, int p, float sca
   float c1 = v(ix + 1, iy) + (v(ix + 1, iy + 1) - v(ix + 1, iy)) * fy;
   return c0 + (c1 - c0) * fx;
 }
-// The soft limit's tanh: an odd rational of degrees 9 and 8, clamped to [-9, 9].
-double soft_tanh(double u) {
-  const double x = std::min(9.0, std::max(-9.0, u)), z = x * x;
-  const double p = (((1.318426417874538e-08 * z + 2.047186845583341e-05) * z + 0.003486584594359809) * z +
-                    0.13373200114568154) * z + 0.9999999063686724;
-  const double q = (((7.702682587547614e-07 * z + 0.00032713895202700555) * z + 0.025841989906157267) * z +
-                    0.46706496985432033) * z + 1.0;
-  return x * p / q;
-}
+using plb::soft_tanh;
 // Whether the library's heights are the definition's, bit for bit.
 bool same_bits(const plb::Heights& a, const std::vector<float>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;

@@ -25,11 +25,7 @@ using plb::Vec3;
 
 namespace {
 
-std::string temp_file(const std::string& name, const std::string& text) {
-  const std::string path = "render3d_" + name;
-  std::ofstream(path) << text;
-  return path;
-}
+std::string temp_file(const std::string& name, const std::string& text) { return write_text("render3d_" + name, text); }
 
 plb::Mesh boxes(const std::vector<std::pair<Vec3, Vec3>>& list) {
   plb::PolyModel m;

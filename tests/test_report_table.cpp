@@ -17,6 +17,16 @@
 
 namespace {
 
+// The text of a file of the source tree (path from its root); the test stops when it cannot be
+// read.
+std::string source_text(const std::string& path) {
+  std::ifstream in(PLB_SOURCE_DIR + path);
+  REQUIRE(in);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
 struct Field {
   std::string c_name, json_key;
   size_t offset, size, align;
@@ -61,11 +71,7 @@ TEST_CASE("PlbRenderReport is the table's fields in order, after size, with noth
 }
 
 TEST_CASE("the Python RenderReport Structure lists the table's fields") {
-  std::ifstream in(PLB_SOURCE_DIR "/python/plumbago/_lib.py");
-  REQUIRE(in);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
+  const std::string text = source_text("/python/plumbago/_lib.py");
   const size_t cls = text.find("class RenderReport(ctypes.Structure):");
   REQUIRE(cls != std::string::npos);
   const size_t open = text.find("_fields_ = [", cls);
@@ -114,11 +120,7 @@ TEST_CASE("the JSON form has every key of the table and survives the C struct") 
 }
 
 TEST_CASE("docs/scenes.md lists every key of the report with the table's meaning") {
-  std::ifstream in(PLB_SOURCE_DIR "/docs/scenes.md");
-  REQUIRE(in);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
+  const std::string text = source_text("/docs/scenes.md");
 #define PLB_REPORT_DOC(c, cxx, cxx_type, c_type, json, meaning) \
   CHECK(text.find(std::string("| `") + json + "` | " + meaning + " |") != std::string::npos);
   PLB_RENDER_REPORT_FIELDS(PLB_REPORT_DOC)

@@ -15,19 +15,9 @@
 #include "scene/scene_json.h"
 #include "scene/tone_chart.h"
 
-namespace {
+using plbtest::error_of;
 
-// The code and message of what f throws (PLB_ERROR_NONE when it throws nothing).
-template <class F>
-PlbError thrown(F f, std::string* message = nullptr) {
-  try {
-    f();
-    return PLB_ERROR_NONE;
-  } catch (const plb::Error& e) {
-    if (message) *message = e.what();
-    return e.code();
-  }
-}
+namespace {
 
 std::string trim(const std::string& s) {
   const size_t a = s.find_first_not_of(' '), b = s.find_last_not_of(' ');
@@ -92,7 +82,7 @@ TEST_CASE("fields: ranges and the paper size range", "[scene][fields]") {
   // pressure_scale: the JSON reader's range holds for specs built in code too
   plb::StepSpec st;
   st.pressure_scale = 0.005;
-  CHECK(thrown([&] { plb::apply_method_defaults(st); }) == PLB_ERROR_OUT_OF_RANGE);
+  CHECK(error_of([&] { plb::apply_method_defaults(st); }) == PLB_ERROR_OUT_OF_RANGE);
   st.pressure_scale = 0.01;
   plb::apply_method_defaults(st);
 }
@@ -103,16 +93,16 @@ TEST_CASE("method names: one table each for parsing, messages and printing", "[s
   CHECK(std::string(plb::method_name(plb::ChartApproach::Grades)) == "grades");
   for (int i = 0; i < 5; ++i) CHECK(plb::parse_method<plb::ShadingMethod>(plb::method_name(plb::ShadingMethod(i))) == plb::ShadingMethod(i));
   std::string msg;
-  CHECK(thrown([] { plb::parse_method<plb::OutlineMethod>("dotted"); }, &msg) == PLB_ERROR_INVALID_ARGUMENT);
+  CHECK(error_of([] { plb::parse_method<plb::OutlineMethod>("dotted"); }, &msg) == PLB_ERROR_INVALID_ARGUMENT);
   CHECK(msg == "outline method 'dotted' is not uniform, accented, sketchy or none");
-  CHECK(thrown([] { plb::parse_scene(R"({"model": "x.obj", "steps": [{"shading": "wash"}]})", "."); }, &msg) ==
+  CHECK(error_of([] { plb::parse_scene(R"({"model": "x.obj", "steps": [{"shading": "wash"}]})", "."); }, &msg) ==
         PLB_ERROR_INVALID_ARGUMENT);
   CHECK(msg == "scene.steps[0]: shading method 'wash' is not mass, hatching, crosshatching, feathering or none");
-  CHECK(thrown([] {
+  CHECK(error_of([] {
           plb::parse_scene(R"({"model": "x.obj", "steps": [{"outline": {"method": "accented", "accent": "cosine"}}]})", ".");
         }, &msg) == PLB_ERROR_INVALID_ARGUMENT);
   CHECK(msg == "scene.steps[0]: outline accent 'cosine' is not lightness or sine");
-  CHECK(thrown([] {
+  CHECK(error_of([] {
           plb::parse_scene(R"({"model": "x.obj", "steps": [{"shading": {"chart": {"approach": "many"}}}]})", ".");
         }, &msg) == PLB_ERROR_INVALID_ARGUMENT);
   CHECK(msg == "scene.steps[0]: chart approach 'many' is not single or grades");
@@ -174,13 +164,9 @@ TEST_CASE("deeply nested scene JSON is a clear error, not a stack overflow (issu
     return s;
   };
   // before: 100,000 nested objects overflowed the stack (10,000 under ASan)
-  try {
-    plb::parse_scene(nested(100000), ".");
-    FAIL("accepted a scene nested 100,000 deep");
-  } catch (const plb::Error& e) {
-    CHECK(e.code() == PLB_ERROR_INVALID_ARGUMENT);
-    CHECK(std::string(e.what()).find("nested more than 64 deep") != std::string::npos);
-  }
+  std::string message;
+  CHECK(error_of([&] { plb::parse_scene(nested(100000), "."); }, &message) == PLB_ERROR_INVALID_ARGUMENT);
+  CHECK(message.find("nested more than 64 deep") != std::string::npos);
   // 60 deep is only a wrong field, found by the reader as before
   try {
     plb::parse_scene(nested(60), ".");
@@ -193,14 +179,11 @@ TEST_CASE("deeply nested scene JSON is a clear error, not a stack overflow (issu
 TEST_CASE("a number beyond a double is invalid JSON, not an internal error (fuzzing)", "[scene][hostile]") {
   // found by fuzz_scene (fuzz/crashes/scene/): the JSON reader threw its out_of_range exception,
   // which the C API reported as PLB_ERROR_UNKNOWN "internal error"
-  try {
-    plb::parse_scene(R"({"model": "cube.obj", "camera": {"elevation": 1e40025}})", ".");
-    FAIL("accepted 1e40025");
-  } catch (const plb::Error& e) {
-    CHECK(e.code() == PLB_ERROR_INVALID_ARGUMENT);
-    CHECK(std::string(e.what()).find("scene: not valid JSON") != std::string::npos);
-    CHECK(std::string(e.what()).find("1e40025") != std::string::npos);
-  }
+  std::string message;
+  const auto parse = [] { plb::parse_scene(R"({"model": "cube.obj", "camera": {"elevation": 1e40025}})", "."); };
+  CHECK(error_of(parse, &message) == PLB_ERROR_INVALID_ARGUMENT);
+  CHECK(message.find("scene: not valid JSON") != std::string::npos);
+  CHECK(message.find("1e40025") != std::string::npos);
 }
 
 TEST_CASE("scenes beyond the documented limits are refused before any work (issue 12)", "[scene][hostile]") {
@@ -209,21 +192,12 @@ TEST_CASE("scenes beyond the documented limits are refused before any work (issu
   scene.model = "none.obj";
   scene.steps.resize(10);
   for (auto& st : scene.steps) st.repeat = 100;
-  try {
-    plb::validate_scene(scene);
-    FAIL("accepted 1,000 repetitions");
-  } catch (const plb::Error& e) {
-    CHECK(e.code() == PLB_ERROR_OUT_OF_RANGE);
-    CHECK(std::string(e.what()).find("1000 repetitions in all") != std::string::npos);
-  }
+  std::string message;
+  CHECK(error_of([&] { plb::validate_scene(scene); }, &message) == PLB_ERROR_OUT_OF_RANGE);
+  CHECK(message.find("1000 repetitions in all") != std::string::npos);
   scene.steps.resize(2);
   CHECK_NOTHROW(plb::validate_scene(scene));  // 200 repetitions
   // a model that is not a regular file: "/dev/zero" read one endless line
-  try {
-    plb::load_obj("/dev/zero");
-    FAIL("read /dev/zero as a model");
-  } catch (const plb::Error& e) {
-    CHECK(e.code() == PLB_ERROR_IO);
-    CHECK(std::string(e.what()).find("not a regular file") != std::string::npos);
-  }
+  CHECK(error_of([&] { plb::load_obj("/dev/zero"); }, &message) == PLB_ERROR_IO);
+  CHECK(message.find("not a regular file") != std::string::npos);
 }

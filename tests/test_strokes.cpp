@@ -109,12 +109,7 @@ TEST_CASE("zero-length, repeated, empty and NaN paths", "[strokes]") {
   s.points.clear();
   CHECK(expand(s).empty());
   s.points = {{1, 1}, {std::nan(""), 2}};
-  try {
-    expand(s);
-    FAIL("accepted a NaN point");
-  } catch (const plb::Error& e) {
-    CHECK(e.code() == PLB_ERROR_OUT_OF_RANGE);
-  }
+  CHECK(error_of([&] { expand(s); }) == PLB_ERROR_OUT_OF_RANGE);
 }
 
 TEST_CASE("character parameters change the stroke the way the thesis says", "[strokes]") {
@@ -288,10 +283,8 @@ TEST_CASE("clipped marks leave no lead outside the region dilated by the tip", "
 TEST_CASE("a cell mask clips a mark like a polygon does", "[marks]") {
   plb::MarkSpec m;
   m.path = {{0, 20}, {64, 20}};
-  m.extent = 40;
-  m.d = 0.05;
-  m.mask_width = 64;
-  m.mask_height = 40;
+  m.extent = 40, m.d = 0.05;
+  m.mask_width = 64, m.mask_height = 40;
   m.clip_mask.assign(64 * 40, 0);
   for (int y = 10; y < 30; ++y)
     for (int x = 16; x < 48; ++x) m.clip_mask[size_t(y) * 64 + x] = 1;
@@ -345,9 +338,7 @@ TEST_CASE("stroke batches: device matches reference, the same seed gives the sam
 TEST_CASE("marks with the most noise still end", "[marks]") {
   plb::MarkSpec m;
   m.path = {{0, 0}, {200, 0}};
-  m.d = 0.01;
-  m.noise = 1;
-  m.turbulence = 1;
+  m.d = 0.01, m.noise = 1, m.turbulence = 1;
   for (auto kind : {plb::MarkSpec::Kind::Hatching, plb::MarkSpec::Kind::Zigzag, plb::MarkSpec::Kind::Feathering}) {
     m.kind = kind;
     auto strokes = plb::mark_strokes(m);
@@ -386,24 +377,17 @@ TEST_CASE("deeply nested stroke JSON is a clear error, not a stack overflow (iss
   for (int i = 0; i < 100000; ++i) deep += "[";
   for (int i = 0; i < 100000; ++i) deep += "]";
   deep += "}";
-  try {
-    plb::parse_draw_item(deep);
-    FAIL("accepted a stroke nested 100,000 deep");
-  } catch (const plb::Error& e) {
-    CHECK(e.code() == PLB_ERROR_INVALID_ARGUMENT);
-    CHECK(std::string(e.what()).find("nested more than 64 deep") != std::string::npos);
-  }
+  std::string message;
+  CHECK(error_of([&] { plb::parse_draw_item(deep); }, &message) == PLB_ERROR_INVALID_ARGUMENT);
+  CHECK(message.find("nested more than 64 deep") != std::string::npos);
 }
 
 TEST_CASE("a number beyond a double in stroke JSON is invalid JSON (fuzzing)", "[strokes][hostile]") {
   // the JSON reader's out_of_range exception was an internal error (PLB_ERROR_UNKNOWN)
-  try {
-    plb::parse_draw_item(R"({"points": [[0, 0], [1e400, 2]]})");
-    FAIL("accepted 1e400");
-  } catch (const plb::Error& e) {
-    CHECK(e.code() == PLB_ERROR_INVALID_ARGUMENT);
-    CHECK(std::string(e.what()).find("item: not valid JSON") != std::string::npos);
-  }
+  std::string message;
+  const auto parse = [] { plb::parse_draw_item(R"({"points": [[0, 0], [1e400, 2]]})"); };
+  CHECK(error_of(parse, &message) == PLB_ERROR_INVALID_ARGUMENT);
+  CHECK(message.find("item: not valid JSON") != std::string::npos);
 }
 
 TEST_CASE("strokes beyond the documented limits are refused before they are expanded (issue 12)", "[strokes][hostile]") {
@@ -412,13 +396,10 @@ TEST_CASE("strokes beyond the documented limits are refused before they are expa
   s.points = {{-1e7, 0}, {1e7, 0}};
   s.spacing = 0.05;
   size_t emitted = 0;
-  try {
-    plb::expand_stroke(s, [&](const float*, size_t k) { emitted += k; }, 1024);
-    FAIL("expanded a stroke of 4e8 dabs");
-  } catch (const plb::Error& e) {
-    CHECK(e.code() == PLB_ERROR_OUT_OF_RANGE);
-    CHECK(std::string(e.what()).find("dabs is more than 10000000") != std::string::npos);
-  }
+  std::string message;
+  const auto run = [&] { plb::expand_stroke(s, [&](const float*, size_t k) { emitted += k; }, 1024); };
+  CHECK(error_of(run, &message) == PLB_ERROR_OUT_OF_RANGE);
+  CHECK(message.find("dabs is more than 10000000") != std::string::npos);
   CHECK(emitted == 0);
   plb::StrokeSpec many;
   many.points.resize(plb::kMaxStrokePoints + 1);

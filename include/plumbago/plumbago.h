@@ -295,6 +295,9 @@ PLB_API PlbError plbBatchAddDab(PlbBatch batch, PlbPencil pencil, float x, float
  */
 PLB_API PlbError plbBatchAddDabs(PlbBatch batch, PlbPencil pencil, const float* records,
                                  size_t count, size_t stride);
+/* The deepest nesting of arrays and objects the JSON readers (strokes, scenes) accept: deeper
+ * text is PLB_ERROR_INVALID_ARGUMENT, found while parsing. */
+#define PLB_MAX_JSON_DEPTH 64
 /*
  * Appends a stroke (5.1) or a mark (5.2: hatching, zigzag, feathering) of the pencil, described
  * in JSON as docs/strokes.md says: the path, the character function C(t) and, for marks, the

@@ -1,10 +1,8 @@
 #include "core/image_io.h"
 
 #include <OpenImageIO/imageio.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cctype>
 #include <cmath>
 #include <cstring>
@@ -13,6 +11,7 @@
 #include <memory>
 
 #include "core/errors.h"
+#include "core/text_file.h"
 
 namespace plb {
 
@@ -198,14 +197,7 @@ void write_verified(const std::string& path, OIIO::ImageSpec spec, const std::ve
     fail(PLB_ERROR_INVALID_ARGUMENT, "cannot save '" + path + "': it has no extension to choose the format by (.png, .tif, .exr, .jpg, ...)");
   namespace fs = std::filesystem;
   std::error_code ec;
-  // a device or pipe cannot be checked after the write (a full device takes nothing and the
-  // writer may not notice): images go to regular files only
-  if (fs::exists(path, ec) && !fs::is_regular_file(path, ec))
-    fail(PLB_ERROR_IO, "cannot save '" + path + "': it is not a regular file");
-  static std::atomic<unsigned> counter{0};
-  const fs::path target(path);
-  const fs::path tmp = target.parent_path() / ("." + target.stem().string() + ".plumbago-" +
-                                               std::to_string(::getpid()) + "-" + std::to_string(counter++) + ext);
+  const fs::path tmp = scratch_beside(path, "save", fs::path(path).stem().string(), ext);
   auto out = OIIO::ImageOutput::create(tmp.string());
   if (!out) {
     OIIO::geterror();  // consumed: the message below says it
@@ -269,11 +261,7 @@ void write_verified(const std::string& path, OIIO::ImageSpec spec, const std::ve
     fail(PLB_ERROR_INVALID_ARGUMENT, "cannot save '" + path + "' in " + std::to_string(want.bits) + " bits: the " +
                                          format + " format stores it as " + stored.c_str());
   }
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    cleanup();
-    fail(PLB_ERROR_IO, "failed writing '" + path + "': " + ec.message());
-  }
+  rename_over(tmp, path);
 }
 
 bool valid_colour(const float* c) {

@@ -3,11 +3,14 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "plumbago/plumbago.h"
+
 namespace plb {
 
-// The deepest nesting the readers accept: far beyond any scene or stroke file (they nest 4 to 6
-// deep), and far below what would exhaust the stack when the document is copied or printed.
-constexpr int kMaxJsonDepth = 64;
+// The deepest nesting the readers accept (PLB_MAX_JSON_DEPTH, the C API's): far beyond any scene
+// or stroke file (they nest 4 to 6 deep), and far below what would exhaust the stack when the
+// document is copied or printed.
+constexpr int kMaxJsonDepth = PLB_MAX_JSON_DEPTH;
 // Parses JSON text; PLB_ERROR_INVALID_ARGUMENT "what: not valid JSON: ..." or "what: nested more
 // than 64 deep", the latter found while parsing, before any deep structure is built.
 nlohmann::json parse_json(const std::string& text, const std::string& what);

@@ -16,7 +16,7 @@ add_custom_command(
   COMMENT "Embedding OpenCL kernels" VERBATIM)
 
 plb_layer(device
-  SOURCES device.cpp paper.cpp visibility.cpp
+  SOURCES device.cpp paper.cpp paper_io.cpp visibility.cpp
           reference/reference_device.cpp reference/reference_visibility.cpp
           opencl/context.cpp opencl/cl_device.cpp opencl/cl_paper.cpp opencl/cl_visibility.cpp
           ${PLB_CL_EMBEDDED}

@@ -120,19 +120,6 @@ PLB_VECTOR_CLONES void row_sums(const float* f, int width, double shift, double*
   *sum = a, *sum2 = b;
 }
 
-// tanh(u) within 2e-8 (and monotonic, |value| < 1): an odd rational x P(x^2) / Q(x^2) of
-// degrees 9 and 8 on [-9, 9], fitted (minimax, Lawson's iteration) to tanh; beyond 9 tanh is 1
-// to within 3e-8, so u is clamped there. Plain arithmetic: the same bits on every machine,
-// which a library's tanh does not promise.
-inline double soft_tanh(double u) {
-  const double x = std::min(9.0, std::max(-9.0, u)), z = x * x;
-  const double p = (((1.318426417874538e-08 * z + 2.047186845583341e-05) * z + 0.003486584594359809) * z +
-                    0.13373200114568154) * z + 0.9999999063686724;
-  const double q = (((7.702682587547614e-07 * z + 0.00032713895202700555) * z + 0.025841989906157267) * z +
-                    0.46706496985432033) * z + 1.0;
-  return x * p / q;
-}
-
 // The soft limit, in place: f = float(clamp(lo + (hi - lo) (0.5 + 0.5 tanh((f - mean) k)), 0, 1)),
 // k = 1 / (2 sigma). A soft limit, not a clamp: clamped extremes would be plateaus of exactly
 // equal heights, i.e. flat grains, which take the jump to F_s (docs/model.md, step 2).
@@ -235,21 +222,19 @@ std::shared_ptr<const Heights> procedural_heights(const std::string& name, int w
 }
 
 namespace {
-Heights compute_heights(const std::string& name, int width, int height, uint32_t seed) {
-  const size_t n = size_t(width) * size_t(height), W = size_t(width);
-  const Preset pr = preset_of(name);
-  Heights f;
-  f.resize(n);  // zeros not yet touched: the bands' threads touch their rows first
+struct Octave {
+  int p;
+  uint32_t o;
+  float scale;           // weight / 2^24
+  std::vector<float> s;  // float(smooth(k / p)), k < p
+};
 
-  struct Octave {
-    int p;
-    uint32_t o;
-    float scale;           // weight / 2^24
-    std::vector<float> s;  // float(smooth(k / p)), k < p
-  };
+// The preset's octaves of non-zero weight, in order; `shift` gets the noise's mean, near the
+// field's.
+std::vector<Octave> make_octaves(const Preset& pr, double& shift) {
   std::vector<Octave> octaves;
   static const int periods[7] = {1, 2, 4, 8, 16, 32, 64};
-  double shift = 0;  // the noise's mean, near the field's
+  shift = 0;
   for (int o = 0; o < 7; ++o) {
     if (pr.octave[o] == 0) continue;
     Octave oc{periods[o], uint32_t(o), float(pr.octave[o] / 16777216.0), {}};
@@ -257,10 +242,15 @@ Heights compute_heights(const std::string& name, int width, int height, uint32_t
     octaves.push_back(std::move(oc));
     shift += 0.5 * pr.octave[o];
   }
+  return octaves;
+}
 
-  // Fibres: thin ridges along random segments, the structure that paper's felted fibres give.
-  const size_t fibres = size_t(pr.fibre_density * double(n)) + 1;
-  std::vector<Fibre, ZeroedAllocator<Fibre>> fib(fibres);  // written by the threads, not before
+using Fibres = std::vector<Fibre, ZeroedAllocator<Fibre>>;
+
+// Fibres: thin ridges along random segments, the structure that paper's felted fibres give.
+Fibres make_fibres(const Preset& pr, int width, int height, uint32_t seed) {
+  const size_t fibres = size_t(pr.fibre_density * double(size_t(width) * size_t(height))) + 1;
+  Fibres fib(fibres);  // written by the threads, not before
   parallel_bands(fibres, [&](size_t i0, size_t i1) {
     for (size_t i = i0; i < i1; ++i) {
       uint32_t k = uint32_t(i);
@@ -286,58 +276,94 @@ Heights compute_heights(const std::string& name, int width, int height, uint32_t
       b.ib = std::fabs(B) > 1e-6 ? float(1 / B) : 0.f, b.reach = float((r + 0.01) * std::sqrt(l2));
     }
   });
-  // The rows go in bands of kBand: a band's cells take their octaves, then the fibres that
-  // reach the band (listed in fibre order, so a cell adds its fibres in the same order
-  // whichever band holds it), then give their sums, all while the band is in cache.
-  constexpr int kBand = 32;
-  const size_t bands = size_t((height + kBand - 1) / kBand);
-  // every band's list of the fibres that reach it, in fibre order, one after another
-  std::vector<uint32_t> first(bands + 1, 0);
+  return fib;
+}
+
+// The rows go in bands of kBand: a band's cells take their octaves, then the fibres that reach
+// the band (listed in fibre order, so a cell adds its fibres in the same order whichever band
+// holds it), then give their sums, all while the band is in cache.
+constexpr int kBand = 32;
+
+// Every band's list of the fibres that reach it, in fibre order, one after another: band k's are
+// reach[first[k], first[k + 1]).
+struct BandFibres {
+  std::vector<uint32_t> first, reach;
+};
+BandFibres band_fibres(const Fibres& fib, size_t bands) {
+  BandFibres l;
+  l.first.assign(bands + 1, 0);
   for (const Fibre& b : fib)
-    for (int k = b.y0 / kBand; k <= b.y1 / kBand && b.y0 <= b.y1; ++k) ++first[size_t(k) + 1];
-  for (size_t k = 0; k < bands; ++k) first[k + 1] += first[k];
-  std::vector<uint32_t> reach(first[bands]), fill_at(first.begin(), first.end() - 1);
-  for (size_t i = 0; i < fibres; ++i)
+    for (int k = b.y0 / kBand; k <= b.y1 / kBand && b.y0 <= b.y1; ++k) ++l.first[size_t(k) + 1];
+  for (size_t k = 0; k < bands; ++k) l.first[k + 1] += l.first[k];
+  l.reach.resize(l.first[bands]);
+  std::vector<uint32_t> fill_at(l.first.begin(), l.first.end() - 1);
+  for (size_t i = 0; i < fib.size(); ++i)
     for (int k = fib[i].y0 / kBand; k <= fib[i].y1 / kBand && fib[i].y0 <= fib[i].y1; ++k)
-      reach[fill_at[size_t(k)]++] = uint32_t(i);
+      l.reach[fill_at[size_t(k)]++] = uint32_t(i);
+  return l;
+}
+
+// A thread's scratch: a row of hashes, each octave's lattice rows for a band and the
+// interpolated column values of one row.
+struct BandScratch {
+  std::vector<uint32_t> hashes;
+  std::vector<std::vector<float>> lattice, column;
+  BandScratch(size_t width, size_t octaves) : hashes(width + 2), lattice(octaves), column(octaves) {}
+};
+
+// The octaves of the rows [y0, y1) of f.
+void band_octaves(const std::vector<Octave>& octaves, uint32_t seed, int width, int y0, int y1, BandScratch& t,
+                  float* f) {
+  const size_t W = size_t(width);
+  for (size_t o = 0; o < octaves.size(); ++o) {
+    const Octave& oc = octaves[o];
+    if (oc.p == 1) continue;  // white noise: hashed straight into the row
+    const int lw = (width - 1) / oc.p + 2, j0 = y0 / oc.p, j1 = (y1 - 1) / oc.p + 1;
+    t.lattice[o].resize(size_t(j1 - j0 + 1) * size_t(lw));
+    t.column[o].resize(size_t(lw));
+    for (int j = j0; j <= j1; ++j) {
+      hash4_row(seed, 0, uint32_t(lw), uint32_t(j), oc.o, t.hashes.data());
+      lattice_values(t.hashes.data(), lw, oc.scale, &t.lattice[o][size_t(j - j0) * size_t(lw)]);
+    }
+  }
+  for (int y = y0; y < y1; ++y) {
+    float* row = &f[size_t(y) * W];
+    // A period-1 octave (white noise) has fx = fy = 0: its value is the lattice's, and as the
+    // first octave it is the row's start (0 + v = v).
+    if (octaves.empty() || octaves[0].p != 1) std::fill(row, row + W, 0.f);
+    for (size_t o = 0; o < octaves.size(); ++o) {
+      const Octave& oc = octaves[o];
+      if (oc.p == 1) {
+        hash4_row(seed, 0, uint32_t(width), uint32_t(y), oc.o, t.hashes.data());
+        lattice_values(t.hashes.data(), width, oc.scale, row);
+        continue;
+      }
+      const int lw = (width - 1) / oc.p + 2, j0 = y0 / oc.p, iy = y / oc.p;
+      const float* r0 = &t.lattice[o][size_t(iy - j0) * size_t(lw)];
+      column_values(r0, r0 + lw, oc.s[size_t(y % oc.p)], lw, t.column[o].data());
+      add_octave_row(oc.p, t.column[o].data(), oc.s.data(), width, row);
+    }
+  }
+}
+
+Heights compute_heights(const std::string& name, int width, int height, uint32_t seed) {
+  const size_t n = size_t(width) * size_t(height), W = size_t(width);
+  const Preset pr = preset_of(name);
+  Heights f;
+  f.resize(n);  // zeros not yet touched: the bands' threads touch their rows first
+  double shift = 0;  // the noise's mean, near the field's
+  const std::vector<Octave> octaves = make_octaves(pr, shift);
+  const Fibres fib = make_fibres(pr, width, height, seed);
+  const size_t bands = size_t((height + kBand - 1) / kBand);
+  const BandFibres lists = band_fibres(fib, bands);
   std::vector<double> sums(2 * size_t(height));
   parallel_bands(bands, [&](size_t k0, size_t k1) {
-    // this thread's scratch: a row of hashes, each octave's lattice rows for a band and the
-    // interpolated column values of one row
-    std::vector<uint32_t> hashes(W + 2);
-    std::vector<std::vector<float>> lattice(octaves.size()), column(octaves.size());
+    BandScratch scratch(W, octaves.size());
     for (size_t k = k0; k < k1; ++k) {
       const int y0 = int(k) * kBand, y1 = std::min(height, y0 + kBand);
-      for (size_t o = 0; o < octaves.size(); ++o) {
-        const Octave& oc = octaves[o];
-        if (oc.p == 1) continue;  // white noise: hashed straight into the row
-        const int lw = (width - 1) / oc.p + 2, j0 = y0 / oc.p, j1 = (y1 - 1) / oc.p + 1;
-        lattice[o].resize(size_t(j1 - j0 + 1) * size_t(lw));
-        column[o].resize(size_t(lw));
-        for (int j = j0; j <= j1; ++j) {
-          hash4_row(seed, 0, uint32_t(lw), uint32_t(j), oc.o, hashes.data());
-          lattice_values(hashes.data(), lw, oc.scale, &lattice[o][size_t(j - j0) * size_t(lw)]);
-        }
-      }
-      for (int y = y0; y < y1; ++y) {
-        float* row = &f[size_t(y) * W];
-        // A period-1 octave (white noise) has fx = fy = 0: its value is the lattice's, and as
-        // the first octave it is the row's start (0 + v = v).
-        if (octaves.empty() || octaves[0].p != 1) std::fill(row, row + W, 0.f);
-        for (size_t o = 0; o < octaves.size(); ++o) {
-          const Octave& oc = octaves[o];
-          if (oc.p == 1) {
-            hash4_row(seed, 0, uint32_t(width), uint32_t(y), oc.o, hashes.data());
-            lattice_values(hashes.data(), width, oc.scale, row);
-            continue;
-          }
-          const int lw = (width - 1) / oc.p + 2, j0 = y0 / oc.p, iy = y / oc.p;
-          const float* r0 = &lattice[o][size_t(iy - j0) * size_t(lw)];
-          column_values(r0, r0 + lw, oc.s[size_t(y % oc.p)], lw, column[o].data());
-          add_octave_row(oc.p, column[o].data(), oc.s.data(), width, row);
-        }
-      }
-      draw_fibres(fib.data(), &reach[first[k]], first[k + 1] - first[k], y0, y1, f.data(), width);
+      band_octaves(octaves, seed, width, y0, y1, scratch, f.data());
+      draw_fibres(fib.data(), &lists.reach[lists.first[k]], lists.first[k + 1] - lists.first[k], y0, y1, f.data(),
+                  width);
       for (int y = y0; y < y1; ++y) row_sums(&f[size_t(y) * W], width, shift, &sums[2 * size_t(y)], &sums[2 * size_t(y) + 1]);
     }
   });

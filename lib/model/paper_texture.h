@@ -1,6 +1,7 @@
 // Paper height fields (3.3): procedural presets in the spirit of Curtis et al. 1997 (noise at
 // several scales plus fibres), flat paper, and heights from an image's luminance.
 #pragma once
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -23,6 +24,19 @@ std::shared_ptr<const Heights> procedural_heights(const std::string& preset, int
 
 // Returns heights from the luminance of an image, tiled to width x height (throws plb::Error).
 Heights image_heights(const std::string& path, int width, int height);
+
+// The soft limit's tanh (procedural_heights): tanh(u) within 2e-8 (and monotonic, |value| < 1),
+// an odd rational x P(x^2) / Q(x^2) of degrees 9 and 8 on [-9, 9], fitted (minimax, Lawson's
+// iteration) to tanh; beyond 9 tanh is 1 to within 3e-8, so u is clamped there. Plain
+// arithmetic: the same bits on every machine, which a library's tanh does not promise.
+inline double soft_tanh(double u) {
+  const double x = std::min(9.0, std::max(-9.0, u)), z = x * x;
+  const double p = (((1.318426417874538e-08 * z + 2.047186845583341e-05) * z + 0.003486584594359809) * z +
+                    0.13373200114568154) * z + 0.9999999063686724;
+  const double q = (((7.702682587547614e-07 * z + 0.00032713895202700555) * z + 0.025841989906157267) * z +
+                    0.46706496985432033) * z + 1.0;
+  return x * p / q;
+}
 
 // The height of every cell of "flat" paper.
 inline float flat_paper_height() { return 0.5f; }

@@ -2,11 +2,13 @@
 
 #include <cctype>
 #include <cstddef>
+#include <cstdio>
 #include <sstream>
 
 #include "core/errors.h"
 #include "core/image_io.h"
 #include "device/paper.h"
+#include "device/paper_io.h"
 #include "scene/demo_models.h"
 #include "scene/fields.h"
 #include "scene/scene_json.h"
@@ -70,6 +72,14 @@ decltype(RenderCallbacks::strokes) strokes_of(const PlbRenderOptions* opt) {
     strokes.reserve(b.strokes.size());
     for (const StrokeRun& r : b.strokes) strokes.push_back(public_stroke(r));
     return f(user, name.c_str(), strokes.data(), strokes.size(), dabs.data(), dabs.size()) != 0;
+  };
+}
+
+decltype(RenderCallbacks::frame) frame_writer(const std::string& dir) {
+  return [dir](int step, int repeat, const std::string&, Paper& paper) {
+    char name[64];
+    std::snprintf(name, sizeof name, "/step%02d_%02d.png", step + 1, repeat + 1);
+    write_grey(dir + name, paper.width(), paper.height(), read_intensity(paper));
   };
 }
 

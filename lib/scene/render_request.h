@@ -26,6 +26,8 @@ decltype(RenderCallbacks::progress) progress_of(const PlbRenderOptions* options)
 // The strokes callback of the options, handing out each batch's strokes and dabs in C form
 // (empty when there is none, or the options are of 0.1.0, which had none).
 decltype(RenderCallbacks::strokes) strokes_of(const PlbRenderOptions* options);
+// A render frame callback writing dir/stepSS_RR.png (step and repeat from 1).
+decltype(RenderCallbacks::frame) frame_writer(const std::string& dir);
 // The tone value chart of a scene's step (0-based), on the scene's paper.
 std::shared_ptr<const ToneChart> step_tone_chart(const std::shared_ptr<Device>& device,
                                                  const SceneSpec& scene, int step);

@@ -31,6 +31,14 @@ void object(const json& j, const std::string& where) {
   if (!j.is_object()) json_bad(where, "expected an object");
 }
 
+// Calls field(key, where.key, value) for each field of the object j, in order (an error naming
+// `where` when j is not an object).
+template <class F>
+void each_field(const json& j, const std::string& where, F&& field) {
+  object(j, where);
+  for (auto it = j.begin(); it != j.end(); ++it) field(it.key(), where + "." + it.key(), *it);
+}
+
 // A number in the field's range (fields.h); 0 too where 0 means automatic.
 double number(const json& j, const std::string& where, Field f) {
   const FieldSpec& s = field(f);
@@ -50,51 +58,45 @@ E method(const json& j, const std::string& where, const std::string& step_where)
 }
 
 CameraSpec camera(const json& j, const std::string& where) {
-  object(j, where);
   CameraSpec c;
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    const std::string& k = it.key();
-    const std::string w = where + "." + k;
+  each_field(j, where, [&](const std::string& k, const std::string& w, const json& v) {
     if (k == "projection") {
-      const std::string p = text(*it, w);
+      const std::string p = text(v, w);
       if (p != "perspective" && p != "orthographic") json_bad(w, "expected \"perspective\" or \"orthographic\"");
       c.perspective = p == "perspective";
-    } else if (k == "azimuth") c.azimuth = number(*it, w, Field::CameraAzimuth);
-    else if (k == "elevation") c.elevation = number(*it, w, Field::CameraElevation);
-    else if (k == "fov") c.fov = number(*it, w, Field::CameraFov);
-    else if (k == "margin") c.margin = number(*it, w, Field::CameraMargin);
-    else if (k == "eye") c.eye = vec3(*it, w), c.automatic = false;
-    else if (k == "target") c.target = vec3(*it, w), c.automatic = false;
-    else if (k == "up") c.up = vec3(*it, w);
-    else if (k == "height") c.ortho_height = number(*it, w, Field::CameraHeight);
+    } else if (k == "azimuth") c.azimuth = number(v, w, Field::CameraAzimuth);
+    else if (k == "elevation") c.elevation = number(v, w, Field::CameraElevation);
+    else if (k == "fov") c.fov = number(v, w, Field::CameraFov);
+    else if (k == "margin") c.margin = number(v, w, Field::CameraMargin);
+    else if (k == "eye") c.eye = vec3(v, w), c.automatic = false;
+    else if (k == "target") c.target = vec3(v, w), c.automatic = false;
+    else if (k == "up") c.up = vec3(v, w);
+    else if (k == "height") c.ortho_height = number(v, w, Field::CameraHeight);
     else json_bad(w, "unknown camera field (projection, azimuth, elevation, fov, margin, eye, target, up, height)");
-  }
+  });
   if (!c.automatic && (!j.contains("eye") || !j.contains("target")))
     json_bad(where, "an explicit camera needs both \"eye\" and \"target\"");
   return c;
 }
 
 LightSpec light(const json& j, const std::string& where) {
-  object(j, where);
   LightSpec l;
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    const std::string& k = it.key();
-    const std::string w = where + "." + k;
-    if (k == "azimuth") l.azimuth = number(*it, w, Field::LightAzimuth);
-    else if (k == "elevation") l.elevation = number(*it, w, Field::LightElevation);
+  each_field(j, where, [&](const std::string& k, const std::string& w, const json& v) {
+    if (k == "azimuth") l.azimuth = number(v, w, Field::LightAzimuth);
+    else if (k == "elevation") l.elevation = number(v, w, Field::LightElevation);
     else if (k == "relative_to") {
-      const std::string r = text(*it, w);
+      const std::string r = text(v, w);
       if (r != "camera" && r != "world") json_bad(w, "expected \"camera\" or \"world\"");
       l.relative_to_camera = r == "camera";
-    } else if (k == "direction") l.direction = vec3(*it, w), l.explicit_direction = true;
-    else if (k == "ambient") l.ambient = number(*it, w, Field::LightAmbient);
-    else if (k == "diffuse") l.diffuse = number(*it, w, Field::LightDiffuse);
-    else if (k == "specular") l.specular = number(*it, w, Field::LightSpecular);
-    else if (k == "shininess") l.shininess = number(*it, w, Field::LightShininess);
-    else if (k == "shadows") l.shadows = boolean(*it, w);
+    } else if (k == "direction") l.direction = vec3(v, w), l.explicit_direction = true;
+    else if (k == "ambient") l.ambient = number(v, w, Field::LightAmbient);
+    else if (k == "diffuse") l.diffuse = number(v, w, Field::LightDiffuse);
+    else if (k == "specular") l.specular = number(v, w, Field::LightSpecular);
+    else if (k == "shininess") l.shininess = number(v, w, Field::LightShininess);
+    else if (k == "shadows") l.shadows = boolean(v, w);
     else json_bad(w, "unknown light field (azimuth, elevation, relative_to, direction, ambient, diffuse, specular, "
                      "shininess, shadows)");
-  }
+  });
   return l;
 }
 
@@ -127,23 +129,20 @@ OutlineSpec outline(const json& j, const std::string& where, const std::string& 
     o.method = method<OutlineMethod>(j, where, step_where);
     return o;
   }
-  object(j, where);
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    const std::string& k = it.key();
-    const std::string w = where + "." + k;
-    if (k == "method") o.method = method<OutlineMethod>(*it, w, step_where);
-    else if (k == "accent") o.accent = method<Accent>(*it, w, step_where);
-    else if (k == "pencil") o.pencils = {pencil(*it, w)};
+  each_field(j, where, [&](const std::string& k, const std::string& w, const json& v) {
+    if (k == "method") o.method = method<OutlineMethod>(v, w, step_where);
+    else if (k == "accent") o.accent = method<Accent>(v, w, step_where);
+    else if (k == "pencil") o.pencils = {pencil(v, w)};
     else if (k == "pencils") {
-      if (!it->is_array() || it->empty()) json_bad(w, "expected a non-empty array of pencils");
-      for (size_t i = 0; i < it->size(); ++i) o.pencils.push_back(pencil((*it)[i], w + "[" + std::to_string(i) + "]"));
-    } else if (k == "edges") o.edges = edge_set(*it, w);
-    else if (k == "pressure") o.pressure = number(*it, w, Field::OutlinePressure);
-    else if (k == "strokes") o.sketch_strokes = int(number(*it, w, Field::OutlineStrokes));
-    else if (k == "overshoot") o.overshoot = number(*it, w, Field::OutlineOvershoot);
-    else if (k == "offset") o.offset = number(*it, w, Field::OutlineOffset);
+      if (!v.is_array() || v.empty()) json_bad(w, "expected a non-empty array of pencils");
+      for (size_t i = 0; i < v.size(); ++i) o.pencils.push_back(pencil(v[i], w + "[" + std::to_string(i) + "]"));
+    } else if (k == "edges") o.edges = edge_set(v, w);
+    else if (k == "pressure") o.pressure = number(v, w, Field::OutlinePressure);
+    else if (k == "strokes") o.sketch_strokes = int(number(v, w, Field::OutlineStrokes));
+    else if (k == "overshoot") o.overshoot = number(v, w, Field::OutlineOvershoot);
+    else if (k == "offset") o.offset = number(v, w, Field::OutlineOffset);
     else json_bad(w, "unknown outline field (method, accent, pencil, pencils, edges, pressure, strokes, overshoot, offset)");
-  }
+  });
   return o;
 }
 
@@ -153,17 +152,14 @@ ShadingSpec shading(const json& j, const std::string& where, const std::string& 
     s.method = method<ShadingMethod>(j, where, step_where);
     return s;
   }
-  object(j, where);
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    const std::string& k = it.key();
-    const std::string w = where + "." + k;
-    if (k == "method") s.method = method<ShadingMethod>(*it, w, step_where);
-    else if (k == "pencil") s.pencil = pencil(*it, w);
-    else if (k == "spacing") s.spacing = number(*it, w, Field::ShadingSpacing);
-    else if (k == "dab_spacing") s.dab_spacing = number(*it, w, Field::ShadingDabSpacing);
+  each_field(j, where, [&](const std::string& k, const std::string& w, const json& v) {
+    if (k == "method") s.method = method<ShadingMethod>(v, w, step_where);
+    else if (k == "pencil") s.pencil = pencil(v, w);
+    else if (k == "spacing") s.spacing = number(v, w, Field::ShadingSpacing);
+    else if (k == "dab_spacing") s.dab_spacing = number(v, w, Field::ShadingDabSpacing);
     else if (k == "chart") {
-      object(*it, w);
-      for (auto c = it->begin(); c != it->end(); ++c) {
+      object(v, w);
+      for (auto c = v.begin(); c != v.end(); ++c) {
         const std::string wc = w + "." + c.key();
         if (c.key() == "approach") s.chart.approach = method<ChartApproach>(*c, wc, step_where);
         else if (c.key() == "size") s.chart.size = int(number(*c, wc, Field::ChartSize));
@@ -185,63 +181,57 @@ ShadingSpec shading(const json& j, const std::string& where, const std::string& 
         } else json_bad(wc, "unknown chart field (approach, size, pressure, max_passes, grades)");
       }
     } else json_bad(w, "unknown shading field (method, pencil, spacing, dab_spacing, chart)");
-  }
+  });
   return s;
 }
 
 StepSpec step(const json& j, const std::string& where) {
-  object(j, where);
   StepSpec s;
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    const std::string& k = it.key();
-    const std::string w = where + "." + k;
-    if (k == "name") s.name = text(*it, w);
-    else if (k == "outline") s.outline = outline(*it, w, where);
-    else if (k == "shading") s.shading = shading(*it, w, where);
-    else if (k == "pressure_scale") s.pressure_scale = number(*it, w, Field::PressureScale);
-    else if (k == "repeat") s.repeat = int(number(*it, w, Field::Repeat));
+  each_field(j, where, [&](const std::string& k, const std::string& w, const json& v) {
+    if (k == "name") s.name = text(v, w);
+    else if (k == "outline") s.outline = outline(v, w, where);
+    else if (k == "shading") s.shading = shading(v, w, where);
+    else if (k == "pressure_scale") s.pressure_scale = number(v, w, Field::PressureScale);
+    else if (k == "repeat") s.repeat = int(number(v, w, Field::Repeat));
     else json_bad(w, "unknown step field (name, outline, shading, pressure_scale, repeat)");
-  }
+  });
   return s;  // the method defaults are applied by render_scene
 }
 }  // namespace
 
 SceneSpec parse_scene(const std::string& body, const std::string& base_dir) {
   const json j = parse_json(body, "scene");
-  object(j, "scene");
   SceneSpec s;
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    const std::string& k = it.key();
-    const std::string w = "scene." + k;
-    if (k == "model") s.model = text(*it, w);
+  each_field(j, "scene", [&](const std::string& k, const std::string& w, const json& v) {
+    if (k == "model") s.model = text(v, w);
     else if (k == "up") {
       try {
-        s.up = parse_up_axis(text(*it, w));
+        s.up = parse_up_axis(text(v, w));
       } catch (const Error& e) {
         json_bad(w, e.what());
       }
     }
-    else if (k == "camera") s.camera = camera(*it, w);
-    else if (k == "light") s.light = light(*it, w);
+    else if (k == "camera") s.camera = camera(v, w);
+    else if (k == "light") s.light = light(v, w);
     else if (k == "paper") {
-      object(*it, w);
+      object(v, w);
       json rest = json::object();
-      for (auto p = it->begin(); p != it->end(); ++p) {
+      for (auto p = v.begin(); p != v.end(); ++p) {
         if (p.key() == "size") s.size = int(number(*p, w + ".size", Field::PaperSize));
         else if (p.key() == "aspect") s.aspect = number(*p, w + ".aspect", Field::PaperAspect);
         else rest[p.key()] = *p;
       }
       json_params(s.paper, rest, w);
-    } else if (k == "seed") s.seed = uint32_t(number(*it, w, Field::Seed));
-    else if (k == "crease_angle") s.crease_angle = number(*it, w, Field::CreaseAngle);
-    else if (k == "coplanar_angle") s.coplanar_angle = number(*it, w, Field::CoplanarAngle);
+    } else if (k == "seed") s.seed = uint32_t(number(v, w, Field::Seed));
+    else if (k == "crease_angle") s.crease_angle = number(v, w, Field::CreaseAngle);
+    else if (k == "coplanar_angle") s.coplanar_angle = number(v, w, Field::CoplanarAngle);
     else if (k == "steps") {
-      if (!it->is_array() || it->empty()) json_bad(w, "expected a non-empty array of steps");
-      for (size_t i = 0; i < it->size(); ++i) s.steps.push_back(step((*it)[i], w + "[" + std::to_string(i) + "]"));
+      if (!v.is_array() || v.empty()) json_bad(w, "expected a non-empty array of steps");
+      for (size_t i = 0; i < v.size(); ++i) s.steps.push_back(step(v[i], w + "[" + std::to_string(i) + "]"));
     } else if (k == "comment" || k == "title") {
       // free text for people
     } else json_bad(w, "unknown scene field (model, up, camera, light, paper, seed, crease_angle, coplanar_angle, steps)");
-  }
+  });
   if (s.model.empty()) json_bad("scene", "a scene needs a \"model\" (an OBJ file)");
   if (!base_dir.empty() && s.model[0] != '/') s.model = base_dir + "/" + s.model;
   if (s.steps.empty()) s.steps = default_steps();

@@ -157,4 +157,17 @@ DrawItem parse_draw_item(const std::string& text) {
   return parse_draw_item(parse_json(text, "item"), "item");
 }
 
+void add_stroke_json(DabBatch& batch, const std::string& text, const PencilState& pen, uint64_t version) {
+  const DrawItem item = parse_draw_item(text);
+  // expanded straight into the batch (no copy of the whole stroke); a failure takes back this
+  // call's dabs
+  const size_t before = batch.dabs.size();
+  try {
+    add_draw_item(batch, item, pen, version);
+  } catch (...) {
+    batch.truncate(before);
+    throw;
+  }
+}
+
 }  // namespace plb

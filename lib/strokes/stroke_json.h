@@ -13,5 +13,8 @@ namespace plb {
 DrawItem parse_draw_item(const nlohmann::json& j, const std::string& where);
 // Parses one item from JSON text.
 DrawItem parse_draw_item(const std::string& text);
+// Parses a stroke or mark (JSON text) and appends its dabs; on failure the batch's dabs are as
+// before.
+void add_stroke_json(DabBatch& batch, const std::string& text, const PencilState& pen, uint64_t version);
 
 }  // namespace plb

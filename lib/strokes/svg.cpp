@@ -11,6 +11,7 @@
 #include "core/image_io.h"
 #include "core/text_file.h"
 #include "model/grades.h"
+#include "strokes/polyline.h"
 
 namespace plb {
 
@@ -86,38 +87,7 @@ std::string id_of(const std::string& label) {
   return id;
 }
 
-struct Point {
-  double x, y;
-};
-
-// Douglas-Peucker: the points within `tol` of the line through their kept neighbours go.
-std::vector<Point> simplified(const std::vector<Point>& p, double tol) {
-  if (p.size() < 3) return p;
-  std::vector<uint8_t> keep(p.size(), 0);
-  keep.front() = keep.back() = 1;
-  std::vector<std::pair<size_t, size_t>> todo{{0, p.size() - 1}};
-  while (!todo.empty()) {
-    const auto [a, b] = todo.back();
-    todo.pop_back();
-    const double dx = p[b].x - p[a].x, dy = p[b].y - p[a].y, len = std::hypot(dx, dy);
-    double worst = -1;
-    size_t at = a;
-    for (size_t i = a + 1; i < b; ++i) {
-      const double d = len > 1e-12 ? std::fabs((p[i].x - p[a].x) * dy - (p[i].y - p[a].y) * dx) / len
-                                   : std::hypot(p[i].x - p[a].x, p[i].y - p[a].y);
-      if (d > worst) worst = d, at = i;
-    }
-    if (worst > tol) {
-      keep[at] = 1;
-      todo.push_back({a, at});
-      todo.push_back({at, b});
-    }
-  }
-  std::vector<Point> out;
-  for (size_t i = 0; i < p.size(); ++i)
-    if (keep[i]) out.push_back(p[i]);
-  return out;
-}
+using Point = Vec2;
 
 // The parts of a polyline on the rectangle [0, w] x [0, h] (Liang-Barsky on each segment); a
 // single point is kept when it lies on it.
@@ -216,7 +186,7 @@ std::string strokes_svg(const SvgPaper& paper, const PlbStroke* strokes, size_t 
     const double opacity = std::clamp(kLayer * pressure * darkness, 0.02, 1.0);
     std::string path = "<path d=\"";
     const double tol = 0.1 * unit;  // a tenth of a cell
-    for (const auto& part : clipped(simplified(pts, tol), W, H)) {
+    for (const auto& part : clipped(simplify_polyline(pts, tol), W, H)) {
       path += "M" + num(part[0].x, decimals) + " " + num(part[0].y, decimals);
       if (part.size() == 1) path += "h0";  // a dot: the round cap draws it
       for (size_t i = 1; i < part.size(); ++i) path += (i == 1 ? "L" : " ") + num(part[i].x, decimals) + " " + num(part[i].y, decimals);
