@@ -237,6 +237,16 @@ void retain_or_release(Reader& r, Slot<H> (&t)[N], int self, void (*retain)(H), 
     if (valid && s.h == h) s.refs += more ? 1 : -1;
 }
 
+// Sets a pencil's or paper's parameter: kind 0 an int, 1 a float, else a string (string_of).
+template <class H>
+void set_scalar(Reader& r, H h, const char* name, int kind, bool valid, PlbError (*set_int)(H, const char*, int),
+                PlbError (*set_float)(H, const char*, float), PlbError (*set_string)(H, const char*, const char*),
+                const char* (*string_of)(Reader&)) {
+  if (kind == 0) check(set_int(h, name, int(r.u32())), valid);
+  else if (kind == 1) check(set_float(h, name, r.number()), valid);
+  else check(set_string(h, name, string_of(r)), valid);
+}
+
 // A new pencil or batch of a chosen device into a slot of table t (what the slot held dropped).
 template <class H, int N>
 void new_object(Reader& r, Slot<H> (&t)[N], H (*make)(PlbDevice), void (*release)(H), const char* broken_when) {
@@ -303,17 +313,13 @@ void set_pencil(Reader& r) {
   bool v1 = false;
   PlbPencil p = choose(r, g.pen, 1, v1);
   const char* name = r.pick(kPencilNames);
-  switch (r.byte() % 4) {
-    case 0: check(plbSetPencilInt(p, name, int(r.u32())), v1); break;
-    case 1: check(plbSetPencilFloat(p, name, r.number()), v1); break;
-    case 2: check(plbSetPencilString(p, name, pencil_string(r)), v1); break;
-    default: {
-      const size_t n = r.byte() % 4 == 0 ? 4097 : r.byte() % 72;
-      Values x = values(r, n, false);
-      for (size_t k = 0; k < n && r.byte() % 2; ++k) x.v[k] = x.v[k] * 8 - 4;  // tip coordinates
-      check(plbSetPencilFloats(p, name, x.data(), n), v1);
-    }
-  }
+  const int kind = r.byte() % 4;
+  if (kind < 3)
+    return set_scalar(r, p, name, kind, v1, plbSetPencilInt, plbSetPencilFloat, plbSetPencilString, pencil_string);
+  const size_t n = r.byte() % 4 == 0 ? 4097 : r.byte() % 72;
+  Values x = values(r, n, false);
+  for (size_t k = 0; k < n && r.byte() % 2; ++k) x.v[k] = x.v[k] * 8 - 4;  // tip coordinates
+  check(plbSetPencilFloats(p, name, x.data(), n), v1);
 }
 
 void get_pencil_float(Reader& r) {
@@ -350,11 +356,7 @@ void set_paper(Reader& r) {
   bool v1 = false;
   PlbPaper p = choose(r, g.pap, 2, v1);
   const char* name = r.pick(kPaperNames);
-  switch (r.byte() % 3) {
-    case 0: check(plbSetPaperInt(p, name, int(r.u32())), v1); break;
-    case 1: check(plbSetPaperFloat(p, name, r.number()), v1); break;
-    default: check(plbSetPaperString(p, name, paper_string(r)), v1); break;
-  }
+  set_scalar(r, p, name, r.byte() % 3, v1, plbSetPaperInt, plbSetPaperFloat, plbSetPaperString, paper_string);
 }
 
 void get_paper(Reader& r) {

@@ -123,15 +123,25 @@ ParamSet pencil(const json& j, const std::string& where) {
   return p;
 }
 
-OutlineSpec outline(const json& j, const std::string& where, const std::string& step_where) {
-  OutlineSpec o;
+// A step's outline or shading: its method's name alone, or an object whose other fields
+// field(spec, key, where.key, value) reads.
+template <class Spec, class Method, class F>
+Spec method_or_fields(const json& j, const std::string& where, const std::string& step_where, F&& field) {
+  Spec spec;
   if (j.is_string()) {
-    o.method = method<OutlineMethod>(j, where, step_where);
-    return o;
+    spec.method = method<Method>(j, where, step_where);
+    return spec;
   }
   each_field(j, where, [&](const std::string& k, const std::string& w, const json& v) {
-    if (k == "method") o.method = method<OutlineMethod>(v, w, step_where);
-    else if (k == "accent") o.accent = method<Accent>(v, w, step_where);
+    if (k == "method") spec.method = method<Method>(v, w, step_where);
+    else field(spec, k, w, v);
+  });
+  return spec;
+}
+
+OutlineSpec outline(const json& j, const std::string& where, const std::string& step_where) {
+  const auto field = [&](OutlineSpec& o, const std::string& k, const std::string& w, const json& v) {
+    if (k == "accent") o.accent = method<Accent>(v, w, step_where);
     else if (k == "pencil") o.pencils = {pencil(v, w)};
     else if (k == "pencils") {
       if (!v.is_array() || v.empty()) json_bad(w, "expected a non-empty array of pencils");
@@ -142,19 +152,13 @@ OutlineSpec outline(const json& j, const std::string& where, const std::string& 
     else if (k == "overshoot") o.overshoot = number(v, w, Field::OutlineOvershoot);
     else if (k == "offset") o.offset = number(v, w, Field::OutlineOffset);
     else json_bad(w, "unknown outline field (method, accent, pencil, pencils, edges, pressure, strokes, overshoot, offset)");
-  });
-  return o;
+  };
+  return method_or_fields<OutlineSpec, OutlineMethod>(j, where, step_where, field);
 }
 
 ShadingSpec shading(const json& j, const std::string& where, const std::string& step_where) {
-  ShadingSpec s;
-  if (j.is_string()) {
-    s.method = method<ShadingMethod>(j, where, step_where);
-    return s;
-  }
-  each_field(j, where, [&](const std::string& k, const std::string& w, const json& v) {
-    if (k == "method") s.method = method<ShadingMethod>(v, w, step_where);
-    else if (k == "pencil") s.pencil = pencil(v, w);
+  const auto field = [&](ShadingSpec& s, const std::string& k, const std::string& w, const json& v) {
+    if (k == "pencil") s.pencil = pencil(v, w);
     else if (k == "spacing") s.spacing = number(v, w, Field::ShadingSpacing);
     else if (k == "dab_spacing") s.dab_spacing = number(v, w, Field::ShadingDabSpacing);
     else if (k == "chart") {
@@ -181,8 +185,8 @@ ShadingSpec shading(const json& j, const std::string& where, const std::string& 
         } else json_bad(wc, "unknown chart field (approach, size, pressure, max_passes, grades)");
       }
     } else json_bad(w, "unknown shading field (method, pencil, spacing, dab_spacing, chart)");
-  });
-  return s;
+  };
+  return method_or_fields<ShadingSpec, ShadingMethod>(j, where, step_where, field);
 }
 
 StepSpec step(const json& j, const std::string& where) {
