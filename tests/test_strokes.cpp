@@ -8,6 +8,7 @@
 #include "core/errors.h"
 #include "strokes/draw_item.h"
 #include "strokes/markmaking.h"
+#include "strokes/polyline.h"
 #include "strokes/stroke.h"
 #include "strokes/stroke_json.h"
 #include "strokes/svg.h"
@@ -505,4 +506,22 @@ TEST_CASE("SVG: paths clipped to the paper, simplified, in layers by step and ki
   for (size_t i = 21; i < 24; ++i) d[i].x = 40.f + float(i);
   const std::string off = plb::strokes_svg(plb::SvgPaper{16, 12, 150}, s, 2, d.data(), d.size(), PlbSvgOptions{sizeof o, 0, nullptr, 0});
   CHECK(off.find("<path d=\"\"") != std::string::npos);
+}
+
+TEST_CASE("Douglas-Peucker keeps corners and drops near points; closed runs by distance or collapsed", "[strokes]") {
+  using plb::Vec2;
+  const auto same = [](const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
+    if (a.size() != b.size()) return false;
+    for (size_t i = 0; i < a.size(); ++i)
+      if (a[i].x != b[i].x || a[i].y != b[i].y) return false;
+    return true;
+  };
+  // within 0.1 of the chord: only the ends stay
+  CHECK(same(plb::simplify_polyline({{0, 0}, {1, 0.05}, {2, 0}, {3, 0.04}, {4, 0}}, 0.1), {{0, 0}, {4, 0}}));
+  // a corner 1.41 from the chord stays; the points on the two legs go
+  CHECK(same(plb::simplify_polyline({{0, 0}, {1, 0}, {2, 0}, {2, 1}, {2, 2}}, 0.1), {{0, 0}, {2, 0}, {2, 2}}));
+  // a closed square: measured from its end every corner is 2 or more away; collapsed, none is
+  const std::vector<Vec2> square = {{0, 0}, {2, 0}, {2, 2}, {0, 2}, {0, 0}};
+  CHECK(same(plb::simplify_polyline(square, 0.5), square));
+  CHECK(same(plb::simplify_polyline(square, 0.5, plb::ClosedRuns::Collapse), {{0, 0}, {0, 0}}));
 }

@@ -94,7 +94,8 @@ std::vector<std::vector<Vec2>> shadow_outlines(const VisibilityResult& vis, cons
     if (chain.size() < 5) continue;  // shorter than 4 cells: noise of the shadow map
     std::vector<Vec2> pts;
     for (int64_t p : chain) pts.push_back(point(p));
-    out.push_back(simplify_polyline(pts, 1.0));
+    // a closed border (a shadow island) collapses to its ends, as it always has
+    out.push_back(simplify_polyline(pts, 1.0, ClosedRuns::Collapse));
   }
   return out;
 }

@@ -6,7 +6,7 @@
 
 namespace plb {
 
-std::vector<Vec2> simplify_polyline(const std::vector<Vec2>& p, double tol) {
+std::vector<Vec2> simplify_polyline(const std::vector<Vec2>& p, double tol, ClosedRuns closed) {
   if (p.size() < 3) return p;
   std::vector<uint8_t> keep(p.size(), 0);
   keep.front() = keep.back() = 1;
@@ -18,8 +18,10 @@ std::vector<Vec2> simplify_polyline(const std::vector<Vec2>& p, double tol) {
     double worst = -1;
     size_t at = a;
     for (size_t i = a + 1; i < b; ++i) {
-      const double d = len > 1e-12 ? std::fabs((p[i].x - p[a].x) * dy - (p[i].y - p[a].y) * dx) / len
-                                   : std::hypot(p[i].x - p[a].x, p[i].y - p[a].y);
+      const double across = std::fabs((p[i].x - p[a].x) * dy - (p[i].y - p[a].y) * dx);
+      const double d = len > 1e-12                     ? across / len
+                       : closed == ClosedRuns::Collapse ? across / 1e-12
+                                                        : std::hypot(p[i].x - p[a].x, p[i].y - p[a].y);
       if (d > worst) worst = d, at = i;
     }
     if (worst > tol) {
