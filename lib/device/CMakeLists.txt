@@ -77,6 +77,6 @@ const std::vector<BackEnd>& back_ends() {
 set_property(GLOBAL PROPERTY PLB_BACK_END_LIBS ${PLB_BACK_END_LIBS})
 
 plb_layer(device
-  SOURCES device.cpp paper.cpp visibility.cpp ${PLB_BACK_END_SOURCES} ${PLB_BACK_ENDS_CPP}
+  SOURCES device.cpp paper.cpp paper_io.cpp visibility.cpp ${PLB_BACK_END_SOURCES} ${PLB_BACK_ENDS_CPP}
   DEPS core model
   LIBS ${PLB_BACK_END_LIBS})
