@@ -8,14 +8,6 @@
 
 namespace plb::capi {
 
-void check_cells(const Paper& p, const void* buffer, size_t count) {
-  if (!buffer) fail(PLB_ERROR_INVALID_ARGUMENT, "the destination is NULL");
-  const size_t need = size_t(p.width()) * size_t(p.height());
-  if (count != need)
-    fail(PLB_ERROR_INVALID_ARGUMENT, "the destination holds " + std::to_string(count) +
-                                         " values; the paper has " + std::to_string(need) + " cells");
-}
-
 int field_code(const PlbField& field) {
   int v = 0;
   static_assert(sizeof(PlbField) == sizeof(int), "PlbField is an int-sized enum");

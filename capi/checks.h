@@ -1,17 +1,14 @@
-// The C API's argument checks that several shims share: a caller's buffer against a paper's
-// cells, a C enum argument as the caller passed it, and an options struct by its size.
+// The C API's argument checks that several shims share: a C enum argument as the caller passed
+// it and an options struct by its size (a buffer against a paper's cells: device/paper_io.h).
 #pragma once
 #include <cstddef>
 #include <string>
 
 #include "core/errors.h"
-#include "device/paper.h"
 #include "plumbago/plumbago.h"
 
 namespace plb::capi {
 
-// Throws PLB_ERROR_INVALID_ARGUMENT unless buffer is not NULL and holds the paper's cells.
-void check_cells(const Paper& p, const void* buffer, size_t count);
 // The field as the caller passed it, as an int: a C enum argument may hold any int (a value
 // outside the enumerators is UB to load as the C++ enum type), so it is checked as an int.
 int field_code(const PlbField& field);

@@ -32,15 +32,6 @@ void read_luminance_into(const char* path, int* width, int* height, float* dst, 
   std::copy(img.pixels.begin(), img.pixels.end(), dst);
 }
 
-// The caller's intensities for the paper's cells, each in [0, 1].
-std::vector<float> intensities(const Paper& p, const float* intensity, size_t count) {
-  check_cells(p, intensity, count);
-  std::vector<float> img(intensity, intensity + count);
-  for (float v : img)
-    if (!(v >= 0.f && v <= 1.f)) fail(PLB_ERROR_OUT_OF_RANGE, "intensities must be in [0, 1]");
-  return img;
-}
-
 // One field of a C options struct and its library twin, copied either way.
 template <class C, class L>
 void pass(C& c, L& lib, bool to_c) {
@@ -177,8 +168,7 @@ PLB_API PlbError plbDrawImageTone(PlbPaper h, PlbPencil hp, const float* intensi
   return paper_call("plbDrawImageTone", h, [&](Paper& p, PlbPencilImpl& pen, PlbPaperImpl& o) {
     same_device(&pen, o, "the pencil");
     std::lock_guard<std::mutex> gp(pen.mutex);
-    require_committed(p);
-    draw_image_tone(p, pen.pencil.state(), pen.pencil.version(), intensities(p, intensity, count), extra);
+    draw_image_tone(p, pen.pencil.state(), pen.pencil.version(), intensity, count, extra);
   }, hp);
 }
 
@@ -199,7 +189,7 @@ PLB_API PlbError plbDrawImage(PlbPaper h, PlbPencil hp, PlbPencil hd, const floa
     require_committed(p);
     const auto opt = options_of(options, tone_fields, "PlbImageToneOptions", "plbDefaultImageToneOptions");
     const ImageToneReport r =
-        draw_image(p, ps, version, dark ? &ds : nullptr, dark_version, intensities(p, intensity, count), opt);
+        draw_image(p, ps, version, dark ? &ds : nullptr, dark_version, intensity, count, opt);
     if (options) {
       options->darkestPencil = float(r.darkest_pencil);
       options->darkest = float(r.darkest);
@@ -218,7 +208,7 @@ PLB_API PlbError plbSmudgeImage(PlbPaper h, PlbPencil hb, PlbPencil he, const fl
     const PencilState er = eraser ? snapshot(*eraser) : PencilState{};
     require_committed(p);
     const auto opt = options_of(options, smudge_fields, "PlbSmudgeOptions", "plbDefaultSmudgeOptions");
-    smudge_image(p, bl, eraser ? &er : nullptr, version, intensities(p, intensity, count), opt);
+    smudge_image(p, bl, eraser ? &er : nullptr, version, intensity, count, opt);
   }, hb, maybe(he));
 }
 

@@ -1,6 +1,7 @@
 #include "device/paper_io.h"
 
 #include <cmath>
+#include <string>
 #include <utility>
 
 #include "core/errors.h"
@@ -18,6 +19,14 @@ void read_quantised(Paper& p, T* dst, float scale) {
 
 void require_committed(const Paper& p) {
   if (!p.is_committed()) fail(PLB_ERROR_INVALID_OPERATION, "the paper is not committed yet");
+}
+
+void check_cells(const Paper& p, const void* buffer, size_t count) {
+  if (!buffer) fail(PLB_ERROR_INVALID_ARGUMENT, "the destination is NULL");
+  const size_t need = size_t(p.width()) * size_t(p.height());
+  if (count != need)
+    fail(PLB_ERROR_INVALID_ARGUMENT, "the destination holds " + std::to_string(count) +
+                                         " values; the paper has " + std::to_string(need) + " cells");
 }
 
 std::vector<float> read_intensity(Paper& p) {

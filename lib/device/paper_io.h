@@ -1,8 +1,9 @@
 // Read-outs, properties and files of papers and pencils beyond their own members: the intensity
 // as floats or quantised, one component of a tool's buffer, the named numbers and strings the C
 // API's getters return, the paper written as an image or as OpenEXR fields, and a pencil's array
-// parameters. Buffers are the paper's cells (width*height); the caller checks their sizes.
+// parameters. Buffers are the paper's cells (width*height): check_cells checks a caller's.
 #pragma once
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -14,6 +15,9 @@ namespace plb {
 
 // Throws PLB_ERROR_INVALID_OPERATION unless the paper is committed.
 void require_committed(const Paper& p);
+// Throws PLB_ERROR_INVALID_ARGUMENT unless buffer is not NULL and holds the paper's cells (a
+// caller's buffer to read into or an image to draw).
+void check_cells(const Paper& p, const void* buffer, size_t count);
 
 // The paper's intensity, width*height values.
 std::vector<float> read_intensity(Paper& p);
