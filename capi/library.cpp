@@ -1,7 +1,35 @@
-// The library as a whole: its version, the parameter table and the ranges of every field.
+// The library as a whole: its version, the parameter table, the ranges of every field and the
+// sets of names.
+#include "model/grades.h"
+#include "model/paper_texture.h"
 #include "model/params.h"
+#include "model/tip.h"
 #include "scene/fields.h"
+#include "scene/methods.h"
+#include "strokes/stroke_kinds.h"
 #include "entry.h"
+
+namespace {
+// The names of a set, from the table that owns it.
+plb::NameList names_of(int set) {
+  switch (set) {
+    case PLB_NAMES_PAPER_TEXTURE: return plb::paper_texture_names();
+    case PLB_NAMES_PAPER_PRESET: return plb::paper_preset_names();
+    case PLB_NAMES_GRADE: return plb::grade_names();
+    case PLB_NAMES_TOOL: return plb::tool_names();
+    case PLB_NAMES_BLENDER: return plb::blender_names();
+    case PLB_NAMES_TIP: return plb::tip_names();
+    case PLB_NAMES_STROKE_KIND: return plb::stroke_kind_names();
+    case PLB_NAMES_STROKE_TYPE: return plb::stroke_type_names();
+    case PLB_NAMES_EDGE_KIND: return plb::edge_kind_names();
+    case PLB_NAMES_OUTLINE_METHOD: return plb::method_names<plb::OutlineMethod>();
+    case PLB_NAMES_OUTLINE_ACCENT: return plb::method_names<plb::Accent>();
+    case PLB_NAMES_SHADING_METHOD: return plb::method_names<plb::ShadingMethod>();
+    case PLB_NAMES_CHART_APPROACH: return plb::method_names<plb::ChartApproach>();
+    default: plb::fail(PLB_ERROR_OUT_OF_RANGE, "no name set " + std::to_string(set));
+  }
+}
+}  // namespace
 
 extern "C" {
 
@@ -11,6 +39,19 @@ PLB_API const char* plbGetVersionString(void) { return PLB_VERSION_STRING; }
 PLB_API const char* plbGetParameterMarkdown(void) {
   static const std::string text = plb::params_markdown();
   return text.c_str();
+}
+
+PLB_API int plbGetNameCount(PlbNameSet set) {
+  return plb::capi::guarded(nullptr, -1, [&] { return int(names_of(set).size()); });
+}
+
+PLB_API const char* plbGetName(PlbNameSet set, int index) {
+  return plb::capi::guarded(nullptr, (const char*)nullptr, [&] {
+    const plb::NameList names = names_of(set);
+    if (index < 0 || size_t(index) >= names.size())
+      plb::fail(PLB_ERROR_OUT_OF_RANGE, "name set " + std::to_string(int(set)) + " has no name " + std::to_string(index));
+    return names[size_t(index)];
+  });
 }
 
 PLB_API PlbError plbGetFieldRange(const char* object, const char* name, double* minValue, double* maxValue) {

@@ -260,8 +260,8 @@ Command image_command(CLI::App& app) {
       ->check(CLI::Range(1, 100));
   image->add_option("--texture", io.texture, "paper preset that gives the tooth")
       ->capture_default_str()
-      ->check(CLI::IsMember({"smooth", "semi-rough", "rough"}));
-  image->add_option("--blender", io.blender, "tortillon or stump")->capture_default_str()->check(CLI::IsMember({"tortillon", "stump"}));
+      ->check(CLI::IsMember(plumbago::names(plumbago::NameSet::PaperPreset)));
+  image->add_option("--blender", io.blender, "tortillon or stump")->capture_default_str()->check(CLI::IsMember(plumbago::names(plumbago::NameSet::Blender)));
   image->add_option("--blender-width", io.blend_width_mm, "blender width in mm")->capture_default_str()->check(CLI::Range(0.1f, 50.f));
   image->add_option("--eraser-width", io.erase_width_mm, "eraser width in mm")->capture_default_str()->check(CLI::Range(0.1f, 50.f));
   image->add_flag("!--no-smudge", io.smudge, "skip the second stage");
@@ -289,6 +289,13 @@ Command image_command(CLI::App& app) {
           }};
 }
 
+// The textures draw can lay: every one but image, whose heights need a file draw has no option for.
+std::vector<std::string> drawable_textures() {
+  std::vector<std::string> t = plumbago::names(plumbago::NameSet::PaperTexture);
+  t.erase(std::remove(t.begin(), t.end(), std::string("image")), t.end());
+  return t;
+}
+
 struct DrawState {
   Common cdr;
   std::string file;
@@ -304,7 +311,7 @@ Command draw_command(CLI::App& app) {
   draw->add_option("--width", st->paper.width, "paper width in cells (the file's \"paper\" overrides)")->capture_default_str()->check(CLI::Range(1, 1 << 20));
   draw->add_option("--height", st->paper.height, "paper height in cells")->capture_default_str()->check(CLI::Range(1, 1 << 20));
   draw->add_option("--dpi", st->paper.dpi, "paper resolution")->capture_default_str()->check(library_range("paper", "dpi"));
-  draw->add_option("--texture", st->paper.texture, "paper texture")->capture_default_str()->check(CLI::IsMember({"flat", "smooth", "semi-rough", "rough"}));
+  draw->add_option("--texture", st->paper.texture, "paper texture")->capture_default_str()->check(CLI::IsMember(drawable_textures()));
   plbcli::add_image_options(draw, st->out);
   plbcli::add_svg_options(draw, st->out);
   return {draw, [st]() {

@@ -11,10 +11,6 @@
 namespace plbcli {
 
 namespace {
-constexpr const char* kGrades[] = {"9H", "8H", "7H", "6H", "5H", "4H", "3H", "2H", "H", "F",
-                                   "HB", "B",  "2B", "3B", "4B", "5B", "6B", "7B", "8B"};
-constexpr int kGradeCount = 19;
-
 // A white sheet that paper renderings are pasted into.
 struct Sheet {
   int width, height;
@@ -78,22 +74,27 @@ namespace {
 struct SwatchSheet {
   const plumbago::Device& dev;
   const SwatchOptions& opt;
+  // the library's grades and procedural paper presets: a block of every grade on each preset
+  const std::vector<std::string> grade_names = plumbago::names(plumbago::NameSet::Grade);
+  const std::vector<std::string> presets = plumbago::names(plumbago::NameSet::PaperPreset);
+  const int grade_count = int(grade_names.size()), preset_count = int(presets.size());
   const int S, gap = 8, label = 10, left = 84, top = 24;
   const int cellw, cellh, gridw, sheet_w, block_h, ey, big;
   Sheet sheet;
   long dabs = 0;
 
   SwatchSheet(const plumbago::Device& d, const SwatchOptions& o)
-      : dev(d), opt(o), S(o.size), cellw(S + gap), cellh(S + label + gap), gridw(kGradeCount * cellw),
-        sheet_w(left + gridw + gap), block_h(top + 3 * cellh), ey(top + 3 * block_h), big(2 * S),
-        sheet(sheet_w, 3 * block_h + extra_height() + top) {
+      : dev(d), opt(o), S(o.size), cellw(S + gap), cellh(S + label + gap), gridw(grade_count * cellw),
+        sheet_w(left + gridw + gap), block_h(top + 3 * cellh), ey(top + preset_count * block_h),
+        big(2 * S), sheet(sheet_w, preset_count * block_h + extra_height() + top) {
     sheet.labels = o.labels;
   }
   int extra_height() const {
     return top + 2 * (2 * S + label + gap) + gap + top + 2 * S + label + gap + 2 * (top + 2 * S + label + gap);
   }
-  void progress(const std::string& what, int i, int n) const {
-    if (!opt.quiet) std::fprintf(stderr, "swatch: [%d/%d] %s\n", i, n, what.c_str());
+  // Reports section i (from 1) of the preset blocks and the four sections after them.
+  void progress(const std::string& what, int i) const {
+    if (!opt.quiet) std::fprintf(stderr, "swatch: [%d/%d] %s\n", i, preset_count + 4, what.c_str());
   }
   void apply(plumbago::Paper& pap, const plumbago::Batch& batch) {
     pap.apply(batch);
@@ -135,40 +136,39 @@ struct SwatchSheet {
 };
 
 const float kPressures[3] = {0.3f, 0.6f, 0.9f};
-const char* const kPresets[3] = {"smooth", "semi-rough", "rough"};
 
 // 1. every grade at three pressures on one paper preset
 void SwatchSheet::grades(int pi) {
   const char* pressure_names[3] = {"LIGHT", "MEDIUM", "FIRM"};
-  progress(std::string(kPresets[pi]) + " paper, 57 swatches", pi + 1, 7);
-  plumbago::Paper pap = paper(dev, gridw, 3 * cellh, kPresets[pi], opt.seed + unsigned(pi), opt.dpi, 0.3f);
+  progress(presets[size_t(pi)] + " paper, " + std::to_string(3 * grade_count) + " swatches", pi + 1);
+  plumbago::Paper pap = paper(dev, gridw, 3 * cellh, presets[size_t(pi)].c_str(), opt.seed + unsigned(pi), opt.dpi, 0.3f);
   plumbago::Batch batch(dev);
   std::vector<plumbago::Pencil> pens;
-  for (int g = 0; g < kGradeCount; ++g) pens.push_back(pencil(dev, kGrades[g], "typical"));
+  for (int g = 0; g < grade_count; ++g) pens.push_back(pencil(dev, grade_names[size_t(g)].c_str(), "typical"));
   for (int r = 0; r < 3; ++r)
-    for (int g = 0; g < kGradeCount; ++g)
+    for (int g = 0; g < grade_count; ++g)
       rub_square(batch, pens[size_t(g)], float(g * cellw), float(r * cellh), float(S), 45.f,
                  kPressures[r], 2.f, 30.f);
   apply(pap, batch);
   auto I = pap.read(plumbago::Field::Intensity);
   const int by = top + pi * block_h;
-  std::string title = kPresets[pi];
+  std::string title = presets[size_t(pi)];
   for (auto& ch : title) ch = char(std::toupper(static_cast<unsigned char>(ch)));
   sheet.text(8, by - 12 + 4, title + " PAPER", 1);
   for (int r = 0; r < 3; ++r) {
     sheet.text(8, by + r * cellh + S / 2 - 8, pressure_names[r]);
     sheet.text(8, by + r * cellh + S / 2 + 2, pressure_label(kPressures[r]));
-    for (int g = 0; g < kGradeCount; ++g) {
+    for (int g = 0; g < grade_count; ++g) {
       int x = left + g * cellw, y = by + r * cellh;
       sheet.paste(I, gridw, 3 * cellh, g * cellw, r * cellh, x, y, S, S);
-      sheet.text(x, y + S + 2, std::string(kGrades[g]) + " " + pressure_label(kPressures[r]).substr(1));
+      sheet.text(x, y + S + 2, grade_names[size_t(g)] + " " + pressure_label(kPressures[r]).substr(1));
     }
   }
 }
 
 // 2. layering (fig. 3.25): soft then hard at a crossed angle, and hard then soft
 void SwatchSheet::layering() {
-  progress("layering, soft over hard and hard over soft (fig. 3.25)", 4, 7);
+  progress("layering, soft over hard and hard over soft (fig. 3.25)", preset_count + 1);
   const int w = 2 * (big + gap), h = big;
   plumbago::Paper pap = paper(dev, w, h, "semi-rough", opt.seed + 11, opt.dpi, 0.3f);
   plumbago::Batch batch(dev);
@@ -189,7 +189,7 @@ void SwatchSheet::layering() {
 
 // 3. paper damage (fig. 3.27): 8H firm then HB light on rough paper, without and with damage
 void SwatchSheet::damage() {
-  progress("paper damage, 8H firm then HB light (fig. 3.27)", 5, 7);
+  progress("paper damage, 8H firm then HB light (fig. 3.27)", preset_count + 2);
   const int x0 = left + 2 * (big + gap) + 4 * gap;
   sheet.text(x0, ey - 8, "DAMAGE (FIG. 3.27): 8H FIRM, THEN HB LIGHT; ROUGH PAPER", 1);
   for (int damaged = 0; damaged < 2; ++damaged) {
@@ -212,7 +212,7 @@ void SwatchSheet::damage() {
 
 // 4. blenders and the kneaded eraser (figs. 4.11, 4.13) on semi-rough paper
 void SwatchSheet::blenders() {
-  progress("blending and erasing (figs. 4.11, 4.13)", 6, 7);
+  progress("blending and erasing (figs. 4.11, 4.13)", preset_count + 3);
   const int by = ey + 4 + 2 * (big + label + gap) + top;
   sheet.text(8, by - 12, "BLENDERS AND ERASER (FIGS. 4.11, 4.13), SEMI-ROUGH PAPER", 1);
   const int w = 4 * (big + gap), h = big;
@@ -315,7 +315,7 @@ void SwatchSheet::marks(plumbago::Paper& pap, int w) {
 
 // 5 and 6 share one rough paper.
 void SwatchSheet::strokes() {
-  progress("strokes and mark-making (figs. 5.1, 5.6)", 7, 7);
+  progress("strokes and mark-making (figs. 5.1, 5.6)", preset_count + 4);
   const int by = ey + 4 + 2 * (big + label + gap) + top + big + label + gap + top;
   const int w = sheet_w - left - gap, h = 2 * big + label + gap + top;
   plumbago::Paper pap = paper(dev, w, h, "rough", opt.seed + 41, opt.dpi, 0.f);
@@ -337,7 +337,7 @@ void SwatchSheet::strokes() {
 long render_swatch_sheet(const plumbago::Device& dev, const SwatchOptions& opt) {
   SwatchSheet s(dev, opt);
   s.sheet.text(8, 6, "PLUMBAGO SWATCHES: GRADES 9H TO 8B AT LIGHT, MEDIUM, FIRM PRESSURE (TABLE 3.2, FIG. 3.23)", 1);
-  for (int pi = 0; pi < 3; ++pi) s.grades(pi);
+  for (int pi = 0; pi < s.preset_count; ++pi) s.grades(pi);
   s.layering();
   s.damage();
   s.blenders();

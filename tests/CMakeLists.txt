@@ -163,6 +163,7 @@ add_test(NAME layers COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} "-DRUL
 add_test(NAME docs_index COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/docs_index_test.cmake)
 
 # The render report's table against plumbago.h's struct, the Python Structure and the JSON form.
+plb_test(test_names test_names.cpp)
 plb_test(test_report_table test_report_table.cpp)
 target_compile_definitions(test_report_table PRIVATE PLB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The C++ wrapper covers every function of the C API.

@@ -118,6 +118,30 @@ PLB_API PlbError plbMeasureAnisotropy(const float* image, int width, int height,
    Markdown, the text of docs/parameters.md. */
 PLB_API const char* plbGetParameterMarkdown(void);
 
+/* The sets of names the library knows, each listed by one table in the library. */
+typedef enum PlbNameSet {
+  PLB_NAMES_PAPER_TEXTURE = 0,   /* the paper's "texture": flat, the procedural presets, image */
+  PLB_NAMES_PAPER_PRESET = 1,    /* the procedural presets alone (smooth, semi-rough, rough) */
+  PLB_NAMES_GRADE = 2,           /* the pencil's "grade", 9H to 8B */
+  PLB_NAMES_TOOL = 3,            /* the pencil's "tool", index = PlbTool */
+  PLB_NAMES_BLENDER = 4,         /* the tools that blend (plbSmudgeImage's blender) */
+  PLB_NAMES_TIP = 5,             /* the pencil's "tip" */
+  PLB_NAMES_STROKE_KIND = 6,     /* index = PlbStrokeKind: line, hatching, ..., outline */
+  PLB_NAMES_STROKE_TYPE = 7,     /* a stroke file item's "type": stroke and the mark kinds */
+  PLB_NAMES_EDGE_KIND = 8,       /* index = PlbEdgeKind */
+  PLB_NAMES_OUTLINE_METHOD = 9,  /* a scene outline's "method" (table 6.1) */
+  PLB_NAMES_OUTLINE_ACCENT = 10, /* an accented outline's "accent" */
+  PLB_NAMES_SHADING_METHOD = 11, /* a scene shading's "method" (table 6.2) */
+  PLB_NAMES_CHART_APPROACH = 12  /* a tone value chart's "approach" (6.3.1) */
+} PlbNameSet;
+
+/* Returns how many names the set has; -1 (PLB_ERROR_OUT_OF_RANGE on the NULL device) for a
+   value that is no PlbNameSet. */
+PLB_API int plbGetNameCount(PlbNameSet set);
+/* Returns name `index` of the set (a static string), or NULL (PLB_ERROR_OUT_OF_RANGE on the
+   NULL device) for an index outside [0, plbGetNameCount(set)) or an unknown set. */
+PLB_API const char* plbGetName(PlbNameSet set, int index);
+
 /* Returns the range of a numeric field: object "pencil" or "paper" with a parameter name, or
    "scene" with a scene field's path ("paper.size", "repeat", "outline.pressure"; docs/scenes.md).
    Unknown names are PLB_ERROR_UNKNOWN_PARAMETER, string parameters PLB_ERROR_WRONG_TYPE. */
@@ -350,7 +374,8 @@ typedef enum PlbEdgeKind {
   PLB_EDGE_CREASE = 1,
   PLB_EDGE_SILHOUETTE = 2,
   PLB_EDGE_POLYGON = 3,
-  PLB_EDGE_SHADOW = 4         /* the outline of a cast shadow */
+  PLB_EDGE_SHADOW = 4,        /* the outline of a cast shadow */
+  PLB_EDGE_MATERIAL = 5       /* between faces of different materials (the OBJ file's usemtl) */
 } PlbEdgeKind;
 
 /* One stroke: consecutive dabs laid in one movement of the hand, a stroke (5.1) or one stroke of

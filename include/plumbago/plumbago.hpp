@@ -148,6 +148,35 @@ inline int version() { return plbGetVersion(); }
 inline std::string version_string() { return plbGetVersionString(); }
 // The table of every object's parameters as Markdown (docs/parameters.md).
 inline std::string parameter_markdown() { return plbGetParameterMarkdown(); }
+// The sets of names the library knows (PlbNameSet), each from one table in the library.
+enum class NameSet : int {
+  PaperTexture = PLB_NAMES_PAPER_TEXTURE,
+  PaperPreset = PLB_NAMES_PAPER_PRESET,
+  Grade = PLB_NAMES_GRADE,
+  Tool = PLB_NAMES_TOOL,
+  Blender = PLB_NAMES_BLENDER,
+  Tip = PLB_NAMES_TIP,
+  StrokeKind = PLB_NAMES_STROKE_KIND,
+  StrokeType = PLB_NAMES_STROKE_TYPE,
+  EdgeKind = PLB_NAMES_EDGE_KIND,
+  OutlineMethod = PLB_NAMES_OUTLINE_METHOD,
+  OutlineAccent = PLB_NAMES_OUTLINE_ACCENT,
+  ShadingMethod = PLB_NAMES_SHADING_METHOD,
+  ChartApproach = PLB_NAMES_CHART_APPROACH,
+};
+// Every name of a set, in its table's order (for the enum-valued sets, index = value).
+inline std::vector<std::string> names(NameSet set) {
+  const int n = plbGetNameCount(PlbNameSet(set));
+  if (n < 0) detail::throw_pending(nullptr);
+  std::vector<std::string> out;
+  for (int i = 0; i < n; ++i) {
+    const char* name = plbGetName(PlbNameSet(set), i);
+    if (!name) detail::throw_pending(nullptr);
+    out.push_back(name);
+  }
+  return out;
+}
+
 // The range of a numeric field: ("paper", "dpi"), ("pencil", "c") or ("scene", "paper.size").
 struct FieldRange {
   double min = 0, max = 0;

@@ -18,6 +18,12 @@ const Grade kGrades[kGradeCount] = {
 
 const Grade& grade(int i) { return kGrades[i < 0 ? 0 : (i >= kGradeCount ? kGradeCount - 1 : i)]; }
 
+NameList grade_names() {
+  NameList n;
+  for (const Grade& g : kGrades) n.push_back(g.name);
+  return n;
+}
+
 int grade_index(const std::string& name) {
   for (int i = 0; i < kGradeCount; ++i)
     if (name == kGrades[i].name) return i;

@@ -2,12 +2,11 @@
 #pragma once
 #include <string>
 
+#include "core/names.h"
+
 namespace plb {
 
 constexpr int kGradeCount = 19;
-#define PLB_GRADE_NAMES \
-  "9H|8H|7H|6H|5H|4H|3H|2H|H|F|HB|B|2B|3B|4B|5B|6B|7B|8B"
-constexpr const char* kGradeChoices = PLB_GRADE_NAMES;
 
 struct Grade {
   const char* name;
@@ -16,6 +15,8 @@ struct Grade {
 
 // Returns grade i (0 = 9H ... 18 = 8B).
 const Grade& grade(int i);
+// The grades' names, 9H to 8B (the "grade" parameter's choices).
+NameList grade_names();
 // Returns the index of a grade name ("2B" -> 12), or -1.
 int grade_index(const std::string& name);
 // Returns the lead thickness in mm: linear from 2 mm (9H) to 4 mm (8B) (3.2.1).

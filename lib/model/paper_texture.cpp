@@ -15,28 +15,46 @@
 
 namespace plb {
 
-namespace {
-struct Preset {
-  double lo, hi;          // height range after normalisation (a soft limit around mean +- 3 sigma)
-  double octave[7];       // weights of noise at periods 1 (white, per cell), 2, 4, ..., 64 cells
-  double fibre_density;   // fibres per cell
-  double fibre_height;    // ridge height, relative to the noise's unit amplitude
-  double fibre_length;    // mean length in cells
-};
+const std::vector<PaperTexture>& paper_textures() {
+  // The grain of the thesis is the cell: the tooth that makes light pressure skid over the tops
+  // (D_l above h_min, eq. 3.7) is the height difference between neighbouring cells, so every
+  // preset keeps strong noise at periods 1 and 2, and roughness adds larger clusters of peaks and
+  // valleys (fig. 3.7) and fibres on top.
+  static const std::vector<PaperTexture> table = {
+      {"flat", TextureSource::Flat, {}},
+      {"smooth", TextureSource::Procedural, {0.55, 0.90, {0.30, 0.25, 0.15, 0.10, 0.05, 0.00, 0.00}, 0.004, 0.2, 14}},
+      {"semi-rough", TextureSource::Procedural, {0.25, 1.00, {0.30, 0.25, 0.15, 0.10, 0.10, 0.05, 0.05}, 0.010, 0.3, 20}},
+      {"rough", TextureSource::Procedural, {0.00, 1.00, {0.25, 0.20, 0.15, 0.15, 0.15, 0.10, 0.10}, 0.016, 0.4, 28}},
+      {"image", TextureSource::Image, {}},
+  };
+  return table;
+}
 
-// The grain of the thesis is the cell: the tooth that makes light pressure skid over the tops
-// (D_l above h_min, eq. 3.7) is the height difference between neighbouring cells, so every
-// preset keeps strong noise at periods 1 and 2, and roughness adds larger clusters of peaks and
-// valleys (fig. 3.7) and fibres on top.
-Preset preset_of(const std::string& name) {
-  if (name == "smooth")
-    return {0.55, 0.90, {0.30, 0.25, 0.15, 0.10, 0.05, 0.00, 0.00}, 0.004, 0.2, 14};
-  if (name == "semi-rough")
-    return {0.25, 1.00, {0.30, 0.25, 0.15, 0.10, 0.10, 0.05, 0.05}, 0.010, 0.3, 20};
-  if (name == "rough")
-    return {0.00, 1.00, {0.25, 0.20, 0.15, 0.15, 0.15, 0.10, 0.10}, 0.016, 0.4, 28};
-  fail(PLB_ERROR_OUT_OF_RANGE, "unknown paper texture '" + name +
-                                   "' (flat, smooth, semi-rough, rough or image)");
+NameList paper_texture_names() {
+  NameList n;
+  for (const PaperTexture& t : paper_textures()) n.push_back(t.name);
+  return n;
+}
+
+NameList paper_preset_names() {
+  NameList n;
+  for (const PaperTexture& t : paper_textures())
+    if (t.source == TextureSource::Procedural) n.push_back(t.name);
+  return n;
+}
+
+const PaperTexture* find_paper_texture(const std::string& name) {
+  for (const PaperTexture& t : paper_textures())
+    if (name == t.name) return &t;
+  return nullptr;
+}
+
+namespace {
+const PresetShape& preset_of(const std::string& name) {
+  const PaperTexture* t = find_paper_texture(name);
+  if (!t || t->source != TextureSource::Procedural)
+    fail(PLB_ERROR_OUT_OF_RANGE, "unknown paper texture '" + name + "' (" + name_list(paper_texture_names()) + ")");
+  return t->shape;
 }
 
 double smooth(double t) { return t * t * (3 - 2 * t); }
@@ -214,7 +232,8 @@ Heights compute_heights(const std::string& name, int width, int height, uint32_t
 // committed again with the same texture, as every mode of a benchmark or a re-render does,
 // share it instead of computing it again.
 std::shared_ptr<const Heights> procedural_heights(const std::string& name, int width, int height, uint32_t seed) {
-  if (name == "flat") return std::make_shared<const Heights>(size_t(width) * size_t(height), flat_paper_height());
+  const PaperTexture* t = find_paper_texture(name);
+  if (t && t->source == TextureSource::Flat) return std::make_shared<const Heights>(size_t(width) * size_t(height), flat_paper_height());
   struct Cached {
     std::string name;
     int width = 0, height = 0;
@@ -237,7 +256,7 @@ std::shared_ptr<const Heights> procedural_heights(const std::string& name, int w
 namespace {
 Heights compute_heights(const std::string& name, int width, int height, uint32_t seed) {
   const size_t n = size_t(width) * size_t(height), W = size_t(width);
-  const Preset pr = preset_of(name);
+  const PresetShape& pr = preset_of(name);
   Heights f;
   f.resize(n);  // zeros not yet touched: the bands' threads touch their rows first
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/memory.h"
+#include "core/names.h"
 
 namespace plb {
 
@@ -14,7 +15,36 @@ namespace plb {
 // cells is touched first by whoever writes it (the texture's threads), not by a fill.
 using Heights = ZeroedVector<float>;
 
-// Returns width*height heights in [0,1] for "flat", "smooth", "semi-rough" or "rough".
+// Where a texture's heights come from.
+enum class TextureSource { Flat, Procedural, Image };
+
+// A procedural preset's recipe.
+struct PresetShape {
+  double lo, hi;          // height range after normalisation (a soft limit around mean +- 3 sigma)
+  double octave[7];       // weights of noise at periods 1 (white, per cell), 2, 4, ..., 64 cells
+  double fibre_density;   // fibres per cell
+  double fibre_height;    // ridge height, relative to the noise's unit amplitude
+  double fibre_length;    // mean length in cells
+};
+
+// One paper texture, a value of the paper's "texture" parameter.
+struct PaperTexture {
+  const char* name;
+  TextureSource source;
+  PresetShape shape;  // procedural presets
+};
+
+// The paper textures, in the order the parameter's choices list them: the one table that the
+// parameter's choices, the C API's name sets (the CLI's choices, Python), the fuzz dictionaries
+// and docs/parameters.md follow. A new procedural preset is one row of it (paper_texture.cpp).
+const std::vector<PaperTexture>& paper_textures();
+// Every texture's name; the procedural presets' alone.
+NameList paper_texture_names();
+NameList paper_preset_names();
+// The texture of that name, or nullptr.
+const PaperTexture* find_paper_texture(const std::string& name);
+
+// Returns width*height heights in [0,1] for "flat" or a procedural preset.
 // The same (preset, seed, size) gives the same heights on every machine and any number of
 // threads. The field is shared, read-only, with the last one made (kept for the next call with
 // the same preset, size and seed).

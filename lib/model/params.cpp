@@ -4,7 +4,10 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "core/names.h"
 #include "model/grades.h"
+#include "model/paper_texture.h"
+#include "model/tip.h"
 
 namespace plb {
 
@@ -22,16 +25,18 @@ const char* type_name(ParamType t) {
 }  // namespace
 
 const std::vector<ParamSpec>& param_table() {
+  // the choices of the named sets, from the tables that own them
+  static const std::string grades = name_choices(grade_names()), tools = name_choices(tool_names()),
+                           tips = name_choices(tip_names()), textures = name_choices(paper_texture_names());
   static const std::vector<ParamSpec> table = {
       // ---- pencil (3.2) ----
-      {"pencil", "grade", ParamType::String, 0, 0, 0, "HB", kGradeChoices, 0, 0,
+      {"pencil", "grade", ParamType::String, 0, 0, 0, "HB", grades.c_str(), 0, 0,
        "Degree of hardness P_d, 9H (hardest) to 8B (softest); sets G_p, C_p, W_p (table 3.2) "
        "and the lead thickness (2 mm at 9H to 4 mm at 8B)."},
-      {"pencil", "tool", ParamType::String, 0, 0, 0, "pencil", "pencil|tortillon|stump|eraser", 0,
+      {"pencil", "tool", ParamType::String, 0, 0, 0, "pencil", tools.c_str(), 0,
        0, "What the tool is: a pencil (3.2), a tortillon or stump blender, or a kneaded eraser "
        "(4.2)."},
-      {"pencil", "tip", ParamType::String, 0, 0, 0, "typical",
-       "typical|broad|chisel|tortillon|stump|kneaded|custom", 0, 0,
+      {"pencil", "tip", ParamType::String, 0, 0, 0, "typical", tips.c_str(), 0, 0,
        "Canonical point (figs. 3.3, 4.2), or custom to use tip_polygon. Unset, a blender or "
        "eraser takes its own shape (tortillon, stump, kneaded)."},
       {"pencil", "tip_polygon", ParamType::Floats, -4, 0, 4, "", nullptr, 0, 128,
@@ -82,8 +87,7 @@ const std::vector<ParamSpec>& param_table() {
        "auto: devices hold only the buffers and compile only the effects this paper and each "
        "batch use (no heights buffer for flat paper that takes no damage, no saturation buffer "
        "when M = 1, no damage or blender code for batches without them); all: everything, always."},
-      {"paper", "texture", ParamType::String, 0, 0, 0, "semi-rough",
-       "flat|smooth|semi-rough|rough|image", 0, 0,
+      {"paper", "texture", ParamType::String, 0, 0, 0, "semi-rough", textures.c_str(), 0, 0,
        "Height field: flat, a procedural preset, or image (height = luminance of "
        "height_image, tiled)."},
       {"paper", "seed", ParamType::Int, 0, 1, kIntMax, "", nullptr, 0, 0,

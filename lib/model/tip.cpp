@@ -44,37 +44,71 @@ bool inside_polygon(const std::vector<double>& p, double x, double y) {
 }
 }  // namespace
 
-std::vector<double> canonical_tip(const std::string& name) {
+const std::vector<TipShape>& tip_shapes() {
   // Sizes are in lead diameters. A typical (conical) point meets the paper with a small round
   // area; a broad point is worn flat into a wide oval; a chisel point is a thin straight edge.
-  if (name == "typical") return ellipse(10, 0.22, 0.22);
-  if (name == "broad") return ellipse(12, 0.45, 0.26);
-  if (name == "chisel") return {-0.5, -0.03, -0.44, -0.07, 0.44, -0.07, 0.5, -0.03,
-                                0.5, 0.03,   0.44,  0.07,  -0.44, 0.07, -0.5, 0.03};
   // Blenders and the eraser are in units of their width (fig. 4.2): a tortillon's tapered tip
   // touches with a small pointed oval, a stump with a round end, a kneaded eraser with a
   // flattened, irregular blob.
-  if (name == "tortillon") return {0.5, 0.0, 0.3, 0.16, 0.0, 0.24, -0.3, 0.2, -0.46, 0.0,
-                                   -0.3, -0.2, 0.0, -0.24, 0.3, -0.16};
-  if (name == "stump") return ellipse(12, 0.5, 0.5);
-  if (name == "kneaded") return {0.5, 0.05, 0.38, 0.32, 0.1, 0.46, -0.2, 0.42, -0.45, 0.25,
-                                 -0.5, -0.05, -0.35, -0.35, -0.05, -0.45, 0.25, -0.4, 0.45, -0.22};
+  static const std::vector<TipShape> table = {
+      {"typical", ellipse(10, 0.22, 0.22)},
+      {"broad", ellipse(12, 0.45, 0.26)},
+      {"chisel", {-0.5, -0.03, -0.44, -0.07, 0.44, -0.07, 0.5, -0.03, 0.5, 0.03, 0.44, 0.07, -0.44, 0.07, -0.5, 0.03}},
+      {"tortillon", {0.5, 0.0, 0.3, 0.16, 0.0, 0.24, -0.3, 0.2, -0.46, 0.0, -0.3, -0.2, 0.0, -0.24, 0.3, -0.16}},
+      {"stump", ellipse(12, 0.5, 0.5)},
+      {"kneaded", {0.5, 0.05, 0.38, 0.32, 0.1, 0.46, -0.2, 0.42, -0.45, 0.25, -0.5, -0.05, -0.35, -0.35, -0.05, -0.45,
+                   0.25, -0.4, 0.45, -0.22}},
+  };
+  return table;
+}
+
+NameList tip_names() {
+  NameList n;
+  for (const TipShape& t : tip_shapes()) n.push_back(t.name);
+  n.push_back("custom");
+  return n;
+}
+
+std::vector<double> canonical_tip(const std::string& name) {
+  for (const TipShape& t : tip_shapes())
+    if (name == t.name) return t.polygon;
   fail(PLB_ERROR_OUT_OF_RANGE, "unknown tip shape '" + name + "'");
 }
 
+const std::vector<ToolSpec>& tool_specs() {
+  static const std::vector<ToolSpec> table = {
+      {"pencil", ToolKind::Pencil, "typical", 12, 0.2, false, nullptr},
+      {"tortillon", ToolKind::Tortillon, "tortillon", 4, 0.2, true, "blender"},
+      {"stump", ToolKind::Stump, "stump", 10, 0.5, true, "blender"},
+      {"eraser", ToolKind::Eraser, "kneaded", 12, 0.2, false, "eraser"},
+  };
+  return table;
+}
+
+NameList tool_names() {
+  NameList n;
+  for (const ToolSpec& t : tool_specs()) n.push_back(t.name);
+  return n;
+}
+
+NameList blender_names() {
+  NameList n;
+  for (const ToolSpec& t : tool_specs())
+    if (t.blends) n.push_back(t.name);
+  return n;
+}
+
 namespace {
-ToolKind tool_kind(const std::string& t) {
-  if (t == "tortillon") return ToolKind::Tortillon;
-  if (t == "stump") return ToolKind::Stump;
-  if (t == "eraser") return ToolKind::Eraser;
-  return ToolKind::Pencil;
+const ToolSpec& tool_of(const std::string& name) {
+  for (const ToolSpec& t : tool_specs())
+    if (name == t.name) return t;
+  fail(PLB_ERROR_OUT_OF_RANGE, "unknown tool '" + name + "' (" + name_list(tool_names()) + ")");
 }
 
 // The tip polygon: the named or custom shape; tools default to their own.
 void set_tip_polygon(const ParamSet& params, PencilState& s) {
   std::string tip = params.get_string("tip");
-  if (!params.is_set("tip") && s.is_tool())
-    tip = s.tool == ToolKind::Tortillon ? "tortillon" : s.tool == ToolKind::Stump ? "stump" : "kneaded";
+  if (!params.is_set("tip") && s.is_tool()) tip = tool_specs()[size_t(s.tool)].tip;
   if (tip == "custom") {
     const auto& poly = params.get_floats("tip_polygon");
     if (poly.size() < 6 || poly.size() % 2)
@@ -131,7 +165,8 @@ void set_tip_centre(const ParamSet& params, PencilState& s) {
 
 PencilState make_pencil_state(const ParamSet& params) {
   PencilState s;
-  s.tool = tool_kind(params.get_string("tool"));
+  const ToolSpec& tool = tool_of(params.get_string("tool"));
+  s.tool = tool.kind;
   s.grade = grade_index(params.get_string("grade"));
   if (s.grade < 0) fail(PLB_ERROR_OUT_OF_RANGE, "unknown grade " + params.get_string("grade"));
   set_tip_polygon(params, s);
@@ -159,11 +194,10 @@ PencilState make_pencil_state(const ParamSet& params) {
   s.bite = bt.empty() ? default_bite_adjustment(s.grade) : bt[s.grade];
   s.damage = dt.empty() ? default_damage_adjustment(s.grade) : dt[s.grade];
   s.thickness_mm = lead_thickness_mm(s.grade);
-  const double default_width = s.tool == ToolKind::Tortillon ? 4.0 : s.tool == ToolKind::Stump ? 10.0 : 12.0;
-  s.width_mm = params.get_float("width_mm") > 0 ? params.get_float("width_mm") : default_width;
+  s.width_mm = params.get_float("width_mm") > 0 ? params.get_float("width_mm") : tool.width_mm;
   s.plr_lift = params.get_float("plr_lift");
   s.plr_deposit = params.get_float("plr_deposit");
-  s.t = params.is_set("t") ? params.get_float("t") : (s.tool == ToolKind::Stump ? 0.5 : 0.2);
+  s.t = params.is_set("t") ? params.get_float("t") : tool.t;
   return s;
 }
 

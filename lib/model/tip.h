@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "core/names.h"
 #include "model/params.h"
 #include "cl/shared.h"
 
@@ -14,6 +15,32 @@ constexpr double kMaxSlantDeg = 75.0;
 
 // What a tool does to the paper (the kernels' PLB_TOOL_* of cl/shared.h).
 enum class ToolKind : int { Pencil = PLB_TOOL_PENCIL, Tortillon = PLB_TOOL_TORTILLON, Stump = PLB_TOOL_STUMP, Eraser = PLB_TOOL_ERASER };
+
+// One tool kind, a value of the pencil's "tool" parameter.
+struct ToolSpec {
+  const char* name;
+  ToolKind kind;
+  const char* tip;     // the tip it takes when "tip" is unset
+  double width_mm;     // its width when width_mm is 0 (blenders and erasers, 4.3.1)
+  double t;            // blenders: t when unset (eqs. 4.6, 4.7)
+  bool blends;         // a blender (4.3): moves lead rather than laying or lifting it
+  const char* layer;   // the SVG layer of its strokes; nullptr: the stroke's kind decides
+};
+// The tool kinds, indexed by ToolKind (= PlbTool): the one table the "tool" parameter's choices,
+// the C API's name set (Python's Tool), the SVG layers and the fuzz dictionaries follow.
+const std::vector<ToolSpec>& tool_specs();
+NameList tool_names();
+// The tools that blend (tortillon, stump).
+NameList blender_names();
+
+// One canonical point (figs. 3.3, 4.2), a value of the pencil's "tip" parameter.
+struct TipShape {
+  const char* name;
+  std::vector<double> polygon;  // x0,y0,x1,y1,...: pencils in lead diameters, tools in widths
+};
+const std::vector<TipShape>& tip_shapes();
+// The "tip" parameter's values: the canonical points, then "custom" (tip_polygon's).
+NameList tip_names();
 
 // The committed state of a pencil, blender or eraser: everything a dab needs.
 struct PencilState {
@@ -32,8 +59,7 @@ struct PencilState {
   double thickness_mm = 3;
 };
 
-// Returns the canonical polygon of "typical", "broad", "chisel" (fig. 3.3), "tortillon",
-// "stump" or "kneaded" (fig. 4.2).
+// Returns the canonical polygon of a tip_shapes() name (throws plb::Error for another).
 std::vector<double> canonical_tip(const std::string& name);
 // Validates a pencil's parameters and returns its state (throws plb::Error).
 PencilState make_pencil_state(const ParamSet& params);

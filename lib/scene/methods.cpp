@@ -32,12 +32,6 @@ static_assert(std::size(kShadingStyles) == MethodNames<ShadingMethod>::names.siz
 
 }  // namespace
 
-std::string name_list(const char* const* names, size_t n) {
-  std::string s;
-  for (size_t i = 0; i < n; ++i) s += std::string(i == 0 ? "" : i + 1 == n ? " or " : ", ") + names[i];
-  return s;
-}
-
 void bad_method_name(const char* what, const std::string& name, const std::string& list) {
   fail(PLB_ERROR_INVALID_ARGUMENT, std::string(what) + " '" + name + "' is not " + list);
 }

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <string>
 
+#include "core/names.h"
 #include "strokes/markmaking.h"
 
 namespace plb {
@@ -15,7 +16,8 @@ enum class Accent : int { Lightness, Sine };  // accented: p = 1 - e(t), or the 
 enum class ShadingMethod : int { Mass, Hatching, Crosshatching, Feathering, None };
 enum class ChartApproach : int { Single, Grades };  // one pencil, p = 1 - av; or several grades
 
-// One name table per method kind: what it is called in messages and each value's name.
+// One name table per method kind: what it is called in messages and each value's name, the one
+// list the scene JSON, the C API's name sets, docs/scenes.md's test and the fuzz dictionary follow.
 template <class E> struct MethodNames;
 template <> struct MethodNames<OutlineMethod> {
   static constexpr const char* what = "outline method";
@@ -38,18 +40,21 @@ template <class E>
 const char* method_name(E e) {
   return MethodNames<E>::names[size_t(e)];
 }
-// "uniform, accented, sketchy or none"
-std::string name_list(const char* const* names, size_t n);
+// Every name of the kind, in enumerator order (the C API's name sets).
+template <class E>
+NameList method_names() {
+  return NameList(MethodNames<E>::names.begin(), MethodNames<E>::names.end());
+}
 [[noreturn]] void bad_method_name(const char* what, const std::string& name, const std::string& list);
 
 // Returns the value named `name`; PLB_ERROR_INVALID_ARGUMENT ("outline method 'x' is not
 // uniform, accented, sketchy or none") for an unknown name.
 template <class E>
 E parse_method(const std::string& name) {
-  const auto& names = MethodNames<E>::names;
-  for (size_t i = 0; i < names.size(); ++i)
-    if (name == names[i]) return E(i);
-  bad_method_name(MethodNames<E>::what, name, name_list(names.data(), names.size()));
+  const NameList names = method_names<E>();
+  const int i = name_index(names, name);
+  if (i >= 0) return E(i);
+  bad_method_name(MethodNames<E>::what, name, name_list(names));
 }
 
 // Table 6.1: an outline method's default pencils and pressure, and its strokes' character.

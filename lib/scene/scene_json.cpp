@@ -5,6 +5,7 @@
 
 #include "core/errors.h"
 #include "model/params_json.h"
+#include "strokes/stroke_kinds.h"
 
 namespace plb {
 
@@ -109,7 +110,7 @@ unsigned edge_set(const json& j, const std::string& where) {
     if (k == "all") m |= kAllEdges, found = true;
     if (!found)
       json_bad(where + "[" + std::to_string(i) + "]",
-               "unknown edge kind '" + k + "' (boundary, crease, silhouette, polygon, shadow, material, all)");
+               "unknown edge kind '" + k + "' (" + name_choices(edge_kind_names(), ", ") + ", all)");
   }
   return m;
 }

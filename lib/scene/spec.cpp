@@ -4,20 +4,11 @@
 #include <cmath>
 
 #include "core/errors.h"
+#include "strokes/stroke_kinds.h"
 
 namespace plb {
 
-const char* edge_kind_name(EdgeKind k) {
-  switch (k) {
-    case EdgeKind::Boundary: return "boundary";
-    case EdgeKind::Crease: return "crease";
-    case EdgeKind::Silhouette: return "silhouette";
-    case EdgeKind::Polygon: return "polygon";
-    case EdgeKind::Shadow: return "shadow";
-    case EdgeKind::Material: return "material";
-  }
-  return "?";
-}
+const char* edge_kind_name(EdgeKind k) { return edge_kind_label(int(k)); }
 
 namespace {
 

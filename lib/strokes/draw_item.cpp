@@ -1,13 +1,12 @@
 #include "strokes/draw_item.h"
 
+#include "strokes/stroke_kinds.h"
+
 namespace plb {
 
 size_t add_draw_item(DabBatch& batch, const DrawItem& item, const PencilState& pencil, uint64_t version,
                      StrokeTag tag) {
-  tag.kind = item.is_mark ? PLB_STROKE_HATCHING + int32_t(item.mark.kind) : PLB_STROKE_LINE;
-  static_assert(int(MarkSpec::Kind::Zigzag) == PLB_STROKE_ZIGZAG - PLB_STROKE_HATCHING &&
-                int(MarkSpec::Kind::Feathering) == PLB_STROKE_FEATHERING - PLB_STROKE_HATCHING,
-                "PlbStrokeKind lists the marks in MarkSpec's order");
+  tag.kind = item.is_mark ? mark_stroke_kind(item.mark.kind) : PLB_STROKE_LINE;
   // a stroke opens where its first dab will go; an empty one is dropped when the next opens
   const auto open = [&] {
     if (!batch.strokes.empty() && batch.strokes.back().count == 0) batch.strokes.pop_back();

@@ -6,12 +6,23 @@
 #include <functional>
 #include <vector>
 
+#include "plumbago/plumbago.h"
 #include "strokes/stroke.h"
 
 namespace plb {
 
+// The mark kinds (5.2), one row each: the enumerator, the name (a stroke file's "type", the SVG
+// layers "marks: name" and "shading: name", plbGetName's) and the PlbStrokeKind its strokes
+// carry. A new kind is a row here, its case in mark_strokes and its value in plumbago.h.
+#define PLB_MARK_KINDS(X)                          \
+  X(Hatching, "hatching", PLB_STROKE_HATCHING)     \
+  X(Zigzag, "zigzag", PLB_STROKE_ZIGZAG)           \
+  X(Feathering, "feathering", PLB_STROKE_FEATHERING)
+
 struct MarkSpec {
-  enum class Kind { Hatching, Zigzag, Feathering } kind = Kind::Hatching;
+#define PLB_MARK_ENUMERATOR(e, name, stroke_kind) e,
+  enum class Kind { PLB_MARK_KINDS(PLB_MARK_ENUMERATOR) } kind = Kind::Hatching;
+#undef PLB_MARK_ENUMERATOR
   std::vector<Vec2> path;   // P(t): one or more segments across the region
   double extent = 40;       // the region's extent along the shading direction (cells)
   // Table 6.2 ranges, as fractions of the region (docs/model.md): l of the extent, d of the

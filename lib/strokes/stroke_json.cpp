@@ -5,6 +5,7 @@
 
 #include "core/errors.h"
 #include "core/json_util.h"
+#include "strokes/stroke_kinds.h"
 
 namespace plb {
 
@@ -95,7 +96,9 @@ DrawItem parse_draw_item(const json& j, const std::string& where) {
   if (!j.is_object()) bad(where, "expected an object");
   DrawItem item;
   const std::string type = j.contains("type") && j["type"].is_string() ? j["type"].get<std::string>() : "stroke";
-  if (type == "stroke") {
+  const StrokeKindSpec* kind = find_stroke_type(type);
+  if (!kind) bad(where + ".type", "'" + type + "' is not " + name_list(stroke_type_names()));
+  if (kind->mark < 0) {
     StrokeSpec& s = item.stroke;
     for (auto it = j.begin(); it != j.end(); ++it) {
       const std::string& k = it.key();
@@ -118,10 +121,7 @@ DrawItem parse_draw_item(const json& j, const std::string& where) {
   }
   item.is_mark = true;
   MarkSpec& m = item.mark;
-  if (type == "hatching") m.kind = MarkSpec::Kind::Hatching;
-  else if (type == "zigzag") m.kind = MarkSpec::Kind::Zigzag;
-  else if (type == "feathering") m.kind = MarkSpec::Kind::Feathering;
-  else bad(where + ".type", "'" + type + "' is not stroke, hatching, zigzag or feathering");
+  m.kind = MarkSpec::Kind(kind->mark);
   for (auto it = j.begin(); it != j.end(); ++it) {
     const std::string& k = it.key();
     const std::string w = where + "." + k;

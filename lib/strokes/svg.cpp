@@ -11,6 +11,8 @@
 #include "core/image_io.h"
 #include "core/text_file.h"
 #include "model/grades.h"
+#include "model/tip.h"
+#include "strokes/stroke_kinds.h"
 
 namespace plb {
 
@@ -55,23 +57,16 @@ std::string hex_colour(const float* rgb) {
   return s;
 }
 
-const char* edge_name(int e) {
-  static const char* names[] = {"boundary", "crease", "silhouette", "polygon", "shadow"};
-  return e >= 0 && e < 5 ? names[e] : "edges";
-}
-
 // The layer a stroke goes in within its step: its kind, or its tool for blenders and erasers.
 std::string kind_label(const PlbStroke& s, const PlbDab& first) {
-  if (first.tool == PLB_ERASER) return "eraser";
-  if (first.tool == PLB_TORTILLON || first.tool == PLB_STUMP) return "blender";
-  static const char* marks[] = {"hatching", "zigzag", "feathering"};
-  switch (s.kind) {
-    case PLB_STROKE_OUTLINE: return std::string("outline: ") + edge_name(s.edge);
-    case PLB_STROKE_HATCHING:
-    case PLB_STROKE_ZIGZAG:
-    case PLB_STROKE_FEATHERING: return std::string(s.region >= 0 ? "shading: " : "marks: ") + marks[s.kind - 1];
-    default: return "strokes";
-  }
+  const auto& tools = tool_specs();
+  if (first.tool >= 0 && size_t(first.tool) < tools.size() && tools[size_t(first.tool)].layer)
+    return tools[size_t(first.tool)].layer;
+  const StrokeKindSpec* k = find_stroke_kind(s.kind);
+  if (!k) k = find_stroke_kind(PLB_STROKE_LINE);
+  if (k->kind == PLB_STROKE_OUTLINE) return std::string(k->layer) + ": " + edge_kind_label(s.edge);
+  if (k->mark >= 0) return std::string(s.region >= 0 ? "shading: " : "marks: ") + k->layer;
+  return k->layer;
 }
 
 // An id from a label: letters and digits kept, the rest as '-'.

@@ -17,9 +17,9 @@ Batches of renders, locally or on a Dask cluster: plumbago.batch (docs/python.md
 
 from __future__ import annotations
 
-from ._core import (DAB_DTYPE, Batch, Device, DeviceInfo, EdgeKind, Field, Paper, Parameter, Pencil, Stroke,
-                    StrokeKind, ToneResult, Tool, default_device, devices, field_range, parameter_markdown,
-                    parameters, version, version_info)
+from ._core import (DAB_DTYPE, Batch, Device, DeviceInfo, EdgeKind, Field, NameSet, Paper, Parameter, Pencil,
+                    Stroke, StrokeKind, ToneResult, Tool, default_device, devices, field_range, names,
+                    parameter_markdown, parameters, version, version_info)
 from ._render import (Anisotropy, AreaTone, ImageMetrics, RenderReport, ToneChartEntry, anisotropy, measure,
                       read_image, render, render_paper, tone_chart, write_demo_models, write_image)
 from ._strokes import StrokeSet, write_svg
@@ -34,7 +34,7 @@ __all__ = [
     "Device", "Pencil", "Paper", "Batch", "Field", "default_device",
     # library
     "version", "version_info", "devices", "DeviceInfo", "parameters", "Parameter", "parameter_markdown",
-    "field_range",
+    "field_range", "names", "NameSet",
     # rendering and images
     "render", "render_paper", "RenderReport", "AreaTone", "tone_chart", "ToneChartEntry", "write_demo_models",
     "read_image", "write_image", "measure", "ImageMetrics", "anisotropy", "Anisotropy", "ToneResult",

@@ -136,6 +136,47 @@ def parameters(obj: str) -> dict[str, Parameter]:
     return dict(_param_cache[obj])
 
 
+class NameSet(enum.IntEnum):
+    """The sets of names the library knows (PlbNameSet), each from one table in the library."""
+
+    PAPER_TEXTURE = 0
+    PAPER_PRESET = 1
+    GRADE = 2
+    TOOL = 3
+    BLENDER = 4
+    TIP = 5
+    STROKE_KIND = 6
+    STROKE_TYPE = 7
+    EDGE_KIND = 8
+    OUTLINE_METHOD = 9
+    OUTLINE_ACCENT = 10
+    SHADING_METHOD = 11
+    CHART_APPROACH = 12
+
+
+def names(which: NameSet) -> list[str]:
+    """Every name of a set, in the library's table order (for the tool, stroke and edge kinds the
+    index is the value: names(NameSet.TOOL)[Tool.STUMP] == "stump")."""
+    n = int(_L.plbGetNameCount(int(which)))
+    if n < 0:
+        fail(None)
+    out = []
+    for i in range(n):
+        name = _L.plbGetName(int(which), i)
+        if name is None:
+            fail(None)
+        out.append(_str(name))
+    return out
+
+
+def _name_enum(cls: str, which: NameSet, doc: str) -> Any:
+    """An IntEnum of the set's names (upper case, '-' as '_'), valued by their index."""
+    e = enum.IntEnum(cls, [(n.upper().replace("-", "_"), i) for i, n in enumerate(names(which))],
+                     module=__name__)
+    e.__doc__ = doc
+    return e
+
+
 def field_range(obj: str, name: str) -> tuple[float, float]:
     """The range (min, max) of a numeric field: obj "pencil" or "paper" with a parameter name, or
     "scene" with a scene field's path ("paper.size", "outline.pressure"; docs/scenes.md)."""
@@ -368,33 +409,10 @@ StrokeSpec = Union[str, Mapping[str, Any]]  # a stroke or mark to draw, as docs/
 
 # ---- strokes as data (docs/strokes.md, "Strokes as data") ------------------------------------
 
-class Tool(enum.IntEnum):
-    """What a dab is laid with (PlbTool; the "tool" of DAB_DTYPE)."""
-
-    PENCIL = 0
-    TORTILLON = 1
-    STUMP = 2
-    ERASER = 3
-
-
-class StrokeKind(enum.IntEnum):
-    """What drew a stroke (PlbStrokeKind)."""
-
-    LINE = 0
-    HATCHING = 1
-    ZIGZAG = 2
-    FEATHERING = 3
-    OUTLINE = 4
-
-
-class EdgeKind(enum.IntEnum):
-    """The edges an outline stroke follows (PlbEdgeKind)."""
-
-    BOUNDARY = 0
-    CREASE = 1
-    SILHOUETTE = 2
-    POLYGON = 3
-    SHADOW = 4
+# The kinds as the library's tables name them (PlbTool, PlbStrokeKind, PlbEdgeKind values).
+Tool = _name_enum("Tool", NameSet.TOOL, """What a dab is laid with (PlbTool; the "tool" of DAB_DTYPE).""")
+StrokeKind = _name_enum("StrokeKind", NameSet.STROKE_KIND, """What drew a stroke (PlbStrokeKind).""")
+EdgeKind = _name_enum("EdgeKind", NameSet.EDGE_KIND, """The edges an outline stroke follows (PlbEdgeKind).""")
 
 
 # PlbDab as a numpy record, field for field (x, y, pressure, slant, rotation, size,

@@ -147,6 +147,8 @@ SIGNATURES: dict[str, tuple[object, list[object]]] = {
     "plbMeasureAnisotropy": (_i, [_fp, _i, _i, _i, _i, _i, _dp, _dp, _dp, _dp]),
     "plbGetParameterMarkdown": (_s, []),
     "plbGetFieldRange": (_i, [_s, _s, _dp, _dp]),
+    "plbGetNameCount": (_i, [_i]),
+    "plbGetName": (_s, [_i, _i]),
     # devices
     "plbGetDeviceCount": (_i, []),
     "plbGetDeviceConfig": (_s, [_i]),

@@ -128,3 +128,20 @@ def test_every_public_function_is_typed():
 def test_version_agrees():
     major, minor, patch = plumbago.version_info()
     assert plumbago.__version__ == plumbago.version() == f"{major}.{minor}.{patch}"
+
+
+def test_name_sets_mirror_the_header_and_the_enums_the_tables():
+    header = os.path.join(os.path.dirname(__file__), "..", "..", "include", "plumbago", "plumbago.h")
+    if os.path.exists(header):  # the source tree (an installed wheel has no header beside it)
+        with open(header) as f:
+            body = re.search(r"typedef enum PlbNameSet \{([^}]*)\}", f.read()).group(1)
+        c = {m.group(1): int(m.group(2)) for m in re.finditer(r"PLB_NAMES_([A-Z_]+) = (\d+)", body)}
+        assert c == {m.name: int(m) for m in plumbago.NameSet}
+    for which in plumbago.NameSet:
+        assert plumbago.names(which), which
+    # the kinds are the library's tables, by value
+    assert plumbago.names(plumbago.NameSet.TOOL)[plumbago.Tool.STUMP] == "stump"
+    assert [k.name.lower() for k in plumbago.StrokeKind] == plumbago.names(plumbago.NameSet.STROKE_KIND)
+    assert plumbago.StrokeKind.LINE == 0 and plumbago.StrokeKind.OUTLINE == 4
+    assert [k.name.lower() for k in plumbago.EdgeKind] == plumbago.names(plumbago.NameSet.EDGE_KIND)
+    assert "semi-rough" in plumbago.names(plumbago.NameSet.PAPER_PRESET)
