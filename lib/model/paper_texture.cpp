@@ -30,24 +30,13 @@ const std::vector<PaperTexture>& paper_textures() {
   return table;
 }
 
-NameList paper_texture_names() {
-  NameList n;
-  for (const PaperTexture& t : paper_textures()) n.push_back(t.name);
-  return n;
-}
+NameList paper_texture_names() { return row_names(paper_textures()); }
 
 NameList paper_preset_names() {
-  NameList n;
-  for (const PaperTexture& t : paper_textures())
-    if (t.source == TextureSource::Procedural) n.push_back(t.name);
-  return n;
+  return row_names(paper_textures(), [](const PaperTexture& t) { return t.source == TextureSource::Procedural; });
 }
 
-const PaperTexture* find_paper_texture(const std::string& name) {
-  for (const PaperTexture& t : paper_textures())
-    if (name == t.name) return &t;
-  return nullptr;
-}
+const PaperTexture* find_paper_texture(const std::string& name) { return find_row(paper_textures(), name); }
 
 namespace {
 const PresetShape& preset_of(const std::string& name) {

@@ -63,15 +63,13 @@ const std::vector<TipShape>& tip_shapes() {
 }
 
 NameList tip_names() {
-  NameList n;
-  for (const TipShape& t : tip_shapes()) n.push_back(t.name);
+  NameList n = row_names(tip_shapes());
   n.push_back("custom");
   return n;
 }
 
 std::vector<double> canonical_tip(const std::string& name) {
-  for (const TipShape& t : tip_shapes())
-    if (name == t.name) return t.polygon;
+  if (const TipShape* t = find_row(tip_shapes(), name)) return t->polygon;
   fail(PLB_ERROR_OUT_OF_RANGE, "unknown tip shape '" + name + "'");
 }
 
@@ -85,23 +83,12 @@ const std::vector<ToolSpec>& tool_specs() {
   return table;
 }
 
-NameList tool_names() {
-  NameList n;
-  for (const ToolSpec& t : tool_specs()) n.push_back(t.name);
-  return n;
-}
-
-NameList blender_names() {
-  NameList n;
-  for (const ToolSpec& t : tool_specs())
-    if (t.blends) n.push_back(t.name);
-  return n;
-}
+NameList tool_names() { return row_names(tool_specs()); }
+NameList blender_names() { return row_names(tool_specs(), [](const ToolSpec& t) { return t.blends; }); }
 
 namespace {
 const ToolSpec& tool_of(const std::string& name) {
-  for (const ToolSpec& t : tool_specs())
-    if (name == t.name) return t;
+  if (const ToolSpec* t = find_row(tool_specs(), name)) return *t;
   fail(PLB_ERROR_OUT_OF_RANGE, "unknown tool '" + name + "' (" + name_list(tool_names()) + ")");
 }
 

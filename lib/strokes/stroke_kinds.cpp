@@ -34,12 +34,7 @@ int mark_stroke_kind(MarkSpec::Kind mark) {
   return PLB_STROKE_LINE;  // unreachable: every MarkSpec::Kind is a row
 }
 
-NameList stroke_kind_names() {
-  NameList n;
-  for (const StrokeKindSpec& k : stroke_kinds()) n.push_back(k.name);
-  return n;
-}
-
+NameList stroke_kind_names() { return row_names(stroke_kinds()); }
 NameList stroke_type_names() {
   NameList n;
   for (const StrokeKindSpec& k : stroke_kinds())
