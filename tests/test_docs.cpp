@@ -147,4 +147,11 @@ TEST_CASE("the fuzz dictionaries hold every name their inputs read", "[docs][nam
         CHECK(std::find(entries.begin(), entries.end(), "\"" + name + "\"") != entries.end());
       }
   }
+  // fuzz_capi's pools of string values, the valid names among invalid ones
+  const std::string capi = source_file("fuzz/fuzz_capi.cpp");
+  for (PlbNameSet set : {PLB_NAMES_TOOL, PLB_NAMES_TIP, PLB_NAMES_PAPER_TEXTURE})
+    for (const std::string& name : names(set)) {
+      INFO("fuzz/fuzz_capi.cpp's string pools lack \"" << name << "\"");
+      CHECK(names_it(capi, name));
+    }
 }
