@@ -33,7 +33,7 @@ struct Result {
 // Adds a stroke or mark; a failure is reported as `what`.
 void add_mark(plumbago::Batch& b, const plumbago::Pencil& pen, const char* json, const char* what) {
   try {
-    b.add_json(pen, json);
+    b.add_stroke(pen, json);
   } catch (const plumbago::ApiError&) {
     throw std::runtime_error(what);
   }
@@ -84,7 +84,7 @@ Result hatch200(const plumbago::Device& dev, const std::string& mode, bool quick
     const float y = 8.f + spacing * (float(s) + 0.5f);
     for (float x = 8.f; x < float(size - 8); x += 1.f) rec.insert(rec.end(), {x, y, 0.6f, 30.f, 0.f});
   }
-  b.add(pen, rec.data(), rec.size() / 5);
+  b.add_dabs(pen, rec.data(), rec.size() / 5);
   auto p = paper(dev, size, size, mode, seed);
   p.apply(b);  // the first run builds the program
   p.clear();
@@ -375,6 +375,8 @@ void write_json(const BenchOptions& o, const std::string& name, const std::vecto
 }
 
 }  // namespace
+
+const std::vector<std::string>& bench_workloads() { return kWorkloads; }
 
 int run_bench(const BenchOptions& o) {
   std::vector<std::string> workloads = o.workloads.empty() ? kWorkloads : o.workloads;

@@ -19,6 +19,8 @@ struct BenchOptions {
   unsigned seed = 1;
 };
 
+// The workloads --workloads chooses from, in the table's order.
+const std::vector<std::string>& bench_workloads();
 // Runs the suite, prints the table; returns the process exit code.
 int run_bench(const BenchOptions& o);
 

@@ -64,7 +64,7 @@ std::vector<std::string> bundled_scene_names() {
   return names;
 }
 
-std::string resolve_scene(const std::string& arg) {
+std::string resolve_scene(const std::string& arg, const std::string& option) {
   std::error_code ec;
   if (arg.empty() || arg.find('/') != std::string::npos || fs::exists(arg, ec)) return arg;
   const std::string dir = bundled_scenes_dir();
@@ -73,7 +73,7 @@ std::string resolve_scene(const std::string& arg) {
       if (fs::is_regular_file(dir + "/" + name, ec)) return dir + "/" + name;
   std::string list;
   for (const std::string& n : bundled_scene_names()) list += (list.empty() ? "" : ", ") + n;
-  throw std::runtime_error("'" + arg + "' is neither a file nor a bundled scene (" +
+  throw UsageError(option, "'" + arg + "' is neither a file nor a bundled scene (" +
                            (dir.empty() ? std::string("no bundled scenes were found beside the program")
                                         : "bundled, in " + dir + ": " + list) +
                            ")");

@@ -2,10 +2,18 @@
 // install puts them in <prefix>/share/plumbago/scenes beside <prefix>/bin/plumbago; the build
 // tree stages them the same way), and output paths made ready before any work starts.
 #pragma once
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace plbcli {
+
+// A wrong argument found after parsing (an output format that cannot hold what was asked, a
+// missing input, a value the scene has no use for): exit 2 with the subcommand's usage, like
+// CLI11's own errors. what() is "OPTION: message".
+struct UsageError : std::runtime_error {
+  UsageError(const std::string& option, const std::string& message) : std::runtime_error(option + ": " + message) {}
+};
 
 // The bundled scenes' folder, or "" when there is none where the program expects it.
 std::string bundled_scenes_dir();
@@ -13,8 +21,8 @@ std::string bundled_scenes_dir();
 std::vector<std::string> bundled_scene_names();
 // A scene argument: a path that exists, or that names a folder, is kept; a bare name is a
 // bundled scene ("church": its church.json, "church.obj": that file). A bare name that is
-// neither throws std::runtime_error listing the bundled scenes.
-std::string resolve_scene(const std::string& arg);
+// neither throws UsageError (naming `option`) listing the bundled scenes.
+std::string resolve_scene(const std::string& arg, const std::string& option);
 // Makes the folders of an output file as needed and checks that the file can be written there,
 // so a bad path fails at once, before any work; throws std::runtime_error naming `what` and the
 // path. "" (no output) and "-" (stdout) are left alone.

@@ -17,8 +17,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-// The image's luminance in [0,1], refused when larger than max_mp megapixels or below 2x2.
-plumbago::GreyImage read_grey(const std::string& path, double max_mp) {
+// An input image's header: refused when larger than max_mp megapixels or below 2x2.
+void check_size(const std::string& path, double max_mp) {
   const plumbago::GreyImage size = plumbago::image_size(path);
   if (double(size.width) * double(size.height) > max_mp * 1e6)
     throw std::runtime_error("'" + path + "' is " + std::to_string(size.width) + "x" + std::to_string(size.height) +
@@ -26,6 +26,10 @@ plumbago::GreyImage read_grey(const std::string& path, double max_mp) {
   if (size.width < 2 || size.height < 2)
     throw std::runtime_error("'" + path + "' is " + std::to_string(size.width) + "x" + std::to_string(size.height) +
                              ": pencil rendering needs at least 2x2 pixels");
+}
+
+// The image's luminance in [0,1] (its size checked by check_size).
+plumbago::GreyImage read_grey(const std::string& path) {
   plumbago::GreyImage g = plumbago::read_image(path);
   for (float& v : g.pixels) v = std::fmin(std::fmax(v, 0.f), 1.f);
   return g;
@@ -40,13 +44,18 @@ plumbago::Pencil tool(const plumbago::Device& dev, const std::string& kind, floa
 }
 }  // namespace
 
-void run_image(const plumbago::Device& dev, const ImageOptions& opt) {
+void check_image_inputs(const ImageOptions& opt) {
   if (opt.input.empty() && opt.paper_from.empty())
     throw std::runtime_error("give a reference image, or --paper-from for a rubbing");
-  if (!opt.strokes.empty()) read_json_file(opt.strokes, "stroke file");  // a missing or broken file fails before the drawing
+  if (!opt.strokes.empty()) read_json_file(opt.strokes, "stroke file");  // a broken file fails before the drawing
+  if (!opt.input.empty()) check_size(opt.input, opt.max_megapixels);
+  if (!opt.paper_from.empty()) check_size(opt.paper_from, opt.max_megapixels);
+}
+
+void run_image(const plumbago::Device& dev, const ImageOptions& opt) {
   plumbago::GreyImage ref, heights;
-  if (!opt.input.empty()) ref = read_grey(opt.input, opt.max_megapixels);
-  if (!opt.paper_from.empty()) heights = read_grey(opt.paper_from, opt.max_megapixels);
+  if (!opt.input.empty()) ref = read_grey(opt.input);
+  if (!opt.paper_from.empty()) heights = read_grey(opt.paper_from);
   const int w = ref.width ? ref.width : heights.width, h = ref.width ? ref.height : heights.height;
   plumbago::Paper paper(dev, w, h);
   paper.set("dpi", opt.dpi).set("seed", int(opt.seed & 0x7fffffff)).set("weight", 0.f);

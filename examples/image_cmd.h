@@ -28,7 +28,10 @@ struct ImageOptions {
   OutputOptions out;        // the output's depth, alpha, tint and fields
 };
 
-// Runs the pipeline and writes the output. Throws on failure.
+// Checks the inputs before a device opens: the stroke file parses, the images' headers read,
+// and their sizes are within --max-megapixels and at least 2x2. Throws on failure.
+void check_image_inputs(const ImageOptions& opt);
+// Runs the pipeline and writes the output (after check_image_inputs). Throws on failure.
 void run_image(const plumbago::Device& dev, const ImageOptions& opt);
 
 // Writes a test image of `size` pixels: "sphere" (a lit sphere and its shadow),

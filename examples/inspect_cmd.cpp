@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "cli_paths.h"
 #include "plumbago/plumbago.hpp"
 
 namespace plbcli {
@@ -13,6 +14,10 @@ void parse_window(const std::string& w, int& x, int& y, int& size) {
   char c1 = 0, c2 = 0;
   if (!(in >> x >> c1 >> y >> c2 >> size) || c1 != ',' || c2 != ',' || !in.eof())
     throw std::invalid_argument("--window '" + w + "': expected x,y,size (size a power of two)");
+  // the library's bounds (plbMeasureAnisotropy); whether the window lies inside the image is
+  // known once the image is read
+  if (x < 0 || y < 0 || size < 8 || size > 1024 || (size & (size - 1)) != 0)
+    throw std::invalid_argument("--window '" + w + "': x and y must be 0 or more and size a power of two from 8 to 1024");
 }
 
 void run_inspect(const InspectOptions& o) {
@@ -28,6 +33,13 @@ void run_inspect(const InspectOptions& o) {
     std::printf("reference        %s: 5th percentile %.3f, 95th %.3f\n", o.reference.c_str(), m.referenceP5,
                 m.referenceP95);
     std::printf("tone error       mean %.4f, max %.4f (blurred, sigma 3 px)\n", m.toneError, m.toneErrorMax);
+  }
+  for (const std::string& w : o.windows) {  // all checked before any measure is printed
+    int x = 0, y = 0, size = 0;
+    parse_window(w, x, y, size);
+    if (x + size > img.width || y + size > img.height)
+      throw UsageError("--window", "'" + w + "' does not lie inside the " + std::to_string(img.width) + "x" +
+                                       std::to_string(img.height) + " image");
   }
   for (const std::string& w : o.windows) {
     int x = 0, y = 0, size = 0;

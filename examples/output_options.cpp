@@ -2,14 +2,20 @@
 
 #include "cli_paths.h"
 
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
+#include <filesystem>
+#include <system_error>
 
 namespace plbcli {
 
 namespace {
 
 // "RRGGBB" or "#RRGGBB" as RGB in [0,1]; false when it is neither.
-bool parse_colour(std::string text, float rgb[3]) {
+bool parse_color(std::string text, float rgb[3]) {
   if (!text.empty() && text[0] == '#') text = text.substr(1);
   if (text.size() != 6) return false;
   for (int k = 0; k < 3; ++k) {
@@ -35,7 +41,7 @@ void add_image_options(CLI::App* app, OutputOptions& o) {
       ->check(CLI::Validator(
           [](std::string& c) {
             float rgb[3];
-            return parse_colour(c, rgb) ? std::string() : "expected RRGGBB, e.g. f4efe1";
+            return parse_color(c, rgb) ? std::string() : "expected RRGGBB, e.g. f4efe1";
           },
           "RRGGBB"))
       ->excludes(alpha);
@@ -55,7 +61,7 @@ void save_paper(const plumbago::Paper& paper, const std::string& path, const Out
   so.alpha = o.alpha ? 1 : 0;
   if (!o.paper_color.empty()) {  // not with --alpha (the options exclude each other)
     so.tint = 1;
-    parse_colour(o.paper_color, so.paper);
+    parse_color(o.paper_color, so.paper);
   }
   paper.save(path, so);
   if (!o.fields.empty()) {
@@ -68,6 +74,63 @@ void save_strokes(const plumbago::StrokeSet& strokes, const plumbago::Paper& pap
   if (o.svg.empty()) return;
   strokes.write_svg(o.svg, paper.width(), paper.height(), paper.number("dpi"), o.svg_units == "mm");
   std::fprintf(stderr, "plumbago: wrote %zu strokes to %s\n", strokes.strokes.size(), o.svg.c_str());
+}
+
+namespace {
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  for (size_t at = text.find(from); !from.empty() && at != std::string::npos; at = text.find(from, at + to.size()))
+    text.replace(at, from.size(), to);
+  return text;
+}
+
+// Writes a 2x2 image with `so` to a scratch file of the output's extension; a refusal becomes a
+// UsageError naming `option`, the message about `path` rather than the scratch file.
+void probe_write(const std::string& path, const std::string& option, const plumbago::SaveOptions& so) {
+  namespace fs = std::filesystem;
+  static unsigned counter = 0;
+  std::error_code ec;
+  fs::path dir = fs::temp_directory_path(ec);
+  if (ec) dir = ".";
+  const fs::path probe =
+      dir / ("plumbago-check-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + fs::path(path).extension().string());
+  try {
+    plumbago::write_image(probe.string(), 2, 2, {0.f, 0.5f, 0.5f, 1.f}, so);
+  } catch (const plumbago::ApiError& e) {
+    fs::remove(probe, ec);
+    throw UsageError(option, replaced(e.what(), probe.string(), path));
+  }
+  fs::remove(probe, ec);
+}
+
+}  // namespace
+
+void check_image_output(const std::string& path, const std::string& option, const OutputOptions* o) {
+  if (path.empty()) return;
+  plumbago::SaveOptions so;
+  probe_write(path, option, so);  // the format
+  if (!o) return;
+  if (o->alpha) {
+    so.alpha = 1;
+    probe_write(path, "--alpha", so);
+  }
+  if (!o->paper_color.empty()) {  // not with --alpha (the options exclude each other)
+    so.tint = 1;
+    parse_color(o->paper_color, so.paper);
+    probe_write(path, "--paper-color", so);
+  }
+  if (o->bits) {
+    so.bits = o->bits;
+    probe_write(path, "--bits", so);
+  }
+}
+
+void check_outputs(const std::string& image, const OutputOptions& o) {
+  check_image_output(image, "-o/--output", &o);
+  std::string ext = std::filesystem::path(o.fields).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  if (!o.fields.empty() && ext != ".exr")
+    throw UsageError("--fields", "cannot save '" + o.fields + "': the fields go to an OpenEXR file (.exr), the format with named channels");
 }
 
 void prepare_outputs(const OutputOptions& o) {

@@ -22,6 +22,15 @@ struct OutputOptions {
 void add_image_options(CLI::App* app, OutputOptions& o);
 // --svg, --svg-units.
 void add_svg_options(CLI::App* app, OutputOptions& o);
+// Checks, before any work and before anything is written, that an image can be written to
+// `path` as asked: its extension names a format OpenImageIO writes, and that format holds the
+// alpha, the tint and the bits of `o` (nullptr: a plain image). The library's own writer
+// decides: a 2x2 image with the same options goes to the system's temporary folder and is
+// removed. Throws UsageError naming the option at fault (`option` for the format, --alpha,
+// --paper-color or --bits). "" (no output) is left alone.
+void check_image_output(const std::string& path, const std::string& option, const OutputOptions* o = nullptr);
+// check_image_output for the image at `image` (-o) with the options, and --fields (an .exr).
+void check_outputs(const std::string& image, const OutputOptions& o);
 // Checks (and makes the folders of) the --fields and --svg outputs before any work starts.
 void prepare_outputs(const OutputOptions& o);
 // Writes the paper's image to `path` as the options ask, and its fields when asked.

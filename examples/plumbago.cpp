@@ -2,6 +2,8 @@
 // testimage, inspect, devices, params, bench.
 // Exit codes: 0 done, 1 a failure (with a message), 2 wrong arguments (with the usage).
 // Every option a subcommand lists does something there (tests/cli_options_test.cmake holds it).
+// Every argument is checked before a device opens or anything is written: values at parsing
+// (CLI11 checks, the library's own tables), then the outputs' formats and the inputs' files.
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -16,6 +18,7 @@
 
 #include "plumbago/plumbago.hpp"
 #include "bench_cmd.h"
+#include "output_options.h"
 #include "cli_paths.h"
 #include "image_cmd.h"
 #include "inspect_cmd.h"
@@ -79,6 +82,37 @@ static CLI::Range library_range(const std::string& object, const std::string& na
   return CLI::Range(r.min, r.max);
 }
 
+static std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream ss(text);
+  for (std::string item; std::getline(ss, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+// A CLI11 check that asks the library whether a string parameter takes the value: it is set on
+// a pencil or a 16x16 paper of the host reference device (no OpenCL, nothing drawn) and
+// committed, so the library's own table decides at parsing, before any device opens. `also` is a
+// value the command line gives a meaning of its own ("none"); `list`: comma-separated values.
+static CLI::Validator library_value(const std::string& object, const std::string& name, const std::string& also = "",
+                                    bool list = false) {
+  return CLI::Validator(
+      [=](std::string& value) {
+        for (const std::string& v : list ? split_list(value) : std::vector<std::string>{value}) {
+          if (!also.empty() && v == also) continue;
+          try {
+            static const plumbago::Device reference("reference");
+            if (object == "pencil") plumbago::Pencil(reference).set(name.c_str(), v).commit();
+            else plumbago::Paper(reference, 16, 16).set(name.c_str(), v).commit();
+          } catch (const plumbago::ApiError& e) {
+            return "'" + v + "': " + e.what();
+          }
+        }
+        return std::string();
+      },
+      name);
+}
+
 namespace {
 
 // A subcommand: its CLI11 app (set when chosen) and what running it does; the options it
@@ -118,7 +152,8 @@ Command render_command(CLI::App& app) {
   plbcli::add_svg_options(render, ro.out);
   render->callback([seed_set, render]() { *seed_set = render->count("--seed") > 0; });
   return {render, [st, seed_set]() {
-            st->o.input = plbcli::resolve_scene(st->o.input);
+            st->o.input = plbcli::resolve_scene(st->o.input, "input");
+            plbcli::check_outputs(st->c.output, st->o.out);
             plbcli::prepare_output(st->c.output, "the drawing");
             plbcli::prepare_output(st->o.report, "the report");
             plbcli::prepare_outputs(st->o.out);
@@ -137,15 +172,16 @@ Command chart_command(CLI::App& app) {
   struct State {
     Common cc;
     std::string scene;
-    int step = -1;  // the first step that shades
+    int step = 0;  // 0: the first step that shades
   };
   auto st = std::make_shared<State>();
   add_common(chart, st->cc, "chart.png", kDevice | kOutput | kQuiet);  // the chart's paper has the scene's seed
   chart->add_option("scene", st->scene, "scene file (.json), model (.obj, the default scene) or a bundled scene's name")->required();
-  chart->add_option("--step", st->step, "the step (0-based) whose shading the chart serves (default: the first step that shades)")
-      ->check(CLI::Range(0, 1000));
+  chart->add_option("--step", st->step, "the step whose shading the chart serves, from 1 as the frames are named (default: the first step that shades)")
+      ->check(CLI::Range(1, 1000));
   return {chart, [st]() {
-            st->scene = plbcli::resolve_scene(st->scene);
+            st->scene = plbcli::resolve_scene(st->scene, "scene");
+            plbcli::check_image_output(st->cc.output, "-o/--output");
             plbcli::prepare_output(st->cc.output, "the chart");
             plumbago::Device dev = open_device(st->cc.device, st->cc.quiet);
             plbcli::run_chart(dev, st->scene, st->step, st->cc.output, st->cc.quiet);
@@ -174,6 +210,7 @@ Command swatch_command(CLI::App& app) {
   swatch->add_option("--size", so.size, "side of one swatch in cells")->capture_default_str()->check(CLI::Range(8, 400));
   swatch->add_flag("!--no-labels", so.labels, "the patches alone, without text (for plumbago inspect)");
   return {swatch, [st]() {
+            plbcli::check_image_output(st->c.output, "-o/--output");
             plbcli::prepare_output(st->c.output, "the sheet");
             plumbago::Device dev = open_device(st->c.device, st->c.quiet);
             plbcli::SwatchOptions& so = st->o;
@@ -204,14 +241,6 @@ Command text_command(CLI::App& app, const char* name, const char* help, std::str
 
 std::string parameters_text() { return plumbago::parameter_markdown(); }
 
-std::vector<std::string> split_list(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream ss(text);
-  for (std::string item; std::getline(ss, item, ',');)
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
 Command bench_command(CLI::App& app) {
   auto* bench_cmd = app.add_subcommand("bench", "what accuracy costs in time: workloads x modes, with the reference (docs/accuracy.md)");
   struct State {
@@ -223,15 +252,26 @@ Command bench_command(CLI::App& app) {
   add_common(bench_cmd, st->cb, "-", kDevice | kSeed);  // the table goes to stdout, --json to a file
   bench_cmd->get_option("--device")->description("the device under test, as for the other commands (default: opencl)");
   plbcli::BenchOptions& bo = st->bo;
-  bench_cmd->add_option("--modes", st->modes, "accuracy modes, comma-separated (exact is always run)")->capture_default_str();
+  bench_cmd->add_option("--modes", st->modes, "accuracy modes, comma-separated (exact is always run)")
+      ->capture_default_str()
+      ->check(library_value("paper", "accuracy", "", true));
   bench_cmd->add_option("--workloads", st->workloads,
-                        "comma-separated subset of hatching-200, hatching-10k, mass, church-2048, desk-2048, image-1mp");
+                        "comma-separated subset of hatching-200, hatching-10k, mass, church-2048, desk-2048, image-1mp")
+      ->check(CLI::Validator(
+          [](std::string& value) {
+            const std::vector<std::string>& known = plbcli::bench_workloads();
+            for (const std::string& w : split_list(value))
+              if (std::find(known.begin(), known.end(), w) == known.end()) return "unknown workload '" + w + "'";
+            return std::string();
+          },
+          "LIST"));
   bench_cmd->add_flag("--quick", bo.quick, "small versions of every workload (a smoke run)");
   bench_cmd->add_flag("!--no-reference", bo.reference, "skip the host reference");
   bench_cmd->add_flag("!--no-scaling", bo.scaling, "skip the scaling runs");
   bench_cmd->add_flag("!--no-figures", bo.figures, "skip the figures (4096² commit, swatch sheet, scenes at 768, church at 2048)");
   bench_cmd->add_option("--json", bo.json, "also write the results as JSON");
-  bench_cmd->add_option("--scenes", bo.scenes, "folder of the scene files (church.json, desk.json, ...; default: the bundled scenes)");
+  bench_cmd->add_option("--scenes", bo.scenes, "folder of the scene files (church.json, desk.json, ...; default: the bundled scenes)")
+      ->check(CLI::ExistingDirectory);
   return {bench_cmd, [st]() {
             plbcli::BenchOptions& bo = st->bo;
             bo.device = st->cb.device;
@@ -246,9 +286,11 @@ Command image_command(CLI::App& app) {
   auto* image = app.add_subcommand("image", "render an image in pencil: tone, then smudging and lifting (4.4.2)");
   auto st = option_state<plbcli::ImageOptions>(image, "pencil.png");
   plbcli::ImageOptions& io = st->o;
-  image->add_option("input", io.input, "reference image (any format OpenImageIO reads)");
-  image->add_option("--grade", io.grade, "pencil grade of the first stage")->capture_default_str();
-  image->add_option("--dark-grade", io.dark_grade, "softer grade layered into the darks the grade cannot reach (none: never)")->capture_default_str();
+  image->add_option("input", io.input, "reference image (any format OpenImageIO reads)")->check(CLI::ExistingFile);
+  image->add_option("--grade", io.grade, "pencil grade of the first stage")->capture_default_str()->check(library_value("pencil", "grade"));
+  image->add_option("--dark-grade", io.dark_grade, "softer grade layered into the darks the grade cannot reach (none: never)")
+      ->capture_default_str()
+      ->check(library_value("pencil", "grade", "none"));
   image->add_flag("!--no-calibrate", io.calibrate, "press for the image's tones as they are, not for tones calibrated on swatches");
   image->add_option("--pressure", io.pressure, "extra pressure pa: each pass presses p = (tone now - i) pa")->capture_default_str()->check(CLI::Range(0.f, 10.f));
   image->add_option("--dpi", io.dpi, "paper resolution")->capture_default_str()->check(library_range("paper", "dpi"));
@@ -267,8 +309,8 @@ Command image_command(CLI::App& app) {
   image->add_flag("!--no-smudge", io.smudge, "skip the second stage");
   image->add_flag("!--no-erase", io.erase, "smudge, but do not lift highlights");
   image->add_option("--first-stage", io.first_stage, "also write the first stage to this file");
-  image->add_option("--paper-from", io.paper_from, "height image for the paper (frottage, fig. 3.28)");
-  image->add_option("--strokes", io.strokes, "JSON file of scripted tool strokes (docs/strokes.md)");
+  image->add_option("--paper-from", io.paper_from, "height image for the paper (frottage, fig. 3.28)")->check(CLI::ExistingFile);
+  image->add_option("--strokes", io.strokes, "JSON file of scripted tool strokes (docs/strokes.md)")->check(CLI::ExistingFile);
   image->add_option("--max-megapixels", io.max_megapixels, "refuse larger images")->capture_default_str()->check(CLI::Range(0.001, 1024.0));
   // a drawing needs a reference image or a height image to rub: a usage error without either
   image->callback([st]() {
@@ -277,6 +319,9 @@ Command image_command(CLI::App& app) {
   });
   plbcli::add_image_options(image, io.out);
   return {image, [st]() {
+            plbcli::check_outputs(st->c.output, st->o.out);
+            plbcli::check_image_output(st->o.first_stage, "--first-stage");
+            plbcli::check_image_inputs(st->o);
             plbcli::prepare_output(st->c.output, "the drawing");
             plbcli::prepare_output(st->o.first_stage, "the first stage");
             plbcli::prepare_outputs(st->o.out);
@@ -300,7 +345,7 @@ Command draw_command(CLI::App& app) {
   auto* draw = app.add_subcommand("draw", "replay a stroke file (strokes and marks, docs/strokes.md)");
   auto st = std::make_shared<DrawState>();
   add_common(draw, st->cdr, "drawing.png");
-  draw->add_option("file", st->file, "the stroke file (JSON)")->required();
+  draw->add_option("file", st->file, "the stroke file (JSON)")->required()->check(CLI::ExistingFile);
   draw->add_option("--width", st->paper.width, "paper width in cells (the file's \"paper\" overrides)")->capture_default_str()->check(CLI::Range(1, 1 << 20));
   draw->add_option("--height", st->paper.height, "paper height in cells")->capture_default_str()->check(CLI::Range(1, 1 << 20));
   draw->add_option("--dpi", st->paper.dpi, "paper resolution")->capture_default_str()->check(library_range("paper", "dpi"));
@@ -308,9 +353,10 @@ Command draw_command(CLI::App& app) {
   plbcli::add_image_options(draw, st->out);
   plbcli::add_svg_options(draw, st->out);
   return {draw, [st]() {
+            plbcli::check_outputs(st->cdr.output, st->out);
+            plbcli::read_stroke_file_paper(st->file, st->paper);
             plbcli::prepare_output(st->cdr.output, "the drawing");
             plbcli::prepare_outputs(st->out);
-            plbcli::read_stroke_file_paper(st->file, st->paper);
             plumbago::Device dev = open_device(st->cdr.device, st->cdr.quiet);
             const plbcli::StrokeFilePaper& sp = st->paper;
             plumbago::Paper paper(dev, sp.width, sp.height);
@@ -329,8 +375,8 @@ Command draw_command(CLI::App& app) {
 Command inspect_command(CLI::App& app) {
   auto* inspect = app.add_subcommand("inspect", "measure a drawing: specks, tone against a reference, stroke direction");
   auto st = std::make_shared<plbcli::InspectOptions>();
-  inspect->add_option("image", st->image, "the drawing (any format OpenImageIO reads)")->required();
-  inspect->add_option("--reference", st->reference, "the image it renders: blurred tone error and percentiles");
+  inspect->add_option("image", st->image, "the drawing (any format OpenImageIO reads)")->required()->check(CLI::ExistingFile);
+  inspect->add_option("--reference", st->reference, "the image it renders: blurred tone error and percentiles")->check(CLI::ExistingFile);
   inspect->add_option("--window", st->windows, "x,y,size: the strokes' direction in a window (size a power of two)")
       ->check(CLI::Validator(
           [](std::string& w) {
@@ -363,6 +409,7 @@ Command testimage_command(CLI::App& app) {
       ->check(CLI::IsMember({"sphere", "hatched-sphere", "ramp", "still-life", "dark-still-life"}));
   testimage->add_option("--size", st->size, "side in pixels")->capture_default_str()->check(CLI::Range(2, 8192));
   return {testimage, [st]() {
+            plbcli::check_image_output(st->ct.output, "-o/--output");
             plbcli::prepare_output(st->ct.output, "the test image");
             plbcli::write_test_image(st->kind, st->size, st->ct.output);
             return 0;
@@ -407,15 +454,20 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  try {
-    for (const Command& cmd : commands)
-      if (*cmd.sub) return cmd.run();
-  } catch (const plumbago::ApiError& e) {
-    std::fprintf(stderr, "plumbago: error %d: %s\n", int(e.code()), e.what());
-    return 1;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "plumbago: %s\n", e.what());
-    return 1;
+  for (const Command& cmd : commands) {
+    if (!*cmd.sub) continue;
+    try {
+      return cmd.run();
+    } catch (const plbcli::UsageError& e) {
+      std::cerr << "plumbago: " << e.what() << "\n\n" << cmd.sub->help(app.get_name());
+      return 2;
+    } catch (const plumbago::ApiError& e) {
+      std::fprintf(stderr, "plumbago: error %d: %s\n", int(e.code()), e.what());
+      return 1;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "plumbago: %s\n", e.what());
+      return 1;
+    }
   }
   return 0;
 }

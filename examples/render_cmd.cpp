@@ -1,5 +1,7 @@
 #include "render_cmd.h"
 
+#include "cli_paths.h"
+
 #include <unistd.h>
 
 #include <cmath>
@@ -100,14 +102,22 @@ void run_render(const plumbago::Device& dev, const RenderOptions& o) {
 
 void run_chart(const plumbago::Device& dev, const std::string& scene, int step, const std::string& image, bool quiet) {
   std::string table;
-  if (step >= 0) {
-    table = plumbago::tone_chart(dev, scene, step, image);
+  if (step > 0) {
+    try {
+      table = plumbago::tone_chart(dev, scene, step - 1, image);  // the library counts from 0
+    } catch (const plumbago::ApiError& e) {
+      if (e.code() == plumbago::ErrorCode::InvalidOperation)
+        throw UsageError("--step", "step " + std::to_string(step) + " of '" + scene + "' does no shading, so it has no tone chart");
+      if (e.code() == plumbago::ErrorCode::OutOfRange && std::string(e.what()).find("has no step") != std::string::npos)
+        throw UsageError("--step", "'" + scene + "' has no step " + std::to_string(step) + " (steps count from 1)");
+      throw;
+    }
   } else {
     // the first step that shades: the library says which do not (and when the steps run out)
     for (int s = 0; table.empty(); ++s) {
       try {
         table = plumbago::tone_chart(dev, scene, s, image);
-        step = s;
+        step = s + 1;
       } catch (const plumbago::ApiError& e) {
         if (e.code() == plumbago::ErrorCode::InvalidOperation) continue;  // this step does no shading
         if (s > 0 && e.code() == plumbago::ErrorCode::OutOfRange && std::string(e.what()).find("has no step") != std::string::npos)

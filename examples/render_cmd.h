@@ -22,8 +22,9 @@ struct RenderOptions {
 
 // Renders and writes the image; prints a progress bar on stderr and a summary line.
 void run_render(const plumbago::Device& dev, const RenderOptions& o);
-// Prints a scene step's tone value chart and writes its image (fig. 6.8); step < 0: the first
-// step that shades.
+// Prints a scene step's tone value chart and writes its image (fig. 6.8); `step` counts from 1
+// as the frames do (step02_...), 0: the first step that shades. A step the scene lacks, or one
+// that does no shading, throws UsageError (--step).
 void run_chart(const plumbago::Device& dev, const std::string& scene, int step, const std::string& image, bool quiet);
 
 }  // namespace plbcli

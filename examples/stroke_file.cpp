@@ -64,7 +64,7 @@ long apply_stroke_file(const plumbago::Device& dev, plumbago::Paper& paper, cons
       pen.commit();
       const std::string text = it.dump();
       try {
-        b.add_json(pen, text);
+        b.add_stroke(pen, text);
       } catch (const plumbago::ApiError& e) {
         std::string m = e.what();
         if (m.rfind("item", 0) == 0) m = m.substr(4);  // "item.points[1]: ..." -> ".points[1]: ..."

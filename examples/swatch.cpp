@@ -70,7 +70,7 @@ void rub_square(plumbago::Batch& batch, const plumbago::Pencil& pen, float x0, f
       rec.insert(rec.end(), {x, y, pressure, slant, angle});
     }
   }
-  if (!rec.empty()) batch.add(pen, rec.data(), rec.size() / 5);
+  if (!rec.empty()) batch.add_dabs(pen, rec.data(), rec.size() / 5);
 }
 
 namespace {
@@ -118,7 +118,7 @@ struct SwatchSheet {
     p.set("grade", grade).set("tip", tip).commit();
     plumbago::Batch b(dev);
     try {
-      b.add_json(p, json);
+      b.add_stroke(p, json);
     } catch (const plumbago::ApiError& e) {
       throw std::runtime_error(std::string("swatch stroke: ") + e.what());
     }
@@ -223,7 +223,7 @@ void SwatchSheet::blenders() {
   for (float x = 4; x < float(big) - 4; x += 8) {
     std::vector<float> rec;
     for (float y = 2; y < float(big) - 2; y += 1) rec.insert(rec.end(), {float(big + gap) + x, y, 0.5f, 20.f, 90.f});
-    strokes.add(soft, rec.data(), rec.size() / 5);
+    strokes.add_dabs(soft, rec.data(), rec.size() / 5);
   }
   plumbago::Batch first(dev);
   rub_square(first, soft, 0, 0, float(big), 0.f, 0.2f, 4.f, 30.f);                       // tone for the tortillon
@@ -241,7 +241,7 @@ void SwatchSheet::blenders() {
       float a = float(i) * 0.12f, r = 4.f + float(i % 400) * 0.035f;
       rec.insert(rec.end(), {cx + r * std::cos(a), cy + r * std::sin(a), 0.35f, 0.f, a * 57.3f});
     }
-    circles.add(tort, rec.data(), rec.size() / 5);
+    circles.add_dabs(tort, rec.data(), rec.size() / 5);
   }
   apply(pap, circles);
   // (b) a stump rubbed horizontally across the lower half of the vertical strokes
@@ -250,14 +250,14 @@ void SwatchSheet::blenders() {
   for (float y = float(big) * 0.5f; y < float(big) - 4; y += 3) {
     std::vector<float> rec;
     for (float x = 2; x < float(big) - 2; x += 1) rec.insert(rec.end(), {float(big + gap) + x, y, 0.5f, 0.f, 0.f});
-    across.add(stump, rec.data(), rec.size() / 5);
+    across.add_dabs(stump, rec.data(), rec.size() / 5);
   }
   apply(pap, across);
   // (c) the kneaded eraser lifting a band of the tone
   auto eraser = tool("eraser", 4.f);
   plumbago::Batch lift(dev);
   for (int pass = 0; pass < 3; ++pass)
-    for (float x = 6; x < float(big) - 6; x += 1) lift.add(eraser, float(2 * (big + gap)) + x, float(big) * 0.5f, 0.8f, 0.f, 0.f);
+    for (float x = 6; x < float(big) - 6; x += 1) lift.add_dab(eraser, float(2 * (big + gap)) + x, float(big) * 0.5f, 0.8f, 0.f, 0.f);
   apply(pap, lift);
   paste(pap, w, h, left, by);
   labels(left, by + h + 2, {"TORTILLON", "STUMP ACROSS", "ERASER", "6B ALONE"});

@@ -428,7 +428,7 @@ TEST_CASE("the C++ wrapper throws the C error code", "[capi]") {
   plumbago::Paper paper(dev, 16, 16);
   paper.set("texture", "smooth").commit();
   plumbago::Batch b(dev);
-  b.add(pen.set("grade", "4B").commit(), 8, 8, 0.9f);
+  b.add_dab(pen.set("grade", "4B").commit(), 8, 8, 0.9f);
   plumbago::Paper copy = paper;  // copies retain the same paper
   copy.apply(b);
   auto I = paper.read(plumbago::Field::Intensity);
@@ -436,7 +436,7 @@ TEST_CASE("the C++ wrapper throws the C error code", "[capi]") {
   plumbago::Pencil stump(dev);
   stump.set("tool", "stump").set("width_mm", 2.f).commit();
   plumbago::Batch sb(dev);
-  for (int i = 0; i < 20; ++i) sb.add(stump, 6.f + float(i) * 0.2f, 8, 0.8f);
+  for (int i = 0; i < 20; ++i) sb.add_dab(stump, 6.f + float(i) * 0.2f, 8, 0.8f);
   paper.apply(sb);
   int side = 0;
   auto buf = paper.tool_buffer(stump, plumbago::Field::Graphite, &side);

@@ -62,7 +62,7 @@ TEST_CASE("wrapper: strokes as data, SVG, images for compositing") {
   plumbago::Pencil pen(dev);
   pen.set("grade", "HB").commit();
   plumbago::Batch b(dev);
-  b.add_json(pen, R"({"points": [[2, 2], [30, 12]]})");
+  b.add_stroke(pen, R"({"points": [[2, 2], [30, 12]]})");
   const auto strokes = b.strokes();
   REQUIRE(strokes.size() == 1);
   CHECK(strokes[0].dabCount == b.size());

@@ -1,6 +1,7 @@
 // Header-only C++ wrapper over the Plumbago C API. Copies retain, moves swap; failures throw
 // plumbago::ApiError carrying the C error code and message.
 #pragma once
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
@@ -96,7 +97,9 @@ class Handle {
 
 class Device : public detail::Handle<PlbDevice, plbRetainDevice, plbReleaseDevice> {
  public:
-  Device() = default;
+  // Opens the best device ("auto": the best OpenCL device, else the host reference with a
+  // notice), as Python's plumbago.Device() does.
+  Device() : Device("auto") {}
   // Opens a device from a config string ("" = $PLUMBAGO_DEVICE or auto).
   explicit Device(const std::string& config) : Handle(plbNewDevice(config.c_str())) {
     if (!h_) detail::throw_pending(nullptr);
@@ -122,6 +125,13 @@ class Device : public detail::Handle<PlbDevice, plbRetainDevice, plbReleaseDevic
   }
   // Sets the function that sees the device's errors as they happen (nullptr removes it).
   void set_error_function(PlbErrorFunction f, void* user = nullptr) const { plbSetDeviceErrorFunction(h_, f, user); }
+
+ private:
+  // No device yet: what a default-made Paper holds until it is assigned one.
+  explicit Device(std::nullptr_t) {}
+  friend class Pencil;
+  friend class Batch;
+  friend class Paper;
 };
 
 // A device plbNewDevice can open: its config string and a one-line description.
@@ -249,7 +259,7 @@ class Pencil : public detail::Handle<PlbPencil, plbRetainPencil, plbReleasePenci
     detail::check(e, dev_.get());
     return *this;
   }
-  Device dev_;
+  Device dev_{nullptr};
 };
 
 class Batch : public detail::Handle<PlbBatch, plbRetainBatch, plbReleaseBatch> {
@@ -258,21 +268,31 @@ class Batch : public detail::Handle<PlbBatch, plbRetainBatch, plbReleaseBatch> {
   explicit Batch(const Device& d) : Handle(plbNewBatch(d.get())), dev_(d) {
     if (!h_) detail::throw_pending(d.get());
   }
-  // Appends one dab (x, y in cells; pressure in [0,1]; slant, rotation in degrees).
-  Batch& add(const Pencil& p, float x, float y, float pressure, float slant = 0, float rotation = 0) {
+  // Appends one dab (x, y in cells; pressure in [0,1]; slant, rotation in degrees). The names
+  // are those of the C API and of Python's Batch: add_dab, add_dabs, add_stroke.
+  Batch& add_dab(const Pencil& p, float x, float y, float pressure, float slant = 0, float rotation = 0) {
     detail::check(plbBatchAddDab(h_, p.get(), x, y, pressure, slant, rotation), dev_.get());
     return *this;
   }
   // Appends records of `stride` floats: x, y, pressure, slant, rotation, ...
-  Batch& add(const Pencil& p, const float* records, size_t count, size_t stride = 5) {
+  Batch& add_dabs(const Pencil& p, const float* records, size_t count, size_t stride = 5) {
     detail::check(plbBatchAddDabs(h_, p.get(), records, count, stride), dev_.get());
     return *this;
   }
   // Appends a stroke or mark described in JSON (docs/strokes.md).
-  Batch& add_json(const Pencil& p, const std::string& json) {
+  Batch& add_stroke(const Pencil& p, const std::string& json) {
     detail::check(plbBatchAddStrokeJSON(h_, p.get(), json.c_str()), dev_.get());
     return *this;
   }
+  // The names of 0.1.0, kept so that programs written against it still build.
+  [[deprecated("use add_dab")]] Batch& add(const Pencil& p, float x, float y, float pressure, float slant = 0,
+                                           float rotation = 0) {
+    return add_dab(p, x, y, pressure, slant, rotation);
+  }
+  [[deprecated("use add_dabs")]] Batch& add(const Pencil& p, const float* records, size_t count, size_t stride = 5) {
+    return add_dabs(p, records, count, stride);
+  }
+  [[deprecated("use add_stroke")]] Batch& add_json(const Pencil& p, const std::string& json) { return add_stroke(p, json); }
   size_t size() const { return plbGetBatchSize(h_); }
   void clear() { detail::check(plbClearBatch(h_), dev_.get()); }
   // The batch's dabs as data.
@@ -289,7 +309,7 @@ class Batch : public detail::Handle<PlbBatch, plbRetainBatch, plbReleaseBatch> {
   }
 
  private:
-  Device dev_;
+  Device dev_{nullptr};
 };
 
 class Paper : public detail::Handle<PlbPaper, plbRetainPaper, plbReleasePaper> {
@@ -395,7 +415,7 @@ class Paper : public detail::Handle<PlbPaper, plbRetainPaper, plbReleasePaper> {
     detail::check(e, dev_.get());
     return *this;
   }
-  Device dev_;
+  Device dev_{nullptr};
   int w_ = 0, h_cells_ = 0;
 };
 

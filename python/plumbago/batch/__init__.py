@@ -205,14 +205,32 @@ def render_job(job: Job, image_format: str = "png", array: bool = False, device:
 ProgressFn = Callable[[int, int, Result], Any]
 
 
-def _bar(done: int, total: int, r: Result) -> None:
-    width = 30
-    fill = width * done // max(total, 1)
-    mark = "ok" if r.ok else "FAILED"
-    sys.stderr.write(f"\r[{'#' * fill}{'.' * (width - fill)}] {done}/{total} {r.name} {mark}\x1b[K")
-    if done == total:
-        sys.stderr.write("\n")
-    sys.stderr.flush()
+class _Bar:
+    """progress=True: on a terminal, a tqdm bar with the count, the rate and the time left (ETA);
+    elsewhere (stderr redirected to a file or a pipe) one plain line per result, no carriage
+    returns or escape codes, so a log reads as text."""
+
+    def __init__(self, total: int, stream: Any = None):
+        self.stream = stream if stream is not None else sys.stderr
+        isatty = getattr(self.stream, "isatty", None)
+        self.bar = None
+        if isatty is not None and isatty():
+            from tqdm import tqdm
+
+            self.bar = tqdm(total=total, file=self.stream, unit="render", dynamic_ncols=True)
+
+    def __call__(self, done: int, total: int, r: Result) -> None:
+        mark = "ok" if r.ok else "FAILED"
+        if self.bar is not None:
+            self.bar.set_postfix_str(f"{r.name} {mark}", refresh=False)
+            self.bar.update(done - self.bar.n)
+        else:
+            self.stream.write(f"{done}/{total} {r.name} {mark} ({r.seconds:.2f} s)\n")
+            self.stream.flush()
+
+    def close(self) -> None:
+        if self.bar is not None:
+            self.bar.close()
 
 
 def run(jobs: Sequence[Job], out_dir: Optional[PathLike] = None, *, client: Any = None,
@@ -225,7 +243,8 @@ def run(jobs: Sequence[Job], out_dir: Optional[PathLike] = None, *, client: Any 
     client: a dask.distributed Client: one task per job on its workers (else here, in order).
     device: the workers' device config (None: $PLUMBAGO_DEVICE on the worker, else "auto").
     arrays: also return each intensity as a numpy array (Result.image).
-    progress: True for a bar on stderr, or progress(done, total, result) after each result.
+    progress: True for a bar on stderr (tqdm, with the time left, on a terminal; one line per
+    result when stderr is a file or a pipe), or progress(done, total, result) after each result.
     ship_models: send the model files with the tasks (default: with a client).
     retries: how often dask reruns a task whose worker failed (the scheduler's own
     distributed.scheduler.allowed-failures also applies to workers that die).
@@ -236,7 +255,8 @@ def run(jobs: Sequence[Job], out_dir: Optional[PathLike] = None, *, client: Any 
     names = [j.name for j in jobs]
     if len(set(names)) != len(names):
         raise ValueError("job names must be unique (they name the image files)")
-    report: Optional[ProgressFn] = _bar if progress is True else (progress or None)
+    bar = _Bar(len(jobs)) if progress is True else None
+    report: Optional[ProgressFn] = bar if bar is not None else (progress or None)
     folder = os.fspath(out_dir) if out_dir is not None else None
     if folder:
         os.makedirs(folder, exist_ok=True)
@@ -253,6 +273,21 @@ def run(jobs: Sequence[Job], out_dir: Optional[PathLike] = None, *, client: Any 
         if report:
             report(len(results), len(jobs), r)
 
+    try:
+        _run_all(jobs, finish, client, fmt, arrays, device, ship_models, retries)
+    finally:
+        if bar is not None:
+            bar.close()
+    ordered = [results[n] for n in names]
+    if folder:
+        write_index(ordered, os.path.join(folder, "index.json"), time.perf_counter() - t0)
+    return ordered
+
+
+def _run_all(jobs: Sequence[Job], finish: Callable[[Result], None], client: Any, fmt: str, arrays: bool,
+             device: Optional[str], ship_models: Optional[bool], retries: int) -> None:
+    """Renders the jobs here in order (no client) or as tasks on the client's workers, handing
+    each result to finish() as it comes."""
     if client is None:
         for j in jobs:
             finish(render_job(j, fmt, arrays, device))
@@ -277,10 +312,6 @@ def run(jobs: Sequence[Job], out_dir: Optional[PathLike] = None, *, client: Any 
                 r = Result(name, False, error=err)
             finish(r)
             f.release()
-    ordered = [results[n] for n in names]
-    if folder:
-        write_index(ordered, os.path.join(folder, "index.json"), time.perf_counter() - t0)
-    return ordered
 
 
 def write_index(results: Sequence[Result], path: PathLike, seconds: float = 0.0) -> None:
