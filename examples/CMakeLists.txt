@@ -1,9 +1,10 @@
 find_package(CLI11 REQUIRED)
 
-add_executable(plumbago_cli plumbago.cpp swatch.cpp font.cpp image_cmd.cpp stroke_file.cpp render_cmd.cpp bench_cmd.cpp inspect_cmd.cpp
+add_executable(plumbago_cli plumbago.cpp swatch.cpp labels.cpp image_cmd.cpp stroke_file.cpp render_cmd.cpp bench_cmd.cpp inspect_cmd.cpp
                cli_paths.cpp output_options.cpp)
 set_target_properties(plumbago_cli PROPERTIES OUTPUT_NAME plumbago)
-target_link_libraries(plumbago_cli PRIVATE plumbago CLI11::CLI11 nlohmann_json::nlohmann_json)
+# OpenImageIO draws the swatch sheet's labels (ImageBufAlgo::render_text)
+target_link_libraries(plumbago_cli PRIVATE plumbago CLI11::CLI11 nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO)
 target_compile_options(plumbago_cli PRIVATE ${PLB_WARNINGS})
 
 # The installed program finds the library and the bundled scenes relative to itself, so an

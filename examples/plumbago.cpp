@@ -22,6 +22,7 @@
 #include "cli_paths.h"
 #include "image_cmd.h"
 #include "inspect_cmd.h"
+#include "labels.h"
 #include "render_cmd.h"
 #include "stroke_file.h"
 #include "swatch.h"
@@ -211,6 +212,7 @@ Command swatch_command(CLI::App& app) {
   swatch->add_flag("!--no-labels", so.labels, "the patches alone, without text (for plumbago inspect)");
   return {swatch, [st]() {
             plbcli::check_image_output(st->c.output, "-o/--output");
+            if (st->o.labels) plbcli::label_font();  // a missing font fails before the device opens
             plbcli::prepare_output(st->c.output, "the sheet");
             plumbago::Device dev = open_device(st->c.device, st->c.quiet);
             plbcli::SwatchOptions& so = st->o;

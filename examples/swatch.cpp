@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "font.h"
+#include "labels.h"
 
 namespace plbcli {
 
@@ -29,8 +29,10 @@ struct Sheet {
         px[size_t(dy) * width + dx] = img[size_t(iy) * iw + ix];
       }
   }
-  void text(int x, int y, const std::string& s, int scale = 1) {
-    if (labels) draw_text(px, width, height, x, y, s, scale);
+  // A label with the top of its capitals at y, drawn smaller where it would pass max_width
+  // pixels (0: the sheet's right edge).
+  void text(int x, int y, const std::string& s, int max_width = 0) {
+    if (labels) draw_label(px, width, height, x, y, s, max_width);
   }
   void save(const std::string& path) const { plumbago::write_image(path, width, height, px); }
 };
@@ -106,7 +108,7 @@ struct SwatchSheet {
   // Labels a row of big swatches, one every big + gap cells from x.
   void labels(int x, int y, std::initializer_list<const char*> names) {
     int i = 0;
-    for (const char* n : names) sheet.text(x + i++ * (big + gap), y, n);
+    for (const char* n : names) sheet.text(x + i++ * (big + gap), y, n, big + gap - 2);
   }
   plumbago::Pencil tool(const char* kind, float width_mm) const {
     plumbago::Pencil t(dev);
@@ -154,14 +156,14 @@ void SwatchSheet::grades(int pi) {
   const int by = top + pi * block_h;
   std::string title = kPresets[pi];
   for (auto& ch : title) ch = char(std::toupper(static_cast<unsigned char>(ch)));
-  sheet.text(8, by - 12 + 4, title + " PAPER", 1);
+  sheet.text(8, by - 12 + 4, title + " PAPER");
   for (int r = 0; r < 3; ++r) {
-    sheet.text(8, by + r * cellh + S / 2 - 8, pressure_names[r]);
-    sheet.text(8, by + r * cellh + S / 2 + 2, pressure_label(kPressures[r]));
+    sheet.text(8, by + r * cellh + S / 2 - 8, pressure_names[r], left - 10);
+    sheet.text(8, by + r * cellh + S / 2 + 2, pressure_label(kPressures[r]), left - 10);
     for (int g = 0; g < kGradeCount; ++g) {
       int x = left + g * cellw, y = by + r * cellh;
       sheet.paste(I, gridw, 3 * cellh, g * cellw, r * cellh, x, y, S, S);
-      sheet.text(x, y + S + 2, std::string(kGrades[g]) + " " + pressure_label(kPressures[r]).substr(1));
+      sheet.text(x, y + S + 2, std::string(kGrades[g]) + " " + pressure_label(kPressures[r]).substr(1), cellw - 2);
     }
   }
 }
@@ -182,7 +184,7 @@ void SwatchSheet::layering() {
   rub_square(batch, hard, ox, 0, first, 0.f, 0.35f, 2.f, 45.f);
   rub_square(batch, soft, ox + float(big) - first, float(big) - first, first, 60.f, 0.35f, 2.f, 55.f);
   apply(pap, batch);
-  sheet.text(8, ey - 8, "LAYERS (FIG. 3.25), BROAD POINT, SLANT 45", 1);
+  sheet.text(8, ey - 8, "LAYERS (FIG. 3.25), BROAD POINT, SLANT 45", left + 2 * (big + gap) + 4 * gap - 8 - gap);
   paste(pap, w, h, left, ey + 4);
   labels(left, ey + 4 + h + 2, {"6B THEN 6H", "6H THEN 6B"});
 }
@@ -191,7 +193,7 @@ void SwatchSheet::layering() {
 void SwatchSheet::damage() {
   progress("paper damage, 8H firm then HB light (fig. 3.27)", 5, 7);
   const int x0 = left + 2 * (big + gap) + 4 * gap;
-  sheet.text(x0, ey - 8, "DAMAGE (FIG. 3.27): 8H FIRM, THEN HB LIGHT; ROUGH PAPER", 1);
+  sheet.text(x0, ey - 8, "DAMAGE (FIG. 3.27): 8H FIRM, THEN HB LIGHT; ROUGH PAPER");
   for (int damaged = 0; damaged < 2; ++damaged) {
     const int w = 2 * (big + gap), h = big;
     plumbago::Paper pap = paper(dev, w, h, "rough", opt.seed + 21, opt.dpi, damaged ? 0.5f : 0.f);
@@ -214,7 +216,7 @@ void SwatchSheet::damage() {
 void SwatchSheet::blenders() {
   progress("blending and erasing (figs. 4.11, 4.13)", 6, 7);
   const int by = ey + 4 + 2 * (big + label + gap) + top;
-  sheet.text(8, by - 12, "BLENDERS AND ERASER (FIGS. 4.11, 4.13), SEMI-ROUGH PAPER", 1);
+  sheet.text(8, by - 12, "BLENDERS AND ERASER (FIGS. 4.11, 4.13), SEMI-ROUGH PAPER");
   const int w = 4 * (big + gap), h = big;
   plumbago::Paper pap = paper(dev, w, h, "semi-rough", opt.seed + 31, opt.dpi, 0.f);
   auto soft = pencil(dev, "6B", "broad");
@@ -323,20 +325,20 @@ void SwatchSheet::strokes() {
   character_strokes(pap, colw);
   marks(pap, w);
   auto I = pap.read(plumbago::Field::Intensity);
-  sheet.text(8, by - 12, "STROKES (FIG. 5.1): ONE CHARACTER PARAMETER VARIED ALONG EACH; MARKS (FIG. 5.6)", 1);
+  sheet.text(8, by - 12, "STROKES (FIG. 5.1): ONE CHARACTER PARAMETER VARIED ALONG EACH; MARKS (FIG. 5.6)");
   sheet.paste(I, w, h, 0, 0, left, by, w, h);
   for (int i = 0; i < kCharacterCount; ++i)
-    sheet.text(left + int(colw * i) + 6, by + big + 2, kCharacterRows[i].label);
+    sheet.text(left + int(colw * i) + 6, by + big + 2, kCharacterRows[i].label, int(colw) - 8);
   const double mw = double(w) / 6;
   const int my = big + label + gap;
   const char* mlabels[6] = {"HATCHING", "2 LAYERS +10", "ZIGZAG", "2 LAYERS +45", "FEATHERING", "2 LAYERS +45"};
-  for (int i = 0; i < 6; ++i) sheet.text(left + int(mw * i) + 6, by + my + big + 2, mlabels[i]);
+  for (int i = 0; i < 6; ++i) sheet.text(left + int(mw * i) + 6, by + my + big + 2, mlabels[i], int(mw) - 8);
 }
 }  // namespace
 
 long render_swatch_sheet(const plumbago::Device& dev, const SwatchOptions& opt) {
   SwatchSheet s(dev, opt);
-  s.sheet.text(8, 6, "PLUMBAGO SWATCHES: GRADES 9H TO 8B AT LIGHT, MEDIUM, FIRM PRESSURE (TABLE 3.2, FIG. 3.23)", 1);
+  s.sheet.text(8, 6, "PLUMBAGO SWATCHES: GRADES 9H TO 8B AT LIGHT, MEDIUM, FIRM PRESSURE (TABLE 3.2, FIG. 3.23)");
   for (int pi = 0; pi < 3; ++pi) s.grades(pi);
   s.layering();
   s.damage();
