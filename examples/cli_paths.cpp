@@ -66,7 +66,8 @@ std::vector<std::string> bundled_scene_names() {
 
 std::string resolve_scene(const std::string& arg, const std::string& option) {
   std::error_code ec;
-  if (arg.empty() || arg.find('/') != std::string::npos || fs::exists(arg, ec)) return arg;
+  if (arg.empty() || fs::exists(arg, ec)) return arg;
+  if (arg.find('/') != std::string::npos) throw UsageError(option, "'" + arg + "': no such file");
   const std::string dir = bundled_scenes_dir();
   if (!dir.empty())
     for (const std::string& name : {arg, arg + ".json"})

@@ -19,9 +19,9 @@ struct UsageError : std::runtime_error {
 std::string bundled_scenes_dir();
 // The names of the bundled scenes (church, desk, ...), sorted; empty without the folder.
 std::vector<std::string> bundled_scene_names();
-// A scene argument: a path that exists, or that names a folder, is kept; a bare name is a
-// bundled scene ("church": its church.json, "church.obj": that file). A bare name that is
-// neither throws UsageError (naming `option`) listing the bundled scenes.
+// A scene argument: a path that exists is kept; a bare name is a bundled scene ("church": its
+// church.json, "church.obj": that file). A path with a folder that does not exist, or a bare
+// name that is neither, throws UsageError (naming `option`; the latter lists the bundled scenes).
 std::string resolve_scene(const std::string& arg, const std::string& option);
 // Makes the folders of an output file as needed and checks that the file can be written there,
 // so a bad path fails at once, before any work; throws std::runtime_error naming `what` and the

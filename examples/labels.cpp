@@ -26,7 +26,7 @@ int text_width(const std::string& text, int size, const std::string& font) {
 std::string label_font() {
   static const std::string font = [] {
     std::error_code ec;
-    for (const std::string f : {std::string(kDejaVuFile), std::string("DejaVuSans")})
+    for (const std::string& f : {std::string(kDejaVuFile), std::string("DejaVuSans")})
       if ((f[0] != '/' || std::filesystem::is_regular_file(f, ec)) && text_width("9H", 10, f) > 0) return f;
     return std::string();
   }();

@@ -1,8 +1,12 @@
 # Every option the command line lists does something (issue 14). The options of `plumbago --help`
 # and of each `plumbago SUB --help` are walked; each must have an entry below that
 #   - names the test that exercises it, whose script must hold a call of SUB with the option, and
-#   - runs it with a bad value: the exit code must be 2 (usage) or 1 (failure) with a message
-#     naming what is wrong; a failure over an output path must come before any work.
+#   - runs it with a bad value: the exit code must be 2 (usage: a bad value, a missing input, an
+#     output format that cannot hold what was asked) or 1 (failure: a file that cannot be read
+#     or written, a device that cannot be opened) with a message naming what is wrong; a failure
+#     over an output path must come before any work.
+# The checks that need no work (issue 21: outputs' formats, inputs' files) are also run as
+# "late" cases below: each must fail before a device opens and write nothing.
 # A new option without an entry, or an entry for an option that is gone, fails the test. Options
 # no other test uses are exercised here: each must change the output (or the messages).
 # -DCLI=<program> -DSRC=<source root> -DWORK=<scratch folder>
@@ -84,7 +88,7 @@ file(MAKE_DIRECTORY ${W}/empty)
 # ---- the entries: a bad value of every option -------------------------------------------------
 opt(- --version install_consumer 0 "^plumbago [0-9]+\\.[0-9]+\\.[0-9]+" --version)
 
-opt(render input cli_swatch 1 "neither a file nor a bundled scene" render no-such-scene -o ${W}/x.png)
+opt(render input cli_swatch 2 "input: 'no-such-scene' is neither a file nor a bundled scene" render no-such-scene -o ${W}/x.png)
 opt(render --device golden_renders 1 "no device matches" render church --device "no such device" -o ${W}/x.png)
 opt(render --seed cli_swatch 2 "--seed" render church --seed x)
 opt(render --output cli_swatch 1 "cannot write the drawing" render church -o ${NOWRITE}/x.png)
@@ -101,11 +105,24 @@ opt(render --svg cli_svg 1 "cannot write the SVG" render church --svg ${NOWRITE}
 opt(render --svg-units cli_svg 2 "--svg-units" render church --svg-units inches)
 opt(render --report cli_swatch 1 "cannot write the report" render church --report ${NOWRITE}/r.json -o ${W}/x.png)
 
-opt(chart scene cli_swatch 1 "neither a file nor a bundled scene" chart no-such-scene)
+opt(chart scene cli_swatch 2 "scene: 'no-such-scene' is neither a file nor a bundled scene" chart no-such-scene)
 opt(chart --device cli_swatch 1 "no device matches" chart church --device "no such device" -o ${W}/x.png)
 opt(chart --output cli_swatch 1 "cannot write the chart" chart church -o ${NOWRITE}/c.png)
 opt(chart --quiet cli_swatch 2 "--quiet" chart church --quiet=maybe)
 opt(chart --step cli_swatch 2 "--step" chart church --step 2000)
+# steps count from 1, as the frames are named: the church has 4, the first (a sketch) shades nothing
+plb(chart church --step 0 -o ${W}/x.png)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "--step")
+  fail("plumbago chart church --step 0: exit ${rc}, expected 2 (steps count from 1):\n${err}")
+endif()
+plb(chart church --step 5 -o ${W}/x.png)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "--step: '.*church.json' has no step 5")
+  fail("plumbago chart church --step 5: exit ${rc}, expected 2:\n${err}")
+endif()
+plb(chart church --step 1 -o ${W}/x.png)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "--step: step 1 of .* does no shading")
+  fail("plumbago chart church --step 1: exit ${rc}, expected 2 (the sketch does no shading):\n${err}")
+endif()
 
 opt(models --output cli_swatch 1 "cannot write the models" models -o ${NOWRITE})
 opt(models --quiet cli_swatch 2 "--quiet" models -q=maybe -o ${W}/models)
@@ -124,8 +141,8 @@ opt(params --output cli_swatch 1 "cannot write the text" params -o ${NOWRITE}/p.
 set(B bench --quick --workloads hatching-200 --no-reference --no-scaling --no-figures)
 opt(bench --device cli_swatch 1 "no device matches" ${B} --device "no such device")
 opt(bench --seed cli_swatch 2 "--seed" ${B} --seed x)
-opt(bench --modes cli_swatch 1 "--modes: 'dense'" ${B} --modes dense)
-opt(bench --workloads cli_swatch 1 "unknown workload 'nothing'" bench --quick --workloads nothing --no-scaling)
+opt(bench --modes cli_swatch 2 "--modes: 'dense'" ${B} --modes dense)
+opt(bench --workloads cli_swatch 2 "--workloads: unknown workload 'nothing'" bench --quick --workloads nothing --no-scaling)
 opt(bench --quick cli_swatch 2 "--quick" bench --quick=maybe)
 opt(bench --no-reference install_consumer 2 "--no-reference" ${B} --no-reference=maybe)
 opt(bench --no-scaling cli_swatch 2 "--no-scaling" ${B} --no-scaling=maybe)
@@ -133,15 +150,19 @@ opt(bench --no-figures cli_swatch 2 "--no-figures" ${B} --no-figures=maybe)
 opt(bench --json cli_swatch 1 "cannot write the results" ${B} --json ${NOWRITE}/b.json)
 opt(bench --scenes cli_swatch 1 "no scene '.*church.json'; give the folder of the scenes with --scenes"
     bench --quick --workloads church-2048 --no-figures --scenes ${W}/empty)
+plb(bench --quick --workloads church-2048 --no-figures --scenes ${W}/no-such-folder)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "--scenes: Directory does not exist")
+  fail("plumbago bench --scenes with a missing folder: exit ${rc}, expected 2:\n${err}")
+endif()
 
 set(I image ${W}/sphere.png)
-opt(image input cli_swatch 1 "no-such-image.png" image ${W}/no-such-image.png -o ${W}/x.png)
+opt(image input cli_swatch 2 "input: File does not exist: .*no-such-image.png" image ${W}/no-such-image.png -o ${W}/x.png)
 opt(image --device cli_options 1 "no device matches" ${I} --device "no such device" -o ${W}/x.png)
 opt(image --seed cli_options 2 "--seed" ${I} --seed x)
 opt(image --output cli_swatch 1 "cannot write the drawing" ${I} -o ${NOWRITE}/i.png)
 opt(image --quiet cli_swatch 2 "--quiet" ${I} -q=maybe)
-opt(image --grade cli_options 1 "grade" ${I} --grade 11Q -o ${W}/x.png)
-opt(image --dark-grade cli_options 1 "grade" ${I} --dark-grade 11Q -o ${W}/x.png)
+opt(image --grade cli_options 2 "--grade: '11Q'" ${I} --grade 11Q -o ${W}/x.png)
+opt(image --dark-grade cli_options 2 "--dark-grade: '11Q'" ${I} --dark-grade 11Q -o ${W}/x.png)
 opt(image --no-calibrate cli_options 2 "--no-calibrate" ${I} --no-calibrate=maybe)
 opt(image --pressure cli_options 2 "--pressure" ${I} --pressure 11)
 opt(image --dpi cli_options 2 "--dpi" ${I} --dpi 0)
@@ -154,8 +175,8 @@ opt(image --eraser-width cli_options 2 "--eraser-width" ${I} --eraser-width 0)
 opt(image --no-smudge cli_swatch 2 "--no-smudge" ${I} --no-smudge=maybe)
 opt(image --no-erase cli_options 2 "--no-erase" ${I} --no-erase=maybe)
 opt(image --first-stage cli_swatch 1 "cannot write the first stage" ${I} --first-stage ${NOWRITE}/f.png -o ${W}/x.png)
-opt(image --paper-from cli_swatch 1 "no-such-heights.png" image --paper-from ${W}/no-such-heights.png -o ${W}/x.png)
-opt(image --strokes cli_swatch 1 "cannot read stroke file" ${I} --strokes ${W}/no-such-strokes.json -o ${W}/x.png)
+opt(image --paper-from cli_swatch 2 "--paper-from: File does not exist: .*no-such-heights.png" image --paper-from ${W}/no-such-heights.png -o ${W}/x.png)
+opt(image --strokes cli_swatch 2 "--strokes: File does not exist: .*no-such-strokes.json" ${I} --strokes ${W}/no-such-strokes.json -o ${W}/x.png)
 opt(image --bits cli_swatch 2 "--bits" ${I} --bits 12)
 opt(image --alpha cli_swatch 2 "--alpha" ${I} --alpha=maybe)
 opt(image --paper-color cli_options 2 "--paper-color" ${I} --paper-color beige)
@@ -163,7 +184,7 @@ opt(image --fields cli_options 1 "cannot write the fields" ${I} --fields ${NOWRI
 opt(image --max-megapixels cli_options 1 "more than --max-megapixels" image ${W}/ramp.png --max-megapixels 0.001 -o ${W}/x.png)
 
 set(D draw ${W}/strokes.json)
-opt(draw file cli_swatch 1 "cannot read stroke file" draw ${W}/no-such-strokes.json -o ${W}/x.png)
+opt(draw file cli_swatch 2 "file: File does not exist: .*no-such-strokes.json" draw ${W}/no-such-strokes.json -o ${W}/x.png)
 opt(draw --device golden_renders 1 "no device matches" ${D} --device "no such device" -o ${W}/x.png)
 opt(draw --seed cli_options 2 "--seed" ${D} --seed x)
 opt(draw --output cli_swatch 1 "cannot write the drawing" ${D} -o ${NOWRITE}/d.png)
@@ -183,9 +204,64 @@ opt(testimage kind cli_swatch 2 "kind" testimage cube)
 opt(testimage --output cli_swatch 1 "cannot write the test image" testimage -o ${NOWRITE}/t.png)
 opt(testimage --size cli_swatch 2 "--size" testimage --size 1)
 
-opt(inspect image cli_swatch 1 "no-such-image.png" inspect ${W}/no-such-image.png)
-opt(inspect --reference cli_swatch 1 "no-such-image.png" inspect ${W}/sphere.png --reference ${W}/no-such-image.png)
+opt(inspect image cli_swatch 2 "image: File does not exist: .*no-such-image.png" inspect ${W}/no-such-image.png)
+opt(inspect --reference cli_swatch 2 "--reference: File does not exist: .*no-such-image.png" inspect ${W}/sphere.png --reference ${W}/no-such-image.png)
 opt(inspect --window cli_swatch 2 "--window" inspect ${W}/sphere.png --window 1,2)
+foreach(w 1,1,7 -1,0,8 0,0,2048 0,0,64)  # a size not a power of two, a negative corner, too large, outside the 32x32 image
+  plb(inspect ${W}/sphere.png --window ${w})
+  if(NOT rc EQUAL 2 OR NOT err MATCHES "--window")
+    fail("plumbago inspect --window ${w}: exit ${rc}, expected 2:\n${out}${err}")
+  endif()
+endforeach()
+
+# ---- the late checks (issue 21): each fails before a device opens and writes nothing ------------
+# late(REGEX ARGS...): `plumbago ARGS` exits 2 with a message matching REGEX (it names the
+# option), leaves ${W}/late (where every output of the cases points) unmade, and takes less than
+# a loose bound. The commands with a device ask for one that does not exist: had one opened
+# before the check, the message would be "no device matches" (exit 1). The renders the cases
+# would start take 3-4 s; the checks take well under 0.1 s (the README gives the figures); the
+# bound is kept loose so that a loaded machine does not fail it.
+set(late_limit_us 2000000)
+set(L ${W}/late/made)
+set(NODEV --device "no such device")
+function(late regex)
+  file(REMOVE_RECURSE ${W}/late)
+  string(TIMESTAMP t0 "%s%f")
+  plb(${ARGN})
+  string(TIMESTAMP t1 "%s%f")
+  math(EXPR us "${t1} - ${t0}")
+  if(NOT rc EQUAL 2)
+    fail("late check: plumbago ${ARGN}: exit ${rc}, expected 2 before any work:\n${err}")
+  elseif(NOT err MATCHES "${regex}")
+    fail("late check: plumbago ${ARGN}: the message does not match '${regex}':\n${err}")
+  endif()
+  if(EXISTS ${W}/late)
+    fail("late check: plumbago ${ARGN}: it wrote into ${W}/late")
+  endif()
+  if(us GREATER late_limit_us)
+    fail("late check: plumbago ${ARGN}: took ${us} us, more than ${late_limit_us}")
+  endif()
+  set_property(GLOBAL APPEND PROPERTY plb_late "${us}")
+endfunction()
+late("-o/--output: cannot save '.*noext': it has no extension" render church ${NODEV} -o ${L}/noext)
+late("-o/--output: cannot save '.*out.xyz': unknown extension .xyz" render church ${NODEV} -o ${L}/out.xyz)
+late("--alpha: cannot save '.*x.jpg' with alpha: the jpeg format has no alpha" render church ${NODEV} -o ${L}/x.jpg --alpha)
+late("--bits: cannot save '.*x.webp' in 16 bits: the webp format stores it as uint8" render church ${NODEV} -o ${L}/x.webp --bits 16)
+late("--fields: cannot save '.*f.tif': the fields go to an OpenEXR file" render church ${NODEV} -o ${L}/x.png --fields ${L}/f.tif)
+late("input: File does not exist: .*nope.png" image ${W}/nope.png ${NODEV} -o ${L}/x.png)
+late("--paper-from: File does not exist" image --paper-from ${W}/nope.png ${NODEV} -o ${L}/x.png)
+late("-o/--output: cannot save '.*out.xyz'" image ${W}/sphere.png ${NODEV} -o ${L}/out.xyz)
+late("--first-stage: cannot save '.*noext'" image ${W}/sphere.png ${NODEV} -o ${L}/x.png --first-stage ${L}/noext)
+late("--bits: cannot save '.*x.webp' in 16 bits" image ${W}/sphere.png ${NODEV} -o ${L}/x.webp --bits 16)
+late("-o/--output: cannot save '.*noext'" draw ${W}/strokes.json ${NODEV} -o ${L}/noext)
+late("--alpha: cannot save '.*x.jpg' with alpha" draw ${W}/strokes.json ${NODEV} -o ${L}/x.jpg --alpha)
+late("file: File does not exist" draw ${W}/nope.json ${NODEV} -o ${L}/x.png)
+late("-o/--output: cannot save '.*out.xyz'" swatch ${NODEV} -o ${L}/out.xyz)
+late("-o/--output: cannot save '.*out.xyz'" chart church ${NODEV} -o ${L}/out.xyz)
+late("scene: 'nope' is neither a file nor a bundled scene" chart nope ${NODEV} -o ${L}/x.png)
+late("input: 'nope' is neither a file nor a bundled scene" render nope ${NODEV} -o ${L}/x.png)
+late("-o/--output: cannot save '.*noext'" testimage sphere -o ${L}/noext)
+late("--grade: '11Q'" image ${W}/sphere.png ${NODEV} --grade 11Q -o ${L}/x.png)
 
 # ---- the options no other test uses: each changes what is drawn, or silences stderr ------------
 # (spelled out, not through ${I} and ${D}: the walk below looks for these calls)
@@ -314,6 +390,7 @@ foreach(item IN LISTS all)
   file(READ ${script_${by}} script)
   # calls that expect a failure do not exercise an option, nor do the entries above
   string(REGEX REPLACE "\nopt\\([^)]*\\)" "" script "${script}")
+  string(REGEX REPLACE "\nlate\\([^)]*\\)" "" script "${script}")
   string(REGEX REPLACE "run\\([12] [^)]*\\)" "" script "${script}")
   set(prefix "[( ]${sub}( [^)]*)?")
   if(sub STREQUAL "-")
@@ -348,4 +425,7 @@ get_property(failures GLOBAL PROPERTY plb_failures)
 if(failures)
   message(FATAL_ERROR "command-line options:${failures}")
 endif()
-message(STATUS "${n} options of ${CLI} walked, each with a bad value and a test that uses it")
+get_property(late_us GLOBAL PROPERTY plb_late)
+list(LENGTH late_us n_late)
+message(STATUS "${n} options of ${CLI} walked, each with a bad value and a test that uses it; "
+               "${n_late} late checks failed before any work, in microseconds: ${late_us}")
