@@ -318,4 +318,6 @@ run(0 inspect ${WORK}/patches.png)
 if(NOT last_out MATCHES "specks +0 ")
   message(FATAL_ERROR "the swatch sheet's patches have specks:\n${last_out}")
 endif()
-run(1 inspect ${WORK}/no-such-image.png)
+run(2 inspect ${WORK}/no-such-image.png)  # a missing input: usage
+file(WRITE ${WORK}/not-an-image.png "this is text")
+run(1 inspect ${WORK}/not-an-image.png)   # one that exists but does not read: a failure

@@ -1,7 +1,11 @@
 # Renders stay byte-identical across refactors: every output below is compared with the image
 # stored in tests/golden/. They were made before the library was reorganised into layers (issue
 # 15) and held through it; the new reading of the deposit (issue 10) stored them again. A change
-# that means to alter drawings stores them again with -DUPDATE=ON and says so.
+# that means to alter drawings stores them again with -DUPDATE=ON and says so. Issue 21 stored
+# swatch.png once more, for its labels: they are drawn by OpenImageIO's text rendering in DejaVu
+# Sans instead of a 5x7 bitmap font, on a sheet of 24-cell swatches (16 before: too narrow for
+# legible labels); every other image stayed byte-identical. The same
+# issue made chart --step count from 1, so the church's mass-shading chart is --step 2.
 # -DCLI=<plumbago> -DSRC=<source root> -DWORK=<scratch folder> [-DUPDATE=ON to store new images]
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
@@ -31,8 +35,8 @@ foreach(scene cube_mass cube_hatching cube_feathering parallelepipeds church des
 endforeach()
 golden(church_reference render ${S}/church.json --size 128 --device reference --quiet)
 golden(church_seed7 render ${S}/church.obj --size 128 --seed 7 --quiet)
-golden(chart_church chart ${S}/church.json --step 1)
-golden(swatch swatch --size 16 --quiet)
+golden(chart_church chart ${S}/church.json --step 2)
+golden(swatch swatch --size 24 --quiet)
 golden(strokes draw ${G}/strokes.json)
 golden(strokes_reference draw ${G}/strokes.json --device reference)
 golden(sphere testimage sphere --size 96)

@@ -157,3 +157,30 @@ TEST_CASE("wrapper: doubles beyond the float range are out of range, not undefin
   pen.set("point_size", 2.0).commit();  // ordinary doubles as before
   CHECK(pen.number("point_size") == 2.0f);
 }
+
+TEST_CASE("wrapper: the names and defaults of the Python package (issue 21)") {
+  // Device() opens "auto", as plumbago.Device() does: a device, never a null handle
+  plumbago::Device dev;
+  REQUIRE(dev);
+  const std::string kind = dev.string("kind");
+  CHECK((kind == "opencl" || kind == "reference"));
+  CHECK(!dev.string("name").empty());
+  // a default-made paper holds no device and opens none
+  plumbago::Paper none;
+  CHECK(!none);
+  // Batch's add_dab, add_dabs and add_stroke, as in Python and the C API
+  plumbago::Device ref("reference");
+  plumbago::Pencil pen(ref);
+  pen.set("grade", "2B").commit();
+  plumbago::Batch b(ref);
+  b.add_dab(pen, 4, 4, 0.5f).add_dab(pen, 5, 4, 0.5f, 30, 10);
+  const float records[10] = {6, 4, 0.5f, 0, 0, 7, 4, 0.5f, 0, 0};
+  b.add_dabs(pen, records, 2);
+  CHECK(b.size() == 4);
+  b.add_stroke(pen, R"({"points": [[2, 2], [12, 8]]})");
+  CHECK(b.size() > 4);
+  const auto d = b.dabs();
+  CHECK(d[1].x == 5.f);
+  CHECK(d[1].slant == 30.f);
+  CHECK(d[3].x == 7.f);
+}
