@@ -216,20 +216,25 @@ endforeach()
 
 # ---- the late checks (issue 21): each fails before a device opens and writes nothing ------------
 # late(REGEX ARGS...): `plumbago ARGS` exits 2 with a message matching REGEX (it names the
-# option), leaves ${W}/late (where every output of the cases points) unmade, and takes less than
-# a loose bound. The commands with a device ask for one that does not exist: had one opened
-# before the check, the message would be "no device matches" (exit 1). The renders the cases
-# would start take 3-4 s; the checks take well under 0.1 s (the README gives the figures); the
-# bound is kept loose so that a loaded machine does not fail it.
-set(late_limit_us 2000000)
+# option), leaves ${W}/late (where every output of the cases points) unmade, and takes at most
+# twice the time of `plumbago --version` (the program's start, timed just before) plus 1 s. The
+# commands with a device ask for one that does not exist: had one opened before the check, the
+# message would be "no device matches" (exit 1); that, and the output not made, are the exact
+# part. The time is measured loosely, against the start on the same machine at the same moment,
+# so that a loaded machine does not fail it: the renders the cases used to start take 3-4 s
+# more than the start on an idle machine, and 20-30 s more on a loaded one.
 set(L ${W}/late/made)
 set(NODEV --device "no such device")
 function(late regex)
   file(REMOVE_RECURSE ${W}/late)
   string(TIMESTAMP t0 "%s%f")
-  plb(${ARGN})
+  plb(--version)
   string(TIMESTAMP t1 "%s%f")
-  math(EXPR us "${t1} - ${t0}")
+  plb(${ARGN})
+  string(TIMESTAMP t2 "%s%f")
+  math(EXPR start_us "${t1} - ${t0}")
+  math(EXPR us "${t2} - ${t1}")
+  math(EXPR late_limit_us "2 * ${start_us} + 1000000")
   if(NOT rc EQUAL 2)
     fail("late check: plumbago ${ARGN}: exit ${rc}, expected 2 before any work:\n${err}")
   elseif(NOT err MATCHES "${regex}")
@@ -239,9 +244,9 @@ function(late regex)
     fail("late check: plumbago ${ARGN}: it wrote into ${W}/late")
   endif()
   if(us GREATER late_limit_us)
-    fail("late check: plumbago ${ARGN}: took ${us} us, more than ${late_limit_us}")
+    fail("late check: plumbago ${ARGN}: took ${us} us, more than ${late_limit_us} (--version took ${start_us})")
   endif()
-  set_property(GLOBAL APPEND PROPERTY plb_late "${us}")
+  set_property(GLOBAL APPEND PROPERTY plb_late "${us} (start ${start_us})")
 endfunction()
 late("-o/--output: cannot save '.*noext': it has no extension" render church ${NODEV} -o ${L}/noext)
 late("-o/--output: cannot save '.*out.xyz': unknown extension .xyz" render church ${NODEV} -o ${L}/out.xyz)
@@ -428,4 +433,4 @@ endif()
 get_property(late_us GLOBAL PROPERTY plb_late)
 list(LENGTH late_us n_late)
 message(STATUS "${n} options of ${CLI} walked, each with a bad value and a test that uses it; "
-               "${n_late} late checks failed before any work, in microseconds: ${late_us}")
+               "${n_late} late checks failed before any work, in microseconds (the start, --version): ${late_us}")
