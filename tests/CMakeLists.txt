@@ -32,28 +32,27 @@ function(plb_catch name exe)
   endif()
 endfunction()
 
-# Each test program gets its own PoCL cache directory, so parallel ctest runs never race on it.
-function(plb_test name)
+# A Catch2 program `name` built from the sources after `library`, which it links:
+# plumbago_test_support (the internals) or plumbago (the public headers through the shared library
+# alone). Each program gets its own PoCL cache directory, so parallel ctest runs never race on it.
+# The public tests' fixture device is "opencl", or $PLB_TEST_DEVICE: the reference in a build
+# without OpenCL.
+function(plb_catch_program name library)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE plumbago_test_support Catch2::Catch2WithMain)
-  target_compile_options(${name} PRIVATE ${PLB_WARNINGS})
-  plb_catch(${name} ${name})
-  set_tests_properties(${name} PROPERTIES
-    ENVIRONMENT "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/${name};PLUMBAGO_DEVICE=")
-endfunction()
-
-# A test of the public headers through the shared library alone. Their fixture's device is
-# "opencl", or $PLB_TEST_DEVICE: the reference in a build without OpenCL.
-function(plb_public_test name)
-  add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE plumbago Catch2::Catch2WithMain)
+  target_link_libraries(${name} PRIVATE ${library} Catch2::Catch2WithMain)
   target_compile_options(${name} PRIVATE ${PLB_WARNINGS})
   plb_catch(${name} ${name})
   set(env "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/${name}" "PLUMBAGO_DEVICE=")
-  if(NOT PLUMBAGO_OPENCL)
+  if(library STREQUAL "plumbago" AND NOT PLUMBAGO_OPENCL)
     list(APPEND env "PLB_TEST_DEVICE=reference")
   endif()
   set_tests_properties(${name} PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} ENVIRONMENT "${env}")
+endfunction()
+function(plb_test name)
+  plb_catch_program(${name} plumbago_test_support ${ARGN})
+endfunction()
+function(plb_public_test name)
+  plb_catch_program(${name} plumbago ${ARGN})
 endfunction()
 
 plb_test(test_device_vs_reference test_device_vs_reference.cpp)

@@ -161,7 +161,7 @@ TEST_CASE("bits: 8 or 16 where the format has them, half and float in EXR, refus
 
 TEST_CASE("alpha: graphite over a transparent ground, alpha = 1 - I", "[io]") {
   const auto I = ramp_values(256, 4);
-  const float* g = plb::kGraphiteColour;
+  const float* g = plb::kGraphiteColor;
   struct Case {
     const char* name;
     int bits;
@@ -180,7 +180,7 @@ TEST_CASE("alpha: graphite over a transparent ground, alpha = 1 - I", "[io]") {
     CHECK(spec.alpha_channel == 3);
     const bool exr = std::string(c.name).find(".exr") != std::string::npos;
     const bool lossy = std::string(c.name).find(".webp") != std::string::npos;  // colour lossy, alpha exact
-    double worst_alpha = 0, worst_colour = 0;
+    double worst_alpha = 0, worst_color = 0;
     for (size_t i = 0; i < I.size(); ++i) {
       const double a = 1 - I[i];
       worst_alpha = std::max(worst_alpha, std::fabs(double(px[4 * i + 3]) - a));
@@ -188,11 +188,11 @@ TEST_CASE("alpha: graphite over a transparent ground, alpha = 1 - I", "[io]") {
         // OpenEXR holds the colour premultiplied; the others hold the graphite's colour as it is
         // (where alpha is 0 too: a compositor may scale it, but nothing was multiplied in)
         const double want = exr ? g[k] * a : g[k];
-        worst_colour = std::max(worst_colour, std::fabs(double(px[4 * i + size_t(k)]) - want));
+        worst_color = std::max(worst_color, std::fabs(double(px[4 * i + size_t(k)]) - want));
       }
     }
     CHECK(worst_alpha <= 0.5 * c.step + 1e-7);
-    if (!lossy) CHECK(worst_colour <= 0.5 * c.step + 1e-7);
+    if (!lossy) CHECK(worst_color <= 0.5 * c.step + 1e-7);
   }
 }
 
@@ -214,11 +214,11 @@ TEST_CASE("tint: the paper in its colour, the graphite a cool dark grey", "[io]"
     double worst = 0;
     for (size_t i = 0; i < I.size(); ++i)
       for (int k = 0; k < 3; ++k)
-        worst = std::max(worst, double(std::fabs(px[3 * i + size_t(k)] - (plb::kGraphiteColour[k] + (paper[k] - plb::kGraphiteColour[k]) * I[i]))));
+        worst = std::max(worst, double(std::fabs(px[3 * i + size_t(k)] - (plb::kGraphiteColor[k] + (paper[k] - plb::kGraphiteColor[k]) * I[i]))));
     CHECK(worst <= half_step);
     // white paper (I = 1) is the paper's colour; no lead is darker than the graphite's
     CHECK(px[3 * 255] == Approx(paper[0]).margin(half_step));
-    CHECK(px[0] == Approx(plb::kGraphiteColour[0]).margin(half_step));
+    CHECK(px[0] == Approx(plb::kGraphiteColor[0]).margin(half_step));
     CHECK(px[2] > px[0]);  // cool: more blue than red
   }
 }

@@ -264,7 +264,7 @@ void write_verified(const std::string& path, OIIO::ImageSpec spec, const std::ve
   rename_over(tmp, path);
 }
 
-bool valid_colour(const float* c) {
+bool valid_color(const float* c) {
   for (int k = 0; k < 3; ++k)
     if (!(c[k] >= 0.f && c[k] <= 1.f)) return false;  // NaN fails too
   return true;
@@ -275,7 +275,7 @@ bool valid_colour(const float* c) {
 PlbSaveOptions default_save_options() {
   PlbSaveOptions o{};
   o.size = sizeof(PlbSaveOptions);
-  for (int k = 0; k < 3; ++k) o.paper[k] = 1.f, o.graphite[k] = kGraphiteColour[k];
+  for (int k = 0; k < 3; ++k) o.paper[k] = 1.f, o.graphite[k] = kGraphiteColor[k];
   return o;
 }
 
@@ -286,7 +286,7 @@ void write_intensity(const std::string& path, int width, int height, const std::
   if (o.bits != 0 && o.bits != 8 && o.bits != 16 && o.bits != 32)
     fail(PLB_ERROR_OUT_OF_RANGE, "bits must be 0 (the format's depth), 8, 16 or 32, not " + std::to_string(o.bits));
   if (o.alpha && o.tint) fail(PLB_ERROR_INVALID_ARGUMENT, "alpha and tint exclude each other: alpha has no paper to tint");
-  if ((o.alpha || o.tint) && (!valid_colour(o.graphite) || !valid_colour(o.paper)))
+  if ((o.alpha || o.tint) && (!valid_color(o.graphite) || !valid_color(o.paper)))
     fail(PLB_ERROR_OUT_OF_RANGE, "the paper and graphite colours must be RGB values in [0, 1]");
   const std::string ext = lower_extension(path);
   const bool exr = ext == ".exr";

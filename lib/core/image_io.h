@@ -30,9 +30,9 @@ void image_dimensions(const std::string& path, int& width, int& height);
 
 // The graphite's colour in colour images, #33363b: a dark grey with a cool cast, as soft
 // graphite looks in a scan, rather than the black of ink (docs/look.md).
-constexpr float kGraphiteColour[3] = {0x33 / 255.f, 0x36 / 255.f, 0x3b / 255.f};
+constexpr float kGraphiteColor[3] = {0x33 / 255.f, 0x36 / 255.f, 0x3b / 255.f};
 
-// PlbSaveOptions' defaults: the format's depth, grey, white paper, graphite kGraphiteColour.
+// PlbSaveOptions' defaults: the format's depth, grey, white paper, graphite kGraphiteColor.
 PlbSaveOptions default_save_options();
 
 // Writes intensities in [0,1] (width*height, one channel) to a file of any format OpenImageIO

@@ -86,10 +86,11 @@ decltype(RenderCallbacks::frame) frame_writer(const std::string& dir) {
 std::shared_ptr<const ToneChart> step_tone_chart(const std::shared_ptr<Device>& device,
                                                  const SceneSpec& scene, int step) {
   if (step < 0 || size_t(step) >= scene.steps.size())
-    fail(PLB_ERROR_OUT_OF_RANGE, "the scene has no step " + std::to_string(step));
+    fail(PLB_ERROR_OUT_OF_RANGE, "the scene has no step " + std::to_string(step + 1) + " (index " + std::to_string(step) +
+                                     "; it has " + std::to_string(scene.steps.size()) + " steps, counted from 1)");
   StepSpec st = scene.steps[size_t(step)];
   apply_method_defaults(st);  // parsed scenes leave them to the renderer
-  if (st.shading.method == ShadingMethod::None) fail(PLB_ERROR_INVALID_OPERATION, "step " + std::to_string(step) + " does no shading");
+  if (st.shading.method == ShadingMethod::None) fail(PLB_ERROR_INVALID_OPERATION, "step " + std::to_string(step + 1) + " (index " + std::to_string(step) + ") does no shading");
   Paper probe(device, 16, 16);  // validates the paper's parameters
   probe.pending = scene.paper;
   probe.commit();

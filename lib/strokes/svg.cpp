@@ -48,7 +48,7 @@ std::string escaped(const std::string& text) {
   return out;
 }
 
-std::string hex_colour(const float* rgb) {
+std::string hex_color(const float* rgb) {
   static const char* digits = "0123456789abcdef";
   std::string s = "#";
   for (int k = 0; k < 3; ++k) {
@@ -218,7 +218,7 @@ std::string strokes_svg(const SvgPaper& paper, const PlbStroke* strokes, size_t 
   out += "  <desc>" + std::to_string(stroke_count) + " strokes on paper of " + std::to_string(paper.width) + " x " +
          std::to_string(paper.height) + " cells at " + num(paper.dpi, 2) + " dpi; coordinates in " +
          (mm ? "mm" : "cells") + "</desc>\n";
-  const std::string style = " fill=\"none\" stroke=\"" + hex_colour(kGraphiteColour) +
+  const std::string style = " fill=\"none\" stroke=\"" + hex_color(kGraphiteColor) +
                             "\" stroke-linecap=\"round\" stroke-linejoin=\"round\"";
   for (const Layer& l : layers) {
     const bool top = !l.label.empty();  // strokes of no step go in kind layers at the top
