@@ -160,6 +160,12 @@ if(PLB_PYTHON)
   plb_needs_opencl(python_package)  # its fixtures open "opencl" (.ci/python runs it all)
 endif()
 
+# No file in lib/ or capi/ over 450 lines, no function in lib/ over 80 (data tables excepted).
+if(PLB_PYTHON)
+  add_test(NAME source_sizes COMMAND ${PLB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/source_size_test.py ${PROJECT_SOURCE_DIR})
+  set_tests_properties(source_sizes PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+endif()
+
 # The accuracy plot (docs/images/accuracy.png) drawn from the bench's JSON with matplotlib.
 if(PLB_PYTHON)
   add_test(NAME plot_accuracy COMMAND ${PLB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/plot_test.py ${PROJECT_SOURCE_DIR})
