@@ -84,11 +84,13 @@ set_tests_properties(test_device_vs_reference_device_buffers PROPERTIES ENVIRONM
 plb_needs_opencl(test_device_vs_reference_device_buffers)
 target_compile_definitions(test_render3d PRIVATE PLB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_definitions(test_scene PRIVATE PLB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# OpenCL's program builds and its missing platform: built only with OpenCL.
-if(PLUMBAGO_OPENCL)
-  add_executable(test_errors test_errors.cpp)
-  target_link_libraries(test_errors PRIVATE plumbago_test_support Catch2::Catch2WithMain)
-  target_compile_options(test_errors PRIVATE ${PLB_WARNINGS})
+# OpenCL's program builds and its missing platform: built only with OpenCL. Without it the
+# program is still declared (the layers test reads what it links) but never built.
+add_executable(test_errors test_errors.cpp)
+target_link_libraries(test_errors PRIVATE plumbago_test_support Catch2::Catch2WithMain)
+target_compile_options(test_errors PRIVATE ${PLB_WARNINGS})
+if(NOT PLUMBAGO_OPENCL)
+  set_target_properties(test_errors PROPERTIES EXCLUDE_FROM_ALL ON)
 endif()
 add_test(NAME test_errors COMMAND test_errors "~[noplatform]")
 set_tests_properties(test_errors PROPERTIES ENVIRONMENT
