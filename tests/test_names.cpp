@@ -16,6 +16,12 @@
 #include "strokes/stroke_kinds.h"
 #include "strokes/svg.h"
 
+namespace {
+// A NameList holds const char*: compared as text, since equal literals need not share an
+// address (the sanitizer build keeps each translation unit's copy apart).
+std::vector<std::string> texts(const plb::NameList& names) { return {names.begin(), names.end()}; }
+}  // namespace
+
 TEST_CASE("the tool table is indexed by ToolKind and each tool commits", "[names]") {
   const auto& tools = plb::tool_specs();
   REQUIRE(tools.size() == 4);
@@ -28,7 +34,7 @@ TEST_CASE("the tool table is indexed by ToolKind and each tool commits", "[names
     CHECK(int(s.tool) == int(i));
     CHECK(s.polygon == plb::canonical_tip(tools[i].tip));
   }
-  CHECK(plb::blender_names() == plb::NameList{"tortillon", "stump"});
+  CHECK(texts(plb::blender_names()) == std::vector<std::string>{"tortillon", "stump"});
 }
 
 TEST_CASE("every tip of the table is a canonical polygon; custom comes last", "[names]") {
@@ -50,7 +56,7 @@ TEST_CASE("every procedural preset makes heights; the others are flat and image"
     REQUIRE(h->size() == 128);
     for (float v : *h) CHECK((v >= 0.f && v <= 1.f));
   }
-  CHECK(plb::paper_preset_names() == plb::NameList{"smooth", "semi-rough", "rough"});
+  CHECK(texts(plb::paper_preset_names()) == std::vector<std::string>{"smooth", "semi-rough", "rough"});
   CHECK(plb::name_index(plb::paper_texture_names(), "flat") == 0);
   CHECK_THROWS_WITH(plb::procedural_heights("wove", 4, 4, 1),
                     "unknown paper texture 'wove' (flat, smooth, semi-rough, rough or image)");

@@ -25,12 +25,21 @@
 #define PLB_API __attribute__((visibility("default")))
 #endif
 
+/* C++ sees the enums with int beneath them, so that any int a C caller or binding passes is a
+   value of the type there (and refused by the library) rather than undefined behaviour; C gives
+   them an int-sized type, so the ABI is the same. */
+#ifdef __cplusplus
+#define PLB_ENUM_TYPE : int
+#else
+#define PLB_ENUM_TYPE
+#endif
+
 #ifdef __cplusplus
 extern "C" {
 #endif
 
 /* Error codes; the values are stable across versions. */
-typedef enum PlbError {
+typedef enum PlbError PLB_ENUM_TYPE {
   PLB_ERROR_NONE = 0,              /* no error */
   PLB_ERROR_UNKNOWN = 1,           /* an unexpected internal failure */
   PLB_ERROR_INVALID_ARGUMENT = 2,  /* a NULL pointer, a bad string or a wrong count */
@@ -48,7 +57,7 @@ typedef enum PlbError {
 } PlbError;
 
 /* Fields of the paper that can be read back. */
-typedef enum PlbField {
+typedef enum PlbField PLB_ENUM_TYPE {
   PLB_FIELD_INTENSITY = 0,  /* reflected intensity I in [0,1] (eq. 3.19) */
   PLB_FIELD_HEIGHT = 1,     /* paper height h in [0,1] */
   PLB_FIELD_GRAPHITE = 2,   /* graphite G (lead particle units) */
@@ -119,7 +128,7 @@ PLB_API PlbError plbMeasureAnisotropy(const float* image, int width, int height,
 PLB_API const char* plbGetParameterMarkdown(void);
 
 /* The sets of names the library knows, each listed by one table in the library. */
-typedef enum PlbNameSet {
+typedef enum PlbNameSet PLB_ENUM_TYPE {
   PLB_NAMES_PAPER_TEXTURE = 0,   /* the paper's "texture": flat, the procedural presets, image */
   PLB_NAMES_PAPER_PRESET = 1,    /* the procedural presets alone (smooth, semi-rough, rough) */
   PLB_NAMES_GRADE = 2,           /* the pencil's "grade", 9H to 8B */
@@ -340,7 +349,7 @@ PLB_API PlbError plbApplyBatch(PlbPaper paper, PlbBatch batch);
 /* ---- strokes as data (docs/strokes.md, "Strokes as data") ------------------------------- */
 
 /* What a dab is laid with (PlbDab.tool). */
-typedef enum PlbTool {
+typedef enum PlbTool PLB_ENUM_TYPE {
   PLB_PENCIL = 0,     /* a pencil (3.2) */
   PLB_TORTILLON = 1,  /* blenders (4.3) */
   PLB_STUMP = 2,
@@ -363,7 +372,7 @@ typedef struct PlbDab {
 } PlbDab;
 
 /* What drew a stroke (PlbStroke.kind). */
-typedef enum PlbStrokeKind {
+typedef enum PlbStrokeKind PLB_ENUM_TYPE {
   PLB_STROKE_LINE = 0,        /* a stroke (5.1) */
   PLB_STROKE_HATCHING = 1,    /* a stroke of a hatching, zigzag or feathering mark (5.2) */
   PLB_STROKE_ZIGZAG = 2,
@@ -372,7 +381,7 @@ typedef enum PlbStrokeKind {
 } PlbStrokeKind;
 
 /* The edges an outline stroke follows (PlbStroke.edge; 6.1). */
-typedef enum PlbEdgeKind {
+typedef enum PlbEdgeKind PLB_ENUM_TYPE {
   PLB_EDGE_BOUNDARY = 0,
   PLB_EDGE_CREASE = 1,
   PLB_EDGE_SILHOUETTE = 2,
