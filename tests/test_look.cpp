@@ -8,8 +8,10 @@
 #include <string>
 #include <vector>
 
+#include "image/line_metrics.h"
 #include "image/metrics.h"
 #include "scene/camera.h"
+#include "scene/marks.h"
 #include "scene/render.h"
 #include "scene/scene_json.h"
 #include "scene/tone_chart.h"
@@ -222,4 +224,57 @@ TEST_CASE("damage fades the grain; it never darkens a patch (fig. 3.27)", "[look
     return std::sqrt(v / double(h.size()));
   };
   CHECK(spread(height[1]) < 0.8 * spread(height[0]));
+}
+
+namespace {
+
+// The default drawing of a model file at 768 px (the steps a bare OBJ gets: a sketch, mass
+// shading, accents), with its analysis.
+Rendered render_model_768(const std::shared_ptr<plb::Device>& dev, const std::string& obj) {
+  plb::SceneSpec scene;
+  scene.model = obj;
+  scene.size = 768;
+  Rendered r;
+  r.paper = plb::render_scene(dev, scene, {}, nullptr);
+  r.I = intensity(*r.paper);
+  plb::Mesh mesh = plb::load_obj(scene.model);
+  const plb::View view = plb::make_view(scene.camera, mesh, r.paper->width(), r.paper->height());
+  plb::AnalysisOptions ao;
+  ao.crease_angle = scene.crease_angle, ao.coplanar_angle = scene.coplanar_angle, ao.shadows = scene.light.shadows;
+  r.an = plb::analyse_scene(*dev, mesh, view, scene.light, ao);
+  return r;
+}
+
+// The visible edges of these kinds, chained, as polylines on the paper.
+std::vector<std::vector<plb::Vec2>> edge_lines(const Rendered& r, unsigned kinds) {
+  std::vector<std::vector<plb::Vec2>> lines;
+  for (const plb::OutlineChain& c : plb::outline_chains(r.an.segments, kinds)) lines.push_back(c.points);
+  return lines;
+}
+
+}  // namespace
+
+TEST_CASE("outlines are lines: a lead's width, darker than beside, unbroken, no knots", "[look][character][opencl]") {
+  // Measured across the model's visible edges as the analysis finds them (not the strokes'
+  // own paths), so a stroke that wanders off its edge or leaves a stretch undrawn counts.
+  // Targets of issue 22 at 768 px: width at half depth <= 4 px (a 0.3-0.7 mm lead at 150 dpi is
+  // 2-4 cells), at least 0.12 darker than the tone beside, no gap over 2 px along a silhouette
+  // (one 2-px sample shallower than 0.04 at most), knots no more than 0.05 darker than the line.
+  auto dev = plbtest::opencl_device();
+  const std::string slab = plbtest::write_text("look_slab.obj",
+      "v -1 -0.05 -0.7\nv -1 -0.05 0.7\nv -1 0.05 -0.7\nv -1 0.05 0.7\nv 1 -0.05 -0.7\nv 1 -0.05 0.7\n"
+      "v 1 0.05 -0.7\nv 1 0.05 0.7\nf 1 2 4 3\nf 5 7 8 6\nf 1 5 6 2\nf 3 4 8 7\nf 1 3 7 5\nf 2 6 8 4\n");
+  for (const std::string& model : {kScenes + "cube.obj", slab, kScenes + "sphere.obj"}) {
+    const Rendered r = render_model_768(dev, model);
+    const plb::LineFigures all = plb::line_figures(r.img(), edge_lines(r, plb::kDefaultEdges));
+    const plb::LineFigures sil = plb::line_figures(r.img(), edge_lines(r, plb::edge_bit(plb::EdgeKind::Silhouette)));
+    INFO(model << ": " << all.samples << " samples, width " << all.width << " px, depth " << all.depth << ", line tone "
+               << all.line_tone << ", knots " << all.knot << "; silhouette: longest gap " << sil.longest_gap << " px");
+    CHECK(all.samples > 200);
+    CHECK(all.width <= 4.0);
+    CHECK(all.depth >= 0.12);
+    CHECK(all.knot <= 0.05);
+    CHECK(sil.samples > 100);
+    CHECK(sil.longest_gap <= 2.0);
+  }
 }

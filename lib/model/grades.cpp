@@ -31,6 +31,7 @@ int grade_index(const std::string& name) {
 }
 
 double lead_thickness_mm(int i) { return 2.0 + 2.0 * double(i) / double(kGradeCount - 1); }
+double line_width_mm(int i) { return 0.3 + 0.4 * double(i) / double(kGradeCount - 1); }
 double default_bite_adjustment(int i) { return 0.15 + 0.85 * double(i) / double(kGradeCount - 1); }
 double default_damage_adjustment(int i) { return 1.0 - 0.95 * double(i) / double(kGradeCount - 1); }
 

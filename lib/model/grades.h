@@ -21,6 +21,10 @@ NameList grade_names();
 int grade_index(const std::string& name);
 // Returns the lead thickness in mm: linear from 2 mm (9H) to 4 mm (8B) (3.2.1).
 double lead_thickness_mm(int i);
+// Returns the width in mm of the line a sharpened point of grade i draws: linear from 0.3 mm (9H)
+// to 0.7 mm (8B), 0.52 mm at HB (docs/model.md, "Lines"). A wooden pencil's 2-4 mm lead is
+// sharpened to a cone whose worn tip meets the paper over about this width.
+double line_width_mm(int i);
 // Returns the default bite adjustment ba(P_d) = 0.15 + 0.85 i/18 (docs/model.md).
 double default_bite_adjustment(int i);
 // Returns the default damage adjustment da(P_d) = 1 - 0.95 i/18 (docs/model.md).

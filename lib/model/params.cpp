@@ -95,8 +95,8 @@ const std::vector<ParamSpec>& param_table() {
       // ---- paper (3.3) ----
       {"paper", "dpi", ParamType::Float, 10, 150, 4800, "", nullptr, 0, 0,
        "Resolution in cells per inch; converts the lead thickness (mm) to cells."},
-      {"paper", "weight", ParamType::Float, 0, 0.3, 1, "", nullptr, 0, 0,
-       "Paper weight term w of the damage (3.4.5): 0 = very heavy paper, never damaged."},
+      {"paper", "weight", ParamType::Float, 0, 0.1, 1, "", nullptr, 0, 0,
+       "Paper weight term w of the damage (3.4.5): 0 = very heavy paper, never damaged; 0.1 a heavy drawing paper, whose tooth survives layers of shading."},
       {"paper", "Fs", ParamType::Float, 0, 500, 100000, "", nullptr, 0, 0,
        "F_s, lead (lpu) that fills a flat grain's surface (3.4.3)."},
       {"paper", "Fv", ParamType::Float, 1000, 2000, 3000, "", nullptr, 0, 0,

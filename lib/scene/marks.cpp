@@ -7,6 +7,7 @@
 
 #include "core/geometry.h"
 #include "core/random.h"
+#include "model/grades.h"
 #include "strokes/draw_item.h"
 
 namespace plb {
@@ -18,12 +19,23 @@ Vec2 rotate(Vec2 d, double deg) {
   return {c * d.x - s * d.y, s * d.x + c * d.y};
 }
 
+// The point size that makes a pencil's footprint across the path (the tip turned 90 degrees, so
+// its x extent, widened by the slant) as wide as the line its sharpened point draws (the
+// pencil's point_size, applied with the tip, then scales that line).
+double line_point(const PencilState& s, double slant_deg) {
+  double lo = 0, hi = 0;
+  for (size_t i = 0; i + 1 < s.polygon.size(); i += 2) lo = std::min(lo, s.polygon[i]), hi = std::max(hi, s.polygon[i]);
+  const double across_mm = std::max(hi - lo, 1e-3) * s.thickness_mm / std::cos(slant_deg * kPi / 180);
+  return std::clamp(line_width_mm(s.grade) / across_mm, 0.0, 8.0);
+}
+
 // The character of a method's outline strokes (table 6.1) at pressure p, along a chain whose
-// points lie at arc lengths `at`.
+// points lie at arc lengths `at`, drawn with a point of size `point` (line_point).
 void outline_character(Character& ch, const OutlineSpec& o, const OutlineChain& c, const std::vector<double>& at,
-                       double p) {
+                       double p, double point) {
   const OutlineStyle& style = outline_style(o.method);
   ch.rotation = Curve::constant(90);  // perpendicular with the path (table 6.1)
+  ch.point = Curve::constant(point);
   if (o.method != OutlineMethod::Accented) {
     ch.pressure = Curve::constant(p);
   } else if (o.accent == Accent::Sine) {
@@ -32,10 +44,14 @@ void outline_character(Character& ch, const OutlineSpec& o, const OutlineChain& 
     ch.pressure.value = p * 0.75;
     ch.pressure.amplitude = 0.25 * p;
     ch.pressure.wavelength = std::min(0.5, 60 / at.back());  // a wave every 60 cells at most
-  } else {  // p(t) = 1 - e(t), scaled by the step, at every point of the chain
-    ch.pressure.kind = Curve::Kind::Linear;
-    for (size_t i = 0; i < c.points.size(); ++i)
-      ch.pressure.knots.push_back({at[i] / at.back(), std::clamp((1 - c.light[i]) * p / 0.8, 0.05, 1.0)});
+  } else {  // heavier where the light is low, 1 - e(t): the pressure from 0.75 p (lit) to 1.1 p
+             // (dark), and the line wider, from 0.75 to 1.5 times
+    ch.pressure.kind = ch.point.kind = Curve::Kind::Linear;
+    for (size_t i = 0; i < c.points.size(); ++i) {
+      const double dark = std::clamp(1 - c.light[i], 0.0, 1.0);
+      ch.pressure.knots.push_back({at[i] / at.back(), std::clamp((0.75 + 0.35 * dark) * p, 0.05, 1.0)});
+      ch.point.knots.push_back({at[i] / at.back(), point * accent_width_scale(dark)});
+    }
   }
   ch.pressure.noise = style.pressure_noise;
   ch.coefficients = Curve::constant(style.coefficients);
@@ -113,6 +129,27 @@ MarkSpec area_mark(const ShadedArea& area, const ShadingSpec& s, Vec2 sd, double
   m.mask_width = bw, m.mask_height = bh;
   m.mask_x0 = area.x0, m.mask_y0 = area.y0;
   return m;
+}
+
+// Smooth value noise in [-1, 1] with unit period (smoothstep between hashed lattice values).
+double value_noise(double x, double y, uint32_t seed) {
+  const double fx = std::floor(x), fy = std::floor(y), tx = x - fx, ty = y - fy;
+  const double sx = tx * tx * (3 - 2 * tx), sy = ty * ty * (3 - 2 * ty);
+  const uint32_t ix = uint32_t(int64_t(fx) & 0xffffffff), iy = uint32_t(int64_t(fy) & 0xffffffff);
+  const auto v = [&](uint32_t a, uint32_t b) { return unit_hash(seed, a, b, 831); };
+  const double top = v(ix, iy) + (v(ix + 1, iy) - v(ix, iy)) * sx;
+  const double bottom = v(ix, iy + 1) + (v(ix + 1, iy + 1) - v(ix, iy + 1)) * sx;
+  return 2 * (top + (bottom - top) * sy) - 1;
+}
+
+// The hand's pressure over a patch of shading, as a factor around 1: it wanders at the scale of
+// the strokes (`scale` cells, and half of it), partly the same for every layer of the area (the
+// hand comes back to the same places) and partly the layer's own.
+double hand_pressure(double x, double y, double scale, double amount, uint32_t area_seed, uint32_t layer_seed) {
+  const auto fbm = [&](uint32_t sd) {
+    return 0.7 * value_noise(x / scale, y / scale, sd) + 0.3 * value_noise(2 * x / scale, 2 * y / scale, sd + 1);
+  };
+  return std::max(0.0, 1 + amount * (0.6 * fbm(area_seed) + 0.4 * fbm(layer_seed)));
 }
 
 // Half the tip's largest extent in cells (stretched by the slant).
@@ -217,7 +254,8 @@ std::vector<OutlineChain> outline_chains(const std::vector<VisibleSegment>& segm
 }
 
 size_t outline_dabs(DabBatch& batch, const std::vector<VisibleSegment>& segments, const OutlineSpec& o,
-                    const std::vector<std::shared_ptr<Pencil>>& pencils, double pressure_scale, uint32_t seed) {
+                    const std::vector<std::shared_ptr<Pencil>>& pencils, double pressure_scale, double dpi,
+                    uint32_t seed) {
   if (o.method == OutlineMethod::None || pencils.empty()) return 0;
   size_t total = 0;
   for (const OutlineChain& ch : outline_chains(segments, o.edges)) {
@@ -232,11 +270,19 @@ size_t outline_dabs(DabBatch& batch, const std::vector<VisibleSegment>& segments
       DrawItem item;
       StrokeSpec& st = item.stroke;
       st.path = PathKind::Polyline;
-      st.spacing = 1;
       st.seed = sd;
       st.points = outline_points(o, ch, at, sd);
-      outline_character(st.character, o, ch, at, std::clamp(o.pressure * pressure_scale, 0.0, 1.0));
       const Pencil& pen = *pencils[size_t(k) % pencils.size()];
+      const double slant = outline_style(o.method).slant;
+      outline_character(st.character, o, ch, at, std::clamp(o.pressure * pressure_scale, 0.0, 1.0),
+                        line_point(pen.state(), slant));
+      // the hand lands and lifts over three line widths; dabs a thirtieth of the line's width
+      // apart, so that every cell under the line takes as many dabs as under a worn point (a
+      // sketch's light construction lines a sixth: they leave the paper unsaturated for the
+      // lines and the tone that follow)
+      const double width = line_width_cells(pen.state(), dpi);
+      st.character.taper = 3 * width;
+      st.spacing = std::clamp(width / (o.method == OutlineMethod::Sketchy ? 6 : 30), 0.05, 1.0);
       const size_t from = batch.strokes.size();
       total += add_draw_item(batch, item, pen.state(), pen.version());
       for (size_t r = from; r < batch.strokes.size(); ++r)
@@ -244,6 +290,31 @@ size_t outline_dabs(DabBatch& batch, const std::vector<VisibleSegment>& segments
     }
   }
   return total;
+}
+
+double line_width_cells(const PencilState& s, double dpi) { return line_width_mm(s.grade) * s.point_size * dpi / 25.4; }
+
+std::vector<uint8_t> line_band(const std::vector<VisibleSegment>& segments, const std::vector<LineSpec>& lines,
+                               int width, int height) {
+  std::vector<uint8_t> band(size_t(width) * size_t(height), 0);
+  for (const LineSpec& l : lines)
+    for (const VisibleSegment& s : segments) {
+      if (!(l.edges & edge_bit(s.kind))) continue;
+      // half the line's width at each end (accented: at its lightness), and half a cell more
+      const auto half = [&](double e) { return 0.5 * l.width * (l.accented ? accent_width_scale(1 - std::clamp(e, 0.0, 1.0)) : 1.0) + 0.5; };
+      const double ra = half(s.ea), rb = half(s.eb), r = std::max(ra, rb);
+      const int x0 = std::max(0, int(std::floor(std::min(s.a.x, s.b.x) - r))), x1 = std::min(width - 1, int(std::ceil(std::max(s.a.x, s.b.x) + r)));
+      const int y0 = std::max(0, int(std::floor(std::min(s.a.y, s.b.y) - r))), y1 = std::min(height - 1, int(std::ceil(std::max(s.a.y, s.b.y) + r)));
+      const double dx = s.b.x - s.a.x, dy = s.b.y - s.a.y, len2 = dx * dx + dy * dy;
+      for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) {
+          const double px = x + 0.5 - s.a.x, py = y + 0.5 - s.a.y;
+          const double t = len2 > 0 ? std::clamp((px * dx + py * dy) / len2, 0.0, 1.0) : 0.0;
+          const double ex = px - t * dx, ey = py - t * dy, rt = ra + (rb - ra) * t;
+          if (ex * ex + ey * ey <= rt * rt) band[size_t(y) * size_t(width) + size_t(x)] = 1;
+        }
+    }
+  return band;
 }
 
 std::vector<float> tone_pressure(const ShadedArea& area, const ToneEntry& entry, double white, double now,
@@ -314,6 +385,12 @@ size_t shade_area_dabs(DabBatch& batch, const ShadedArea& area, const ShadingSpe
     StrokeTag tag;
     tag.region = area.region, tag.shadow = area.shadow ? 1 : 0;
     total += add_draw_item(batch, item, pencil.state(), pencil.version(), tag);
+    if (style.patchiness > 0)
+      for (size_t d = before; d < batch.dabs.size(); ++d) {
+        RawDab& r = batch.dabs[d];
+        r.pressure = float(std::clamp(r.pressure * hand_pressure(r.x, r.y, 4 * tip_radius, style.patchiness, seed,
+                                                                  hash4(seed, uint32_t(pass), 1, 833)), 0.0, 1.0));
+      }
     if (cell_pressure && cell_pressure->size() == area.mask.size()) {
       // each dab pressed as the cell under it asks; a dab left with no pressure lays nothing
       // and is dropped (the cells lit enough already take no layer; its stroke is lifted there)

@@ -33,7 +33,27 @@ std::vector<OutlineChain> outline_chains(const std::vector<VisibleSegment>& segm
 // Appends the outline strokes of the segments whose kind the step draws: one stroke per chain
 // (sketchy: sketch_strokes per chain).
 size_t outline_dabs(DabBatch& batch, const std::vector<VisibleSegment>& segments, const OutlineSpec& o,
-                    const std::vector<std::shared_ptr<Pencil>>& pencils, double pressure_scale, uint32_t seed);
+                    const std::vector<std::shared_ptr<Pencil>>& pencils, double pressure_scale, double dpi,
+                    uint32_t seed);
+// The width in cells of the line a pencil's sharpened point draws (line_width_mm of its grade,
+// times its point_size), and how much wider an accented line is where the light is low (dark =
+// 1 - lightness in [0, 1]): from 0.75 times (lit) to 1.5 times (dark).
+double line_width_cells(const PencilState& s, double dpi);
+inline double accent_width_scale(double dark) { return 0.75 + 0.75 * dark; }
+
+// The lines a drawing lays: the edges an outline step draws and its line's width in cells.
+struct LineSpec {
+  unsigned edges = 0;
+  double width = 0;
+  bool accented = false;
+};
+// The cells those lines cover (1), a band along every visible segment of each line's kinds, as
+// wide as its line and half a cell more on each side, on a paper of width x height cells.
+// Shading leaves these cells to the lines: in this model lead laid over lead takes little (the
+// saturation of 3.4.4), so shading under or over a line would leave it no darker than the tone
+// beside it (docs/model.md, "Lines").
+std::vector<uint8_t> line_band(const std::vector<VisibleSegment>& segments, const std::vector<LineSpec>& lines,
+                               int width, int height);
 // Appends the shading of one area with a chart entry: entry.passes layers of the method's mark.
 // Layers first_pass .. entry.passes - 1 only, when first_pass > 0 (the chart adds them one by one).
 // With `cell_pressure` (aligned with the area's mask), each dab's pressure is scaled by the

@@ -9,7 +9,7 @@ namespace {
 // Indexed by OutlineMethod. `none` keeps the pressure the old fallback gave it.
 constexpr OutlineStyle kOutlineStyles[] = {
     {1, {"2B", ""}, {"typical", ""}, 0.7, 0, 1.0, 0.3, 0.2, 0, 0.5, 20},           // uniform
-    {1, {"B", ""}, {"broad", ""}, 0.8, 0, 0.85, 0.4, 0, 0.3, 0.55, 30},            // accented
+    {1, {"6B", ""}, {"broad", ""}, 0.95, 0, 0.85, 0.4, 0, 0.3, 0.55, 30},          // accented
     {2, {"HB", "4B"}, {"broad", "chisel"}, 0.55, 0.25, 0.6, 0.6, 0, 0.3, 0.65, 30},  // sketchy
     {0, {"", ""}, {"", ""}, 0.55, 0, 1.0, 0, 0, 0, 0.5, 30},                      // none
 };
@@ -20,11 +20,11 @@ constexpr OutlineStyle kOutlineStyles[] = {
 // is an even tone without direction: its legs are exactly parallel (no noise) and pressed evenly
 // (no looseness); the line methods keep both, which is what makes their strokes show.
 constexpr ShadingStyle kShadingStyles[] = {
-    {"2B", "typical", 1.0, 2.5, 35, MarkSpec::Kind::Zigzag, {0, 40, -40, 20, -20, 10, -10, 30}, 1.0, 0.0, 0.85, 0.3, 0.0},
-    {"HB", "typical", 0.3, 5, 50, MarkSpec::Kind::Hatching, {0, 4, -4, 2, -2, 5, -5, 1}, 1.0, 0.06, 0.9, 0.3, 0.55},
-    {"HB", "typical", 0.3, 5, 50, MarkSpec::Kind::Hatching, {0, 90, 3, 87, -3, 93, 1, 91}, 1.0, 0.06, 0.9, 0.3, 0.55},
-    {"2B", "broad", 0.5, 4, 30, MarkSpec::Kind::Feathering, {0, 15, -15, 8, -8, 12, -12, 4}, 0.85, 0.06, 0.75, 0.5, 0.55},
-    {"HB", "typical", 1.0, 5, 30, MarkSpec::Kind::Hatching, {0, 15, -15, 8, -8, 12, -12, 4}, 1.0, 0.06, 0.9, 0.3, 0.55},  // none
+    {"2B", "typical", 1.0, 2.5, 35, MarkSpec::Kind::Zigzag, {0, 40, -40, 20, -20, 10, -10, 30}, 1.0, 0.0, 0.85, 0.3, 0.0, 0.5},
+    {"HB", "typical", 0.3, 5, 50, MarkSpec::Kind::Hatching, {0, 4, -4, 2, -2, 5, -5, 1}, 1.0, 0.06, 0.9, 0.3, 0.55, 0},
+    {"HB", "typical", 0.3, 5, 50, MarkSpec::Kind::Hatching, {0, 90, 3, 87, -3, 93, 1, 91}, 1.0, 0.06, 0.9, 0.3, 0.55, 0},
+    {"2B", "broad", 0.5, 4, 30, MarkSpec::Kind::Feathering, {0, 15, -15, 8, -8, 12, -12, 4}, 0.85, 0.06, 0.75, 0.5, 0.55, 0},
+    {"HB", "typical", 1.0, 5, 30, MarkSpec::Kind::Hatching, {0, 15, -15, 8, -8, 12, -12, 4}, 1.0, 0.06, 0.9, 0.3, 0.55, 0},  // none
 };
 
 static_assert(std::size(kOutlineStyles) == MethodNames<OutlineMethod>::names.size());

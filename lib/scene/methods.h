@@ -79,6 +79,8 @@ struct ShadingStyle {
   std::array<double, 8> turns;  // the layers' directions, turned from the shading direction
   double l, noise, coefficients, waviness;
   double finger;               // C_fd: looseness, which makes the pressure uneven along a stroke
+  double patchiness;           // how much the hand's pressure wanders over a patch (mass: the
+                               // strokes merge, and their density varies at their own scale)
 };
 const ShadingStyle& shading_style(ShadingMethod m);
 

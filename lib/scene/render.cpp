@@ -41,7 +41,7 @@ void apply(Paper& paper, DabBatch& batch, RenderReport& rep, const BatchPlace& a
 
 struct StepRun {
   const StepSpec& st;
-  const SceneAnalysis& an;
+  const std::vector<ShadedArea>& areas;  // the analysis's, less the cells the lines take
   const ToneChart* chart;
   std::vector<std::shared_ptr<Pencil>> outline_pencils;
   std::map<std::string, std::shared_ptr<Pencil>> shade_pencils;
@@ -100,7 +100,7 @@ const ToneEntry* planned_entry(const ToneChart& chart, double target, double now
 void shade(Paper& paper, StepRun& run, uint32_t seed, RenderReport& rep, const BatchPlace& at,
            const std::function<void(double)>& done) {
   const ToneChart& chart = *run.chart;
-  const std::vector<ShadedArea>& areas = run.an.areas;
+  const std::vector<ShadedArea>& areas = run.areas;
   const std::vector<double> now = area_tones(paper, areas);
   DabBatch batch;
   for (size_t k = 0; k < areas.size(); ++k) {
@@ -164,6 +164,31 @@ std::vector<AreaTone> area_report(Paper& paper, const SceneSpec& scene, const Sc
   return out;
 }
 
+// The areas less the cells of the lines the steps lay (outline steps other than sketchy:
+// a sketch's construction lines are shaded over).
+std::vector<ShadedArea> areas_beside_lines(const SceneSpec& scene, const SceneAnalysis& an, int width, int height,
+                                           double dpi) {
+  std::vector<LineSpec> lines;
+  for (const StepSpec& st : scene.steps) {
+    const OutlineSpec& o = st.outline;
+    if (o.method == OutlineMethod::None || o.method == OutlineMethod::Sketchy || o.pencils.empty()) continue;
+    lines.push_back({o.edges, line_width_cells(make_pencil(o.pencils.front(), "")->state(), dpi),
+                     o.method == OutlineMethod::Accented});
+  }
+  std::vector<ShadedArea> areas = an.areas;
+  if (lines.empty()) return areas;
+  const std::vector<uint8_t> band = line_band(an.segments, lines, width, height);
+  for (ShadedArea& ar : areas) {
+    const int bw = ar.x1 - ar.x0;
+    for (int y = ar.y0; y < ar.y1; ++y)
+      for (int x = ar.x0; x < ar.x1; ++x) {
+        uint8_t& m = ar.mask[size_t(y - ar.y0) * size_t(bw) + size_t(x - ar.x0)];
+        if (m && band[size_t(y) * size_t(width) + size_t(x)]) m = 0, --ar.cells;
+      }
+  }
+  return areas;
+}
+
 void draw_steps(Paper& paper, const SceneSpec& scene, const SceneAnalysis& an,
                 const std::vector<std::shared_ptr<const ToneChart>>& charts, const RenderCallbacks& cb,
                 const Progress& progress, RenderReport& rep) {
@@ -172,9 +197,10 @@ void draw_steps(Paper& paper, const SceneSpec& scene, const SceneAnalysis& an,
   for (const auto& st : scene.steps) units += size_t(st.repeat);
   size_t unit = 0;
   const double dark = tonal_range(charts).dark;
+  const std::vector<ShadedArea> areas = areas_beside_lines(scene, an, paper.width(), paper.height(), dpi);
   for (size_t si = 0; si < scene.steps.size(); ++si) {
     const StepSpec& st = scene.steps[si];
-    StepRun run{st, an, charts[si].get(), {}, {}, dpi, scene.light.ambient, dark};
+    StepRun run{st, areas, charts[si].get(), {}, {}, dpi, scene.light.ambient, dark};
     for (const auto& p : st.outline.pencils) run.outline_pencils.push_back(make_pencil(p, ""));
     for (int rpt = 0; rpt < st.repeat; ++rpt, ++unit) {
       const std::string stage = "step " + std::to_string(si + 1) + (st.name.empty() ? "" : " (" + st.name + ")");
@@ -184,7 +210,7 @@ void draw_steps(Paper& paper, const SceneSpec& scene, const SceneAnalysis& an,
       auto to = std::chrono::steady_clock::now();
       DabBatch batch;
       const BatchPlace at{int(si), rpt, st.name, cb};
-      rep.outline_dabs += outline_dabs(batch, an.segments, st.outline, run.outline_pencils, st.pressure_scale, seed);
+      rep.outline_dabs += outline_dabs(batch, an.segments, st.outline, run.outline_pencils, st.pressure_scale, dpi, seed);
       apply(paper, batch, rep, at);
       rep.outline_seconds += seconds_since(to);
       if (run.chart) {

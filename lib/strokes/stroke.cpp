@@ -26,6 +26,15 @@ double turbulence1(double u, uint32_t seed, uint32_t salt) {
   return sum;
 }
 
+// The pressure's scale at arc length d of a stroke of this length tapered over `taper` cells at
+// each end: 0.3 at the ends rising smoothly to 1 (a stroke shorter than two tapers peaks at its
+// middle below 1).
+double taper_scale(double d, double length, double taper) {
+  if (!(taper > 0)) return 1;
+  const double u = std::min(1.0, std::min(d, length - d) / taper), s = u * u * (3 - 2 * u);
+  return 0.3 + 0.7 * s;
+}
+
 Vec2 lerp(const Vec2& a, const Vec2& b, double t) { return {a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t}; }
 }  // namespace
 
@@ -161,7 +170,7 @@ size_t expand_stroke(const StrokeSpec& s, const std::function<void(const float*,
     const double phase = 2 * kPi * d / std::max(ch.waviness_wavelength, 1.0);
     const double off = amp * waviness(ch.waviness_function, phase, a, b, c) / 3.0;
     const Vec2 at{pos.x - dir.y * off, pos.y + dir.x * off};  // displaced along the normal
-    double p = ch.pressure.eval(t, a, b, c, s.seed, 10) * (1 - 0.3 * fd);
+    double p = ch.pressure.eval(t, a, b, c, s.seed, 10) * (1 - 0.3 * fd) * taper_scale(d, length, ch.taper);
     p += 0.15 * fd * noise1(d / 7.0, s.seed, 11);
     const double size = std::clamp(ch.point.eval(t, a, b, c, s.seed, 20), 0.0, 8.0);
     const double coef = std::clamp(ch.coefficients.eval(t, a, b, c, s.seed, 30), 0.0, 4.0);

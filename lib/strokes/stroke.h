@@ -47,6 +47,8 @@ struct Character {
   Curve finger = Curve::constant(0.5);        // C_fd: finger distance, read as looseness
   Curve slant = Curve::constant(20.0);        // C_alpha: slant in degrees
   Curve rotation = Curve::constant(90.0);     // C_beta: tip rotation from the path direction
+  double taper = 0;                           // cells at each end over which the pressure
+                                              // rises from 30% to full (0: none)
 };
 
 enum class PathKind { Bezier, BSpline, Polyline };

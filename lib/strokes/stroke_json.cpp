@@ -80,8 +80,9 @@ Character character(const json& j, const std::string& where) {
     else if (k == "finger") ch.finger = curve(*it, w, 0, 1);
     else if (k == "slant") ch.slant = curve(*it, w, 0, 75);
     else if (k == "rotation") ch.rotation = curve(*it, w, -3600, 3600);
+    else if (k == "taper") ch.taper = number(*it, w, 0, 1e5);
     else bad(w, "unknown character parameter (pressure, point, coefficients, waviness, "
-                "waviness_function, waviness_wavelength, finger, slant, rotation)");
+                "waviness_function, waviness_wavelength, finger, slant, rotation, taper)");
   }
   return ch;
 }

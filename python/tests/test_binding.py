@@ -134,7 +134,7 @@ def test_name_sets_mirror_the_header_and_the_enums_the_tables():
     header = os.path.join(os.path.dirname(__file__), "..", "..", "include", "plumbago", "plumbago.h")
     if os.path.exists(header):  # the source tree (an installed wheel has no header beside it)
         with open(header) as f:
-            body = re.search(r"typedef enum PlbNameSet \{([^}]*)\}", f.read()).group(1)
+            body = re.search(r"typedef enum PlbNameSet (?:PLB_ENUM_TYPE )?\{([^}]*)\}", f.read()).group(1)
         c = {m.group(1): int(m.group(2)) for m in re.finditer(r"PLB_NAMES_([A-Z_]+) = (\d+)", body)}
         assert c == {m.name: int(m) for m in plumbago.NameSet}
     for which in plumbago.NameSet:
