@@ -159,6 +159,17 @@ PLB_API PlbError plbMeasureAnisotropy(const float* image, int width, int height,
   });
 }
 
+PLB_API PlbError plbMeasureTexture(const float* image, int width, int height, int x0, int y0, int size,
+                                   double* contrast, double* spectralSlope, double* blurRetention) {
+  return code("plbMeasureTexture", [&] {
+    if (!image || !contrast || !spectralSlope || !blurRetention)
+      fail(PLB_ERROR_INVALID_ARGUMENT, "plbMeasureTexture: a NULL argument");
+    check_measured_size(width, height);
+    const TextureFigures t = texture_figures(GreyView{width, height, image}, x0, y0, size);
+    *contrast = t.contrast, *spectralSlope = t.beta, *blurRetention = t.blur_retention;
+  });
+}
+
 PLB_API void plbDefaultSmudgeOptions(PlbSmudgeOptions* o) {
   if (o) *o = c_defaults(smudge_fields);
   else record_error(nullptr, PLB_ERROR_INVALID_ARGUMENT, "plbDefaultSmudgeOptions: options is NULL");

@@ -47,6 +47,13 @@ void run_inspect(const InspectOptions& o) {
     const plumbago::Anisotropy a = plumbago::measure_anisotropy(img, x, y, size);
     std::printf("window %-9s anisotropy %.2f, strokes at %.0f deg; next %.2f at %.0f deg\n", w.c_str(), a.ratio,
                 a.stroke_degrees, a.second_ratio, a.second_degrees);
+    if (size < 32) {  // the texture figures' bins reach 1/64 cycle per pixel (plbMeasureTexture)
+      std::printf("window %-9s texture: needs a window of 32 px or more\n", w.c_str());
+      continue;
+    }
+    const plumbago::TextureFigures t = plumbago::measure_texture(img, x, y, size);
+    std::printf("window %-9s texture: contrast %.4f, beta %.2f, blur retention %.2f\n", w.c_str(), t.contrast, t.beta,
+                t.blur_retention);
   }
 }
 

@@ -382,11 +382,11 @@ Command draw_command(CLI::App& app) {
 }
 
 Command inspect_command(CLI::App& app) {
-  auto* inspect = app.add_subcommand("inspect", "measure a drawing: specks, tone against a reference, stroke direction");
+  auto* inspect = app.add_subcommand("inspect", "measure a drawing: specks, tone against a reference, stroke direction, texture");
   auto st = std::make_shared<plbcli::InspectOptions>();
   inspect->add_option("image", st->image, "the drawing (any format OpenImageIO reads)")->required()->check(CLI::ExistingFile);
   inspect->add_option("--reference", st->reference, "the image it renders: blurred tone error and percentiles")->check(CLI::ExistingFile);
-  inspect->add_option("--window", st->windows, "x,y,size: the strokes' direction in a window (size a power of two)")
+  inspect->add_option("--window", st->windows, "x,y,size: the strokes' direction and the tone's texture in a window (size a power of two)")
       ->check(CLI::Validator(
           [](std::string& w) {
             int x, y, size;

@@ -1,5 +1,5 @@
-// The image metrics of issue 10 on images the test makes: known specks, stripes at known
-// angles, noise, blurs and tone offsets.
+// The image metrics of issues 10 and 22 on images the test makes: known specks, stripes at known
+// angles, noise, power-law fields, blurs and tone offsets.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -30,6 +30,35 @@ void add_stripes(Img& im, double deg, double period, double amp) {
   const double nx = -std::sin(deg * plb::kPi / 180), ny = std::cos(deg * plb::kPi / 180);
   for (int y = 0; y < im.h; ++y)
     for (int x = 0; x < im.w; ++x) im.at(x, y) += float(amp * std::sin(2 * plb::kPi * (x * nx + y * ny) / period));
+}
+
+// A field whose power spectrum falls as f^-beta: a cosine of random phase at every frequency of
+// the size x size lattice from 1 to 0.4 * size cycles across (inside the bins' 1/64 to 1/4
+// cycles per pixel and past them), amplitude f^(-beta/2); lattice frequencies are periodic in the
+// window, so each lands on one frequency sample (the Hann window spreads it to its neighbours).
+// size: a power of two.
+Img power_law(int size, double beta, uint32_t seed) {
+  Img im(size, size, 0.f);
+  const size_t n = size_t(size);
+  std::vector<double> c(n), s(n), field(n * n, 0.0);
+  for (size_t i = 0; i < n; ++i) c[i] = std::cos(2 * plb::kPi * double(i) / double(n)), s[i] = std::sin(2 * plb::kPi * double(i) / double(n));
+  const int top = int(0.4 * size);
+  for (int v = 0; v <= top; ++v)
+    for (int u = -top; u <= top; ++u) {
+      const double r = std::hypot(u, v);
+      if ((v == 0 && u <= 0) || r < 1 || r > top) continue;  // one of each +-(u, v) pair
+      const double amp = std::pow(r / size, -0.5 * beta);
+      const double phase = 2 * plb::kPi * plb::unit_hash(seed, uint32_t(u + top), uint32_t(v), 0);
+      const double ca = amp * std::cos(phase), sa = amp * std::sin(phase);
+      const size_t uu = size_t(u + size), vv = size_t(v);
+      for (size_t y = 0; y < n; ++y)
+        for (size_t x = 0, k = (vv * y) & (n - 1); x < n; ++x, k = (k + uu) & (n - 1))  // (u x + v y) mod n
+          field[y * n + x] += ca * c[k] - sa * s[k];
+    }
+  double lo = field[0], hi = field[0];
+  for (double f : field) lo = std::min(lo, f), hi = std::max(hi, f);
+  for (size_t i = 0; i < n * n; ++i) im.px[i] = float(0.4 + 0.2 * (field[i] - lo) / (hi - lo));
+  return im;
 }
 
 double angle_diff(double a, double b) {
@@ -117,4 +146,87 @@ TEST_CASE("blur and tone error: constants stay, offsets are measured", "[metrics
   CHECK(plb::percentile(ramp, 1.0) == 99);
   Img small(10, 10, 0.f);
   CHECK_THROWS_AS(plb::tone_error(a.view(), small.view()), plb::Error);
+}
+
+TEST_CASE("texture figures: white noise, power-law fields, stripes, flat windows, bad windows", "[metrics]") {
+  // white noise: a flat spectrum. Over 20 seeded 256 windows (numpy, the reference script) beta
+  // scatters by 0.08 about 0 and the retention by 0.0024 about 1 / (2 sqrt(pi) sigma) = 0.0705,
+  // what a blur of sigma 4 px keeps of white noise; the mean of 4 windows halves that: 0.15 and
+  // 0.006 are over three times it.
+  Img noise(512, 512, 0.f);
+  for (int y = 0; y < noise.h; ++y)
+    for (int x = 0; x < noise.w; ++x) noise.at(x, y) = float(0.5 + 0.1 * plb::unit_hash(3, uint32_t(x), uint32_t(y), 1));
+  plb::TextureFigures n;
+  for (int w = 0; w < 4; ++w) {
+    const plb::TextureFigures t = plb::texture_figures(noise.view(), 256 * (w % 2), 256 * (w / 2), 256);
+    CHECK(t.contrast == Approx(0.1 / std::sqrt(12.0)).epsilon(0.02));  // uniform on [0.5, 0.6]
+    n.beta += t.beta / 4, n.blur_retention += t.blur_retention / 4;
+  }
+  INFO("noise: beta " << n.beta << ", retention " << n.blur_retention);
+  CHECK(std::fabs(n.beta) < 0.15);
+  CHECK(n.blur_retention == Approx(0.0705).margin(0.006));
+  // power-law fields give their slope back. Over 12 seeds (the reference script on fields built
+  // so, numpy's phases) the slope comes back 0.04 (beta 1) to 0.14 (beta 3) high, the Hann
+  // window's leakage from the stronger lower frequencies, and scatters by 0.14: the interference
+  // of the leaked random phases in the lowest bins, which hold 12 to 30 samples. The mean of 4
+  // seeds scatters by 0.07: 0.35 is the largest bias and three times that.
+  for (double beta : {1.0, 2.0, 3.0}) {
+    double mean = 0;
+    for (uint32_t seed = 1; seed <= 4; ++seed) {
+      const Img f = power_law(128, beta, seed);
+      const plb::TextureFigures t = plb::texture_figures(f.view(), 0, 0, 128);
+      CHECK(t.contrast > 0.01);
+      mean += t.beta / 4;
+    }
+    INFO("beta " << beta << ": measured " << mean);
+    CHECK(mean == Approx(beta).margin(0.35));
+  }
+  // the coarser the grain, the more survives the blur
+  const double r1 = plb::texture_figures(power_law(128, 1, 5).view(), 0, 0, 128).blur_retention;
+  const double r3 = plb::texture_figures(power_law(128, 3, 5).view(), 0, 0, 128).blur_retention;
+  CHECK(r1 < r3);
+  // stripes of period 32 blurred by sigma 4 keep exp(-2 pi^2 sigma^2 / 32^2) = 0.735 of their
+  // deviation; the plane taken out and the border left out cut the sine at a part of a
+  // period, which moves the figure by a few percent: 0.04.
+  Img stripes(256, 256, 0.5f);
+  add_stripes(stripes, 90, 32, 0.2);
+  const plb::TextureFigures st = plb::texture_figures(stripes.view(), 0, 0, 256);
+  INFO("stripes: contrast " << st.contrast << ", retention " << st.blur_retention);
+  CHECK(st.blur_retention == Approx(std::exp(-2 * plb::kPi * plb::kPi * 16 / 1024)).margin(0.04));
+  CHECK(st.contrast == Approx(0.2 / std::sqrt(2.0)).epsilon(0.03));
+  // a plane and a constant are flat: the plane is taken out (left: float rounding, about 3e-8)
+  Img plane(64, 64, 0.f), flat(64, 64, 0.7f);
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x) plane.at(x, y) = float(0.2 + 0.004 * x + 0.007 * y);
+  for (const Img* im : {&plane, &flat}) {
+    const plb::TextureFigures t = plb::texture_figures(im->view(), 0, 0, 64);
+    CHECK(t.contrast < plb::kFlatContrast);
+    CHECK(t.beta == 0);
+    CHECK(t.blur_retention == 0);
+  }
+  // the plane under a texture does not change it
+  Img tilted = noise;
+  for (int y = 0; y < tilted.h; ++y)
+    for (int x = 0; x < tilted.w; ++x) tilted.at(x, y) += float(0.001 * x - 0.0005 * y);
+  const plb::TextureFigures t0 = plb::texture_figures(noise.view(), 20, 10, 256);
+  const plb::TextureFigures tt = plb::texture_figures(tilted.view(), 20, 10, 256);
+  CHECK(tt.contrast == Approx(t0.contrast).epsilon(1e-4));  // float rounding of the tilted values
+  CHECK(tt.beta == Approx(t0.beta).margin(1e-3));
+  CHECK(tt.blur_retention == Approx(t0.blur_retention).epsilon(1e-3));
+  const auto code = [&](const Img& im, int x, int y, int size) {
+    try {
+      plb::texture_figures(im.view(), x, y, size);
+    } catch (const plb::Error& e) {
+      return e.code();
+    }
+    return PLB_ERROR_NONE;
+  };
+  CHECK(code(noise, 0, 0, 16) == PLB_ERROR_OUT_OF_RANGE);    // under 32
+  CHECK(code(noise, 0, 0, 96) == PLB_ERROR_OUT_OF_RANGE);    // not a power of two
+  CHECK(code(noise, 300, 0, 256) == PLB_ERROR_OUT_OF_RANGE);  // outside
+  CHECK(code(noise, -1, 0, 32) == PLB_ERROR_OUT_OF_RANGE);
+  CHECK(code(noise, 0, 0, 32) == PLB_ERROR_NONE);
+  Img holed = flat;
+  holed.at(10, 20) = std::nanf("");
+  CHECK(code(holed, 0, 0, 64) == PLB_ERROR_INVALID_ARGUMENT);
 }

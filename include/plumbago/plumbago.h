@@ -123,6 +123,16 @@ PLB_API PlbError plbMeasureAnisotropy(const float* image, int width, int height,
                                       int size, double* ratio, double* strokeDegrees,
                                       double* secondRatio, double* secondDegrees);
 
+/* The texture figures of a drawn tone in the size x size window at (x0, y0) (size a power of two
+   from 32 to 1024, inside the image, finite values), which tell graphite on paper from an even
+   grey with per-pixel noise (docs/look.md). With the window less its least-squares plane:
+   contrast, its standard deviation; spectralSlope (beta), minus the slope of log radially
+   averaged power against log frequency from 1/64 to 1/4 cycles per pixel (0 for white noise);
+   blurRetention, the standard deviation left after a blur of sigma 4 px over contrast (about
+   0.07 for white noise). A flat window (contrast under 1e-6) has beta and retention 0. */
+PLB_API PlbError plbMeasureTexture(const float* image, int width, int height, int x0, int y0, int size,
+                                   double* contrast, double* spectralSlope, double* blurRetention);
+
 /* Returns the table of every object's parameters (name, type, range, default, meaning) as
    Markdown, the text of docs/parameters.md. */
 PLB_API const char* plbGetParameterMarkdown(void);

@@ -256,6 +256,17 @@ inline Anisotropy measure_anisotropy(const GreyImage& image, int x0, int y0, int
                 nullptr);
   return a;
 }
+// The texture figures of a drawn tone in a window (plbMeasureTexture).
+struct TextureFigures {
+  double contrast = 0, beta = 0, blur_retention = 0;
+};
+inline TextureFigures measure_texture(const GreyImage& image, int x0, int y0, int size) {
+  TextureFigures t;
+  detail::check(plbMeasureTexture(image.pixels.data(), image.width, image.height, x0, y0, size, &t.contrast,
+                                  &t.beta, &t.blur_retention),
+                nullptr);
+  return t;
+}
 // Writes the demo models as OBJ files into dir.
 inline void write_demo_models(const std::string& dir) { detail::check(plbWriteDemoModels(dir.c_str()), nullptr); }
 

@@ -1,3 +1,3 @@
 plb_layer(image
-  SOURCES image_pipeline.cpp metrics.cpp image_ops.cpp tone_calibration.cpp
+  SOURCES image_pipeline.cpp metrics.cpp texture_metrics.cpp image_ops.cpp tone_calibration.cpp
   DEPS core model device strokes)

@@ -94,7 +94,7 @@ bool is_speck(const GreyView& img, const Blob& b, const SpeckOptions& opt) {
   return n > 0 && ring / double(n) - inside > opt.contrast && double(alike) <= opt.alike * double(n);
 }
 
-void fft(std::vector<std::complex<double>>& a) {
+void fft1(std::vector<std::complex<double>>& a) {
   const size_t n = a.size();
   for (size_t i = 1, j = 0; i < n; ++i) {
     size_t bit = n >> 1;
@@ -117,6 +117,29 @@ void fft(std::vector<std::complex<double>>& a) {
 
 }  // namespace
 
+void check_window(const GreyView& img, int x0, int y0, int size, int min_size, const char* what) {
+  check_view(img, what);
+  if (size < min_size || size > 1024 || (size & (size - 1)))
+    fail(PLB_ERROR_OUT_OF_RANGE, std::string(what) + ": the window's size must be a power of two from " +
+                                     std::to_string(min_size) + " to 1024");
+  if (x0 < 0 || y0 < 0 || x0 > img.width - size || y0 > img.height - size)
+    fail(PLB_ERROR_OUT_OF_RANGE, std::string(what) + ": the window must lie inside the image");
+}
+
+void fft2(std::vector<std::complex<double>>& a, size_t n) {
+  std::vector<std::complex<double>> line(n);
+  for (size_t y = 0; y < n; ++y) {
+    std::copy(a.begin() + long(y * n), a.begin() + long((y + 1) * n), line.begin());
+    fft1(line);
+    std::copy(line.begin(), line.end(), a.begin() + long(y * n));
+  }
+  for (size_t x = 0; x < n; ++x) {
+    for (size_t y = 0; y < n; ++y) line[y] = a[y * n + x];
+    fft1(line);
+    for (size_t y = 0; y < n; ++y) a[y * n + x] = line[y];
+  }
+}
+
 SpeckCount count_specks(const GreyView& img, const SpeckOptions& opt) {
   check_view(img, "count_specks");
   SpeckCount out;
@@ -131,17 +154,13 @@ SpeckCount count_specks(const GreyView& img, const SpeckOptions& opt) {
 }
 
 Anisotropy anisotropy(const GreyView& img, int x0, int y0, int size) {
-  check_view(img, "anisotropy");
-  if (size < 8 || size > 1024 || (size & (size - 1)))
-    fail(PLB_ERROR_OUT_OF_RANGE, "anisotropy: the window's size must be a power of two from 8 to 1024");
-  if (x0 < 0 || y0 < 0 || x0 + size > img.width || y0 + size > img.height)
-    fail(PLB_ERROR_OUT_OF_RANGE, "anisotropy: the window must lie inside the image");
+  check_window(img, x0, y0, size, 8, "anisotropy");
   const size_t n = size_t(size);
   double mean = 0;
   for (int y = 0; y < size; ++y)
     for (int x = 0; x < size; ++x) mean += img.at(x0 + x, y0 + y);
   mean /= double(n * n);
-  std::vector<std::complex<double>> a(n * n), line(n);
+  std::vector<std::complex<double>> a(n * n);
   for (size_t y = 0; y < n; ++y)
     for (size_t x = 0; x < n; ++x) {
       // a radial Hann window: a separable one leaks the strong low frequencies along the axes
@@ -149,16 +168,7 @@ Anisotropy anisotropy(const GreyView& img, int x0, int y0, int size) {
       const double hann = r < 1 ? 0.5 + 0.5 * std::cos(kPi * r) : 0.0;
       a[y * n + x] = (img.at(x0 + int(x), y0 + int(y)) - mean) * hann;
     }
-  for (size_t y = 0; y < n; ++y) {
-    std::copy(a.begin() + long(y * n), a.begin() + long((y + 1) * n), line.begin());
-    fft(line);
-    std::copy(line.begin(), line.end(), a.begin() + long(y * n));
-  }
-  for (size_t x = 0; x < n; ++x) {
-    for (size_t y = 0; y < n; ++y) line[y] = a[y * n + x];
-    fft(line);
-    for (size_t y = 0; y < n; ++y) a[y * n + x] = line[y];
-  }
+  fft2(a, n);
   // mean power per frequency sample in each bin: the frequency lattice puts more samples on the
   // axes and diagonals than between them, which would read as a direction in plain noise
   constexpr int kBins = 36;

@@ -1,7 +1,9 @@
 // Measures of how a drawing looks (issue 10): black specks, the direction strokes show in a
-// window, and how well the blurred tone follows a reference. Images are intensities in [0, 1]
+// window, the texture of a flat tone in a window (issue 22), and how well the blurred tone
+// follows a reference. Images are intensities in [0, 1]
 // (1 = white paper), row-major.
 #pragma once
+#include <complex>
 #include <cstddef>
 #include <vector>
 
@@ -50,6 +52,28 @@ struct Anisotropy {
 // size: a power of two from 8 to 1024; the window must lie inside the image.
 Anisotropy anisotropy(const GreyView& img, int x0, int y0, int size);
 
+// The texture figures of a drawn tone (issue 22): whether a flat tone reads as graphite on paper
+// rather than an even grey with per-pixel noise. The window less its least-squares plane
+// a + b x + c y (the tone's gradient is not texture) gives:
+// - contrast: its standard deviation;
+// - beta: the spectral slope. Weighted by a separable Hann window, its power |FFT|^2 is averaged
+//   in 12 log-spaced radial bins from 1/64 to 1/4 cycles per pixel; beta is minus the
+//   least-squares slope of log mean power against log bin centre (sqrt(lo * hi)), empty bins
+//   skipped: 0 for white noise, larger where the coarse grain carries more of the contrast;
+// - blur_retention: the standard deviation of it blurred by a Gaussian of sigma 4 px (edges
+//   clamped), less its own plane, over the window less a 12 px border, divided by contrast:
+//   about 0.07 for white noise, more where the texture survives the eye's blur.
+// A window whose contrast is under kFlatContrast (float rounding of a plane is about 3e-8) is
+// flat: beta and blur_retention are 0.
+struct TextureFigures {
+  double contrast = 0, beta = 0, blur_retention = 0;
+};
+constexpr double kFlatContrast = 1e-6;
+
+// size: a power of two from 32 to 1024; the window must lie inside the image and hold finite
+// values.
+TextureFigures texture_figures(const GreyView& img, int x0, int y0, int size);
+
 // Separable Gaussian blur (edges clamped), radius 3 sigma.
 std::vector<float> gaussian_blur(const GreyView& img, double sigma);
 
@@ -64,5 +88,12 @@ struct ToneError {
 
 // Compares the tones of a drawing with a reference of the same size after a blur of sigma.
 ToneError tone_error(const GreyView& out, const GreyView& ref, double sigma = 3);
+
+// Shared by the window measures (metrics.cpp, texture_metrics.cpp). check_window fails
+// (PLB_ERROR_OUT_OF_RANGE, naming `what`) unless size is a power of two from min_size to 1024
+// and the size x size window at (x0, y0) lies inside img.
+void check_window(const GreyView& img, int x0, int y0, int size, int min_size, const char* what);
+// The 2-D discrete Fourier transform of an n x n row-major array, in place (n a power of two).
+void fft2(std::vector<std::complex<double>>& a, size_t n);
 
 }  // namespace plb
