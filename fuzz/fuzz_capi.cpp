@@ -584,8 +584,11 @@ void measure_image(Reader& r) {
   } else {
     double a, b, c, d;
     static const int sizes[] = {8, 16, 32, 4, 12, 0, -8, 1024, 2048};
-    plbMeasureAnisotropy(img.data(), w, h, int(r.byte() % 40) - 4, int(r.byte() % 40) - 4, r.pick(sizes), &a,
-                         &b, &c, r.byte() % 16 ? &d : nullptr);
+    const int x0 = int(r.byte() % 40) - 4, y0 = int(r.byte() % 40) - 4, size = r.pick(sizes);
+    if (r.byte() & 1)
+      plbMeasureAnisotropy(img.data(), w, h, x0, y0, size, &a, &b, &c, r.byte() % 16 ? &d : nullptr);
+    else
+      plbMeasureTexture(img.data(), w, h, x0, y0, size, &a, &b, r.byte() % 16 ? &c : nullptr);
   }
 }
 

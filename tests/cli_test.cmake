@@ -307,7 +307,8 @@ endif()
 
 # inspect: the measures of a drawing; a malformed window and a missing file are usage errors
 run(0 inspect ${WORK}/sheet.png --window 0,0,64 --reference ${WORK}/sheet.png)
-if(NOT last_out MATCHES "specks +[0-9]+" OR NOT last_out MATCHES "tone error +mean 0.0000" OR NOT last_out MATCHES "anisotropy")
+if(NOT last_out MATCHES "specks +[0-9]+" OR NOT last_out MATCHES "tone error +mean 0.0000" OR NOT last_out MATCHES "anisotropy"
+   OR NOT last_out MATCHES "texture: contrast [0-9.]+, beta -?[0-9.]+, blur retention [0-9.]+")
   message(FATAL_ERROR "inspect does not print its measures:\n${last_out}")
 endif()
 run(2 inspect ${WORK}/sheet.png --window 1,2)

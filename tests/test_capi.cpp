@@ -788,7 +788,7 @@ TEST_CASE("plbGetFieldRange gives the ranges of the parameter and scene tables",
   CHECK(plbGetFieldRange("paper", "dpi", nullptr, &hi) == PLB_ERROR_INVALID_ARGUMENT);
 }
 
-TEST_CASE("plbMeasureImage and plbMeasureAnisotropy measure what the test drew", "[capi][metrics]") {
+TEST_CASE("plbMeasureImage, plbMeasureAnisotropy and plbMeasureTexture measure what the test drew", "[capi][metrics]") {
   const int w = 128, h = 64;
   std::vector<float> img(size_t(w) * h, 0.8f), ref(size_t(w) * h, 0.7f);
   for (int k = 0; k < 4; ++k)
@@ -820,6 +820,21 @@ TEST_CASE("plbMeasureImage and plbMeasureAnisotropy measure what the test drew",
   CHECK(std::fabs(deg - 90) <= 5);
   CHECK(plbMeasureAnisotropy(stripes.data(), w, h, 100, 0, 64, &ratio, &deg, &r2, &d2) == PLB_ERROR_OUT_OF_RANGE);
   CHECK(plbMeasureAnisotropy(stripes.data(), w, h, 0, 0, 48, &ratio, &deg, &r2, &d2) == PLB_ERROR_OUT_OF_RANGE);
+  // the same stripes, a square wave of 0.4 and 0.9: deviation 0.25 (the plane taken out of a
+  // part period moves it by under 0.01). A blur of sigma 4 px leaves exp(-2 pi^2 16 / 36) of a
+  // period of 6 px; what is left is a ramp, the clamped edges tilting the plane fitted to the
+  // whole blurred window (0.054 in the reference script): under 0.1
+  double contrast = 0, beta = 0, retention = 0;
+  REQUIRE(plbMeasureTexture(stripes.data(), w, h, 64, 0, 64, &contrast, &beta, &retention) == PLB_ERROR_NONE);
+  CHECK(contrast == Approx(0.25).margin(0.01));
+  CHECK(retention < 0.1);
+  CHECK(std::isfinite(beta));
+  CHECK(plbMeasureTexture(stripes.data(), w, h, 0, 0, 16, &contrast, &beta, &retention) == PLB_ERROR_OUT_OF_RANGE);
+  CHECK(plbMeasureTexture(stripes.data(), w, h, 0, 32, 64, &contrast, &beta, &retention) == PLB_ERROR_OUT_OF_RANGE);
+  CHECK(plbMeasureTexture(stripes.data(), w, h, 0, 0, 64, &contrast, nullptr, &retention) ==
+        PLB_ERROR_INVALID_ARGUMENT);
+  stripes[5] = std::nanf("");
+  CHECK(plbMeasureTexture(stripes.data(), w, h, 0, 0, 64, &contrast, &beta, &retention) == PLB_ERROR_INVALID_ARGUMENT);
 }
 
 namespace {

@@ -20,8 +20,9 @@ from __future__ import annotations
 from ._core import (DAB_DTYPE, Batch, Device, DeviceInfo, EdgeKind, Field, NameSet, Paper, Parameter, Pencil,
                     Stroke, StrokeKind, ToneResult, Tool, default_device, devices, field_range, names,
                     parameter_markdown, parameters, version, version_info)
-from ._render import (Anisotropy, AreaTone, ImageMetrics, RenderReport, ToneChartEntry, anisotropy, measure,
-                      read_image, render, render_paper, tone_chart, write_demo_models, write_image)
+from ._render import (Anisotropy, AreaTone, ImageMetrics, RenderReport, TextureFigures, ToneChartEntry, anisotropy,
+                      measure, read_image, render, render_paper, texture_figures, tone_chart, write_demo_models,
+                      write_image)
 from ._strokes import StrokeSet, write_svg
 from .errors import (BuildFailed, Cancelled, DeviceFailure, Error, FileError, FileNotFound, InvalidArgument,
                      InvalidHandle, InvalidOperation, NoDevice, OutOfMemory, OutOfRange, UnknownError,
@@ -37,7 +38,8 @@ __all__ = [
     "field_range", "names", "NameSet",
     # rendering and images
     "render", "render_paper", "RenderReport", "AreaTone", "tone_chart", "ToneChartEntry", "write_demo_models",
-    "read_image", "write_image", "measure", "ImageMetrics", "anisotropy", "Anisotropy", "ToneResult",
+    "read_image", "write_image", "measure", "ImageMetrics", "anisotropy", "Anisotropy", "texture_figures",
+    "TextureFigures", "ToneResult",
     # strokes as data
     "Stroke", "StrokeSet", "StrokeKind", "EdgeKind", "Tool", "DAB_DTYPE", "write_svg",
     # errors

@@ -145,6 +145,7 @@ SIGNATURES: dict[str, tuple[object, list[object]]] = {
     "plbWriteGreyImage": (_i, [_s, _i, _i, _fp]),
     "plbMeasureImage": (_i, [_fp, _i, _i, _fp, _P(ImageMetrics)]),
     "plbMeasureAnisotropy": (_i, [_fp, _i, _i, _i, _i, _i, _dp, _dp, _dp, _dp]),
+    "plbMeasureTexture": (_i, [_fp, _i, _i, _i, _i, _i, _dp, _dp, _dp]),
     "plbGetParameterMarkdown": (_s, []),
     "plbGetFieldRange": (_i, [_s, _s, _dp, _dp]),
     "plbGetNameCount": (_i, [_i]),

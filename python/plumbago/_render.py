@@ -326,5 +326,29 @@ def anisotropy(image: ArrayLike, x0: int, y0: int, size: int) -> Anisotropy:
     return Anisotropy(r.value, d.value, r2.value, d2.value)
 
 
+@dataclass(frozen=True)
+class TextureFigures:
+    """The texture figures of a drawn tone in a window, less its least-squares plane: contrast
+    (its standard deviation), beta (the spectral slope from 1/64 to 1/4 cycles per pixel, 0 for
+    white noise) and blur_retention (the deviation a blur of sigma 4 px leaves, over contrast:
+    about 0.07 for white noise). docs/look.md."""
+
+    contrast: float
+    beta: float
+    blur_retention: float
+
+
+def texture_figures(image: ArrayLike, x0: int, y0: int, size: int) -> TextureFigures:
+    """Measures the texture of the size x size window at (x0, y0) of an image (size a power of two
+    from 32 to 1024, inside the image, finite values)."""
+    a = _floats(image)
+    if a.ndim != 2:
+        raise InvalidArgument(f"the image must be a 2-D array, not shape {a.shape}", 2)
+    c, b, r = (ctypes.c_double() for _ in range(3))
+    check(_L.plbMeasureTexture(_fptr(a), a.shape[1], a.shape[0], int(x0), int(y0), int(size), ctypes.byref(c),
+                               ctypes.byref(b), ctypes.byref(r)), None)
+    return TextureFigures(c.value, b.value, r.value)
+
+
 # the dataclass mirrors the C struct: one field per struct field (tests/test_binding.py)
 REPORT_FIELDS = [f.name for f in fields(RenderReport) if f.name not in ("json_text", "strokes")]

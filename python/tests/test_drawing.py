@@ -190,6 +190,15 @@ def test_image_files_and_measures(tmp_path):
     assert a.ratio > 5 and abs(a.degrees - 90) < 10
     with pytest.raises(plumbago.OutOfRange):
         plumbago.anisotropy(stripes, 0, 0, 48)  # not a power of two
+    # stripes of period 8: contrast 0.5 / sqrt(2) (less the plane of a part period: 0.01); a blur
+    # of sigma 4 px leaves exp(-2 pi^2 16 / 64) = 0.7% of them, and the clamped edges tilt the
+    # plane fitted to the blurred window, a ramp (0.054 in the reference script): under 0.1
+    t = plumbago.texture_figures(stripes, 0, 0, 64)
+    assert abs(t.contrast - 0.5 / np.sqrt(2)) < 0.01 and t.blur_retention < 0.1 and np.isfinite(t.beta)
+    flat = plumbago.texture_figures(np.full((64, 64), 0.6, np.float32), 0, 0, 64)
+    assert flat.contrast < 1e-6 and flat.beta == 0 and flat.blur_retention == 0
+    with pytest.raises(plumbago.OutOfRange):
+        plumbago.texture_figures(stripes, 0, 0, 16)  # under 32
 
 
 def test_devices_listing_and_properties(cl):
