@@ -65,6 +65,7 @@ set_source_files_properties(test_paper_texture.cpp PROPERTIES COMPILE_OPTIONS -f
 plb_test(test_tools test_tools.cpp)
 plb_test(test_strokes test_strokes.cpp)
 plb_test(test_render3d test_render3d.cpp)
+plb_test(test_line_choice test_line_choice.cpp)
 plb_test(test_scene test_scene.cpp)
 plb_test(test_accuracy test_accuracy.cpp)
 plb_test(test_metrics test_metrics.cpp)

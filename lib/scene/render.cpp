@@ -7,6 +7,7 @@
 
 #include "core/errors.h"
 #include "core/random.h"
+#include "scene/line_choice.h"
 
 namespace plb {
 
@@ -235,12 +236,13 @@ std::unique_ptr<Paper> render_scene(const std::shared_ptr<Device>& device, const
   progress("visibility", 0.01);
   AnalysisOptions ao;
   ao.crease_angle = scene.crease_angle, ao.coplanar_angle = scene.coplanar_angle, ao.shadows = scene.light.shadows;
-  const SceneAnalysis an = analyse_scene(*device, mesh, view, scene.light, ao);
+  SceneAnalysis an = analyse_scene(*device, mesh, view, scene.light, ao);
   if (an.visible_faces == 0)
     fail(PLB_ERROR_INVALID_OPERATION, "no part of the model is in front of the camera and on the paper");
   rep.visibility_seconds = an.seconds;
   rep.visible_faces = an.visible_faces, rep.regions = size_t(an.regions), rep.visible_regions = an.visible_regions;
   rep.visible_edges = an.visible_edges, rep.segments = an.segments.size(), rep.areas = an.areas.size();
+  an.segments = choose_scene_lines(an, mesh, scene, paper->committed());  // what the outline draws
   progress("tone value charts", 0.05);
   const auto tc = std::chrono::steady_clock::now();
   // the pressure scales of the charts only where a smooth area will use them
