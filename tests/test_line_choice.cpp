@@ -139,7 +139,7 @@ std::string write_model(const Dense& d) {
   return write_text(path, text);
 }
 
-// The fraction of the silhouette's length (sampled every cell) within a line width of a chosen line.
+// The fraction of the silhouette's length (sampled every cell) within `width` of a chosen line.
 double silhouette_kept(const std::vector<VisibleSegment>& all, const std::vector<VisibleSegment>& chosen, double width) {
   size_t n = 0, near = 0;
   for (const auto& s : all) {
@@ -270,7 +270,8 @@ TEST_CASE("dense meshes: far fewer outline strokes, the silhouette kept, tones n
       all_strokes += per * plb::outline_chains(an.segments, st.outline.edges).size();
       chosen_strokes += per * plb::outline_chains(chosen, st.outline.edges).size();
     }
-    const double width = plb::line_width_cells(full, paper->committed().get_float("dpi"));
+    // a silhouette this close to a kept line is drawn by it (the choice merges them)
+    const double width = plb::LineChoice{}.spacing * plb::kLineWidthMm * paper->committed().get_float("dpi") / 25.4;
     const double kept = silhouette_kept(an.segments, chosen, width);
     // the same drawing without outlines: how dark the shading alone leaves each area (the
     // shading of a strip a few cells wide spills over it from its neighbours, dilated by the tip)
@@ -297,7 +298,7 @@ TEST_CASE("dense meshes: far fewer outline strokes, the silhouette kept, tones n
                 << ", excess " << excess);
     CHECK(rep.outline_strokes == chosen_strokes);  // the render drew the choice
     CHECK(rep.outline_strokes * 2 <= all_strokes);
-    // Tolerance: a line width around the silhouette counts as drawing it (the stroke's width).
+    // Tolerance: a kept line within the merging distance (2 line widths) draws the silhouette.
     CHECK(kept >= 0.95);
     // Tolerance 0.1 (the issue's): outline strokes darken no area that much beyond its target.
     CHECK(excess <= 0.1);

@@ -3,11 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <numeric>
 #include <unordered_map>
 
 #include "core/geometry.h"
-#include "model/tip.h"
 
 namespace plb {
 
@@ -200,29 +198,6 @@ LineRoom segment_room(const std::vector<VisibleSegment>& segments, const Mesh& m
   return out;
 }
 
-double line_width_cells(const SceneSpec& scene, double dpi) {
-  double w = 0;
-  for (const StepSpec& st : scene.steps) {
-    if (st.outline.method == OutlineMethod::None) continue;
-    for (const ParamSet& p : st.outline.pencils) {
-      // the tip's narrowest extent (its line drawn with the narrow side across), every 5 degrees
-      const PencilState s = make_pencil_state(p);
-      double narrow = 1e300;
-      for (int k = 0; k < 36; ++k) {
-        const double c = std::cos(k * kPi / 36), sn = std::sin(k * kPi / 36);
-        double lo = 1e300, hi = -1e300;
-        for (size_t i = 0; i + 1 < s.polygon.size(); i += 2) {
-          const double v = s.polygon[i] * c + s.polygon[i + 1] * sn;
-          lo = std::min(lo, v), hi = std::max(hi, v);
-        }
-        narrow = std::min(narrow, hi - lo);
-      }
-      if (narrow < 1e300) w = std::max(w, narrow * tip_scale_cells(s, dpi, 1.0));
-    }
-  }
-  return w;
-}
-
 double line_importance(const VisibleSegment& s, const Mesh& mesh, const LineChoice& c) {
   switch (s.kind) {
     case EdgeKind::Silhouette: return 6;
@@ -287,7 +262,7 @@ std::vector<VisibleSegment> choose_lines(const std::vector<VisibleSegment>& segm
 std::vector<VisibleSegment> choose_scene_lines(const SceneAnalysis& an, const Mesh& mesh, const SceneSpec& scene,
                                                const ParamSet& paper) {
   LineChoice c;
-  c.width = line_width_cells(scene, paper.get_float("dpi"));
+  c.width = kLineWidthMm * paper.get_float("dpi") / 25.4;
   c.edges = 0;
   for (const StepSpec& st : scene.steps)
     if (st.outline.method != OutlineMethod::None) c.edges |= st.outline.edges;

@@ -28,10 +28,9 @@ struct LineChoice {
   unsigned edges = kAllEdges; // the kinds chosen among (edge_bit mask); others pass unchanged
 };
 
-// The outline's line width on the paper in cells: the widest line of the scene's outline
-// pencils, each its tip's narrowest extent (the lead thickness and point size at the paper's
-// dpi); 0 when no step draws an outline.
-double line_width_cells(const SceneSpec& scene, double dpi);
+// The width of the lead's line (mm) that line choice counts with: at the paper's dpi,
+// kLineWidthMm * dpi / 25.4 cells (2.95 at 150 dpi).
+constexpr double kLineWidthMm = 0.5;
 
 // How much a segment carries the form: silhouettes and boundaries most, then strong creases
 // (sharper first), material and shadow edges, weak creases, polygon edges last.
@@ -55,9 +54,10 @@ LineRoom segment_room(const std::vector<VisibleSegment>& segments, const Mesh& m
 std::vector<VisibleSegment> choose_lines(const std::vector<VisibleSegment>& segments, const Mesh& mesh,
                                          const LineChoice& c, const LineRoom* room = nullptr);
 
-// choose_lines of the analysis' segments among the kinds the scene's steps draw, with the scene's line width at the
-// paper's dpi ("dpi" of the paper's parameters); the segments unchanged when no step draws an
-// outline. When nothing is dropped or cut, the result equals `segments` (the same strokes).
+// choose_lines of the analysis' segments among the kinds the scene's steps draw, with lines of
+// kLineWidthMm at the paper's dpi ("dpi" of the paper's parameters) and the room of
+// segment_room; the segments unchanged when no step draws an outline. When nothing is dropped
+// or cut, the result equals the analysis' segments (the same strokes, the same seeds).
 std::vector<VisibleSegment> choose_scene_lines(const SceneAnalysis& an, const Mesh& mesh, const SceneSpec& scene,
                                                const ParamSet& paper);
 
