@@ -13,6 +13,7 @@
 #include "scene/line_choice.h"
 #include "scene/marks.h"
 #include "scene/render.h"
+#include "scene/scene_json.h"
 #include "support.h"
 
 using namespace plbtest;
@@ -139,11 +140,13 @@ std::string write_model(const Dense& d) {
   return write_text(path, text);
 }
 
-// The fraction of the silhouette's length (sampled every cell) within `width` of a chosen line.
-double silhouette_kept(const std::vector<VisibleSegment>& all, const std::vector<VisibleSegment>& chosen, double width) {
+// The fraction of the length of the lines of the kinds in `kinds` (sampled every cell) within
+// `width` of a chosen line.
+double lines_kept(const std::vector<VisibleSegment>& all, const std::vector<VisibleSegment>& chosen, double width,
+                  unsigned kinds = plb::edge_bit(EdgeKind::Silhouette)) {
   size_t n = 0, near = 0;
   for (const auto& s : all) {
-    if (s.kind != EdgeKind::Silhouette) continue;
+    if (!(kinds & plb::edge_bit(s.kind))) continue;
     const double l = std::hypot(s.b.x - s.a.x, s.b.y - s.a.y);
     for (int i = 0, k = std::max(1, int(l)); i <= k; ++i) {
       const Vec2 p{s.a.x + (s.b.x - s.a.x) * i / k, s.a.y + (s.b.y - s.a.y) * i / k};
@@ -272,7 +275,7 @@ TEST_CASE("dense meshes: far fewer outline strokes, the silhouette kept, tones n
     }
     // a silhouette this close to a kept line is drawn by it (the choice merges them)
     const double width = plb::LineChoice{}.spacing * plb::kLineWidthMm * paper->committed().get_float("dpi") / 25.4;
-    const double kept = silhouette_kept(an.segments, chosen, width);
+    const double kept = lines_kept(an.segments, chosen, width);
     // the same drawing without outlines: how dark the shading alone leaves each area (the
     // shading of a strip a few cells wide spills over it from its neighbours, dilated by the tip)
     plb::SceneSpec bare = full;
@@ -302,5 +305,34 @@ TEST_CASE("dense meshes: far fewer outline strokes, the silhouette kept, tones n
     CHECK(kept >= 0.95);
     // Tolerance 0.1 (the issue's): outline strokes darken no area that much beyond its target.
     CHECK(excess <= 0.1);
+  }
+}
+
+TEST_CASE("the bundled scenes at 768 cells: every line of the form drawn or merged", "[line_choice][render3d][opencl]") {
+  auto dev = opencl_device();
+  for (const char* name : {"cube_mass", "parallelepipeds", "church", "desk", "chair"}) {
+    plb::SceneSpec s = plb::load_scene_file(std::string(PLB_SOURCE_DIR) + "/examples/scenes/" + name + ".json");
+    s.size = 768;
+    if (s.steps.empty()) s.steps = plb::default_steps();
+    for (auto& st : s.steps) plb::apply_method_defaults(st);
+    const plb::Mesh mesh = plb::load_obj(s.model, s.up);
+    int W, H;
+    plb::scene_paper_size(s, mesh, W, H);
+    const plb::View view = plb::make_view(s.camera, mesh, W, H);
+    plb::AnalysisOptions ao;
+    ao.crease_angle = s.crease_angle, ao.coplanar_angle = s.coplanar_angle, ao.shadows = s.light.shadows;
+    const plb::SceneAnalysis an = plb::analyse_scene(*dev, mesh, view, s.light, ao);
+    plb::Paper paper(dev, W, H);
+    paper.pending = s.paper;
+    paper.commit();
+    const auto chosen = plb::choose_scene_lines(an, mesh, s, paper.committed());
+    // every line of the form is drawn, or merged into a kept line that draws it
+    const double merge = plb::LineChoice{}.spacing * plb::kLineWidthMm * paper.committed().get_float("dpi") / 25.4;
+    const unsigned form = plb::edge_bit(EdgeKind::Silhouette) | plb::edge_bit(EdgeKind::Boundary) | plb::edge_bit(EdgeKind::Crease);
+    const double kept = lines_kept(an.segments, chosen, merge, form);
+    std::printf("%s at 768: %zu segments chosen of %zu, form lines kept %.3f\n", name, chosen.size(), an.segments.size(), kept);
+    INFO(name << ": " << chosen.size() << " chosen of " << an.segments.size() << ", kept " << kept);
+    // Tolerance: a kept line within the merging distance (2 line widths) draws it.
+    CHECK(kept >= 0.98);
   }
 }
