@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -265,7 +266,9 @@ TEST_CASE("dense meshes: far fewer outline strokes, the silhouette kept, tones n
     plb::scene_paper_size(scene, mesh, W, H);
     const plb::View view = plb::make_view(scene.camera, mesh, W, H);
     const plb::SceneAnalysis an = plb::analyse_scene(*dev, mesh, view, scene.light, plb::AnalysisOptions{});
+    const auto t0 = std::chrono::steady_clock::now();
     const auto chosen = plb::choose_scene_lines(an, mesh, full, paper->committed());
+    const double choice_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     size_t all_strokes = 0, chosen_strokes = 0;
     for (const auto& st : full.steps) {
       if (st.outline.method == plb::OutlineMethod::None) continue;
@@ -295,8 +298,8 @@ TEST_CASE("dense meshes: far fewer outline strokes, the silhouette kept, tones n
       excess_all = std::max(excess_all, e);
       if (interior_cells(an.areas[k]) >= 64) excess = std::max(excess, e);
     }
-    std::printf("%s: %zu faces, outline strokes %zu of %zu, silhouette kept %.3f, worst tone excess %.3f (all areas %.3f), %.2f s\n",
-                d.name, rep.faces, rep.outline_strokes, all_strokes, kept, excess, excess_all, rep.total_seconds);
+    std::printf("%s: %zu faces, outline strokes %zu of %zu, silhouette kept %.3f, worst tone excess %.3f (all areas %.3f), %.2f s (choice %.1f ms)\n",
+                d.name, rep.faces, rep.outline_strokes, all_strokes, kept, excess, excess_all, rep.total_seconds, choice_ms);
     INFO(d.name << ": strokes " << rep.outline_strokes << " of " << all_strokes << ", silhouette " << kept
                 << ", excess " << excess);
     CHECK(rep.outline_strokes == chosen_strokes);  // the render drew the choice
