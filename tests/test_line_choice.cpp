@@ -278,7 +278,12 @@ TEST_CASE("dense meshes: far fewer outline strokes, the silhouette kept, tones n
     }
     // a silhouette this close to a kept line is drawn by it (the choice merges them)
     const double width = plb::LineChoice{}.spacing * plb::kLineWidthMm * paper->committed().get_float("dpi") / 25.4;
-    const double kept = lines_kept(an.segments, chosen, width);
+    // the figure's outline: the silhouettes that are not folds inside it
+    const plb::LineRoom room = plb::segment_room(an.segments, mesh, an);
+    std::vector<VisibleSegment> outline;
+    for (size_t i = 0; i < an.segments.size(); ++i)
+      if (!room.fold[i]) outline.push_back(an.segments[i]);
+    const double kept = lines_kept(outline, chosen, width);
     // the same drawing without outlines: how dark the shading alone leaves each area (the
     // shading of a strip a few cells wide spills over it from its neighbours, dilated by the tip)
     plb::SceneSpec bare = full;

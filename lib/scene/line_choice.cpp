@@ -189,6 +189,20 @@ LineRoom segment_room(const std::vector<VisibleSegment>& segments, const Mesh& m
   }
   out.room.assign(segments.size(), 1e300);
   out.inner.assign(segments.size(), -1);
+  out.fold.assign(segments.size(), 0);
+  const DepthBuffer& buf = an.vis.buf;
+  const auto covered = [&](double x, double y) {
+    const int cx = int(std::floor(x)), cy = int(std::floor(y));
+    return cx >= 0 && cy >= 0 && cx < buf.width && cy < buf.height && buf.face[size_t(cy) * size_t(buf.width) + size_t(cx)] >= 0;
+  };
+  for (size_t i = 0; i < segments.size(); ++i) {
+    const VisibleSegment& s = segments[i];
+    const double l = length(s.a, s.b);
+    if (s.kind != EdgeKind::Silhouette || l < 1e-9 || buf.face.empty()) continue;
+    // a fold: the model on both sides of the silhouette, 3 cells off its middle
+    const Vec2 m{0.5 * (s.a.x + s.b.x), 0.5 * (s.a.y + s.b.y)}, n{-(s.b.y - s.a.y) / l * 3, (s.b.x - s.a.x) / l * 3};
+    out.fold[i] = covered(m.x + n.x, m.y + n.y) && covered(m.x - n.x, m.y - n.y);
+  }
   for (size_t i = 0; i < segments.size(); ++i) {
     const size_t faces = segments[i].edge >= 0 && size_t(segments[i].edge) < mesh.edges.size() ? mesh.edges[size_t(segments[i].edge)].faces.size() : 0;
     if (sides[i].size() == 1 && faces >= 2) out.inner[i] = sides[i][0];
@@ -220,6 +234,7 @@ std::vector<VisibleSegment> choose_lines(const std::vector<VisibleSegment>& segm
   std::vector<std::vector<VisibleSegment>> parts(segments.size());
   for (size_t i = 0; i < segments.size(); ++i) {
     rank[i] = line_importance(segments[i], mesh, c), len[i] = length(segments[i].a, segments[i].b);
+    if (room && room->fold[i]) rank[i] = 4.9;  // below the outline of the figure, counted in its region's ink
     const bool form = segments[i].kind == EdgeKind::Silhouette || segments[i].kind == EdgeKind::Boundary;
     if (!(len[i] > 1e-9 && (c.edges & edge_bit(segments[i].kind)))) parts[i] = {segments[i]};  // not chosen among
     else if (form || !room || room->room[i] >= c.min_room * c.width) order.push_back(i);

@@ -5,6 +5,7 @@
 // left of a chain shorter than a few line widths goes. On a simple model every line is far from
 // the others and all are kept as they are.
 #pragma once
+#include <cstdint>
 #include <vector>
 
 #include "model/params.h"
@@ -44,6 +45,9 @@ struct LineRoom {
   std::vector<double> room;
   std::vector<int> inner;     // per segment: the region both its faces are in, else -1
   std::vector<double> cells;  // per region: its cells on the paper
+  // per segment: a silhouette inside the figure (a fold: the model on both sides of it), which
+  // ranks below the figure's outline and counts in its region's ink
+  std::vector<uint8_t> fold;
 };
 LineRoom segment_room(const std::vector<VisibleSegment>& segments, const Mesh& mesh, const SceneAnalysis& an);
 
