@@ -46,6 +46,7 @@ void tone_fields(PlbImageToneOptions& c, ImageToneOptions& lib, bool to_c) {
   pass(c.passes, lib.passes, to_c);
   pass(c.tooth, lib.tooth, to_c);
   pass(c.calibrate, lib.calibrate, to_c);
+  pass(c.drawn, lib.drawn, to_c);
 }
 void smudge_fields(PlbSmudgeOptions& c, SmudgeOptions& lib, bool to_c) {
   pass(c.spacing, lib.spacing, to_c);

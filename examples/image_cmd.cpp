@@ -67,8 +67,9 @@ void run_image(const plumbago::Device& dev, const ImageOptions& opt) {
   auto say = [&](const char* what, double s) {
     if (!opt.quiet) std::fprintf(stderr, "image: %s %.3f s (%dx%d, %s)\n", what, s, w, h, dev.string("name").c_str());
   };
+  const bool drawn = opt.method == "drawn";
   if (ref.width) {
-    if (opt.paper_from.empty()) {
+    if (opt.paper_from.empty() && !drawn) {
       // 3.5.3: h = i, mixed with the paper's own tooth (docs/model.md, "Image-based rendering")
       std::vector<float> hgt = paper.read(plumbago::Field::Height);
       for (size_t i = 0; i < hgt.size(); ++i) hgt[i] = (1 - opt.tooth) * ref.pixels[i] + opt.tooth * hgt[i];
@@ -84,14 +85,15 @@ void run_image(const plumbago::Device& dev, const ImageOptions& opt) {
     to.passes = opt.passes;
     to.tooth = opt.paper_from.empty() ? opt.tooth : 1.f;
     to.calibrate = opt.calibrate ? 1 : 0;
+    to.drawn = drawn ? 1 : 0;
     paper.draw_image(pencil, layered ? &dark : nullptr, ref.pixels, &to);
-    say("first stage (tone, one-cell pencil)", since(t0));
+    say(drawn ? "drawn (edge lines, hatching layers)" : "first stage (tone, one-cell pencil)", since(t0));
     if (!opt.quiet)
       std::fprintf(stderr, "image: the %s alone reaches %.3f on this paper%s%s (darkest %.3f)\n", opt.grade.c_str(),
                    to.darkestPencil, to.darkLayer ? ", layered with " : "",
                    to.darkLayer ? opt.dark_grade.c_str() : "", to.darkest);
     if (!opt.first_stage.empty()) paper.save(opt.first_stage);
-    if (opt.smudge) {
+    if (opt.smudge && !drawn) {  // the drawn method's strokes stay as the hand laid them
       auto blender = tool(dev, opt.blender, opt.blend_width_mm);
       auto eraser = tool(dev, "eraser", opt.erase_width_mm);
       PlbSmudgeOptions so = plumbago::default_smudge_options();

@@ -9,6 +9,7 @@ namespace plbcli {
 
 struct ImageOptions {
   std::string input;        // reference image (may be empty with paper_from)
+  std::string method = "drawn";  // drawn: edge lines and hatching; cells: the one-cell pencil (3.5.3, 4.4.2)
   std::string output = "pencil.png";
   std::string first_stage;  // also write the first stage here
   std::string paper_from;   // frottage: heights from this image

@@ -285,10 +285,15 @@ Command bench_command(CLI::App& app) {
 }
 
 Command image_command(CLI::App& app) {
-  auto* image = app.add_subcommand("image", "render an image in pencil: tone, then smudging and lifting (4.4.2)");
+  auto* image = app.add_subcommand("image", "render an image in pencil: edge lines and hatching (default), or the thesis's one-cell tone, smudging and lifting (4.4.2)");
   auto st = option_state<plbcli::ImageOptions>(image, "pencil.png");
   plbcli::ImageOptions& io = st->o;
   image->add_option("input", io.input, "reference image (any format OpenImageIO reads)")->check(CLI::ExistingFile);
+  image->add_option("--method", io.method,
+                    "drawn (default): the main edges as lines and the tone as hatching along the isophotes, as an artist "
+                    "copies a photograph; cells: the thesis's one-cell pencil per cell, then smudging and lifting (3.5.3, 4.4.2)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"drawn", "cells"}));
   image->add_option("--grade", io.grade, "pencil grade of the first stage")->capture_default_str()->check(library_value("pencil", "grade"));
   image->add_option("--dark-grade", io.dark_grade, "softer grade layered into the darks the grade cannot reach (none: never)")
       ->capture_default_str()

@@ -68,6 +68,7 @@ plb_test(test_render3d test_render3d.cpp)
 plb_test(test_scene test_scene.cpp)
 plb_test(test_accuracy test_accuracy.cpp)
 plb_test(test_metrics test_metrics.cpp)
+plb_test(test_image_drawn test_image_drawn.cpp)
 plb_test(test_look test_look.cpp)
 target_compile_definitions(test_look PRIVATE PLB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # stability under every mode: the core hard cases again, with each paper in an approximate mode

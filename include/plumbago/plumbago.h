@@ -475,6 +475,11 @@ typedef struct PlbImageToneOptions {
   float darkestPencil;  /* the darkest tone the pencil alone reaches on this paper */
   float darkest;        /* the darkest tone reached with the dark layer */
   int darkLayer;        /* 1 when the softer pencil was layered into the darks */
+  int drawn;            /* nonzero: drawn as an artist copies a photograph, the main edges as
+                           tapered lines (0.5 mm point) and the tone as layers of hatching along
+                           the isophotes, each dab pressed for the tone still missing (passes,
+                           extraPressure and calibrate unused; the default of plumbago image);
+                           0 (default): the one-cell pencil per cell described below */
 } PlbImageToneOptions;
 
 /* Fills options with the defaults (and its size field). */

@@ -1,3 +1,3 @@
 plb_layer(image
-  SOURCES image_pipeline.cpp metrics.cpp image_ops.cpp tone_calibration.cpp
+  SOURCES image_pipeline.cpp metrics.cpp image_ops.cpp tone_calibration.cpp image_edges.cpp image_drawn.cpp
   DEPS core model device strokes)

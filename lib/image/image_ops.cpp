@@ -4,6 +4,7 @@
 
 #include "core/errors.h"
 #include "device/paper_io.h"
+#include "image/image_drawn.h"
 #include "image/metrics.h"
 
 namespace plb {
@@ -41,6 +42,7 @@ ImageToneReport draw_image(Paper& p, const PencilState& pen, uint64_t version, c
   if (pen.is_tool() || (dark && dark->is_tool()))
     fail(PLB_ERROR_INVALID_ARGUMENT, "plbDrawImage: the first stage needs pencils, not a blender or eraser");
   const std::vector<float> img = image_of(p, intensity, count);
+  if (opt.drawn) return draw_image_drawn(p, pen, version, dark, dark_version, img);
   return draw_image_calibrated(p, pen, version, dark, dark_version, img, opt);
 }
 

@@ -16,6 +16,7 @@ struct ImageToneOptions {
   int passes = 16;            // passes of each pencil
   double tooth = 0.7;         // share of the paper's tooth in the heights: h = (1 - a) i + a tooth
   bool calibrate = true;      // false: the targets are the image's tones (uncalibrated)
+  bool drawn = false;         // true: edge lines and hatching layers (image_drawn.h), not the one-cell pencil
 };
 
 // Measured tone against target: achieved[k] is the mean tone a swatch drawn for target[k]

@@ -786,9 +786,11 @@ class Paper(_Handle):
 
     def draw_image(self, pencil: Pencil, intensity: ArrayLike, dark_pencil: Optional[Pencil] = None, *,
                    extra_pressure: Optional[float] = None, passes: Optional[int] = None,
-                   tooth: Optional[float] = None, calibrate: Optional[bool] = None) -> ToneResult:
+                   tooth: Optional[float] = None, calibrate: Optional[bool] = None,
+                   drawn: Optional[bool] = None) -> ToneResult:
         """The whole first stage, calibrated on swatches of this paper (plbDrawImage); options
-        left None keep the library's defaults. Set the heights first."""
+        left None keep the library's defaults. Set the heights first. drawn=True draws edge
+        lines and hatching layers instead (PlbImageToneOptions.drawn)."""
         o = _lib.ImageToneOptions()
         _L.plbDefaultImageToneOptions(ctypes.byref(o))
         if extra_pressure is not None:
@@ -799,6 +801,8 @@ class Paper(_Handle):
             o.tooth = float(tooth)
         if calibrate is not None:
             o.calibrate = 1 if calibrate else 0
+        if drawn is not None:
+            o.drawn = 1 if drawn else 0
         a = self._image(intensity)
         self._check(_L.plbDrawImage(self._h, pencil._h, dark_pencil._h if dark_pencil else None,
                                     _fptr(a), a.size, ctypes.byref(o)))

@@ -39,7 +39,8 @@ class ImageToneOptions(ctypes.Structure):
 
     _fields_ = [("size", ctypes.c_size_t), ("extraPressure", ctypes.c_float), ("passes", ctypes.c_int),
                 ("tooth", ctypes.c_float), ("calibrate", ctypes.c_int),
-                ("darkestPencil", ctypes.c_float), ("darkest", ctypes.c_float), ("darkLayer", ctypes.c_int)]
+                ("darkestPencil", ctypes.c_float), ("darkest", ctypes.c_float), ("darkLayer", ctypes.c_int),
+                ("drawn", ctypes.c_int)]
 
 
 class Dab(ctypes.Structure):
