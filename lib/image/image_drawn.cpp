@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "core/random.h"
 #include "image/image_pipeline.h"
@@ -87,7 +86,7 @@ void draw_edges(Paper& p, const PencilState& pen, uint64_t version, const std::v
   for (const EdgeLine& l : edge_lines(img, w, h, opt.edges)) {
     Character c = ch;
     const double strength = std::max(l.strength, 1e-6);
-    const double pl = opt.line_pressure * std::clamp(strength / (4 * opt.edges.high), 0.35, 1.0);
+    const double pl = opt.line_pressure * std::clamp(strength / (1.5 * opt.edges.high), 0.4, 1.0);
     c.pressure = tapered(pl, 0.15, 1.5 * dpi / 25.4 / l.length);
     add_stroke(batch, l.points, c, hash4(opt.seed, k++, 3, 2201), pen, version, PLB_STROKE_LINE, w, h,
                [&](size_t cell) { return std::clamp(mag[cell] / strength, 0.6, 1.4); });
@@ -102,7 +101,9 @@ struct Layer {
   double below, turn, fixed;
 };
 constexpr Layer kLayers[] = {{0.97, 0, 45}, {0.62, 90, 135}, {0.45, 45, 90}, {0.3, -45, 0}, {0.2, 0, 60}, {0.12, 90, 150}};
+constexpr double kMaxTurnCos = 0.82;  // cos 35 degrees
 constexpr double kDarkBelow = 0.35;  // strokes over darker targets take the dark pencil
+constexpr double kToneSigma = 1.2;   // the blur (cells) over which the tone still missing is measured
 constexpr int kNamedLayers = int(sizeof(kLayers) / sizeof(kLayers[0]));
 
 // The tone still missing per cell as a share of the tone now, 1 - target / now (a layer darkens
@@ -110,7 +111,7 @@ constexpr int kNamedLayers = int(sizeof(kLayers) / sizeof(kLayers[0]));
 std::vector<float> missing(Paper& p, const std::vector<float>& target_blur) {
   std::vector<float> now(target_blur.size());
   p.read(PLB_FIELD_INTENSITY, now.data());
-  now = gaussian_blur(GreyView{p.width(), p.height(), now.data()}, 2.0);
+  now = gaussian_blur(GreyView{p.width(), p.height(), now.data()}, kToneSigma);
   for (size_t c = 0; c < now.size(); ++c) now[c] = 1 - target_blur[c] / std::max(now[c], 1e-3f);
   return now;
 }
@@ -137,12 +138,16 @@ HatchField hatch_field(const std::vector<float>& img, int w, int h) {
   f.w = w, f.h = h;
   f.c2.resize(img.size()), f.s2.resize(img.size()), f.weight.resize(img.size());
   constexpr double kFlat = 0.006;  // |grad| per cell below which the fixed direction takes over
+  constexpr double kEdge = 0.02;   // and from twice this on, the gradient of an edge
   for (size_t c = 0; c < img.size(); ++c) {
     const double a = jxx[c] - jyy[c], b = 2 * jxy[c], m = std::hypot(a, b);
     // the isophote is across the gradient: its double angle is the gradient's turned by pi
     f.c2[c] = m > 1e-12 ? float(-a / m) : 1.f;
     f.s2[c] = m > 1e-12 ? float(-b / m) : 0.f;
-    f.weight[c] = float(std::clamp(std::sqrt(m) / kFlat - 0.5, 0.0, 1.0));
+    // strokes follow the form where the image shades gently; near a step (gradients of an edge)
+    // they keep the fixed direction and cross it, to be lifted there by their cells' pressure
+    const double g = std::sqrt(m), edge = std::clamp((g - kEdge) / kEdge, 0.0, 1.0);
+    f.weight[c] = float(std::clamp(g / kFlat - 0.5, 0.0, 1.0) * (1 - edge));
   }
   return f;
 }
@@ -153,28 +158,34 @@ std::vector<std::vector<Vec2>> hatch_paths(const HatchField& f, double turn, dou
   const double cx = f.w / 2.0, cy = f.h / 2.0, reach = std::hypot(f.w, f.h) / 2 + length;
   std::vector<std::vector<Vec2>> paths;
   uint32_t j = 0;
-  for (double v = -reach; v <= reach; v += spacing, ++j) {
+  // each layer's lattice shifted across its strokes, so a layer in the same direction as an
+  // earlier one lays its strokes between the earlier ones rather than on them
+  for (double v = -reach + unit_hash(seed, 0, 1, 2206) * spacing; v <= reach; v += spacing, ++j) {
     const double stagger = unit_hash(seed, j, 0, 2207) * length;
     uint32_t i = 0;
     for (double u = -reach - stagger; u <= reach; u += length, ++i) {
       const double sx = cx + u * d.x + v * n.x, sy = cy + u * d.y + v * n.y;
-      if (sx < 0 || sy < 0 || sx >= f.w || sy >= f.h) continue;
+      // seeds up to half a stroke outside the paper too: their strokes reach into its margins
+      if (std::max({-sx, -sy, sx - f.w, sy - f.h}) > length / 2) continue;
       const double half = 0.5 * length * (0.8 + 0.3 * unit_hash(seed, j, i, 2208));
       std::vector<Vec2> side[2];
       for (int s = 0; s < 2; ++s) {
         double x = sx, y = sy;
-        Vec2 prev = s ? Vec2{-d.x, -d.y} : d;
+        Vec2 prev = s ? Vec2{-d.x, -d.y} : d, first{};
         for (int step = 0; step < int(half); ++step) {
           Vec2 t = f.direction(x, y, turn, fixed);
           if (t.x * prev.x + t.y * prev.y < 0) t = Vec2{-t.x, -t.y};  // the field has no sign
+          if (step == 0) first = t;
+          // a stroke ends where the field turns it far from where it set out: streamlines that
+          // bend into a strong edge's band would otherwise bunch along it and leave gaps
+          if (t.x * first.x + t.y * first.y < kMaxTurnCos) break;
           prev = t;
           x += t.x, y += t.y;
-          if (x < 0 || y < 0 || x >= f.w || y >= f.h) break;
-          side[s].push_back(Vec2{x, y});
+          if (x >= 0 && y >= 0 && x < f.w && y < f.h) side[s].push_back(Vec2{x, y});
         }
       }
       std::vector<Vec2> path(side[1].rbegin(), side[1].rend());
-      path.push_back(Vec2{sx, sy});
+      if (sx >= 0 && sy >= 0 && sx < f.w && sy < f.h) path.push_back(Vec2{sx, sy});
       path.insert(path.end(), side[0].begin(), side[0].end());
       if (path.size() >= 3) paths.push_back(std::move(path));
     }
@@ -187,12 +198,11 @@ ImageToneReport draw_image_drawn(Paper& p, const PencilState& pencil, uint64_t v
   const int w = p.width(), h = p.height();
   check_image_size(w, h);
   const double dpi = p.committed().get_float("dpi"), cells = dpi / 25.4;
-  draw_edges(p, pencil, version, img, opt);
   const HatchField f = hatch_field(img, w, h);
-  const std::vector<float> target = gaussian_blur(GreyView{w, h, img.data()}, 2.0);
+  const std::vector<float> target = gaussian_blur(GreyView{w, h, img.data()}, kToneSigma);
   ImageToneReport rep;
   for (int k = 0; k < opt.max_layers; ++k) {
-    const Layer& l = kLayers[k < kNamedLayers ? k : k % 2];
+    const Layer& l = kLayers[k < kNamedLayers ? k : (k % 3 == 2)];  // corrections: mostly the first direction
     const double below = k < kNamedLayers ? l.below : 1.0;
     const std::vector<float> miss = missing(p, target);
     std::vector<float> press(miss.size(), 0.f);
@@ -200,7 +210,6 @@ ImageToneReport draw_image_drawn(Paper& p, const PencilState& pencil, uint64_t v
     for (size_t c = 0; c < miss.size(); ++c)
       if (target[c] < below && miss[c] > (k < kNamedLayers ? 0.f : 0.03f))
         press[c] = float(std::clamp(opt.gain * miss[c], 0.0, 1.0)), active += press[c] > 0.02f;
-    { double mm = 0; for (float v : miss) mm += std::fabs(v); fprintf(stderr, "layer %d active %zu mean|miss| %.4f\n", k, active, mm / miss.size()); }
     if (k >= kNamedLayers && active < miss.size() / 500) break;  // all but a few cells are as dark as asked
     const Character ch = base_character(point_for(pencil, dpi, opt.hatch_mm), 15);
     const Character dark_ch = dark ? base_character(point_for(*dark, dpi, opt.hatch_mm), 15) : ch;
@@ -228,6 +237,9 @@ ImageToneReport draw_image_drawn(Paper& p, const PencilState& pencil, uint64_t v
     }
     if (!batch.dabs.empty()) p.apply(batch);
   }
+  // the lines last, so that the tone the hatching matches is the hatching's own (lines drawn
+  // first would leave a light halo along them)
+  draw_edges(p, pencil, version, img, opt);
   std::vector<float> out(img.size());
   p.read(PLB_FIELD_INTENSITY, out.data());
   const std::vector<float> b = gaussian_blur(GreyView{w, h, out.data()}, 2.0);

@@ -14,12 +14,12 @@ namespace plb {
 
 struct DrawnImageOptions {
   double line_mm = 0.5;           // the edge lines' sharpened point
-  double line_pressure = 0.7;     // pressure of the strongest edges (weaker ones less)
+  double line_pressure = 0.8;     // pressure of the strongest edges (weaker ones less)
   double hatch_mm = 0.45;         // the hatching's point
   double hatch_spacing_mm = 0.8;  // between the strokes of one layer
   double stroke_mm = 9;           // length of one hatching stroke
-  double gain = 2.5;              // pressure per unit of tone still missing
-  int max_layers = 16;            // hatching layers at most (the later ones only correct)
+  double gain = 3.5;              // pressure per unit of tone still missing
+  int max_layers = 24;            // hatching layers at most (the later ones only correct)
   EdgeOptions edges;
   uint32_t seed = 1;
 };
