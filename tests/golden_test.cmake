@@ -6,6 +6,8 @@
 # Sans instead of a 5x7 bitmap font, on a sheet of 24-cell swatches (16 before: too narrow for
 # legible labels); every other image stayed byte-identical. The same
 # issue made chart --step count from 1, so the church's mass-shading chart is --step 2.
+# Issue 22 made `plumbago image` draw (edge lines, hatching) by default: image.png keeps the
+# one-cell method with --method cells, byte-identical, and image_drawn.png (new) is the default.
 # -DCLI=<plumbago> -DSRC=<source root> -DWORK=<scratch folder> [-DUPDATE=ON to store new images]
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
@@ -41,7 +43,8 @@ golden(strokes draw ${G}/strokes.json)
 golden(strokes_reference draw ${G}/strokes.json --device reference)
 golden(sphere testimage sphere --size 96)
 execute_process(COMMAND ${CLI} testimage sphere --size 96 -o ${WORK}/input.png RESULT_VARIABLE rc)
-golden(image image ${WORK}/input.png --quiet)
+golden(image image ${WORK}/input.png --method cells --quiet)
+golden(image_drawn image ${WORK}/input.png --quiet)
 
 if(failures)
   message(FATAL_ERROR "renders differ from the stored images:${failures} (outputs in ${WORK})")
