@@ -88,7 +88,9 @@ void run_image(const plumbago::Device& dev, const ImageOptions& opt) {
     to.drawn = drawn ? 1 : 0;
     paper.draw_image(pencil, layered ? &dark : nullptr, ref.pixels, &to);
     say(drawn ? "drawn (edge lines, hatching layers)" : "first stage (tone, one-cell pencil)", since(t0));
-    if (!opt.quiet)
+    if (!opt.quiet && drawn)
+      std::fprintf(stderr, "image: darkest reached %.3f%s\n", to.darkest, to.darkLayer ? " (strokes of the dark grade in the darks)" : "");
+    else if (!opt.quiet)
       std::fprintf(stderr, "image: the %s alone reaches %.3f on this paper%s%s (darkest %.3f)\n", opt.grade.c_str(),
                    to.darkestPencil, to.darkLayer ? ", layered with " : "",
                    to.darkLayer ? opt.dark_grade.c_str() : "", to.darkest);

@@ -298,23 +298,23 @@ Command image_command(CLI::App& app) {
   image->add_option("--dark-grade", io.dark_grade, "softer grade layered into the darks the grade cannot reach (none: never)")
       ->capture_default_str()
       ->check(library_value("pencil", "grade", "none"));
-  image->add_flag("!--no-calibrate", io.calibrate, "press for the image's tones as they are, not for tones calibrated on swatches");
-  image->add_option("--pressure", io.pressure, "extra pressure pa: each pass presses p = (tone now - i) pa")->capture_default_str()->check(CLI::Range(0.f, 10.f));
+  image->add_flag("!--no-calibrate", io.calibrate, "press for the image's tones as they are, not for tones calibrated on swatches (--method cells)");
+  image->add_option("--pressure", io.pressure, "extra pressure pa: each pass presses p = (tone now - i) pa (--method cells)")->capture_default_str()->check(CLI::Range(0.f, 10.f));
   image->add_option("--dpi", io.dpi, "paper resolution")->capture_default_str()->check(library_range("paper", "dpi"));
-  image->add_option("--tooth", io.tooth, "share of the paper's tooth in the heights, h = (1 - a) i + a tooth (0: h = i)")
+  image->add_option("--tooth", io.tooth, "share of the paper's tooth in the heights, h = (1 - a) i + a tooth (0: h = i) (--method cells)")
       ->capture_default_str()
       ->check(CLI::Range(0.f, 1.f));
-  image->add_option("--passes", io.passes, "passes of the one-cell pencil in the first stage")
+  image->add_option("--passes", io.passes, "passes of the one-cell pencil in the first stage (--method cells)")
       ->capture_default_str()
       ->check(CLI::Range(1, 100));
   image->add_option("--texture", io.texture, "paper preset that gives the tooth")
       ->capture_default_str()
       ->check(CLI::IsMember(plumbago::names(plumbago::NameSet::PaperPreset)));
-  image->add_option("--blender", io.blender, "tortillon or stump")->capture_default_str()->check(CLI::IsMember(plumbago::names(plumbago::NameSet::Blender)));
-  image->add_option("--blender-width", io.blend_width_mm, "blender width in mm")->capture_default_str()->check(CLI::Range(0.1f, 50.f));
-  image->add_option("--eraser-width", io.erase_width_mm, "eraser width in mm")->capture_default_str()->check(CLI::Range(0.1f, 50.f));
-  image->add_flag("!--no-smudge", io.smudge, "skip the second stage");
-  image->add_flag("!--no-erase", io.erase, "smudge, but do not lift highlights");
+  image->add_option("--blender", io.blender, "tortillon or stump (--method cells)")->capture_default_str()->check(CLI::IsMember(plumbago::names(plumbago::NameSet::Blender)));
+  image->add_option("--blender-width", io.blend_width_mm, "blender width in mm (--method cells)")->capture_default_str()->check(CLI::Range(0.1f, 50.f));
+  image->add_option("--eraser-width", io.erase_width_mm, "eraser width in mm (--method cells)")->capture_default_str()->check(CLI::Range(0.1f, 50.f));
+  image->add_flag("!--no-smudge", io.smudge, "skip the second stage (--method cells)");
+  image->add_flag("!--no-erase", io.erase, "smudge, but do not lift highlights (--method cells)");
   image->add_option("--first-stage", io.first_stage, "also write the first stage to this file");
   image->add_option("--paper-from", io.paper_from, "height image for the paper (frottage, fig. 3.28)")->check(CLI::ExistingFile);
   image->add_option("--strokes", io.strokes, "JSON file of scripted tool strokes (docs/strokes.md)")->check(CLI::ExistingFile);
