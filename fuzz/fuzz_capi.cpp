@@ -537,6 +537,7 @@ void draw_image(Reader& r) {
       if (r.byte() % 4 == 0) o.tooth = r.number();
       if (r.byte() % 4 == 0) o.extraPressure = r.number();
       if (r.byte() % 16 == 0) o.size = 0;
+      o.drawn = r.byte() % 4 == 0;  // the drawn method (issue 22): edge lines, hatching layers
       check(plbDrawImage(p, pen, dark, x.data(), n, &o), v1 && v2 && v3);
     }
   }
