@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <vector>
 
+#include "image/image_drawn.h"
 #include "image/image_edges.h"
 #include "image/metrics.h"
 #include "plumbago/plumbago.h"
@@ -81,6 +82,34 @@ TEST_CASE("drawn image: a step is one straight edge line along it", "[image]") {
   std::vector<float> ramp(size_t(w) * h);
   for (size_t c = 0; c < ramp.size(); ++c) ramp[c] = 0.3f + 0.004f * float(c % size_t(w));
   CHECK(plb::edge_lines(ramp, w, h).empty());
+}
+
+TEST_CASE("drawn image: hatching strokes follow the isophotes, turned per layer", "[image]") {
+  // a radial ramp (0.6 over 64 cells: 0.0094 per cell, where the field follows the image): its
+  // isophotes are circles about the centre
+  const int w = 128, h = 128;
+  std::vector<float> img(size_t(w) * h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      img[size_t(y) * w + x] = float(std::min(0.2 + 0.6 * std::hypot(x + 0.5 - 64, y + 0.5 - 64) / 64, 0.95));
+  const plb::HatchField f = plb::hatch_field(img, w, h);
+  for (double turn : {0.0, 90.0}) {
+    INFO("turned " << turn << " degrees");
+    size_t checked = 0;
+    for (const auto& path : plb::hatch_paths(f, turn * plb::kPi / 180, 45 * plb::kPi / 180, 4, 40, 7))
+      for (size_t i = 1; i < path.size(); ++i) {
+        const double mx = 0.5 * (path[i].x + path[i - 1].x) - 64, my = 0.5 * (path[i].y + path[i - 1].y) - 64;
+        const double r = std::hypot(mx, my);
+        if (r < 16 || r > 50) continue;  // away from the centre and from the flat rim
+        const double dx = path[i].x - path[i - 1].x, dy = path[i].y - path[i - 1].y, l = std::hypot(dx, dy);
+        // along the circle (turn 0) or across it (90): the cosine with the radius under 0.2
+        // (11.5 degrees; a step of one cell at r >= 16 turns the tangent by at most 3.6)
+        const double c = std::fabs(dx * mx + dy * my) / (l * r), sn = std::fabs(dx * my - dy * mx) / (l * r);
+        CHECK((turn == 0 ? c : sn) < 0.2);
+        ++checked;
+      }
+    CHECK(checked > 1000);
+  }
 }
 
 TEST_CASE("drawn image: a photograph's tones come through", "[image]") {
