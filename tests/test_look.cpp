@@ -278,3 +278,47 @@ TEST_CASE("outlines are lines: a lead's width, darker than beside, unbroken, no 
     CHECK(sil.longest_gap <= 2.0);
   }
 }
+
+TEST_CASE("flat mass-shaded faces read as graphite on tooth", "[look][character][opencl]") {
+  // Issue 22's texture figures (lib/image/metrics.h) in a 128-px window inside each flat face
+  // that takes a tone (target below 0.9; lighter faces hold too little lead to measure), on the
+  // mass-shaded bundled scenes and the default drawing of an OBJ: contrast >= 0.045 (a scanned
+  // graphite tone: 0.07), spectral slope beta in [1.0, 1.8] (scans 1.3-1.5, white noise 0) and
+  // blur retention >= 0.30 (scans 0.37-0.50, white noise 0.07), each face's mean tone within
+  // 0.03 of its target (the render report's interior mean).
+  auto dev = plbtest::opencl_device();
+  int faces = 0;
+  for (const std::string& name : {std::string("cube_mass"), std::string("parallelepipeds"), std::string("cube.obj")}) {
+    plb::SceneSpec scene = name == "cube.obj" ? plb::SceneSpec{} : plb::load_scene_file(kScenes + name + ".json");
+    if (name == "cube.obj") scene.model = kScenes + name;
+    scene.size = 768;
+    plb::RenderReport rep;
+    Rendered r;
+    r.paper = plb::render_scene(dev, scene, {}, &rep);
+    r.I = intensity(*r.paper);
+    plb::Mesh mesh = plb::load_obj(scene.model);
+    const plb::View view = plb::make_view(scene.camera, mesh, r.paper->width(), r.paper->height());
+    plb::AnalysisOptions ao;
+    ao.crease_angle = scene.crease_angle, ao.coplanar_angle = scene.coplanar_angle, ao.shadows = scene.light.shadows;
+    r.an = plb::analyse_scene(*dev, mesh, view, scene.light, ao);
+    for (const plb::ShadedArea& ar : r.an.areas) {
+      int x, y;
+      if (!ar.lighting.empty() || !window_inside(ar, 128, x, y)) continue;
+      const plb::AreaTone* t = nullptr;
+      for (const plb::AreaTone& a : rep.area_tones)
+        if (a.region == ar.region && a.shadow == ar.shadow) t = &a;
+      REQUIRE(t);
+      if (t->target >= 0.9) continue;
+      const plb::TextureFigures f = plb::texture_figures(r.img(), x, y, 128);
+      INFO(name << " area " << ar.region << " at " << x << "," << y << ": target " << t->target << ", achieved " << t->achieved
+                << "; contrast " << f.contrast << ", beta " << f.beta << ", blur retention " << f.blur_retention);
+      CHECK(std::fabs(t->achieved - t->target) <= 0.03);
+      CHECK(f.contrast >= 0.045);
+      CHECK(f.beta >= 1.0);
+      CHECK(f.beta <= 1.8);
+      CHECK(f.blur_retention >= 0.30);
+      ++faces;
+    }
+  }
+  CHECK(faces >= 5);
+}
