@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "core/geometry.h"
+#include "scene/marks.h"
 
 namespace plb {
 
@@ -277,10 +278,17 @@ std::vector<VisibleSegment> choose_lines(const std::vector<VisibleSegment>& segm
 std::vector<VisibleSegment> choose_scene_lines(const SceneAnalysis& an, const Mesh& mesh, const SceneSpec& scene,
                                                const ParamSet& paper) {
   LineChoice c;
-  c.width = kLineWidthMm * paper.get_float("dpi") / 25.4;
+  const double dpi = paper.get_float("dpi");
+  c.width = kLineWidthMm * dpi / 25.4;
   c.edges = 0;
+  double widest = 0;  // the widest line the steps draw (their pencils' sharpened points)
   for (const StepSpec& st : scene.steps)
-    if (st.outline.method != OutlineMethod::None) c.edges |= st.outline.edges;
+    if (st.outline.method != OutlineMethod::None) {
+      c.edges |= st.outline.edges;
+      if (!st.outline.pencils.empty())
+        widest = std::max(widest, line_width_cells(make_pencil(st.outline.pencils.front(), "")->state(), dpi));
+    }
+  if (widest > 0) c.width = widest;
   const LineRoom room = segment_room(an.segments, mesh, an);
   return choose_lines(an.segments, mesh, c, &room);
 }

@@ -29,7 +29,8 @@ struct LineChoice {
   unsigned edges = kAllEdges; // the kinds chosen among (edge_bit mask); others pass unchanged
 };
 
-// The width of the lead's line (mm) that line choice counts with: at the paper's dpi,
+// The width of the lead's line (mm) that line choice counts with when no step names a pencil
+// (else the widest line_width_cells of the steps' outline pencils): at the paper's dpi,
 // kLineWidthMm * dpi / 25.4 cells (2.95 at 150 dpi).
 constexpr double kLineWidthMm = 0.5;
 
@@ -58,10 +59,11 @@ LineRoom segment_room(const std::vector<VisibleSegment>& segments, const Mesh& m
 std::vector<VisibleSegment> choose_lines(const std::vector<VisibleSegment>& segments, const Mesh& mesh,
                                          const LineChoice& c, const LineRoom* room = nullptr);
 
-// choose_lines of the analysis' segments among the kinds the scene's steps draw, with lines of
-// kLineWidthMm at the paper's dpi ("dpi" of the paper's parameters) and the room of
-// segment_room; the segments unchanged when no step draws an outline. When nothing is dropped
-// or cut, the result equals the analysis' segments (the same strokes, the same seeds).
+// choose_lines of the analysis' segments among the kinds the scene's steps draw, with lines as
+// wide as the widest the steps' outline pencils draw (kLineWidthMm without one) at the paper's
+// dpi ("dpi" of the paper's parameters) and the room of segment_room; the segments unchanged
+// when no step draws an outline. When nothing is dropped or cut, the result equals the
+// analysis' segments (the same strokes, the same seeds).
 std::vector<VisibleSegment> choose_scene_lines(const SceneAnalysis& an, const Mesh& mesh, const SceneSpec& scene,
                                                const ParamSet& paper);
 
