@@ -2,6 +2,7 @@
 #include "scene/demo_models.h"
 #include "scene/render_request.h"
 #include "scene/report.h"
+#include "scene/scan.h"
 #include "scene/scene_json.h"
 #include "entry.h"
 
@@ -26,7 +27,7 @@ void render_into(PlbDeviceImpl& dev, SceneSpec scene, const PlbRenderOptions* op
   RenderCallbacks cb;
   cb.progress = progress_of(opt);
   cb.strokes = strokes_of(opt);
-  if (opt && opt->framesDir && *opt->framesDir) cb.frame = frame_writer(opt->framesDir);
+  if (opt && opt->framesDir && *opt->framesDir) cb.frame = frame_writer(opt->framesDir, scene.size);
   RenderReport rep;
   auto impl = std::make_unique<PlbPaperImpl>();
   impl->paper = render_scene(dev.device, scene, cb, &rep);
@@ -43,6 +44,19 @@ PLB_API void plbDefaultRenderOptions(PlbRenderOptions* o) {
   *o = PlbRenderOptions{};
   o->size = sizeof(PlbRenderOptions);
   o->seed = -1;
+}
+
+PLB_API PlbError plbScanIntensity(const float* intensity, int width, int height, float* out, int outWidth,
+                                  int outHeight) {
+  return code("plbScanIntensity", [&] {
+    if (!intensity || !out) fail(PLB_ERROR_INVALID_ARGUMENT, "intensity and out must not be NULL");
+    if (width < 1 || height < 1 || outWidth < 1 || outHeight < 1 || width > 65536 || height > 65536 ||
+        outWidth > 65536 || outHeight > 65536)
+      fail(PLB_ERROR_OUT_OF_RANGE, "plbScanIntensity: the sizes must be in [1, 65536]");
+    const std::vector<float> cells(intensity, intensity + size_t(width) * size_t(height));
+    const std::vector<float> scanned = scan_intensity(cells, width, height, outWidth, outHeight);
+    std::copy(scanned.begin(), scanned.end(), out);
+  });
 }
 
 PLB_API PlbError plbRenderScene(PlbDevice d, const char* path, const PlbRenderOptions* options, PlbPaper* outPaper,

@@ -45,7 +45,7 @@ void add_image_options(CLI::App* app, OutputOptions& o) {
           },
           "RRGGBB"))
       ->excludes(alpha);
-  app->add_option("--fields", o.fields, "also write the paper's fields (heights, graphite, clay, wax, saturation, intensity) as channels of one .exr");
+  app->add_option("--fields", o.fields, "also write the paper's fields (heights, graphite, clay, wax, saturation, intensity) as channels of one .exr, at the paper's cells (not resampled to the output's pixels)");
 }
 
 void add_svg_options(CLI::App* app, OutputOptions& o) {
@@ -55,7 +55,9 @@ void add_svg_options(CLI::App* app, OutputOptions& o) {
       ->check(CLI::IsMember({"cells", "mm"}));
 }
 
-void save_paper(const plumbago::Paper& paper, const std::string& path, const OutputOptions& o) {
+namespace {
+
+plumbago::SaveOptions save_options(const OutputOptions& o) {
   plumbago::SaveOptions so;
   so.bits = o.bits;
   so.alpha = o.alpha ? 1 : 0;
@@ -63,11 +65,26 @@ void save_paper(const plumbago::Paper& paper, const std::string& path, const Out
     so.tint = 1;
     parse_color(o.paper_color, so.paper);
   }
-  paper.save(path, so);
-  if (!o.fields.empty()) {
-    paper.save_fields(o.fields);
-    std::fprintf(stderr, "plumbago: wrote the paper's fields to %s\n", o.fields.c_str());
-  }
+  return so;
+}
+
+void save_fields(const plumbago::Paper& paper, const OutputOptions& o) {
+  if (o.fields.empty()) return;
+  paper.save_fields(o.fields);
+  std::fprintf(stderr, "plumbago: wrote the paper's fields to %s\n", o.fields.c_str());
+}
+
+}  // namespace
+
+void save_paper(const plumbago::Paper& paper, const std::string& path, const OutputOptions& o) {
+  paper.save(path, save_options(o));
+  save_fields(paper, o);
+}
+
+void save_scan(const plumbago::Paper& paper, const std::vector<float>& image, int width, int height,
+               const std::string& path, const OutputOptions& o) {
+  plumbago::write_image(path, width, height, image, save_options(o));
+  save_fields(paper, o);
 }
 
 void save_strokes(const plumbago::StrokeSet& strokes, const plumbago::Paper& paper, const OutputOptions& o) {

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include <string>
+#include <vector>
 
 #include "plumbago/plumbago.hpp"
 
@@ -35,6 +36,10 @@ void check_outputs(const std::string& image, const OutputOptions& o);
 void prepare_outputs(const OutputOptions& o);
 // Writes the paper's image to `path` as the options ask, and its fields when asked.
 void save_paper(const plumbago::Paper& paper, const std::string& path, const OutputOptions& o);
+// As save_paper, the image being `image` (width x height, e.g. the paper scanned to a render's
+// output size); the fields are still the paper's, at its cells.
+void save_scan(const plumbago::Paper& paper, const std::vector<float>& image, int width, int height,
+               const std::string& path, const OutputOptions& o);
 // Writes the strokes as SVG when asked (--svg), on the paper they were drawn on.
 void save_strokes(const plumbago::StrokeSet& strokes, const plumbago::Paper& paper, const OutputOptions& o);
 

@@ -144,8 +144,9 @@ Command render_command(CLI::App& app) {
   plbcli::RenderOptions& ro = st->o;
   render->add_option("input", ro.input, "scene file (.json, docs/scenes.md), model (.obj) or the name of a bundled scene (church, desk, ...)")->required();
   render->add_option("--frames", ro.frames, "folder that gets one image per drawing step (made as needed)");
-  render->add_option("--size", ro.size, "longest side of the paper in cells (default: the scene's, else 1024)")->check(library_range("scene", "paper.size"));
-  render->add_option("--dpi", ro.dpi, "paper resolution in cells per inch (default: the scene's, else 150)")->check(library_range("paper", "dpi"));
+  render->add_option("--size", ro.size, "longest side of the output image in pixels, the paper scanned to it (default: the scene's, else the paper's cells)")->check(library_range("scene", "paper.size"));
+  render->add_option("--paper-mm", ro.paper_mm, "longest side of the paper in mm (default: the scene's, else 210, A5's)")->check(library_range("scene", "paper.size_mm"));
+  render->add_option("--dpi", ro.dpi, "the paper's cells (grains) per inch: the simulation's scale (default: the scene's, else 127, 5 per mm)")->check(library_range("paper", "dpi"));
   render->add_option("--report", ro.report, "also write the render report (counts, times) as JSON");
   render->add_option("--up", ro.up, "the model's up axis, turned to +y: x, y, z or auto (default: the scene's, else y)")
       ->check(CLI::IsMember({"x", "y", "z", "auto"}));

@@ -45,6 +45,7 @@ void run_render(const plumbago::Device& dev, const RenderOptions& o) {
   bar.quiet = o.quiet;
   plumbago::RenderOptions opt;
   opt.paperSize = o.size;
+  opt.paperMm = o.paper_mm;
   opt.dpi = o.dpi;
   opt.seed = o.seed;
   opt.framesDir = o.frames.empty() ? nullptr : o.frames.c_str();
@@ -65,15 +66,16 @@ void run_render(const plumbago::Device& dev, const RenderOptions& o) {
     throw;
   }
   end_bar();
-  save_paper(paper, o.output, o.out);
+  save_scan(paper, plumbago::render_output(paper, rep), rep.outputWidth, rep.outputHeight, o.output, o.out);
   save_strokes(strokes, paper, o.out);
   if (rep.notices && *rep.notices && !o.quiet) std::fprintf(stderr, "render: note: %s", rep.notices);
   if (!o.quiet)
     std::fprintf(stderr,
-                 "render: wrote %s (%dx%d): %llu faces, %llu edges; visible %llu faces in %llu regions, %llu edges; "
+                 "render: wrote %s (%dx%d px, %.1f px/mm) of a paper of %.1f x %.1f mm in %dx%d cells (%.2f per mm): %llu faces, %llu edges; visible %llu faces in %llu regions, %llu edges; "
                  "%llu outline + %llu shading dabs; visibility %.2f s, charts %.2f s, outline %.2f s, shading %.2f s, "
                  "total %.2f s on %s\n",
-                 o.output.c_str(), rep.width, rep.height, (unsigned long long)rep.faces, (unsigned long long)rep.edges,
+                 o.output.c_str(), rep.outputWidth, rep.outputHeight, rep.outputPixelsPerMm, rep.paperWidthMm,
+                 rep.paperHeightMm, rep.width, rep.height, rep.cellsPerMm, (unsigned long long)rep.faces, (unsigned long long)rep.edges,
                  (unsigned long long)rep.visibleFaces, (unsigned long long)rep.visibleRegions,
                  (unsigned long long)rep.visibleEdges, (unsigned long long)rep.outlineDabs,
                  (unsigned long long)rep.shadingDabs, rep.visibilitySeconds, rep.chartSeconds, rep.outlineSeconds,

@@ -12,7 +12,8 @@ struct RenderOptions {
   std::string output = "drawing.png";
   std::string frames;         // folder for one frame per step, or empty
   std::string report;         // JSON file for the render report, or empty
-  int size = 0;               // longest paper side in cells; 0 = the scene's
+  int size = 0;               // longest side of the output in pixels; 0 = the scene's
+  double paper_mm = 0;        // longest side of the paper in mm; 0 = the scene's
   float dpi = 0;              // 0 = the scene's
   long long seed = -1;        // < 0 = the scene's
   std::string up;             // the model's up axis (x, y, z, auto); empty = the scene's

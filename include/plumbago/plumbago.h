@@ -520,8 +520,11 @@ typedef int (*PlbStrokesFunction)(void* userPtr, const char* stepName, const Plb
    only, and a size that stops before a field leaves it at its default (docs/versioning.md). */
 typedef struct PlbRenderOptions {
   size_t size;                  /* sizeof(PlbRenderOptions) */
-  int paperSize;                /* longest side of the paper in cells; 0 = the scene's */
-  float dpi;                    /* paper resolution; 0 = the scene's */
+  int paperSize;                /* longest side of the output image in pixels (the report's
+                                   outputWidth/outputHeight; the paper is resampled to it by
+                                   plbScanIntensity); 0 = the scene's (whose default is the
+                                   paper's cells) */
+  float dpi;                    /* the paper's cells (grains) per inch; 0 = the scene's */
   int64_t seed;                 /* < 0 = the scene's seed */
   const char* framesDir;        /* NULL, or a folder that gets one PNG per step and repeat */
   PlbProgressFunction progress; /* NULL = no progress reports */
@@ -531,6 +534,9 @@ typedef struct PlbRenderOptions {
   /* added after 0.1.0, like up: */
   PlbStrokesFunction strokes;   /* NULL = the strokes are not handed out */
   void* strokesUserPtr;
+  /* added after 0.1.0, like up: */
+  double paperMm;               /* longest side of the paper in mm, in [5, 2000]; 0 = the scene's
+                                   (default 210, A5); its cells are paperMm * dpi / 25.4 */
 } PlbRenderOptions;
 
 /* One shaded area of a render (a region of the model as seen, or the part of one in cast
@@ -563,10 +569,26 @@ typedef struct PlbRenderReport {
   /* added after 0.1.0 (a report of 0.1.0, with its smaller size, is filled up to its size): */
   uint64_t outlineStrokes;  /* outline strokes drawn (PlbStroke kind PLB_STROKE_OUTLINE) */
   uint64_t shadingStrokes;  /* strokes of the shading marks */
+  /* added after 0.1.0, like outlineStrokes: the sizes (width and height above are the paper's
+     cells, one per grain) */
+  int outputWidth, outputHeight; /* the output image's pixels (the paper resampled, see
+                                    PlbRenderOptions.paperSize and plbScanIntensity) */
+  double paperWidthMm, paperHeightMm; /* the paper's size in mm */
+  double cellsPerMm;        /* paper cells (grains) per mm: the paper's dpi / 25.4 */
+  double outputPixelsPerMm; /* output pixels per mm of paper */
 } PlbRenderReport;
 
 /* Fills options with the defaults (and its size field). */
 PLB_API void plbDefaultRenderOptions(PlbRenderOptions* options);
+/*
+ * Resamples a paper's intensity (width x height cells, e.g. from plbReadPaperIntensity) to
+ * outWidth x outHeight pixels as a scanner reads it: where the output is smaller, each pixel is
+ * the exact mean of the cells it covers (cells at its edges weighted by the part covered);
+ * where it is larger, the cells are interpolated linearly. out holds outWidth * outHeight
+ * values. A render's output is its paper scanned to the report's outputWidth x outputHeight.
+ */
+PLB_API PlbError plbScanIntensity(const float* intensity, int width, int height, float* out, int outWidth,
+                                  int outHeight);
 /*
  * Renders a scene into a new paper of the device: `path` is a scene file (JSON, docs/scenes.md)
  * or an OBJ model, drawn with the default scene (automatic camera and light, a sketchy

@@ -539,6 +539,22 @@ struct RenderReport : PlbRenderReport {
   }
 };
 
+// A paper's intensity (width x height cells) resampled to out_width x out_height pixels as a
+// scanner reads it (plbScanIntensity: area mean when smaller, linear when larger).
+inline std::vector<float> scan_intensity(const std::vector<float>& intensity, int width, int height, int out_width,
+                                         int out_height) {
+  if (intensity.size() != size_t(width) * size_t(height))
+    throw ApiError(ErrorCode::InvalidArgument, "the intensities are not width x height values");
+  std::vector<float> out(out_width > 0 && out_height > 0 ? size_t(out_width) * size_t(out_height) : 0);
+  detail::check(plbScanIntensity(intensity.data(), width, height, out.data(), out_width, out_height), nullptr);
+  return out;
+}
+// A render's output image: its paper scanned to the report's output size.
+inline std::vector<float> render_output(const Paper& paper, const PlbRenderReport& report) {
+  return scan_intensity(paper.read(Field::Intensity), paper.width(), paper.height(), report.outputWidth,
+                        report.outputHeight);
+}
+
 // Renders a scene file (.json) or OBJ model into a new paper; report may be null.
 inline Paper render_scene(const Device& d, const std::string& path, const PlbRenderOptions* options = nullptr,
                           RenderReport* report = nullptr) {

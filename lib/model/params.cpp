@@ -93,8 +93,9 @@ const std::vector<ParamSpec>& param_table() {
       {"pencil", "da_table", ParamType::Floats, 0, 0, 1, "", nullptr, 0, 19,
        "Damage adjustment da(P_d) for the 19 grades 9H..8B (3.4.5); empty = 1 - 0.95 i/18."},
       // ---- paper (3.3) ----
-      {"paper", "dpi", ParamType::Float, 10, 150, 4800, "", nullptr, 0, 0,
-       "Resolution in cells per inch; converts the lead thickness (mm) to cells."},
+      {"paper", "dpi", ParamType::Float, 10, 127, 4800, "", nullptr, 0, 0,
+       "Resolution in cells per inch, one cell a grain of the paper (127: 5 cells per mm, a grain of "
+       "0.2 mm); converts the lead thickness (mm) to cells."},
       {"paper", "weight", ParamType::Float, 0, 0.3, 1, "", nullptr, 0, 0,
        "Paper weight term w of the damage (3.4.5): 0 = very heavy paper, never damaged."},
       {"paper", "Fs", ParamType::Float, 0, 500, 100000, "", nullptr, 0, 0,

@@ -12,7 +12,7 @@ namespace plb {
 enum class Field : int {
   CameraAzimuth, CameraElevation, CameraFov, CameraMargin, CameraHeight,
   LightAzimuth, LightElevation, LightAmbient, LightDiffuse, LightSpecular, LightShininess,
-  PaperSize, PaperAspect, Seed, CreaseAngle, CoplanarAngle,
+  PaperSize, PaperMm, PaperAspect, Seed, CreaseAngle, CoplanarAngle,
   PressureScale, Repeat,
   OutlinePressure, OutlineStrokes, OutlineOvershoot, OutlineOffset,
   ShadingSpacing, ShadingDabSpacing, ChartSize, ChartPressure, ChartMaxPasses,
@@ -32,7 +32,7 @@ struct FieldSpec {
 constexpr double kByMethod = std::numeric_limits<double>::quiet_NaN();
 
 // clang-format off
-inline constexpr std::array<FieldSpec, 27> kFields{{
+inline constexpr std::array<FieldSpec, 28> kFields{{
   {Field::CameraAzimuth, "camera", "azimuth", false, -3600, 3600, false, 35, "degrees around the vertical axis; 0 looks along -z"},
   {Field::CameraElevation, "camera", "elevation", false, -89.9, 89.9, false, 25, "degrees above the horizon"},
   {Field::CameraFov, "camera", "fov", false, 1, 170, false, 30, "vertical field of view (degrees), perspective"},
@@ -44,7 +44,8 @@ inline constexpr std::array<FieldSpec, 27> kFields{{
   {Field::LightDiffuse, "light", "diffuse", false, 0, 1, false, 0.75, "kd"},
   {Field::LightSpecular, "light", "specular", false, 0, 1, false, 0, "ks"},
   {Field::LightShininess, "light", "shininess", false, 1, 1000, false, 10, "n"},
-  {Field::PaperSize, "top level", "paper.size", true, 16, 16384, false, 1024, "longest side of the paper in cells"},
+  {Field::PaperSize, "top level", "paper.size", true, 16, 16384, true, 0, "longest side of the output image in pixels; 0 = the paper's cells"},
+  {Field::PaperMm, "top level", "paper.size_mm", false, 5, 2000, false, 210, "longest side of the paper in mm (210: A5)"},
   {Field::PaperAspect, "top level", "paper.aspect", false, 0.1, 10, true, 0, "width / height; 0 = the shape of the model's projection"},
   {Field::Seed, "top level", "seed", true, 0, 4294967295.0, false, 1, "seeds every random choice of the strokes"},
   {Field::CreaseAngle, "top level", "crease_angle", false, 0, 180, false, 30, "adjacent faces meeting at more than this (degrees) make a crease"},
@@ -81,7 +82,8 @@ void check_field(Field f, double v);
 std::string field_path(const FieldSpec& s);
 // Returns the field with this path, or nullptr.
 const FieldSpec* find_field(const std::string& path);
-// The range of a scene's paper size (cells), for the C API's options.
+// The range of a render's output size (pixels on the longest side), for the C API's options;
+// the paper's cells on its longest side are held to the same range.
 inline constexpr double kMinPaperSize = field(Field::PaperSize).lo, kMaxPaperSize = field(Field::PaperSize).hi;
 
 }  // namespace plb

@@ -6,7 +6,9 @@
 #include <map>
 
 #include "core/errors.h"
+#include "core/number_text.h"
 #include "core/random.h"
+#include "scene/scan.h"
 
 namespace plb {
 
@@ -201,12 +203,38 @@ void draw_steps(Paper& paper, const SceneSpec& scene, const SceneAnalysis& an,
 }  // namespace
 
 void scene_paper_size(const SceneSpec& scene, const Mesh& mesh, int& width, int& height) {
+  check_field(Field::PaperMm, scene.paper_mm);
   check_field(Field::PaperSize, scene.size);
   check_field(Field::PaperAspect, scene.aspect);
+  // the simulation's cells: one per grain, dpi of them per inch
+  const double dpi = scene.paper.get_float("dpi"), cells = std::round(scene.paper_mm * dpi / 25.4);
+  if (!(cells >= kMinPaperSize && cells <= kMaxPaperSize))
+    fail(PLB_ERROR_OUT_OF_RANGE, "a paper of " + number_text(scene.paper_mm) + " mm at " + number_text(dpi) + " dpi is " +
+                                     number_text(cells) + " cells on its longest side; it must be in " +
+                                     range_text(Field::PaperSize) + ": choose a smaller paper.size_mm or dpi");
+  const int n = int(cells);
   const double aspect = scene.aspect > 0 ? scene.aspect : preferred_aspect(scene.camera, mesh);
-  width = aspect >= 1 ? scene.size : std::max(16, int(std::lround(scene.size * aspect)));
-  height = aspect >= 1 ? std::max(16, int(std::lround(scene.size / aspect))) : scene.size;
+  width = aspect >= 1 ? n : std::max(16, int(std::lround(n * aspect)));
+  height = aspect >= 1 ? std::max(16, int(std::lround(n / aspect))) : n;
 }
+
+namespace {
+
+// The report's sizes: the paper's in mm, its cells per mm, the output's pixels and pixels per mm
+// (and a notice when the output is finer than the grain).
+void report_sizes(RenderReport& rep, const SceneSpec& scene, double dpi) {
+  const double cells_per_mm = dpi / 25.4;
+  rep.cells_per_mm = cells_per_mm;
+  rep.paper_width_mm = rep.width / cells_per_mm, rep.paper_height_mm = rep.height / cells_per_mm;
+  output_size(scene.size, rep.width, rep.height, rep.output_width, rep.output_height);
+  rep.output_pixels_per_mm = rep.output_width / rep.paper_width_mm;
+  if (rep.output_width > rep.width)
+    rep.notices.push_back("the output (" + std::to_string(rep.output_width) + "x" + std::to_string(rep.output_height) +
+                          " px) is finer than the paper's grain (" + std::to_string(rep.width) + "x" +
+                          std::to_string(rep.height) + " cells): its pixels are interpolated between the cells");
+}
+
+}  // namespace
 
 std::unique_ptr<Paper> render_scene(const std::shared_ptr<Device>& device, const SceneSpec& scene0,
                                     const RenderCallbacks& cb, RenderReport* report) {
@@ -227,6 +255,7 @@ std::unique_ptr<Paper> render_scene(const std::shared_ptr<Device>& device, const
   int W, H;
   scene_paper_size(scene, mesh, W, H);
   rep.width = W, rep.height = H;
+  report_sizes(rep, scene, scene.paper.get_float("dpi"));
   const View view = make_view(scene.camera, mesh, W, H);
   // the paper first: a paper too large for the device fails before any work
   auto paper = std::make_unique<Paper>(device, W, H);

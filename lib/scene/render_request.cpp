@@ -11,6 +11,7 @@
 #include "device/paper_io.h"
 #include "scene/demo_models.h"
 #include "scene/fields.h"
+#include "scene/scan.h"
 #include "scene/scene_json.h"
 
 namespace plb {
@@ -37,8 +38,13 @@ void apply_render_options(SceneSpec& scene, const PlbRenderOptions* opt) {
   const auto has = [opt](size_t offset, size_t bytes) { return opt->size >= offset + bytes; };
   if (opt->paperSize != 0) {
     if (!in_range(Field::PaperSize, opt->paperSize))
-      fail(PLB_ERROR_OUT_OF_RANGE, "paperSize must be 0 or in " + range_text(Field::PaperSize));
+      fail(PLB_ERROR_OUT_OF_RANGE, "paperSize (the output's pixels) must be in " + range_text(Field::PaperSize));
     scene.size = opt->paperSize;
+  }
+  if (has(offsetof(PlbRenderOptions, paperMm), sizeof opt->paperMm) && opt->paperMm != 0) {
+    if (!in_range(Field::PaperMm, opt->paperMm))
+      fail(PLB_ERROR_OUT_OF_RANGE, "paperMm (the paper's longest side in mm) must be 0 or in " + range_text(Field::PaperMm));
+    scene.paper_mm = opt->paperMm;
   }
   if (opt->dpi != 0) scene.paper.set_float("dpi", opt->dpi);
   if (opt->seed >= 0) {
@@ -75,11 +81,13 @@ decltype(RenderCallbacks::strokes) strokes_of(const PlbRenderOptions* opt) {
   };
 }
 
-decltype(RenderCallbacks::frame) frame_writer(const std::string& dir) {
-  return [dir](int step, int repeat, const std::string&, Paper& paper) {
+decltype(RenderCallbacks::frame) frame_writer(const std::string& dir, int size) {
+  return [dir, size](int step, int repeat, const std::string&, Paper& paper) {
     char name[64];
     std::snprintf(name, sizeof name, "/step%02d_%02d.png", step + 1, repeat + 1);
-    write_grey(dir + name, paper.width(), paper.height(), read_intensity(paper));
+    int w, h;
+    output_size(size, paper.width(), paper.height(), w, h);
+    write_grey(dir + name, w, h, scan_intensity(read_intensity(paper), paper.width(), paper.height(), w, h));
   };
 }
 

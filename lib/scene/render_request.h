@@ -18,7 +18,7 @@ constexpr size_t kRenderOptionsSize010 = offsetof(PlbRenderOptions, up);
 
 // A scene file (JSON) or, for .obj (any case), the default scene of that model.
 SceneSpec scene_from_path(const char* path);
-// Applies the options' paper size, dpi, seed and up axis (NULL: none); validates them. A size
+// Applies the options' output size, paper size (mm), dpi, seed and up axis (NULL: none); validates them. A size
 // that stops before a later field leaves that field at its default.
 void apply_render_options(SceneSpec& scene, const PlbRenderOptions* options);
 // The progress callback of the options (empty when there is none).
@@ -26,8 +26,9 @@ decltype(RenderCallbacks::progress) progress_of(const PlbRenderOptions* options)
 // The strokes callback of the options, handing out each batch's strokes and dabs in C form
 // (empty when there is none, or the options are of 0.1.0, which had none).
 decltype(RenderCallbacks::strokes) strokes_of(const PlbRenderOptions* options);
-// A render frame callback writing dir/stepSS_RR.png (step and repeat from 1).
-decltype(RenderCallbacks::frame) frame_writer(const std::string& dir);
+// A render frame callback writing dir/stepSS_RR.png (step and repeat from 1), the paper scanned
+// to the output's size (`size` pixels on the longest side, 0: the paper's cells).
+decltype(RenderCallbacks::frame) frame_writer(const std::string& dir, int size);
 // The tone value chart of a scene's step (0-based), on the scene's paper.
 std::shared_ptr<const ToneChart> step_tone_chart(const std::shared_ptr<Device>& device,
                                                  const SceneSpec& scene, int step);

@@ -39,7 +39,13 @@
     "per shaded area: region, shadow, cells, target and achieved mean tone")                           \
   X(areaToneCount, area_tone_count, size_t, uint64_t, "area_tone_count", "shaded areas in area_tones") \
   X(outlineStrokes, outline_strokes, size_t, uint64_t, "outline_strokes", "outline strokes drawn")    \
-  X(shadingStrokes, shading_strokes, size_t, uint64_t, "shading_strokes", "strokes of the shading marks")
+  X(shadingStrokes, shading_strokes, size_t, uint64_t, "shading_strokes", "strokes of the shading marks") \
+  X(outputWidth, output_width, int, int, "output/width", "output image width in pixels")             \
+  X(outputHeight, output_height, int, int, "output/height", "output image height in pixels")         \
+  X(paperWidthMm, paper_width_mm, double, double, "paper/width_mm", "paper width in mm")             \
+  X(paperHeightMm, paper_height_mm, double, double, "paper/height_mm", "paper height in mm")         \
+  X(cellsPerMm, cells_per_mm, double, double, "paper/cells_per_mm", "paper cells (grains) per mm")   \
+  X(outputPixelsPerMm, output_pixels_per_mm, double, double, "output/pixels_per_mm", "output pixels per mm of paper")
 
 namespace plb {
 

@@ -223,6 +223,7 @@ SceneSpec parse_scene(const std::string& body, const std::string& base_dir) {
       json rest = json::object();
       for (auto p = v.begin(); p != v.end(); ++p) {
         if (p.key() == "size") s.size = int(number(*p, w + ".size", Field::PaperSize));
+        else if (p.key() == "size_mm") s.paper_mm = number(*p, w + ".size_mm", Field::PaperMm);
         else if (p.key() == "aspect") s.aspect = number(*p, w + ".aspect", Field::PaperAspect);
         else rest[p.key()] = *p;
       }

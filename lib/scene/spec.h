@@ -67,7 +67,8 @@ struct SceneSpec {
   CameraSpec camera;
   LightSpec light;
   ParamSet paper{"paper"};
-  int size = int(field(Field::PaperSize).def);  // longest side of the paper in cells
+  double paper_mm = field(Field::PaperMm).def;  // longest side of the paper in mm
+  int size = int(field(Field::PaperSize).def);  // longest side of the output in pixels; 0 = the paper's cells
   double aspect = field(Field::PaperAspect).def;  // width / height; 0 = the model's projected shape
   double crease_angle = field(Field::CreaseAngle).def;
   double coplanar_angle = field(Field::CoplanarAngle).def;

@@ -21,7 +21,7 @@ from ._core import (DAB_DTYPE, Batch, Device, DeviceInfo, EdgeKind, Field, NameS
                     Stroke, StrokeKind, ToneResult, Tool, default_device, devices, field_range, names,
                     parameter_markdown, parameters, version, version_info)
 from ._render import (Anisotropy, AreaTone, ImageMetrics, RenderReport, ToneChartEntry, anisotropy, measure,
-                      read_image, render, render_paper, tone_chart, write_demo_models, write_image)
+                      read_image, render, render_paper, scan, tone_chart, write_demo_models, write_image)
 from ._strokes import StrokeSet, write_svg
 from .errors import (BuildFailed, Cancelled, DeviceFailure, Error, FileError, FileNotFound, InvalidArgument,
                      InvalidHandle, InvalidOperation, NoDevice, OutOfMemory, OutOfRange, UnknownError,
@@ -36,7 +36,7 @@ __all__ = [
     "version", "version_info", "devices", "DeviceInfo", "parameters", "Parameter", "parameter_markdown",
     "field_range", "names", "NameSet",
     # rendering and images
-    "render", "render_paper", "RenderReport", "AreaTone", "tone_chart", "ToneChartEntry", "write_demo_models",
+    "render", "render_paper", "scan", "RenderReport", "AreaTone", "tone_chart", "ToneChartEntry", "write_demo_models",
     "read_image", "write_image", "measure", "ImageMetrics", "anisotropy", "Anisotropy", "ToneResult",
     # strokes as data
     "Stroke", "StrokeSet", "StrokeKind", "EdgeKind", "Tool", "DAB_DTYPE", "write_svg",

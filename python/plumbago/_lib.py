@@ -85,7 +85,7 @@ class RenderOptions(ctypes.Structure):
     _fields_ = [("size", ctypes.c_size_t), ("paperSize", ctypes.c_int), ("dpi", ctypes.c_float),
                 ("seed", ctypes.c_int64), ("framesDir", ctypes.c_char_p), ("progress", PROGRESS),
                 ("progressUserPtr", ctypes.c_void_p), ("up", ctypes.c_char_p),
-                ("strokes", STROKES_FUNCTION), ("strokesUserPtr", ctypes.c_void_p)]
+                ("strokes", STROKES_FUNCTION), ("strokesUserPtr", ctypes.c_void_p), ("paperMm", ctypes.c_double)]
 
 
 class AreaTone(ctypes.Structure):
@@ -126,6 +126,12 @@ class RenderReport(ctypes.Structure):
         ("areaToneCount", ctypes.c_uint64),
         ("outlineStrokes", ctypes.c_uint64),
         ("shadingStrokes", ctypes.c_uint64),
+        ("outputWidth", ctypes.c_int),
+        ("outputHeight", ctypes.c_int),
+        ("paperWidthMm", ctypes.c_double),
+        ("paperHeightMm", ctypes.c_double),
+        ("cellsPerMm", ctypes.c_double),
+        ("outputPixelsPerMm", ctypes.c_double),
     ]
 
 
@@ -218,6 +224,7 @@ SIGNATURES: dict[str, tuple[object, list[object]]] = {
     "plbRubPaper": (_i, [_v, _v, _f]),
     # 3D models
     "plbDefaultRenderOptions": (None, [_P(RenderOptions)]),
+    "plbScanIntensity": (_i, [_fp, _i, _i, _fp, _i, _i]),
     "plbRenderScene": (_i, [_v, _s, _P(RenderOptions), _P(_v), _P(RenderReport)]),
     "plbRenderSceneJSON": (_i, [_v, _s, _s, _P(RenderOptions), _P(_v), _P(RenderReport)]),
     "plbGetRenderReportJSON": (_s, [_P(RenderReport)]),

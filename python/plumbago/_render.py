@@ -69,6 +69,12 @@ class RenderReport:
     area_tone_count: int
     outline_strokes: int
     shading_strokes: int
+    output_width: int
+    output_height: int
+    paper_width_mm: float
+    paper_height_mm: float
+    cells_per_mm: float
+    output_pixels_per_mm: float
     json_text: str = field(default="", repr=False)
     strokes: Optional[StrokeSet] = field(default=None, repr=False)  # render(..., strokes=True)
 
@@ -117,14 +123,16 @@ def _model_path(text: Optional[str], base: Optional[str]) -> Optional[str]:
 
 
 def render_paper(scene: Scene, *, device: Optional[Device] = None, size: int = 0, dpi: float = 0.0,
-                 seed: int = -1, frames: Optional[PathLike] = None, progress: Optional[Progress] = None,
+                 paper_mm: float = 0.0, seed: int = -1, frames: Optional[PathLike] = None, progress: Optional[Progress] = None,
                  base_dir: Optional[PathLike] = None, up: Optional[str] = None,
                  strokes: Union[None, bool, StrokeSet, StrokesCallback] = None) -> tuple[Paper, RenderReport]:
-    """As render(), but returns the Paper (to draw on or read further) instead of its intensity."""
+    """As render(), but returns the Paper (to draw on or read further, at its cells) instead of
+    the output image (scan(paper.intensity(), report.output_width, report.output_height) is
+    that image)."""
     dev = device if device is not None else default_device()
     opt = _lib.RenderOptions()
     _L.plbDefaultRenderOptions(ctypes.byref(opt))
-    opt.paperSize, opt.dpi, opt.seed = int(size), float(dpi), int(seed)
+    opt.paperSize, opt.dpi, opt.paperMm, opt.seed = int(size), float(dpi), float(paper_mm), int(seed)
     opt.up = _b(up) if up is not None else None
     if frames is not None:
         os.makedirs(frames, exist_ok=True)
@@ -179,7 +187,7 @@ def render_paper(scene: Scene, *, device: Optional[Device] = None, size: int = 0
 
 
 def render(scene: Scene, *, device: Optional[Device] = None, size: int = 0, dpi: float = 0.0,
-           seed: int = -1, frames: Optional[PathLike] = None, progress: Optional[Progress] = None,
+           paper_mm: float = 0.0, seed: int = -1, frames: Optional[PathLike] = None, progress: Optional[Progress] = None,
            base_dir: Optional[PathLike] = None, up: Optional[str] = None,
            strokes: Union[None, bool, StrokeSet, StrokesCallback] = None) -> tuple[np.ndarray, RenderReport]:
     """Draws a 3D model in pencil; returns the intensity as a (height, width) float32 array and
@@ -187,8 +195,10 @@ def render(scene: Scene, *, device: Optional[Device] = None, size: int = 0, dpi:
 
     scene: a scene file (JSON, docs/scenes.md) or an OBJ model, or a scene as a dict or JSON
     text (relative model paths from base_dir, default the current folder). device: default
-    default_device(). size: the paper's longest side (0 = the scene's); dpi (0 = the scene's);
-    seed (< 0 = the scene's). up: the model's up axis, "x", "y", "z" or "auto" (None = the
+    default_device(). paper_mm: the paper's longest side in mm (0 = the scene's, default 210,
+    A5); dpi: the paper's cells (grains) per inch (0 = the scene's, default 127, 5 per mm);
+    size: the output's longest side in pixels, the paper scanned to it (0 = the scene's,
+    default the paper's cells); seed (< 0 = the scene's). up: the model's up axis, "x", "y", "z" or "auto" (None = the
     scene's; docs/scenes.md). frames: a folder (made if missing) that gets one PNG per step. progress(stage,
     fraction) is called along the way: returning False cancels (Cancelled), and an exception it
     raises ends the render and is re-raised here.
@@ -199,10 +209,22 @@ def render(scene: Scene, *, device: Optional[Device] = None, size: int = 0, dpi:
     (chunk a StrokeSet of that batch alone), and cancels the render by returning False; an
     exception it raises is re-raised here, as with progress.
     """
-    paper, report = render_paper(scene, device=device, size=size, dpi=dpi, seed=seed, frames=frames,
-                                 progress=progress, base_dir=base_dir, up=up, strokes=strokes)
+    paper, report = render_paper(scene, device=device, size=size, dpi=dpi, paper_mm=paper_mm, seed=seed,
+                                 frames=frames, progress=progress, base_dir=base_dir, up=up, strokes=strokes)
     with paper:
-        return paper.intensity(), report
+        return scan(paper.intensity(), report.output_width, report.output_height), report
+
+
+def scan(intensity: ArrayLike, width: int, height: int) -> np.ndarray:
+    """A paper's intensity (a (rows, columns) array of cells) resampled to width x height
+    pixels as a scanner reads it (plbScanIntensity): each pixel the exact mean of the cells it
+    covers where the output is smaller, linear interpolation where it is larger."""
+    a = _floats(intensity)
+    if a.ndim != 2:
+        raise InvalidArgument(f"scan takes a (rows, columns) array, not shape {a.shape}", 2)
+    out = np.empty((int(height), int(width)), np.float32)
+    check(_L.plbScanIntensity(_fptr(a), a.shape[1], a.shape[0], _fptr(out), int(width), int(height)), None)
+    return out
 
 
 @dataclass(frozen=True)

@@ -31,7 +31,7 @@ import numpy as np
 
 from .. import _core
 from .._core import PathLike
-from .._render import render_paper
+from .._render import render_paper, scan, write_image
 from ..errors import Error
 
 __all__ = ["Job", "Result", "scene_jobs", "turntable_jobs", "render_job", "run", "write_index", "local_cluster", "cli"]
@@ -47,9 +47,10 @@ class Job:
     name: str
     scene: Union[dict[str, Any], str]  # a scene object, or a scene or model file
     base_dir: Optional[str] = None
-    size: int = 0
+    size: int = 0  # the output's pixels on its longest side
     dpi: float = 0.0
     seed: int = -1
+    paper_mm: float = 0.0  # the paper's longest side in mm
     models: dict[str, bytes] = field(default_factory=dict, repr=False)  # shipped model files
 
     def with_models(self) -> "Job":
@@ -186,12 +187,13 @@ def render_job(job: Job, image_format: str = "png", array: bool = False, device:
         dev = _core.default_device(device)
         base = _model_dir(job.models) if job.models else job.base_dir
         paper, report = render_paper(job.scene, device=dev, size=job.size, dpi=job.dpi, seed=job.seed,
-                                     base_dir=base)
+                                     paper_mm=job.paper_mm, base_dir=base)
         with paper:
-            image = paper.intensity() if array else None
+            scanned = scan(paper.intensity(), report.output_width, report.output_height)
+            image = scanned if array else None
             with tempfile.TemporaryDirectory(prefix="plumbago-") as tmp:
                 out = os.path.join(tmp, f"image.{image_format}")
-                paper.save(out)
+                write_image(out, scanned)
                 with open(out, "rb") as f:
                     data = f.read()
         return Result(job.name, True, time.perf_counter() - t0, _where(), image=image, data=data,
