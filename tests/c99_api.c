@@ -58,7 +58,7 @@ int main(void) {
   /* a render's strokes through the callback */
   if (plbWriteDemoModels(".") != PLB_ERROR_NONE) return 14;
   plbDefaultRenderOptions(&render);
-  render.paperSize = 48;
+  render.paperMm = 9.6; /* 48 cells */
   render.strokes = count_strokes;
   render.strokesUserPtr = seen;
   report.size = sizeof report;

@@ -5,7 +5,10 @@
 # swatch.png once more, for its labels: they are drawn by OpenImageIO's text rendering in DejaVu
 # Sans instead of a 5x7 bitmap font, on a sheet of 24-cell swatches (16 before: too narrow for
 # legible labels); every other image stayed byte-identical. The same
-# issue made chart --step count from 1, so the church's mass-shading chart is --step 2.
+# issue made chart --step count from 1, so the church's mass-shading chart is --step 2. Issue 22
+# gave the paper a physical size and stored the renders again: the paper's default dpi became 127
+# (a grain of 0.2 mm) and --size the output's pixels, so each render names a paper (--paper-mm)
+# of as many cells as its output has pixels (160 px: 32 mm, 160 cells).
 # -DCLI=<plumbago> -DSRC=<source root> -DWORK=<scratch folder> [-DUPDATE=ON to store new images]
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
@@ -31,10 +34,10 @@ function(golden name)
 endfunction()
 
 foreach(scene cube_mass cube_hatching cube_feathering parallelepipeds church desk chair)
-  golden(${scene} render ${S}/${scene}.json --size 160 --quiet)
+  golden(${scene} render ${S}/${scene}.json --size 160 --paper-mm 32 --quiet)
 endforeach()
-golden(church_reference render ${S}/church.json --size 128 --device reference --quiet)
-golden(church_seed7 render ${S}/church.obj --size 128 --seed 7 --quiet)
+golden(church_reference render ${S}/church.json --size 128 --paper-mm 25.6 --device reference --quiet)
+golden(church_seed7 render ${S}/church.obj --size 128 --paper-mm 25.6 --seed 7 --quiet)
 golden(chart_church chart ${S}/church.json --step 2)
 golden(swatch swatch --size 24 --quiet)
 golden(strokes draw ${G}/strokes.json)

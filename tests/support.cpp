@@ -119,7 +119,7 @@ plb::SceneSpec quick_scene(const std::string& model, int size, const std::string
                            int max_passes) {
   plb::SceneSpec s;
   s.model = model;
-  s.size = size;
+  s.paper_mm = paper_mm_for(size);  // `size` cells
   plb::StepSpec st;
   st.outline.method = plb::OutlineMethod::Uniform;
   st.shading.method = plb::parse_method<plb::ShadingMethod>(shading);

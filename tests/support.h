@@ -85,6 +85,9 @@ std::unique_ptr<plb::ReferencePaper> run_reference(const PaperSpec& spec, const 
 
 // A small scene of one step: a uniform outline and `shading` matched to a chart of `chart_size`
 // entries of at most `max_passes` passes (quick to render).
+// The paper (longest side, mm) that is `cells` cells at `dpi`: tests keep their papers small.
+inline double paper_mm_for(int cells, double dpi = 127) { return cells * 25.4 / dpi; }
+
 plb::SceneSpec quick_scene(const std::string& model, int size, const std::string& shading, int chart_size,
                            int max_passes);
 

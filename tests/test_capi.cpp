@@ -638,7 +638,7 @@ TEST_CASE("3D scenes through the C API: render, report, progress, cancel, errors
   plbDefaultRenderOptions(&opt);
   CHECK(opt.size == sizeof(PlbRenderOptions));
   CHECK(opt.seed < 0);
-  opt.paperSize = 96;
+  opt.paperMm = 19.2;  // 96 cells at the default 127 dpi
   opt.progress = count_progress;
   PlbRenderReport rep{};
   rep.size = sizeof rep;
@@ -718,7 +718,7 @@ TEST_CASE("3D scenes through the C API: render, report, progress, cancel, errors
   PlbRenderOptions turned;
   plbDefaultRenderOptions(&turned);
   CHECK(turned.up == nullptr);
-  turned.paperSize = 64;
+  turned.dpi = 10;  // the A5 paper in 83 cells, as 0.1.0's size (no paperMm) reads it too
   const auto intensity = [&](const PlbRenderOptions& o) {
     PlbPaper p = nullptr;
     PlbRenderReport r{};
@@ -742,6 +742,103 @@ TEST_CASE("3D scenes through the C API: render, report, progress, cancel, errors
   CHECK(std::string(msg).find("PlbRenderOptions.up: up axis 'sideways' is not x, y, z or auto") != std::string::npos);
   turned.size = offsetof(PlbRenderOptions, up) - 1;
   CHECK(plbRenderScene(fx.dev, "chair.obj", &turned, &paper, nullptr) == PLB_ERROR_INVALID_ARGUMENT);
+}
+
+TEST_CASE("a render's paper has a physical size; its output is the paper scanned", "[capi][render][scan]") {
+  Fixture fx;
+  REQUIRE(plbWriteDemoModels(".") == PLB_ERROR_NONE);
+  // the cube on a paper of 40 mm: 200 cells at the default 127 dpi (5 per mm), whatever the output
+  PlbRenderOptions opt;
+  plbDefaultRenderOptions(&opt);
+  opt.paperMm = 40;
+  const auto render = [&](int pixels, PlbRenderReport& rep) {
+    opt.paperSize = pixels;
+    rep = PlbRenderReport{};
+    rep.size = sizeof rep;
+    PlbPaper paper = nullptr;
+    REQUIRE(plbRenderScene(fx.dev, "cube.obj", &opt, &paper, &rep) == PLB_ERROR_NONE);
+    std::vector<float> cells(size_t(rep.width) * size_t(rep.height));
+    REQUIRE(plbReadPaperField(paper, PLB_FIELD_INTENSITY, cells.data(), cells.size()) == PLB_ERROR_NONE);
+    plbReleasePaper(paper);
+    std::vector<float> out(size_t(rep.outputWidth) * size_t(rep.outputHeight));
+    REQUIRE(plbScanIntensity(cells.data(), rep.width, rep.height, out.data(), rep.outputWidth, rep.outputHeight) ==
+            PLB_ERROR_NONE);
+    return out;
+  };
+  PlbRenderReport r768, r3072;
+  const std::vector<float> at768 = render(768, r768), at3072 = render(3072, r3072);
+  CHECK(std::max(r768.width, r768.height) == 200);
+  CHECK(r3072.width == r768.width);  // the simulation does not depend on the output
+  CHECK(std::max(r768.outputWidth, r768.outputHeight) == 768);
+  CHECK(std::max(r3072.outputWidth, r3072.outputHeight) == 3072);
+  CHECK(r768.cellsPerMm == Approx(127 / 25.4));
+  CHECK(std::max(r768.paperWidthMm, r768.paperHeightMm) == Approx(40));
+  CHECK(r768.outputPixelsPerMm == Approx(768 / 40.0).epsilon(0.01));
+  CHECK(std::string(r768.notices).find("finer than the paper's grain") != std::string::npos);
+  // the 3072 px scan reduced to 768 (area mean) reads as the 768 px scan: blurred (sigma 3) tones
+  // within 0.02 (issue 22); both interpolate the same 200 cells, so only resampling differs
+  std::vector<float> reduced(at768.size());
+  REQUIRE(plbScanIntensity(at3072.data(), r3072.outputWidth, r3072.outputHeight, reduced.data(), r768.outputWidth,
+                           r768.outputHeight) == PLB_ERROR_NONE);
+  PlbImageMetrics m{};
+  m.size = sizeof m;
+  REQUIRE(plbMeasureImage(reduced.data(), r768.outputWidth, r768.outputHeight, at768.data(), &m) == PLB_ERROR_NONE);
+  CHECK(m.toneError <= 0.02);
+  CHECK(m.p5 < 0.9);  // something dark was drawn
+  // below the paper's cells: each pixel the mean of what it covers, the mean tone kept
+  PlbRenderReport r96;
+  const std::vector<float> at96 = render(96, r96);
+  CHECK(std::max(r96.outputWidth, r96.outputHeight) == 96);
+  CHECK((r96.notices == nullptr || std::string(r96.notices).find("finer") == std::string::npos));
+  double mean96 = 0, mean768 = 0;
+  for (float v : at96) mean96 += v;
+  for (float v : at768) mean768 += v;
+  CHECK(mean96 / double(at96.size()) == Approx(mean768 / double(at768.size())).margin(0.01));
+  // a paper outside [5, 2000] mm, or one of more than 16384 cells, is refused with the reason
+  opt.paperSize = 0;
+  opt.paperMm = 4;
+  PlbPaper paper = nullptr;
+  const char* msg = nullptr;
+  CHECK(plbRenderScene(fx.dev, "cube.obj", &opt, &paper, nullptr) == PLB_ERROR_OUT_OF_RANGE);
+  CHECK(plbGetDeviceError(fx.dev, &msg) == PLB_ERROR_OUT_OF_RANGE);
+  CHECK(std::string(msg).find("paperMm") != std::string::npos);
+  opt.paperMm = 2000;
+  opt.dpi = 400;
+  CHECK(plbRenderScene(fx.dev, "cube.obj", &opt, &paper, nullptr) == PLB_ERROR_OUT_OF_RANGE);
+  CHECK(plbGetDeviceError(fx.dev, &msg) == PLB_ERROR_OUT_OF_RANGE);
+  CHECK(std::string(msg).find("31496 cells") != std::string::npos);
+  CHECK(plbRenderSceneJSON(fx.dev, R"({"model": "cube.obj", "paper": {"size_mm": 3000}})", ".", nullptr, &paper,
+                           nullptr) == PLB_ERROR_OUT_OF_RANGE);
+  take(fx.dev);
+}
+
+TEST_CASE("plbScanIntensity: exact area means, linear growth, bad input", "[capi][scan]") {
+  // 3 cells to 2 pixels: each pixel covers 1.5 cells
+  const float row[3] = {0.f, 1.f, 0.5f};
+  float two[2] = {};
+  REQUIRE(plbScanIntensity(row, 3, 1, two, 2, 1) == PLB_ERROR_NONE);
+  CHECK(two[0] == Approx((0 + 0.5 * 1) / 1.5));
+  CHECK(two[1] == Approx((0.5 * 1 + 0.5) / 1.5));
+  // 4x4 to 2x2: block means
+  std::vector<float> grid(16);
+  for (size_t i = 0; i < grid.size(); ++i) grid[i] = float(i) / 15.f;
+  float quad[4] = {};
+  REQUIRE(plbScanIntensity(grid.data(), 4, 4, quad, 2, 2) == PLB_ERROR_NONE);
+  CHECK(quad[0] == Approx((0 + 1 + 4 + 5) / 60.0));
+  CHECK(quad[3] == Approx((10 + 11 + 14 + 15) / 60.0));
+  // 2 cells to 4 pixels: linear between the cell centres, clamped outside them
+  const float pair[2] = {0.f, 1.f};
+  float four[4] = {};
+  REQUIRE(plbScanIntensity(pair, 2, 1, four, 4, 1) == PLB_ERROR_NONE);
+  CHECK(four[0] == Approx(0));
+  CHECK(four[1] == Approx(0.25));
+  CHECK(four[2] == Approx(0.75));
+  CHECK(four[3] == Approx(1));
+  CHECK(plbScanIntensity(nullptr, 2, 1, four, 4, 1) == PLB_ERROR_INVALID_ARGUMENT);
+  CHECK(plbScanIntensity(pair, 2, 1, nullptr, 4, 1) == PLB_ERROR_INVALID_ARGUMENT);
+  CHECK(plbScanIntensity(pair, 0, 1, four, 4, 1) == PLB_ERROR_OUT_OF_RANGE);
+  CHECK(plbScanIntensity(pair, 2, 1, four, 4, -1) == PLB_ERROR_OUT_OF_RANGE);
+  take(nullptr);
 }
 
 TEST_CASE("paper strings: parameters, effects, bad names", "[capi][effects][opencl]") {

@@ -72,8 +72,8 @@ std::set<int> visible_edges(const plb::SceneAnalysis& a) {
 plb::SceneSpec shading_scene(const std::string& model_path, const std::string& method, int size) {
   plb::SceneSpec s;
   s.model = model_path;
-  s.size = size;
   s.paper.set_float("dpi", 100);
+  s.paper_mm = plbtest::paper_mm_for(size, 100);  // `size` cells
   plb::StepSpec st;
   st.name = "shade";
   st.shading.method = plb::parse_method<plb::ShadingMethod>(method);
@@ -568,7 +568,7 @@ TEST_CASE("hard scenes: camera inside the model, model behind the camera", "[ren
 TEST_CASE("the same scene and seed give identical bytes; progress reports and cancels", "[render3d][determinism][opencl]") {
   auto dev = opencl_device();
   plb::SceneSpec s = plb::load_scene_file(std::string(PLB_SOURCE_DIR) + "/examples/scenes/church.json");
-  s.size = 160;
+  s.paper_mm = plbtest::paper_mm_for(160);
   std::vector<double> fractions;
   plb::RenderCallbacks cb;
   cb.progress = [&](const std::string&, double f) {

@@ -74,7 +74,8 @@ TEST_CASE("docs/scenes.md documents every field of the field table", "[scene][do
 TEST_CASE("fields: ranges and the paper size range", "[scene][fields]") {
   CHECK(plb::kMinPaperSize == 16);
   CHECK(plb::kMaxPaperSize == 16384);
-  CHECK(plb::range_text(plb::Field::PaperSize) == "[16, 16384]");
+  CHECK(plb::range_text(plb::Field::PaperSize) == "0 or [16, 16384]");  // 0: the paper's cells
+  CHECK(plb::range_text(plb::Field::PaperMm) == "[5, 2000]");
   CHECK(plb::range_text(plb::Field::PaperAspect) == "0 or [0.1, 10]");
   CHECK(plb::in_range(plb::Field::PaperAspect, 0));
   CHECK(!plb::in_range(plb::Field::PaperAspect, 0.05));

@@ -40,7 +40,7 @@ const SphereRender& sphere_render() {
     SphereRender s;
     plb::write_demo_model("smooth_sphere.obj", "sphere");
     s.scene.model = "smooth_sphere.obj";
-    s.scene.size = 768;
+    s.scene.paper_mm = plbtest::paper_mm_for(768);
     s.scene.camera.azimuth = 30, s.scene.camera.elevation = 20;
     s.scene.light.azimuth = -50, s.scene.light.elevation = 35;
     s.scene.light.ambient = 0.2, s.scene.light.diffuse = 0.8, s.scene.light.specular = 0;

@@ -173,7 +173,7 @@ int seen_strokes(void* user, const char* name, const PlbStroke* s, size_t n, con
 TEST_CASE("a render hands out its strokes as it draws them; the report counts them", "[strokes][render]") {
   Fixture f;
   REQUIRE(plbWriteDemoModels(".") == PLB_ERROR_NONE);
-  const char* scene = R"({"model": "cube.obj", "paper": {"size": 96}, "steps": [
+  const char* scene = R"({"model": "cube.obj", "paper": {"size_mm": 19.2}, "steps": [
       {"name": "sketch", "outline": "sketchy"},
       {"name": "mass", "shading": "mass"},
       {"name": "lines", "outline": "uniform", "shading": "hatching"}]})";
@@ -265,6 +265,7 @@ TEST_CASE("options and reports of 0.1.0's size are read and filled up to their s
   plbDefaultRenderOptions(&old_opt.o);
   old_opt.o.size = offsetof(PlbRenderOptions, up);
   old_opt.o.paperSize = 64;
+  old_opt.o.dpi = 10;  // 0.1.0's options have no paperMm: the A5 paper at 10 dpi is 83 cells
   // garbage where a newer caller has its strokes callback: never read
   std::memset(reinterpret_cast<unsigned char*>(&old_opt.o) + offsetof(PlbRenderOptions, up), 0xab,
               sizeof(PlbRenderOptions) - offsetof(PlbRenderOptions, up));
@@ -276,7 +277,7 @@ TEST_CASE("options and reports of 0.1.0's size are read and filled up to their s
   old_rep.r.size = offsetof(PlbRenderReport, outlineStrokes);
   PlbPaper paper = nullptr;
   REQUIRE(plbRenderScene(f.dev, "cube.obj", &old_opt.o, &paper, &old_rep.r) == PLB_ERROR_NONE);
-  CHECK(std::max(old_rep.r.width, old_rep.r.height) == 64);
+  CHECK(std::max(old_rep.r.width, old_rep.r.height) == 83);
   CHECK(old_rep.r.outlineDabs > 0);
   CHECK(old_rep.r.size == offsetof(PlbRenderReport, outlineStrokes));
   const unsigned char* past = reinterpret_cast<const unsigned char*>(&old_rep.r) + offsetof(PlbRenderReport, outlineStrokes);

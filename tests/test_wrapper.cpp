@@ -45,7 +45,7 @@ TEST_CASE("wrapper: properties, errors and a render with its report") {
 
   plumbago::write_demo_models(".");
   plumbago::RenderOptions opt;
-  opt.paperSize = 64;
+  opt.paperMm = 12.8;  // 64 cells
   plumbago::RenderReport rep;
   plumbago::Paper drawing = plumbago::render_scene(dev, "cube.obj", &opt, &rep);
   CHECK(std::max(drawing.width(), drawing.height()) == 64);
@@ -83,7 +83,7 @@ TEST_CASE("wrapper: strokes as data, SVG, images for compositing") {
   // a render's strokes gathered, with its step names
   plumbago::write_demo_models(".");
   plumbago::RenderOptions opt;
-  opt.paperSize = 48;
+  opt.paperMm = 9.6;  // 48 cells
   plumbago::StrokeSet drawn;
   opt.record(drawn);
   plumbago::RenderReport rep;

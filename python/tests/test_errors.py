@@ -120,12 +120,12 @@ def test_every_code_has_its_class():
 
 def test_cancel_and_progress(box, cl):
     seen = []
-    img, report = plumbago.render(box, device=cl, size=80, progress=lambda stage, f: seen.append((stage, f)))
+    img, report = plumbago.render(box, device=cl, size=80, paper_mm=16, progress=lambda stage, f: seen.append((stage, f)))
     assert seen and all(isinstance(s, str) for s, _ in seen)
     fractions = [f for _, f in seen]
     assert fractions == sorted(fractions) and fractions[-1] == 1.0
     with raises(plumbago.Cancelled, 13):
-        plumbago.render(box, device=cl, size=80, progress=lambda stage, f: f < 0.2)
+        plumbago.render(box, device=cl, size=80, paper_mm=16, progress=lambda stage, f: f < 0.2)
 
 
 class Stop(Exception):
@@ -141,15 +141,15 @@ def test_progress_exception_reaches_the_caller(box, cl):
             raise Stop(f"stopped at {f:.2f}")
 
     with pytest.raises(Stop) as e:
-        plumbago.render(box, device=cl, size=80, progress=progress)
+        plumbago.render(box, device=cl, size=80, paper_mm=16, progress=progress)
     assert "stopped at" in str(e.value)
     assert isinstance(e.value.__cause__, plumbago.Cancelled)  # how the render ended
     assert calls[-1] > 0.3 and calls[-1] < 1.0  # the render stopped there
     # nothing is left over for the next call
-    img, _ = plumbago.render(box, device=cl, size=80, progress=lambda s, f: None)
+    img, _ = plumbago.render(box, device=cl, size=80, paper_mm=16, progress=lambda s, f: None)
     assert img.shape[1] == 80 or img.shape[0] == 80
     with pytest.raises(KeyboardInterrupt):  # Ctrl-C in a progress callback stops the render too
-        plumbago.render(box, device=cl, size=80, progress=lambda s, f: (_ for _ in ()).throw(KeyboardInterrupt()))
+        plumbago.render(box, device=cl, size=80, paper_mm=16, progress=lambda s, f: (_ for _ in ()).throw(KeyboardInterrupt()))
 
 
 def test_error_function_sees_errors_and_its_exceptions_propagate():

@@ -4,6 +4,7 @@ import json
 import os
 
 import numpy as np
+import pytest
 
 import plumbago
 from plumbago import RenderReport
@@ -11,9 +12,13 @@ from plumbago import RenderReport
 
 def test_render_returns_array_and_report(scenes, cl, tmp_path):
     path = os.path.join(scenes, "church.json")
-    img, rep = plumbago.render(path, device=cl, size=128, frames=tmp_path / "frames")
+    img, rep = plumbago.render(path, device=cl, size=128, paper_mm=25.6, frames=tmp_path / "frames")
     assert isinstance(rep, RenderReport) and img.dtype == np.float32
     assert img.shape == (rep.height, rep.width) and max(img.shape) == 128
+    # the paper in mm, its cells per mm (127 dpi: 5) and the output's pixels per mm
+    assert max(rep.paper_width_mm, rep.paper_height_mm) == pytest.approx(25.6)
+    assert rep.cells_per_mm == pytest.approx(5) and rep.output_pixels_per_mm == pytest.approx(5, rel=0.01)
+    assert (rep.output_width, rep.output_height) == (rep.width, rep.height)
     assert 0 <= img.min() < 0.6 and img.max() <= 1  # drawn, dark somewhere
     assert rep.faces > 0 and 0 < rep.visible_faces <= rep.faces and rep.outline_dabs > 0
     assert rep.area_tone_count == len(rep.area_tones) > 0
@@ -26,16 +31,16 @@ def test_render_returns_array_and_report(scenes, cl, tmp_path):
     # the same scene as a dict (relative model from base_dir) and as JSON text: the same drawing
     with open(path) as f:
         scene = json.load(f)
-    img2, _ = plumbago.render(scene, device=cl, size=128, base_dir=scenes)
-    img3, _ = plumbago.render(json.dumps(scene), device=cl, size=128, base_dir=scenes)
+    img2, _ = plumbago.render(scene, device=cl, size=128, paper_mm=25.6, base_dir=scenes)
+    img3, _ = plumbago.render(json.dumps(scene), device=cl, size=128, paper_mm=25.6, base_dir=scenes)
     assert np.array_equal(img, img2) and np.array_equal(img, img3)
     # seeds drive the strokes: another seed, another drawing of the same size
-    img4, _ = plumbago.render(scene, device=cl, size=128, base_dir=scenes, seed=99)
+    img4, _ = plumbago.render(scene, device=cl, size=128, paper_mm=25.6, base_dir=scenes, seed=99)
     assert img4.shape == img.shape and not np.array_equal(img4, img)
 
 
 def test_render_paper_can_be_drawn_on(scenes, cl):
-    paper, rep = plumbago.render_paper(os.path.join(scenes, "cube.obj"), device=cl, size=64)
+    paper, rep = plumbago.render_paper(os.path.join(scenes, "cube.obj"), device=cl, size=64, paper_mm=12.8)
     with paper:
         before = paper.intensity()
         assert paper.shape == before.shape == (rep.height, rep.width)
@@ -44,8 +49,13 @@ def test_render_paper_can_be_drawn_on(scenes, cl):
 
 
 def test_render_uses_the_default_device(scenes, monkeypatch):
-    img, rep = plumbago.render(os.path.join(scenes, "cube.obj"), size=48)
+    img, rep = plumbago.render(os.path.join(scenes, "cube.obj"), size=48, paper_mm=9.6)
     assert max(img.shape) == 48
+    # the output smaller than the paper: its scan by area means, the paper's mean tone kept
+    big, rep2 = plumbago.render(os.path.join(scenes, "cube.obj"), size=24, paper_mm=9.6)
+    assert max(big.shape) == 24 and (rep2.output_width, rep2.output_height) == big.shape[::-1]
+    assert abs(float(big.mean()) - float(img.mean())) < 0.01
+    assert plumbago.scan(img, 24, 24).shape == (24, 24)
     assert plumbago.default_device() is plumbago.default_device()  # opened once per process
 
 
@@ -53,12 +63,12 @@ def test_render_up_axis_reaches_the_library(scenes, cl):
     # "y" is the bundled models' own axis: the same drawing as no choice; a bad name is refused,
     # naming the field
     obj = os.path.join(scenes, "cube.obj")
-    a, _ = plumbago.render(obj, device=cl, size=64)
-    b, _ = plumbago.render(obj, device=cl, size=64, up="y")
-    c, _ = plumbago.render(obj, device=cl, size=64, up="x")
+    a, _ = plumbago.render(obj, device=cl, size=64, paper_mm=12.8)
+    b, _ = plumbago.render(obj, device=cl, size=64, paper_mm=12.8, up="y")
+    c, _ = plumbago.render(obj, device=cl, size=64, paper_mm=12.8, up="x")
     assert np.array_equal(a, b) and not np.array_equal(a, c)
     try:
-        plumbago.render(obj, device=cl, size=64, up="w")
+        plumbago.render(obj, device=cl, size=64, paper_mm=12.8, up="w")
         raise AssertionError("up='w' was accepted")
     except plumbago.Error as e:
         assert "PlbRenderOptions.up" in str(e)

@@ -90,7 +90,7 @@ def test_batch_svg(cl, tmp_path):
 
 def test_render_strokes(scenes, cl, tmp_path):
     obj = os.path.join(scenes, "cube.obj")
-    img, rep = plumbago.render(obj, device=cl, size=64, strokes=True)
+    img, rep = plumbago.render(obj, device=cl, size=64, paper_mm=12.8, strokes=True)
     s = rep.strokes
     assert isinstance(s, StrokeSet) and (s.width, s.height) == (rep.width, rep.height) and s.dpi > 0
     assert rep.outline_strokes > 0 and rep.shading_strokes > 0
@@ -108,7 +108,7 @@ def test_render_strokes(scenes, cl, tmp_path):
     assert len(paths) == len(s)
     # a callback sees the same strokes batch by batch, and handing them out changes no cell
     chunks = []
-    img2, _ = plumbago.render(obj, device=cl, size=64, strokes=lambda step, chunk: chunks.append((step, chunk)))
+    img2, _ = plumbago.render(obj, device=cl, size=64, paper_mm=12.8, strokes=lambda step, chunk: chunks.append((step, chunk)))
     assert np.array_equal(img, img2)
     assert sum(len(c) for _, c in chunks) == len(s) and sum(c.dabs.size for _, c in chunks) == s.dabs.size
     assert all(c.strokes[0].first_dab == 0 for _, c in chunks if len(c))  # each indexes its own dabs
@@ -117,7 +117,7 @@ def test_render_strokes(scenes, cl, tmp_path):
 def test_render_strokes_callback_cancels_and_raises(scenes, cl):
     obj = os.path.join(scenes, "cube.obj")
     with pytest.raises(plumbago.Cancelled):
-        plumbago.render(obj, device=cl, size=48, strokes=lambda step, chunk: False)
+        plumbago.render(obj, device=cl, size=48, paper_mm=9.6, strokes=lambda step, chunk: False)
 
     class Stop(Exception):
         pass
@@ -126,10 +126,10 @@ def test_render_strokes_callback_cancels_and_raises(scenes, cl):
         raise Stop(step)
 
     with pytest.raises(Stop) as e:
-        plumbago.render(obj, device=cl, size=48, strokes=boom)
+        plumbago.render(obj, device=cl, size=48, paper_mm=9.6, strokes=boom)
     assert isinstance(e.value.__cause__, plumbago.Cancelled)
     with pytest.raises(plumbago.InvalidArgument):
-        plumbago.render(obj, device=cl, size=48, strokes=3)
+        plumbago.render(obj, device=cl, size=48, paper_mm=9.6, strokes=3)
 
 
 def png_header(path):

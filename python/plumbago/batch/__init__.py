@@ -121,16 +121,16 @@ def _unique(names: Sequence[str]) -> list[str]:
 
 
 def scene_jobs(scenes: Iterable[Union[PathLike, Mapping[str, Any]]], size: int = 0, dpi: float = 0.0,
-               seed: int = -1) -> list[Job]:
+               seed: int = -1, paper_mm: float = 0.0) -> list[Job]:
     """One job per scene file, OBJ model (drawn with the default scene) or scene dict, named
     after its file."""
     loaded = [_load_scene(s) for s in scenes]
     names = _unique([n for n, _, _ in loaded])
-    return [Job(n, obj, base, size, dpi, seed) for n, (_, obj, base) in zip(names, loaded)]
+    return [Job(n, obj, base, size, dpi, seed, paper_mm) for n, (_, obj, base) in zip(names, loaded)]
 
 
 def turntable_jobs(scene: Union[PathLike, Mapping[str, Any]], views: int = 12, start: float = 0.0,
-                   size: int = 0, dpi: float = 0.0, seed: int = -1) -> list[Job]:
+                   size: int = 0, dpi: float = 0.0, seed: int = -1, paper_mm: float = 0.0) -> list[Job]:
     """`views` renders of one scene or model with the camera's azimuth swept around the model,
     start, start + 360/views, ... degrees (the automatic camera; the light keeps its place
     relative to the camera unless the scene puts it in the world)."""
@@ -147,7 +147,7 @@ def turntable_jobs(scene: Union[PathLike, Mapping[str, Any]], views: int = 12, s
         az = start + 360.0 * k / views
         view = copy.deepcopy(obj)
         view.setdefault("camera", {})["azimuth"] = az
-        jobs.append(Job(f"{name}-az{az:05.1f}", view, base, size, dpi, seed))
+        jobs.append(Job(f"{name}-az{az:05.1f}", view, base, size, dpi, seed, paper_mm))
     return jobs
 
 
@@ -360,8 +360,9 @@ def cli(argv: Optional[Sequence[str]] = None) -> int:
     arg("--turntable", type=int, metavar="N",
         help="N views of the one SCENE, the camera's azimuth swept through 360 degrees")
     arg("--start", type=float, default=0.0, metavar="DEG", help="azimuth of the first turntable view (default 0)")
-    arg("--size", type=int, default=0, help="longest side of the paper in cells (default: the scene's)")
-    arg("--dpi", type=float, default=0.0, help="paper resolution (default: the scene's)")
+    arg("--size", type=int, default=0, help="longest side of the output in pixels (default: the scene's, else the paper's cells)")
+    arg("--paper-mm", type=float, default=0.0, help="longest side of the paper in mm (default: the scene's, else 210)")
+    arg("--dpi", type=float, default=0.0, help="the paper's cells (grains) per inch (default: the scene's, else 127)")
     arg("--seed", type=int, default=-1, help="seed of every render (default: the scene's)")
     arg("--format", default="png", choices=FORMATS, help="image format (default png)")
     arg("--device", help="device config on the workers (default: $PLUMBAGO_DEVICE, else auto)")
@@ -377,9 +378,10 @@ def cli(argv: Optional[Sequence[str]] = None) -> int:
         ap.error("--turntable takes exactly one SCENE")
     try:
         if args.turntable is not None:
-            jobs = turntable_jobs(args.scenes[0], args.turntable, args.start, args.size, args.dpi, args.seed)
+            jobs = turntable_jobs(args.scenes[0], args.turntable, args.start, args.size, args.dpi, args.seed,
+                                  args.paper_mm)
         else:
-            jobs = scene_jobs(args.scenes, args.size, args.dpi, args.seed)
+            jobs = scene_jobs(args.scenes, args.size, args.dpi, args.seed, args.paper_mm)
     except ValueError as e:
         ap.error(str(e))
     cluster = client = None
