@@ -137,6 +137,7 @@ Result scene(const plumbago::Device& dev, const std::string& mode, bool quick, c
              const std::string& name) {
   nlohmann::json j = read_scene(dir, name);
   j["paper"]["size"] = quick ? 384 : 2048;
+  j["paper"]["size_mm"] = (quick ? 384 : 2048) / 5.0;  // as many cells (127 dpi) as the output's pixels
   j["paper"]["accuracy"] = mode;
   const std::string text = j.dump();
   plumbago::RenderReport rep;
@@ -337,6 +338,7 @@ nlohmann::json run_figures(const plumbago::Device& dev, const std::string& name,
       if (size == 2048 && sc != "church") continue;
       nlohmann::json j = read_scene(scenes, sc);
       j["paper"]["size"] = size;
+      j["paper"]["size_mm"] = size / 5.0;  // as many cells (127 dpi) as the output's pixels
       plumbago::RenderReport rep;
       const double c0 = cpu_seconds();
       t0 = Clock::now();

@@ -145,7 +145,7 @@ foreach(m cube parallelepipeds church desk chair)
     message(FATAL_ERROR "models did not write ${m}.obj")
   endif()
 endforeach()
-run(0 render ${SRC}/examples/scenes/church.json -o ${WORK}/church.png --size 160 --paper-mm 32 --frames ${WORK}/new/frames
+run(0 render ${SRC}/examples/scenes/church.json -o ${WORK}/church.png --size 160 --paper-mm 27.1 --frames ${WORK}/new/frames
     --report ${WORK}/reports/report.json)
 foreach(f church.png new/frames/step01_01.png new/frames/step04_01.png reports/report.json)
   if(NOT EXISTS ${WORK}/${f})
@@ -159,9 +159,9 @@ file(READ ${WORK}/reports/report.json report)
 if(NOT report MATCHES "\"visible_edges\"")
   message(FATAL_ERROR "the render report lacks visible_edges:\n${report}")
 endif()
-# the paper's size in mm, its cells per mm and the output's pixels per mm (32 mm in 160 cells)
-if(NOT report MATCHES "\"cells_per_mm\": (5\\.0|4\\.999)" OR NOT report MATCHES "\"pixels_per_mm\": (5\\.0|4\\.999)"
-   OR NOT last_err MATCHES "32\\.0( x [0-9.]+)? mm")
+# the paper's size in mm, its cells per mm and the output's pixels per mm (27.1 mm in 160 cells at church.json's 150 dpi)
+if(NOT report MATCHES "\"cells_per_mm\": 5\\.905" OR NOT report MATCHES "\"pixels_per_mm\": 5\\.90"
+   OR NOT last_err MATCHES "27\\.1( x [0-9.]+)? mm")
   message(FATAL_ERROR "the render report or summary lacks the paper's size:\n${report}\n${last_err}")
 endif()
 run(0 render ${WORK}/cube.obj -o ${WORK}/cube.png --size 96 --paper-mm 24.384 --dpi 100 --seed 3 -q)

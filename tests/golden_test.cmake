@@ -8,7 +8,9 @@
 # issue made chart --step count from 1, so the church's mass-shading chart is --step 2. Issue 22
 # gave the paper a physical size and stored the renders again: the paper's default dpi became 127
 # (a grain of 0.2 mm) and --size the output's pixels, so each render names a paper (--paper-mm)
-# of as many cells as its output has pixels (160 px: 32 mm, 160 cells).
+# of as many cells as its output has pixels (160 px: 32 mm, 160 cells). church.json sets its own
+# 150 dpi (27.1 mm for 160 cells): its renders, the chart, the swatch, the strokes and the image
+# renders stayed byte-identical; the scenes at the default dpi were stored again.
 # -DCLI=<plumbago> -DSRC=<source root> -DWORK=<scratch folder> [-DUPDATE=ON to store new images]
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
@@ -34,9 +36,13 @@ function(golden name)
 endfunction()
 
 foreach(scene cube_mass cube_hatching cube_feathering parallelepipeds church desk chair)
-  golden(${scene} render ${S}/${scene}.json --size 160 --paper-mm 32 --quiet)
+  set(mm 32)  # 160 cells at 127 dpi; church.json's paper is 150 dpi: 27.1 mm
+  if(scene STREQUAL "church")
+    set(mm 27.1)
+  endif()
+  golden(${scene} render ${S}/${scene}.json --size 160 --paper-mm ${mm} --quiet)
 endforeach()
-golden(church_reference render ${S}/church.json --size 128 --paper-mm 25.6 --device reference --quiet)
+golden(church_reference render ${S}/church.json --size 128 --paper-mm 21.68 --device reference --quiet)
 golden(church_seed7 render ${S}/church.obj --size 128 --paper-mm 25.6 --seed 7 --quiet)
 golden(chart_church chart ${S}/church.json --step 2)
 golden(swatch swatch --size 24 --quiet)

@@ -69,7 +69,7 @@ check_run("plumbago --version" ${bin} --version)
 if(NOT out MATCHES "^plumbago [0-9]+\\.[0-9]+\\.[0-9]+")
   message(FATAL_ERROR "plumbago --version printed: ${out}")
 endif()
-execute_process(COMMAND ${bin} render ${prefix}/share/plumbago/scenes/church.json -o ${T}/church.png --size 96 --paper-mm 19.2 -q
+execute_process(COMMAND ${bin} render ${prefix}/share/plumbago/scenes/church.json -o ${T}/church.png --size 96 --paper-mm 16.26 -q
                 WORKING_DIRECTORY / RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "the installed plumbago did not render the installed church (exit ${rc}):\n${err}")
@@ -79,7 +79,7 @@ if(size LESS 1000)
   message(FATAL_ERROR "the installed plumbago wrote a ${size}-byte church.png")
 endif()
 # by name, into a folder that does not exist yet: the same drawing
-execute_process(COMMAND ${bin} render church -o ${T}/by-name/church.png --size 96 --paper-mm 19.2 -q
+execute_process(COMMAND ${bin} render church -o ${T}/by-name/church.png --size 96 --paper-mm 16.26 -q
                 WORKING_DIRECTORY / RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "plumbago render church (a bundled scene by name) failed (exit ${rc}):\n${err}")

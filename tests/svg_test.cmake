@@ -17,10 +17,10 @@ function(run)
 endfunction()
 
 # the church in cells and in mm
-run(${CLI} render ${SRC}/examples/scenes/church.json --size 200 --paper-mm 40 -q -o ${WORK}/church.png
+run(${CLI} render ${SRC}/examples/scenes/church.json --size 200 --paper-mm 33.87 -q -o ${WORK}/church.png
     --svg ${WORK}/church.svg --report ${WORK}/church.json)
 run(${PYTHON} ${SRC}/tests/svg_check.py ${WORK}/church.svg ${WORK}/church.json ${WORK}/church.png ${RSVG})
-run(${CLI} render ${SRC}/examples/scenes/church.json --size 200 --paper-mm 40 -q -o ${WORK}/church_mm.png
+run(${CLI} render ${SRC}/examples/scenes/church.json --size 200 --paper-mm 33.87 -q -o ${WORK}/church_mm.png
     --svg ${WORK}/church_mm.svg --svg-units mm --report ${WORK}/church_mm.json)
 run(${PYTHON} ${SRC}/tests/svg_check.py ${WORK}/church_mm.svg ${WORK}/church_mm.json ${WORK}/church_mm.png ${RSVG})
 file(READ ${WORK}/church_mm.svg mm)

@@ -774,7 +774,7 @@ TEST_CASE("a render's paper has a physical size; its output is the paper scanned
   CHECK(r768.cellsPerMm == Approx(127 / 25.4));
   CHECK(std::max(r768.paperWidthMm, r768.paperHeightMm) == Approx(40));
   CHECK(r768.outputPixelsPerMm == Approx(768 / 40.0).epsilon(0.01));
-  CHECK(std::string(r768.notices).find("finer than the paper's grain") != std::string::npos);
+  CHECK(std::string(r3072.notices).find("finer than the paper's grain") != std::string::npos);  // the last render's
   // the 3072 px scan reduced to 768 (area mean) reads as the 768 px scan: blurred (sigma 3) tones
   // within 0.02 (issue 22); both interpolate the same 200 cells, so only resampling differs
   std::vector<float> reduced(at768.size());

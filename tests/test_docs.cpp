@@ -214,7 +214,7 @@ TEST_CASE("plumbago.h's enumerators are the name sets' rows", "[docs][names]") {
   };
   for (const Enum& e : {Enum{"PlbTool", "PLB_", PLB_NAMES_TOOL}, Enum{"PlbStrokeKind", "PLB_STROKE_", PLB_NAMES_STROKE_KIND},
                         Enum{"PlbEdgeKind", "PLB_EDGE_", PLB_NAMES_EDGE_KIND}}) {
-    const std::regex body("typedef enum " + std::string(e.type) + " \\{([^}]*)\\}");
+    const std::regex body("typedef enum " + std::string(e.type) + "[^{]*\\{([^}]*)\\}");  // PLB_ENUM_TYPE between
     std::smatch m;
     REQUIRE(std::regex_search(header, m, body));
     const std::string text = m[1].str();

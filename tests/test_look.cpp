@@ -58,7 +58,7 @@ struct Rendered {
 
 Rendered render_768(const std::shared_ptr<plb::Device>& dev, const char* name) {
   plb::SceneSpec scene = plb::load_scene_file(kScenes + name + ".json");
-  scene.paper_mm = plbtest::paper_mm_for(768);
+  scene.paper_mm = plbtest::paper_mm_for(768, scene.paper.get_float("dpi"));
   Rendered r;
   r.paper = plb::render_scene(dev, scene, {}, nullptr);
   r.I = intensity(*r.paper);
@@ -76,7 +76,7 @@ TEST_CASE("no black specks on any bundled scene at 768 px", "[look][opencl]") {
   auto dev = plbtest::opencl_device();
   for (const char* name : {"cube_mass", "cube_hatching", "cube_feathering", "parallelepipeds", "church", "desk", "chair", "sphere"}) {
     plb::SceneSpec scene = plb::load_scene_file(kScenes + name + ".json");
-    scene.paper_mm = plbtest::paper_mm_for(768);
+    scene.paper_mm = plbtest::paper_mm_for(768, scene.paper.get_float("dpi"));
     auto paper = plb::render_scene(dev, scene, {}, nullptr);
     const std::vector<float> I = intensity(*paper);
     const plb::SpeckCount s = plb::count_specks({paper->width(), paper->height(), I.data()});
@@ -131,7 +131,7 @@ TEST_CASE("after every step, each region's tone is near its target, darker targe
   auto dev = plbtest::opencl_device();
   for (const char* name : {"cube_mass", "parallelepipeds", "church"}) {
     plb::SceneSpec scene = plb::load_scene_file(kScenes + name + ".json");
-    scene.paper_mm = plbtest::paper_mm_for(512);
+    scene.paper_mm = plbtest::paper_mm_for(512, scene.paper.get_float("dpi"));
     plb::RenderReport rep;
     auto paper = plb::render_scene(dev, scene, {}, &rep);
     // the largest chart step of the scene's charts: targets further apart than it must keep

@@ -568,7 +568,7 @@ TEST_CASE("hard scenes: camera inside the model, model behind the camera", "[ren
 TEST_CASE("the same scene and seed give identical bytes; progress reports and cancels", "[render3d][determinism][opencl]") {
   auto dev = opencl_device();
   plb::SceneSpec s = plb::load_scene_file(std::string(PLB_SOURCE_DIR) + "/examples/scenes/church.json");
-  s.paper_mm = plbtest::paper_mm_for(160);
+  s.paper_mm = plbtest::paper_mm_for(160, s.paper.get_float("dpi"));  // church.json: 150 dpi
   std::vector<double> fractions;
   plb::RenderCallbacks cb;
   cb.progress = [&](const std::string&, double f) {

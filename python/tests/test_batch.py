@@ -18,7 +18,7 @@ SIZE = 128  # small renders keep the test short
 
 
 def jobs_with_a_bad_one(scenes):
-    jobs = batch.turntable_jobs(os.path.join(scenes, "church.json"), views=6, size=SIZE, paper_mm=SIZE / 5)
+    jobs = batch.turntable_jobs(os.path.join(scenes, "church.json"), views=6, size=SIZE, paper_mm=SIZE * 25.4 / 150)
     jobs += batch.scene_jobs([os.path.join(scenes, "cube.obj")], size=SIZE, paper_mm=SIZE / 5)
     bad = batch.Job("bad-fov", {"model": "church.obj", "camera": {"fov": 500}}, scenes, size=SIZE, paper_mm=SIZE / 5)
     return jobs[:3] + [bad] + jobs[3:]
@@ -47,7 +47,7 @@ def check_index(folder, results):
 
 
 def test_turntable_jobs_sweep_the_azimuth(scenes):
-    jobs = batch.turntable_jobs(os.path.join(scenes, "church.json"), views=4, start=10, size=64, paper_mm=64 / 5)
+    jobs = batch.turntable_jobs(os.path.join(scenes, "church.json"), views=4, start=10, size=64, paper_mm=64 * 25.4 / 150)
     assert [j.scene["camera"]["azimuth"] for j in jobs] == [10, 100, 190, 280]
     assert len({j.name for j in jobs}) == 4 and all(j.scene["steps"] for j in jobs)
     with pytest.raises(ValueError):
@@ -104,7 +104,7 @@ def test_cluster_batch_matches_local_renders(scenes, tmp_path, cluster):
 
 
 def test_a_dead_worker_fails_only_its_tasks(scenes, tmp_path, cluster):
-    jobs = batch.turntable_jobs(os.path.join(scenes, "church.json"), views=8, size=192, paper_mm=192 / 5)
+    jobs = batch.turntable_jobs(os.path.join(scenes, "church.json"), views=8, size=192, paper_mm=192 * 25.4 / 150)
     pids = cluster.run(os.getpid)
     victim = sorted(pids)[0]
     killed = []
@@ -135,12 +135,12 @@ def test_a_dead_worker_fails_only_its_tasks(scenes, tmp_path, cluster):
 def test_command_line(scenes, tmp_path):
     out = tmp_path / "cli"
     cmd = [sys.executable, "-m", "plumbago.batch", os.path.join(scenes, "church.json"), "--turntable", "2",
-           "--size", "64", "--paper-mm", "12.8", "-o", str(out)]
+           "--size", "64", "--paper-mm", "10.84", "-o", str(out)]
     p = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
     assert p.returncode == 0, p.stderr
     assert "2 renders, 2 ok, 0 failed" in p.stdout and "2/2" in p.stderr  # summary and bar
     assert sorted(os.listdir(out)) == ["church-az000.0.png", "church-az180.0.png", "index.json"]
-    p = subprocess.run(cmd[:3] + ["--size", "64", "--paper-mm", "12.8", "-o", str(out), os.path.join(scenes, "nothing.obj")],
+    p = subprocess.run(cmd[:3] + ["--size", "64", "--paper-mm", "10.84", "-o", str(out), os.path.join(scenes, "nothing.obj")],
                        capture_output=True, text=True, timeout=300)
     assert p.returncode == 1 and "nothing: FileNotFound" in p.stderr
     p = subprocess.run(cmd[:3] + ["--turntable", "2", "-o", str(out), "a.json", "b.json"],

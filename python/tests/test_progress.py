@@ -45,7 +45,7 @@ def test_bar_with_eta_on_a_terminal():
 def test_command_line_with_stderr_in_a_file(scenes, tmp_path):
     log = tmp_path / "stderr.txt"
     cmd = [sys.executable, "-m", "plumbago.batch", os.path.join(scenes, "church.json"), "--turntable", "3",
-           "--size", "48", "--paper-mm", "9.6", "-o", str(tmp_path / "out")]
+           "--size", "48", "--paper-mm", "8.13", "-o", str(tmp_path / "out")]
     with open(log, "w") as err:
         p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=err, text=True, timeout=300)
     assert p.returncode == 0

@@ -12,12 +12,12 @@ from plumbago import RenderReport
 
 def test_render_returns_array_and_report(scenes, cl, tmp_path):
     path = os.path.join(scenes, "church.json")
-    img, rep = plumbago.render(path, device=cl, size=128, paper_mm=25.6, frames=tmp_path / "frames")
+    img, rep = plumbago.render(path, device=cl, size=128, paper_mm=21.68, frames=tmp_path / "frames")
     assert isinstance(rep, RenderReport) and img.dtype == np.float32
     assert img.shape == (rep.height, rep.width) and max(img.shape) == 128
-    # the paper in mm, its cells per mm (127 dpi: 5) and the output's pixels per mm
-    assert max(rep.paper_width_mm, rep.paper_height_mm) == pytest.approx(25.6)
-    assert rep.cells_per_mm == pytest.approx(5) and rep.output_pixels_per_mm == pytest.approx(5, rel=0.01)
+    # the paper in mm (21.68: 128 cells at church.json's 150 dpi), its cells and the output's pixels per mm
+    assert max(rep.paper_width_mm, rep.paper_height_mm) == pytest.approx(21.68, rel=0.01)
+    assert rep.cells_per_mm == pytest.approx(150 / 25.4) and rep.output_pixels_per_mm == pytest.approx(150 / 25.4, rel=0.01)
     assert (rep.output_width, rep.output_height) == (rep.width, rep.height)
     assert 0 <= img.min() < 0.6 and img.max() <= 1  # drawn, dark somewhere
     assert rep.faces > 0 and 0 < rep.visible_faces <= rep.faces and rep.outline_dabs > 0
@@ -31,11 +31,11 @@ def test_render_returns_array_and_report(scenes, cl, tmp_path):
     # the same scene as a dict (relative model from base_dir) and as JSON text: the same drawing
     with open(path) as f:
         scene = json.load(f)
-    img2, _ = plumbago.render(scene, device=cl, size=128, paper_mm=25.6, base_dir=scenes)
-    img3, _ = plumbago.render(json.dumps(scene), device=cl, size=128, paper_mm=25.6, base_dir=scenes)
+    img2, _ = plumbago.render(scene, device=cl, size=128, paper_mm=21.68, base_dir=scenes)
+    img3, _ = plumbago.render(json.dumps(scene), device=cl, size=128, paper_mm=21.68, base_dir=scenes)
     assert np.array_equal(img, img2) and np.array_equal(img, img3)
     # seeds drive the strokes: another seed, another drawing of the same size
-    img4, _ = plumbago.render(scene, device=cl, size=128, paper_mm=25.6, base_dir=scenes, seed=99)
+    img4, _ = plumbago.render(scene, device=cl, size=128, paper_mm=21.68, base_dir=scenes, seed=99)
     assert img4.shape == img.shape and not np.array_equal(img4, img)
 
 
