@@ -241,7 +241,10 @@ TEST_CASE("a render hands out its strokes as it draws them; the report counts th
   // 96 cells at the paper's dpi, in mm
   char mm[32];
   std::snprintf(mm, sizeof mm, "%.3f", std::max(rep.width, rep.height) * 25.4 / dpi);
-  CHECK(text.find(std::string("=\"") + mm + "mm\"") != std::string::npos);
+  std::string mm_text = mm;  // the writer drops trailing zeros (19.2 mm: 96 cells at 127 dpi)
+  while (mm_text.back() == '0') mm_text.pop_back();
+  if (mm_text.back() == '.') mm_text.pop_back();
+  CHECK(text.find("=\"" + mm_text + "mm\"") != std::string::npos);
   fs::remove(svg);
   plbReleasePaper(paper);
 
