@@ -32,7 +32,7 @@ def measure(jobs, workers, device_threads, threads_per_worker=1):
     try:
         client.wait_for_workers(workers)
         started = time.perf_counter() - t0
-        tiny = batch.Job("warm", jobs[0].scene, jobs[0].base_dir, size=64).with_models()
+        tiny = batch.Job("warm", jobs[0].scene, jobs[0].base_dir, size=64, paper_mm=12.8).with_models()
         units = sorted(client.run(warm, tiny).values())
         warmed = time.perf_counter() - t0 - started
         t1 = time.perf_counter()
