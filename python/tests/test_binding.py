@@ -75,8 +75,8 @@ def test_struct_sizes_match_the_library():
     # the library refuses a report or metrics struct whose size field is below its sizeof; a
     # smaller ctypes struct would fail every render and measure
     import ctypes
-    # ... up, strokes, strokesUserPtr (after 0.1.0): plbDefaultRenderOptions writes all of it
-    assert ctypes.sizeof(_lib.RenderOptions) == 8 + 4 + 4 + 8 + 8 + 8 + 8 + 8 + 8 + 8
+    # ... up, strokes, strokesUserPtr, paperMm (after 0.1.0): plbDefaultRenderOptions writes all of it
+    assert ctypes.sizeof(_lib.RenderOptions) == 8 + 4 + 4 + 8 + 8 + 8 + 8 + 8 + 8 + 8 + 8
     assert ctypes.sizeof(_lib.AreaTone) == 4 + 4 + 8 + 8 + 8
     assert ctypes.sizeof(_lib.Dab) == 8 * 4 + 4 + 4 + 4
     assert ctypes.sizeof(_lib.Stroke) == 8 + 8 + 6 * 4
@@ -134,7 +134,7 @@ def test_name_sets_mirror_the_header_and_the_enums_the_tables():
     header = os.path.join(os.path.dirname(__file__), "..", "..", "include", "plumbago", "plumbago.h")
     if os.path.exists(header):  # the source tree (an installed wheel has no header beside it)
         with open(header) as f:
-            body = re.search(r"typedef enum PlbNameSet \{([^}]*)\}", f.read()).group(1)
+            body = re.search(r"typedef enum PlbNameSet[^{]*\{([^}]*)\}", f.read()).group(1)
         c = {m.group(1): int(m.group(2)) for m in re.finditer(r"PLB_NAMES_([A-Z_]+) = (\d+)", body)}
         assert c == {m.name: int(m) for m in plumbago.NameSet}
     for which in plumbago.NameSet:
