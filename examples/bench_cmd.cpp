@@ -133,11 +133,19 @@ nlohmann::json read_scene(const std::string& dir, const std::string& name) {
   }
 }
 
+// The paper (mm) that is `cells` cells at the scene's dpi (127 unless it says): the bench times
+// papers of as many cells as the output has pixels.
+double paper_mm_of(const nlohmann::json& scene, int cells) {
+  const auto& p = scene["paper"];
+  const double dpi = p.is_object() && p.contains("dpi") && p["dpi"].is_number() ? p["dpi"].get<double>() : 127.0;
+  return cells * 25.4 / dpi;
+}
+
 Result scene(const plumbago::Device& dev, const std::string& mode, bool quick, const std::string& dir,
              const std::string& name) {
   nlohmann::json j = read_scene(dir, name);
   j["paper"]["size"] = quick ? 384 : 2048;
-  j["paper"]["size_mm"] = (quick ? 384 : 2048) / 5.0;  // as many cells (127 dpi) as the output's pixels
+  j["paper"]["size_mm"] = paper_mm_of(j, quick ? 384 : 2048);
   j["paper"]["accuracy"] = mode;
   const std::string text = j.dump();
   plumbago::RenderReport rep;
@@ -338,7 +346,7 @@ nlohmann::json run_figures(const plumbago::Device& dev, const std::string& name,
       if (size == 2048 && sc != "church") continue;
       nlohmann::json j = read_scene(scenes, sc);
       j["paper"]["size"] = size;
-      j["paper"]["size_mm"] = size / 5.0;  // as many cells (127 dpi) as the output's pixels
+      j["paper"]["size_mm"] = paper_mm_of(j, size);
       plumbago::RenderReport rep;
       const double c0 = cpu_seconds();
       t0 = Clock::now();
