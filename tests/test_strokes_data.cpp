@@ -173,7 +173,7 @@ int seen_strokes(void* user, const char* name, const PlbStroke* s, size_t n, con
 TEST_CASE("a render hands out its strokes as it draws them; the report counts them", "[strokes][render]") {
   Fixture f;
   REQUIRE(plbWriteDemoModels(".") == PLB_ERROR_NONE);
-  const char* scene = R"({"model": "cube.obj", "paper": {"size": 96}, "steps": [
+  const char* scene = R"({"model": "cube.obj", "paper": {"size_mm": 19.2}, "steps": [
       {"name": "sketch", "outline": "sketchy"},
       {"name": "mass", "shading": "mass"},
       {"name": "lines", "outline": "uniform", "shading": "hatching"}]})";
@@ -241,7 +241,10 @@ TEST_CASE("a render hands out its strokes as it draws them; the report counts th
   // 96 cells at the paper's dpi, in mm
   char mm[32];
   std::snprintf(mm, sizeof mm, "%.3f", std::max(rep.width, rep.height) * 25.4 / dpi);
-  CHECK(text.find(std::string("=\"") + mm + "mm\"") != std::string::npos);
+  std::string mm_text = mm;  // the writer drops trailing zeros (19.2 mm: 96 cells at 127 dpi)
+  while (mm_text.back() == '0') mm_text.pop_back();
+  if (mm_text.back() == '.') mm_text.pop_back();
+  CHECK(text.find("=\"" + mm_text + "mm\"") != std::string::npos);
   fs::remove(svg);
   plbReleasePaper(paper);
 
@@ -265,6 +268,7 @@ TEST_CASE("options and reports of 0.1.0's size are read and filled up to their s
   plbDefaultRenderOptions(&old_opt.o);
   old_opt.o.size = offsetof(PlbRenderOptions, up);
   old_opt.o.paperSize = 64;
+  old_opt.o.dpi = 10;  // 0.1.0's options have no paperMm: the A5 paper at 10 dpi is 83 cells
   // garbage where a newer caller has its strokes callback: never read
   std::memset(reinterpret_cast<unsigned char*>(&old_opt.o) + offsetof(PlbRenderOptions, up), 0xab,
               sizeof(PlbRenderOptions) - offsetof(PlbRenderOptions, up));
@@ -276,7 +280,7 @@ TEST_CASE("options and reports of 0.1.0's size are read and filled up to their s
   old_rep.r.size = offsetof(PlbRenderReport, outlineStrokes);
   PlbPaper paper = nullptr;
   REQUIRE(plbRenderScene(f.dev, "cube.obj", &old_opt.o, &paper, &old_rep.r) == PLB_ERROR_NONE);
-  CHECK(std::max(old_rep.r.width, old_rep.r.height) == 64);
+  CHECK(std::max(old_rep.r.width, old_rep.r.height) == 83);
   CHECK(old_rep.r.outlineDabs > 0);
   CHECK(old_rep.r.size == offsetof(PlbRenderReport, outlineStrokes));
   const unsigned char* past = reinterpret_cast<const unsigned char*>(&old_rep.r) + offsetof(PlbRenderReport, outlineStrokes);
