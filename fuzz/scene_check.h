@@ -53,7 +53,7 @@ inline void step_strokes(const plb::SceneAnalysis& an, plb::StepSpec st, uint32_
   std::vector<std::shared_ptr<Pencil>> pencils;
   for (const auto& p : st.outline.pencils) pencils.push_back(make_pencil(p, ""));
   DabBatch batch;
-  if (!pencils.empty()) outline_dabs(batch, an.segments, st.outline, pencils, st.pressure_scale, seed);
+  if (!pencils.empty()) outline_dabs(batch, an.segments, st.outline, pencils, st.pressure_scale, 127, seed);
   if (st.shading.method != ShadingMethod::None && !an.areas.empty()) {
     // one entry of a made-up chart: the method's marks over each area, one pass
     ToneEntry e;

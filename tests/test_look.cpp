@@ -13,6 +13,7 @@
 #include "scene/camera.h"
 #include "scene/marks.h"
 #include "scene/render.h"
+#include "scene/scan.h"
 #include "scene/scene_json.h"
 #include "scene/tone_chart.h"
 #include "support.h"
@@ -228,27 +229,48 @@ TEST_CASE("damage fades the grain; it never darkens a patch (fig. 3.27)", "[look
 
 namespace {
 
-// The default drawing of a model file at 768 px (the steps a bare OBJ gets: a sketch, mass
-// shading, accents), with its analysis.
-Rendered render_model_768(const std::shared_ptr<plb::Device>& dev, const std::string& obj) {
-  plb::SceneSpec scene;
-  scene.model = obj;
+// A scene drawn on its own paper (the default: A5 at 127 dpi, 1050 cells) and scanned to 768 px
+// as the command line writes it, with the analysis the render made (in paper cells; `scale`
+// takes a cell coordinate to the output's pixels) and its report.
+struct Scanned {
+  std::vector<float> out;
+  int width = 0, height = 0;
+  double scale = 1;
+  plb::SceneAnalysis an;
+  plb::RenderReport rep;
+  plb::GreyView img() const { return {width, height, out.data()}; }
+};
+
+Scanned scan_768(const std::shared_ptr<plb::Device>& dev, plb::SceneSpec scene) {
   scene.size = 768;
-  Rendered r;
-  r.paper = plb::render_scene(dev, scene, {}, nullptr);
-  r.I = intensity(*r.paper);
+  Scanned r;
+  auto paper = plb::render_scene(dev, scene, {}, &r.rep);
+  plb::output_size(768, paper->width(), paper->height(), r.width, r.height);
+  r.out = plb::scan_intensity(intensity(*paper), paper->width(), paper->height(), r.width, r.height);
+  r.scale = double(r.width) / double(paper->width());
   plb::Mesh mesh = plb::load_obj(scene.model);
-  const plb::View view = plb::make_view(scene.camera, mesh, r.paper->width(), r.paper->height());
+  const plb::View view = plb::make_view(scene.camera, mesh, paper->width(), paper->height());
   plb::AnalysisOptions ao;
   ao.crease_angle = scene.crease_angle, ao.coplanar_angle = scene.coplanar_angle, ao.shadows = scene.light.shadows;
   r.an = plb::analyse_scene(*dev, mesh, view, scene.light, ao);
   return r;
 }
 
-// The visible edges of these kinds, chained, as polylines on the paper.
-std::vector<std::vector<plb::Vec2>> edge_lines(const Rendered& r, unsigned kinds) {
+// The default drawing of a model file (the steps a bare OBJ gets: a sketch, mass shading,
+// accents).
+Scanned model_768(const std::shared_ptr<plb::Device>& dev, const std::string& obj) {
+  plb::SceneSpec scene;
+  scene.model = obj;
+  return scan_768(dev, scene);
+}
+
+// The visible edges of these kinds, chained, as polylines on the output.
+std::vector<std::vector<plb::Vec2>> edge_lines(const Scanned& r, unsigned kinds) {
   std::vector<std::vector<plb::Vec2>> lines;
-  for (const plb::OutlineChain& c : plb::outline_chains(r.an.segments, kinds)) lines.push_back(c.points);
+  for (const plb::OutlineChain& c : plb::outline_chains(r.an.segments, kinds)) {
+    lines.emplace_back();
+    for (const plb::Vec2& p : c.points) lines.back().push_back({p.x * r.scale, p.y * r.scale});
+  }
   return lines;
 }
 
@@ -257,15 +279,17 @@ std::vector<std::vector<plb::Vec2>> edge_lines(const Rendered& r, unsigned kinds
 TEST_CASE("outlines are lines: a lead's width, darker than beside, unbroken, no knots", "[look][character][opencl]") {
   // Measured across the model's visible edges as the analysis finds them (not the strokes'
   // own paths), so a stroke that wanders off its edge or leaves a stretch undrawn counts.
-  // Targets of issue 22 at 768 px: width at half depth <= 4 px (a 0.3-0.7 mm lead at 150 dpi is
-  // 2-4 cells), at least 0.12 darker than the tone beside, no gap over 2 px along a silhouette
-  // (one 2-px sample shallower than 0.04 at most), knots no more than 0.05 darker than the line.
+  // Targets of issue 22 at 768 px on the default paper: width at half depth <= 4 px (a 0.3-0.7
+  // mm lead is 1.1-2.6 px at 3.7 px/mm, the soft edge of its dabs and the scan add to it), at
+  // least 0.12 darker than the tone beside (the darker side's), no gap over 2 px along a
+  // silhouette (one 2-px sample shallower than 0.04 at most), knots no more than 0.05 darker
+  // than the line.
   auto dev = plbtest::opencl_device();
   const std::string slab = plbtest::write_text("look_slab.obj",
       "v -1 -0.05 -0.7\nv -1 -0.05 0.7\nv -1 0.05 -0.7\nv -1 0.05 0.7\nv 1 -0.05 -0.7\nv 1 -0.05 0.7\n"
       "v 1 0.05 -0.7\nv 1 0.05 0.7\nf 1 2 4 3\nf 5 7 8 6\nf 1 5 6 2\nf 3 4 8 7\nf 1 3 7 5\nf 2 6 8 4\n");
   for (const std::string& model : {kScenes + "cube.obj", slab, kScenes + "sphere.obj"}) {
-    const Rendered r = render_model_768(dev, model);
+    const Scanned r = model_768(dev, model);
     const plb::LineFigures all = plb::line_figures(r.img(), edge_lines(r, plb::kDefaultEdges));
     const plb::LineFigures sil = plb::line_figures(r.img(), edge_lines(r, plb::edge_bit(plb::EdgeKind::Silhouette)));
     INFO(model << ": " << all.samples << " samples, width " << all.width << " px, depth " << all.depth << ", line tone "
@@ -280,38 +304,33 @@ TEST_CASE("outlines are lines: a lead's width, darker than beside, unbroken, no 
 }
 
 TEST_CASE("flat mass-shaded faces read as graphite on tooth", "[look][character][opencl]") {
-  // Issue 22's texture figures (lib/image/metrics.h) in a 128-px window inside each flat face
-  // that takes a tone (target below 0.9; lighter faces hold too little lead to measure), on the
-  // mass-shaded bundled scenes and the default drawing of an OBJ: contrast >= 0.045 (a scanned
-  // graphite tone: 0.07), spectral slope beta in [1.0, 1.8] (scans 1.3-1.5, white noise 0) and
-  // blur retention >= 0.30 (scans 0.37-0.50, white noise 0.07), each face's mean tone within
-  // 0.03 of its target (the render report's interior mean).
+  // Issue 22's texture figures (lib/image/metrics.h) in a 128-px window of the 768-px output
+  // inside each flat face that takes a tone (target below 0.9; lighter faces hold too little
+  // lead to measure), on the mass-shaded bundled scenes and the default drawing of an OBJ, all
+  // on the default paper: contrast >= 0.045 (a scanned graphite tone: 0.07), spectral slope
+  // beta in [1.0, 1.8] (scans 1.3-1.5, white noise 0) and blur retention >= 0.30 (scans
+  // 0.37-0.50, white noise 0.07), each face's mean tone within 0.03 of its target (the render
+  // report's interior mean).
   auto dev = plbtest::opencl_device();
   int faces = 0;
   for (const std::string& name : {std::string("cube_mass"), std::string("parallelepipeds"), std::string("cube.obj")}) {
-    plb::SceneSpec scene = name == "cube.obj" ? plb::SceneSpec{} : plb::load_scene_file(kScenes + name + ".json");
+    plb::SceneSpec scene;
     if (name == "cube.obj") scene.model = kScenes + name;
-    scene.size = 768;
-    plb::RenderReport rep;
-    Rendered r;
-    r.paper = plb::render_scene(dev, scene, {}, &rep);
-    r.I = intensity(*r.paper);
-    plb::Mesh mesh = plb::load_obj(scene.model);
-    const plb::View view = plb::make_view(scene.camera, mesh, r.paper->width(), r.paper->height());
-    plb::AnalysisOptions ao;
-    ao.crease_angle = scene.crease_angle, ao.coplanar_angle = scene.coplanar_angle, ao.shadows = scene.light.shadows;
-    r.an = plb::analyse_scene(*dev, mesh, view, scene.light, ao);
+    else scene = plb::load_scene_file(kScenes + name + ".json");
+    const Scanned r = scan_768(dev, scene);
+    const int cells = int(std::ceil(128 / r.scale)) + 1;  // the window's cells on the paper
     for (const plb::ShadedArea& ar : r.an.areas) {
       int x, y;
-      if (!ar.lighting.empty() || !window_inside(ar, 128, x, y)) continue;
+      if (!ar.lighting.empty() || !window_inside(ar, cells, x, y)) continue;
       const plb::AreaTone* t = nullptr;
-      for (const plb::AreaTone& a : rep.area_tones)
+      for (const plb::AreaTone& a : r.rep.area_tones)
         if (a.region == ar.region && a.shadow == ar.shadow) t = &a;
       REQUIRE(t);
       if (t->target >= 0.9) continue;
-      const plb::TextureFigures f = plb::texture_figures(r.img(), x, y, 128);
-      INFO(name << " area " << ar.region << " at " << x << "," << y << ": target " << t->target << ", achieved " << t->achieved
-                << "; contrast " << f.contrast << ", beta " << f.beta << ", blur retention " << f.blur_retention);
+      const int ox = int(std::ceil(x * r.scale)), oy = int(std::ceil(y * r.scale));
+      const plb::TextureFigures f = plb::texture_figures(r.img(), ox, oy, 128);
+      INFO(name << " area " << ar.region << " at " << ox << "," << oy << ": target " << t->target << ", achieved "
+                << t->achieved << "; contrast " << f.contrast << ", beta " << f.beta << ", blur retention " << f.blur_retention);
       CHECK(std::fabs(t->achieved - t->target) <= 0.03);
       CHECK(f.contrast >= 0.045);
       CHECK(f.beta >= 1.0);

@@ -73,13 +73,13 @@ Sample profile_at(const GreyView& img, Vec2 c, Vec2 u, const LineOptions& o) {
 
 LineFigures line_figures(const GreyView& img, const std::vector<std::vector<Vec2>>& lines, const LineOptions& o) {
   std::vector<float> widths, depths, tones;
-  double longest = 0;
+  std::vector<std::vector<float>> runs;  // per line, its samples' tones in order (NaN: skipped)
   for (const auto& line : lines) {
     std::vector<double> at{0};
     for (size_t i = 1; i < line.size(); ++i)
       at.push_back(at.back() + std::hypot(line[i].x - line[i - 1].x, line[i].y - line[i - 1].y));
     if (line.size() < 2 || at.back() < 2 * o.end_margin) continue;
-    double gap = 0;
+    runs.emplace_back();
     size_t seg = 0;
     for (double d = o.end_margin; d <= at.back() - o.end_margin + 1e-9; d += o.step) {
       while (seg + 2 < line.size() && at[seg + 1] < d) ++seg;
@@ -89,11 +89,10 @@ LineFigures line_figures(const GreyView& img, const std::vector<std::vector<Vec2
       const double t = (d - at[seg]) / len;
       const Vec2 c{line[seg].x + (line[seg + 1].x - line[seg].x) * t, line[seg].y + (line[seg + 1].y - line[seg].y) * t};
       const Sample s = profile_at(img, c, u, o);
+      runs.back().push_back(s.valid ? float(s.tone) : std::nanf(""));
       if (!s.valid) continue;
       depths.push_back(float(s.depth)), tones.push_back(float(s.tone));
       if (s.depth > 0) widths.push_back(float(s.width));
-      gap = s.depth < o.gap_depth ? gap + o.step : 0;
-      longest = std::max(longest, gap);
     }
   }
   LineFigures f;
@@ -103,7 +102,14 @@ LineFigures line_figures(const GreyView& img, const std::vector<std::vector<Vec2
   f.depth = percentile(depths, 0.5);
   f.line_tone = percentile(tones, 0.5);
   f.knot = f.line_tone - percentile(tones, 0.01);
-  f.longest_gap = longest;
+  const double faded = f.line_tone + o.gap_fade * f.depth;
+  for (const auto& run : runs) {
+    double gap = 0;
+    for (float t : run) {
+      gap = std::isnan(t) ? 0 : t > faded ? gap + o.step : 0;
+      f.longest_gap = std::max(f.longest_gap, gap);
+    }
+  }
   return f;
 }
 

@@ -17,7 +17,9 @@ struct LineOptions {
   double core = 2.5;        // the line's darkest point is looked for within this of the line
   double beside = 5;        // the tone beside the line: the median of the profile beyond this
   double along = 1.5;       // each profile is the mean of profiles from -along to +along
-  double gap_depth = 0.04;  // a sample shallower than this is part of a gap
+  double gap_fade = 0.5;    // a sample is part of a gap where the line's darkest tone is lighter
+                            // than the median line tone by more than this share of the median
+                            // depth (the line fades by half: not drawn there)
 };
 
 struct LineFigures {
@@ -25,7 +27,7 @@ struct LineFigures {
   double width = 0;        // median width at half depth, pixels
   double depth = 0;        // median depth: the tone beside (its darker side) minus the line's
   double line_tone = 0;    // median of the line's darkest tone per sample
-  double longest_gap = 0;  // the longest run of samples shallower than gap_depth, pixels
+  double longest_gap = 0;  // the longest run of samples in a gap (gap_fade), pixels
   double knot = 0;         // how much darker the darkest knots are: median line tone minus
                            // its 1st percentile
 };

@@ -23,7 +23,7 @@ const std::vector<PaperTexture>& paper_textures() {
   static const std::vector<PaperTexture> table = {
       {"flat", TextureSource::Flat, {}},
       {"smooth", TextureSource::Procedural, {0.55, 0.90, {0.30, 0.25, 0.15, 0.10, 0.05, 0.00, 0.00}, 0.004, 0.2, 14}},
-      {"semi-rough", TextureSource::Procedural, {0.10, 1.00, {0.30, 0.25, 0.15, 0.10, 0.10, 0.05, 0.05}, 0.010, 0.3, 20}},
+      {"semi-rough", TextureSource::Procedural, {0.10, 1.00, {0.15, 0.30, 0.25, 0.12, 0.08, 0.05, 0.05}, 0.010, 0.3, 20}},
       {"rough", TextureSource::Procedural, {0.00, 1.00, {0.25, 0.20, 0.15, 0.15, 0.15, 0.10, 0.10}, 0.016, 0.4, 28}},
       {"image", TextureSource::Image, {}},
   };

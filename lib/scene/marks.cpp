@@ -299,7 +299,9 @@ std::vector<uint8_t> line_band(const std::vector<VisibleSegment>& segments, cons
   std::vector<uint8_t> band(size_t(width) * size_t(height), 0);
   for (const LineSpec& l : lines)
     for (const VisibleSegment& s : segments) {
-      if (!(l.edges & edge_bit(s.kind))) continue;
+      // not along a cast shadow's outline: it bounds no area, and its islands of a few cells
+      // would be left unshaded rings
+      if (!(l.edges & edge_bit(s.kind)) || s.kind == EdgeKind::Shadow) continue;
       // half the line's width at each end (accented: at its lightness), and half a cell more
       const auto half = [&](double e) { return 0.5 * l.width * (l.accented ? accent_width_scale(1 - std::clamp(e, 0.0, 1.0)) : 1.0) + 0.5; };
       const double ra = half(s.ea), rb = half(s.eb), r = std::max(ra, rb);
