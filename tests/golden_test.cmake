@@ -12,7 +12,11 @@
 # 150 dpi (27.1 mm for 160 cells): its renders, the chart, the swatch, the strokes and the image
 # renders stayed byte-identical; the scenes at the default dpi were stored again.
 # Issue 22 made `plumbago image` draw (edge lines, hatching) by default: image.png keeps the
-# one-cell method with --method cells, byte-identical, and image_drawn.png (new) is the default.
+# one-cell method with --method cells, and image_drawn.png (new) is the default. The same issue
+# then stored every image again for the pencil's character: outlines with a sharpened point and
+# the shading leaving their cells, mass pressed by a wandering hand, a heavier paper (weight
+# 0.1) and a toothier semi-rough texture (the swatch, strokes and image renders change with the
+# paper).
 # -DCLI=<plumbago> -DSRC=<source root> -DWORK=<scratch folder> [-DUPDATE=ON to store new images]
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
