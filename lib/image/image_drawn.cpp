@@ -43,11 +43,12 @@ size_t cell_of(const RawDab& d, int w, int h) {
 // pressed by scale(cell) times its own, and dropped where that leaves no pressure.
 template <class Scale>
 void add_stroke(DabBatch& batch, const std::vector<Vec2>& path, const Character& ch, uint32_t seed,
-                const PencilState& pen, uint64_t version, int32_t kind, int w, int h, const Scale& scale) {
+                const PencilState& pen, uint64_t version, int32_t kind, int w, int h, const Scale& scale,
+                double spacing = 1) {
   DrawItem item;
   item.stroke.path = PathKind::Polyline;
   item.stroke.points = path;
-  item.stroke.spacing = 1;
+  item.stroke.spacing = spacing;
   item.stroke.seed = seed;
   item.stroke.character = ch;
   StrokeTag tag;
@@ -89,7 +90,10 @@ void draw_edges(Paper& p, const PencilState& pen, uint64_t version, const std::v
     const double pl = opt.line_pressure * std::clamp(strength / (1.5 * opt.edges.high), 0.4, 1.0);
     c.pressure = tapered(pl, 0.15, 1.5 * dpi / 25.4 / l.length);
     add_stroke(batch, l.points, c, hash4(opt.seed, k++, 3, 2201), pen, version, PLB_STROKE_LINE, w, h,
-               [&](size_t cell) { return std::clamp(mag[cell] / strength, 0.6, 1.4); });
+               [&](size_t cell) { return std::clamp(mag[cell] / strength, 0.6, 1.4); },
+               // dabs a thirtieth of the line's width apart, as the outlines of a render (a thin
+               // point laid one cell apart takes too few dabs per cell to be darker than the tone)
+               std::max(0.05, opt.line_mm * dpi / 25.4 / 30));
   }
   if (!batch.dabs.empty()) p.apply(batch);
 }

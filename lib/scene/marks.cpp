@@ -142,12 +142,28 @@ double value_noise(double x, double y, uint32_t seed) {
   return 2 * (top + (bottom - top) * sy) - 1;
 }
 
+// Value noise without the lattice's axes: a lattice's power gathers along its two axes, so three
+// lattices turned 15, 75 and 135 degrees (off the paper's axes and 60 degrees apart) are summed
+// and scaled back to one lattice's spread, so that no direction stands out of the spectrum
+// (mass shading has none).
+double isotropic_noise(double x, double y, uint32_t seed) {
+  constexpr double kTurns[3][2] = {{0.9659258262890683, 0.25881904510252074},   // cos, sin 15
+                                   {0.25881904510252074, 0.9659258262890683},   // 75
+                                   {-0.7071067811865476, 0.7071067811865476}};  // 135
+  double sum = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double c = kTurns[k][0], s = kTurns[k][1];
+    sum += value_noise(c * x - s * y, s * x + c * y, seed + 7 * uint32_t(k));
+  }
+  return sum / 1.7320508075688772;
+}
+
 // The hand's pressure over a patch of shading, as a factor around 1: it wanders at the scale of
 // the strokes (`scale` cells, and half of it), partly the same for every layer of the area (the
 // hand comes back to the same places) and partly the layer's own.
 double hand_pressure(double x, double y, double scale, double amount, uint32_t area_seed, uint32_t layer_seed) {
   const auto fbm = [&](uint32_t sd) {
-    return 0.7 * value_noise(x / scale, y / scale, sd) + 0.3 * value_noise(2 * x / scale, 2 * y / scale, sd + 1);
+    return 0.7 * isotropic_noise(x / scale, y / scale, sd) + 0.3 * isotropic_noise(2 * x / scale, 2 * y / scale, sd + 1);
   };
   return std::max(0.0, 1 + amount * (0.6 * fbm(area_seed) + 0.4 * fbm(layer_seed)));
 }
@@ -263,7 +279,11 @@ size_t outline_dabs(DabBatch& batch, const std::vector<VisibleSegment>& segments
     for (size_t i = 1; i < ch.points.size(); ++i)
       at.push_back(at.back() + std::hypot(ch.points[i].x - ch.points[i - 1].x, ch.points[i].y - ch.points[i - 1].y));
     const double len = at.back();
-    if (len < 1e-9) continue;
+    // a chain shorter than two line widths would be a dot, not a line, and a cast shadow's
+    // outline shorter than fifteen is the rim of an island of a few cells of shadow (the shadow
+    // map's own speckle on a curved surface): drawn, they are dark specks. Both are left out.
+    const double lw = pencils.empty() ? 0 : line_width_cells(pencils.front()->state(), dpi);
+    if (len < 1e-9 || len < 2 * lw || (ch.kind == EdgeKind::Shadow && len < 15 * lw)) continue;
     const int strokes = o.method == OutlineMethod::Sketchy ? o.sketch_strokes : 1;
     for (int k = 0; k < strokes; ++k) {
       const uint32_t sd = hash4(seed, uint32_t(ch.first), uint32_t(k), 811);
@@ -387,10 +407,15 @@ size_t shade_area_dabs(DabBatch& batch, const ShadedArea& area, const ShadingSpe
     StrokeTag tag;
     tag.region = area.region, tag.shadow = area.shadow ? 1 : 0;
     total += add_draw_item(batch, item, pencil.state(), pencil.version(), tag);
-    if (style.patchiness > 0)
+    // a smooth area's hand wanders half as much (its tone follows the form's gradation), and so
+    // does a tone of few layers: there the strokes of one layer would show where it presses
+    // lightly, and mass shows no direction
+    const double patchiness = style.patchiness * (area.lighting.empty() ? 1.0 : 0.5) *
+                              std::clamp(double(entry.passes) / 4, 0.4, 1.0);
+    if (patchiness > 0)
       for (size_t d = before; d < batch.dabs.size(); ++d) {
         RawDab& r = batch.dabs[d];
-        r.pressure = float(std::clamp(r.pressure * hand_pressure(r.x, r.y, 4 * tip_radius, style.patchiness, seed,
+        r.pressure = float(std::clamp(r.pressure * hand_pressure(r.x, r.y, 4 * tip_radius, patchiness, seed,
                                                                   hash4(seed, uint32_t(pass), 1, 833)), 0.0, 1.0));
       }
     if (cell_pressure && cell_pressure->size() == area.mask.size()) {

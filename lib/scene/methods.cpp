@@ -9,7 +9,7 @@ namespace {
 // Indexed by OutlineMethod. `none` keeps the pressure the old fallback gave it.
 constexpr OutlineStyle kOutlineStyles[] = {
     {1, {"2B", ""}, {"typical", ""}, 0.7, 0, 1.0, 0.3, 0.2, 0, 0.5, 20},           // uniform
-    {1, {"6B", ""}, {"broad", ""}, 0.95, 0, 0.85, 0.4, 0, 0.3, 0.55, 30},          // accented
+    {1, {"4B", ""}, {"broad", ""}, 0.95, 0, 0.85, 0.4, 0, 0.3, 0.55, 30},          // accented
     {2, {"HB", "4B"}, {"broad", "chisel"}, 0.55, 0.25, 0.6, 0.6, 0, 0.3, 0.65, 30},  // sketchy
     {0, {"", ""}, {"", ""}, 0.55, 0, 1.0, 0, 0, 0, 0.5, 30},                      // none
 };
