@@ -255,6 +255,7 @@ TEST_CASE("dense meshes: far fewer outline strokes, the silhouette kept, tones n
     plb::SceneSpec scene;
     scene.model = write_model(d);
     scene.size = 256;
+    scene.paper_mm = plbtest::paper_mm_for(256, scene.paper.get_float("dpi"));  // a paper of 256 cells
     plb::RenderReport rep;
     auto paper = plb::render_scene(dev, scene, {}, &rep);
     // the analysis the render made, the lines it chose, and what drawing all would have taken
@@ -273,8 +274,11 @@ TEST_CASE("dense meshes: far fewer outline strokes, the silhouette kept, tones n
     for (const auto& st : full.steps) {
       if (st.outline.method == plb::OutlineMethod::None) continue;
       const size_t per = st.outline.method == plb::OutlineMethod::Sketchy ? size_t(st.outline.sketch_strokes) : 1;
-      all_strokes += per * plb::outline_chains(an.segments, st.outline.edges).size();
-      chosen_strokes += per * plb::outline_chains(chosen, st.outline.edges).size();
+      // the chains the outline draws (not dots, nor the rims of shadow islands)
+      const double lw = plb::line_width_cells(plb::make_pencil(st.outline.pencils.front(), "")->state(),
+                                              paper->committed().get_float("dpi"));
+      for (const auto& c : plb::outline_chains(an.segments, st.outline.edges)) all_strokes += plb::outline_chain_drawn(c, lw) ? per : 0;
+      for (const auto& c : plb::outline_chains(chosen, st.outline.edges)) chosen_strokes += plb::outline_chain_drawn(c, lw) ? per : 0;
     }
     // a silhouette this close to a kept line is drawn by it (the choice merges them)
     const double width = plb::LineChoice{}.spacing * plb::kLineWidthMm * paper->committed().get_float("dpi") / 25.4;
@@ -321,6 +325,7 @@ TEST_CASE("the bundled scenes at 768 cells: every line of the form drawn or merg
   for (const char* name : {"cube_mass", "parallelepipeds", "church", "desk", "chair"}) {
     plb::SceneSpec s = plb::load_scene_file(std::string(PLB_SOURCE_DIR) + "/examples/scenes/" + name + ".json");
     s.size = 768;
+    s.paper_mm = plbtest::paper_mm_for(768, s.paper.get_float("dpi"));  // a paper of 768 cells
     if (s.steps.empty()) s.steps = plb::default_steps();
     for (auto& st : s.steps) plb::apply_method_defaults(st);
     const plb::Mesh mesh = plb::load_obj(s.model, s.up);

@@ -4,6 +4,8 @@
 // device see the same paper as before.
 #include <catch2/catch.hpp>
 
+#include <iomanip>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -18,7 +20,7 @@ struct Preset {
 };
 Preset preset_of(const std::string& name) {
   if (name == "smooth") return {0.55, 0.90, {0.30, 0.25, 0.15, 0.10, 0.05, 0.00, 0.00}, 0.004, 0.2, 14};
-  if (name == "semi-rough") return {0.25, 1.00, {0.30, 0.25, 0.15, 0.10, 0.10, 0.05, 0.05}, 0.010, 0.3, 20};
+  if (name == "semi-rough") return {0.10, 1.00, {0.15, 0.30, 0.25, 0.12, 0.08, 0.05, 0.05}, 0.010, 0.3, 20};
   return {0.00, 1.00, {0.25, 0.20, 0.15, 0.15, 0.15, 0.10, 0.10}, 0.016, 0.4, 28};
 }
 double smooth(double t) { return t * t * (3 - 2 * t); }
@@ -165,13 +167,14 @@ TEST_CASE("the soft limit's tanh is tanh", "[texture]") {
 TEST_CASE("the presets keep their statistics", "[texture]") {
   // mean, standard deviation, lowest and highest height of each preset at 256² (seed 7), as
   // the double-precision definition before the float one gave them (the two agree within 1e-6
-  // per cell): 1e-5 holds them to the look, not to the bits
+  // per cell): 1e-5 holds them to the look, not to the bits (semi-rough measured again when
+  // issue 22 made it toothier: floor 0.10, more weight at periods 2 and 4)
   struct Stats {
     const char* preset;
     double mean, sd, lo, hi;
   };
   const Stats want[] = {{"smooth", 0.7250072, 0.0742550, 0.5631100, 0.8891916},
-                        {"semi-rough", 0.6248536, 0.1585548, 0.2762248, 0.9846433},
+                        {"semi-rough", 0.5497940, 0.1886657, 0.1233541, 0.9874616},
                         {"rough", 0.4987051, 0.2094066, 0.0303950, 0.9855043}};
   for (const Stats& w : want) {
     INFO(w.preset);
@@ -179,6 +182,8 @@ TEST_CASE("the presets keep their statistics", "[texture]") {
     double s = 0, s2 = 0;
     for (float v : h) s += v, s2 += double(v) * v;
     const double mean = s / double(h.size()), sd = std::sqrt(s2 / double(h.size()) - mean * mean);
+    INFO("measured " << std::setprecision(7) << mean << ", " << sd << ", " << *std::min_element(h.begin(), h.end()) << ", "
+                     << *std::max_element(h.begin(), h.end()));
     CHECK(std::fabs(mean - w.mean) < 1e-5);
     CHECK(std::fabs(sd - w.sd) < 1e-5);
     CHECK(std::fabs(*std::min_element(h.begin(), h.end()) - w.lo) < 1e-5);
@@ -194,5 +199,6 @@ TEST_CASE("a texture's bits are the same on every machine", "[texture]") {
   uint64_t fnv = 1469598103934665603ull;
   const auto* bytes = reinterpret_cast<const unsigned char*>(h.data());
   for (size_t i = 0; i < h.size() * sizeof(float); ++i) fnv = (fnv ^ bytes[i]) * 1099511628211ull;
-  CHECK(fnv == 0x1a4ff7883b11cfeeull);
+  INFO("FNV-1a 0x" << std::hex << fnv);
+  CHECK(fnv == 0x4e27e1cc4dd22686ull);
 }

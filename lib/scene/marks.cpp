@@ -279,11 +279,7 @@ size_t outline_dabs(DabBatch& batch, const std::vector<VisibleSegment>& segments
     for (size_t i = 1; i < ch.points.size(); ++i)
       at.push_back(at.back() + std::hypot(ch.points[i].x - ch.points[i - 1].x, ch.points[i].y - ch.points[i - 1].y));
     const double len = at.back();
-    // a chain shorter than two line widths would be a dot, not a line, and a cast shadow's
-    // outline shorter than fifteen is the rim of an island of a few cells of shadow (the shadow
-    // map's own speckle on a curved surface): drawn, they are dark specks. Both are left out.
-    const double lw = pencils.empty() ? 0 : line_width_cells(pencils.front()->state(), dpi);
-    if (len < 1e-9 || len < 2 * lw || (ch.kind == EdgeKind::Shadow && len < 15 * lw)) continue;
+    if (len < 1e-9 || !outline_chain_drawn(ch, line_width_cells(pencils.front()->state(), dpi))) continue;
     const int strokes = o.method == OutlineMethod::Sketchy ? o.sketch_strokes : 1;
     for (int k = 0; k < strokes; ++k) {
       const uint32_t sd = hash4(seed, uint32_t(ch.first), uint32_t(k), 811);
@@ -313,6 +309,12 @@ size_t outline_dabs(DabBatch& batch, const std::vector<VisibleSegment>& segments
 }
 
 double line_width_cells(const PencilState& s, double dpi) { return line_width_mm(s.grade) * s.point_size * dpi / 25.4; }
+
+bool outline_chain_drawn(const OutlineChain& c, double line_width) {
+  double len = 0;
+  for (size_t i = 1; i < c.points.size(); ++i) len += std::hypot(c.points[i].x - c.points[i - 1].x, c.points[i].y - c.points[i - 1].y);
+  return len >= 2 * line_width && (c.kind != EdgeKind::Shadow || len >= 15 * line_width);
+}
 
 std::vector<uint8_t> line_band(const std::vector<VisibleSegment>& segments, const std::vector<LineSpec>& lines,
                                int width, int height) {

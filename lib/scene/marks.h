@@ -41,6 +41,12 @@ size_t outline_dabs(DabBatch& batch, const std::vector<VisibleSegment>& segments
 double line_width_cells(const PencilState& s, double dpi);
 inline double accent_width_scale(double dark) { return 0.75 + 0.75 * dark; }
 
+// Whether outline_dabs draws a chain with lines of this width (cells): a chain shorter than two
+// widths would be a dot, not a line, and a cast shadow's outline shorter than fifteen is the rim
+// of an island of a few cells of shadow (the shadow map's own speckle on a curved surface);
+// drawn, both are dark specks.
+bool outline_chain_drawn(const OutlineChain& c, double line_width);
+
 // The lines a drawing lays: the edges an outline step draws and its line's width in cells.
 struct LineSpec {
   unsigned edges = 0;
