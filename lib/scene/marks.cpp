@@ -327,8 +327,13 @@ std::vector<uint8_t> line_band(const std::vector<VisibleSegment>& segments, cons
       // half the line's width at each end (accented: at its lightness), and half a cell more
       const auto half = [&](double e) { return 0.5 * l.width * (l.accented ? accent_width_scale(1 - std::clamp(e, 0.0, 1.0)) : 1.0) + 0.5; };
       const double ra = half(s.ea), rb = half(s.eb), r = std::max(ra, rb);
-      const int x0 = std::max(0, int(std::floor(std::min(s.a.x, s.b.x) - r))), x1 = std::min(width - 1, int(std::ceil(std::max(s.a.x, s.b.x) + r)));
-      const int y0 = std::max(0, int(std::floor(std::min(s.a.y, s.b.y) - r))), y1 = std::min(height - 1, int(std::ceil(std::max(s.a.y, s.b.y) + r)));
+      if (!std::isfinite(s.a.x + s.a.y + s.b.x + s.b.y + r)) continue;
+      // the box of cells it reaches, clamped to the paper before it becomes an int
+      const auto cell = [](double v, int n) { return int(std::clamp(v, -1.0, double(n))); };
+      const int x0 = std::max(0, cell(std::floor(std::min(s.a.x, s.b.x) - r), width));
+      const int x1 = std::min(width - 1, cell(std::ceil(std::max(s.a.x, s.b.x) + r), width));
+      const int y0 = std::max(0, cell(std::floor(std::min(s.a.y, s.b.y) - r), height));
+      const int y1 = std::min(height - 1, cell(std::ceil(std::max(s.a.y, s.b.y) + r), height));
       const double dx = s.b.x - s.a.x, dy = s.b.y - s.a.y, len2 = dx * dx + dy * dy;
       for (int y = y0; y <= y1; ++y)
         for (int x = x0; x <= x1; ++x) {
@@ -417,7 +422,7 @@ size_t shade_area_dabs(DabBatch& batch, const ShadedArea& area, const ShadingSpe
     if (patchiness > 0)
       for (size_t d = before; d < batch.dabs.size(); ++d) {
         RawDab& r = batch.dabs[d];
-        r.pressure = float(std::clamp(r.pressure * hand_pressure(r.x, r.y, 4 * tip_radius, patchiness, seed,
+        r.pressure = float(std::clamp(r.pressure * hand_pressure(r.x, r.y, std::max(4 * tip_radius, 1.0), patchiness, seed,
                                                                   hash4(seed, uint32_t(pass), 1, 833)), 0.0, 1.0));
       }
     if (cell_pressure && cell_pressure->size() == area.mask.size()) {
