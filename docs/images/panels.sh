@@ -16,3 +16,23 @@ row() {
     x=$((x + $(width "$p") + gap))
   done
 }
+
+# The height of an image in pixels.
+height() { oiiotool --info "$1" | sed -E 's/.*: *([0-9]+) x *([0-9]+).*/\2/'; }
+
+# column DST GAP IMAGE...: the images one below the other, left-aligned, with GAP white pixels
+# between them, into DST (as wide as the widest).
+column() {
+  local dst=$1 gap=$2 total=0 w=0 y=0 pw
+  shift 2
+  for p in "$@"; do
+    total=$((total + $(height "$p") + gap))
+    pw=$(width "$p")
+    [ "$pw" -gt "$w" ] && w=$pw
+  done
+  oiiotool --create "${w}x$((total - gap))" 1 --fill:color=1 "${w}x$((total - gap))" -d uint8 -o "$dst"
+  for p in "$@"; do
+    oiiotool "$p" "$dst" --paste "+0+$y" -d uint8 -o "$dst"
+    y=$((y + $(height "$p") + gap))
+  done
+}
