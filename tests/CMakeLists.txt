@@ -36,14 +36,15 @@ endfunction()
 # plumbago_test_support (the internals) or plumbago (the public headers through the shared library
 # alone). Each program gets its own PoCL cache directory, so parallel ctest runs never race on it.
 # The public tests' fixture device is "opencl", or $PLB_TEST_DEVICE: the reference in a build
-# without OpenCL.
+# without OpenCL (also for the internal tests that open a device through the C API, such as
+# test_image_drawn).
 function(plb_catch_program name library)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE ${library} Catch2::Catch2WithMain)
   target_compile_options(${name} PRIVATE ${PLB_WARNINGS})
   plb_catch(${name} ${name})
   set(env "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/${name}" "PLUMBAGO_DEVICE=")
-  if(library STREQUAL "plumbago" AND NOT PLUMBAGO_OPENCL)
+  if(NOT PLUMBAGO_OPENCL)
     list(APPEND env "PLB_TEST_DEVICE=reference")
   endif()
   set_tests_properties(${name} PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} ENVIRONMENT "${env}")
