@@ -16,7 +16,8 @@
 # then stored every image again for the pencil's character: outlines with a sharpened point and
 # the shading leaving their cells, mass pressed by a wandering hand, a heavier paper (weight
 # 0.1) and a toothier semi-rough texture (the swatch, strokes and image renders change with the
-# paper).
+# paper). Issue 22 stored them all once more when the semi-rough and rough tooth was gathered
+# into clusters, the paper's weight became 0.03 and outlines are gone over twice.
 # -DCLI=<plumbago> -DSRC=<source root> -DWORK=<scratch folder> [-DUPDATE=ON to store new images]
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})

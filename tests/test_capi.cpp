@@ -509,8 +509,9 @@ TEST_CASE("image pipeline: a constant grey gives a uniform tone", "[image]") {
   for (int y = 2; y < h - 2; ++y)
     for (int x = 2; x < w - 2; ++x) REQUIRE(I0[size_t(y) * w + x] == Approx(I0[size_t(2) * w + 2]).margin(1e-6));
   CHECK(I0[size_t(32) * w + 32] < 1.f);
-  // with the paper's tooth: uniform in the mean; 16x16 block means agree within 0.02 (the tooth's
-  // own variation averages down over 256 cells)
+  // with the paper's tooth: uniform in the mean; 16x16 block means agree within 0.045 (the
+  // tooth's own variation averages down over 256 cells, but since issue 22 it comes in clusters
+  // of 4-16 cells, of which a block holds only a few: the blocks spread 0.03, 0.02 before)
   auto I = tone_of(f.dev, grey, w, h, 0.7f, 3);
   std::vector<double> blocks;
   for (int by = 0; by < 4; ++by)
@@ -522,7 +523,7 @@ TEST_CASE("image pipeline: a constant grey gives a uniform tone", "[image]") {
     }
   const double lo = *std::min_element(blocks.begin(), blocks.end());
   const double hi = *std::max_element(blocks.begin(), blocks.end());
-  CHECK(hi - lo < 0.02);
+  CHECK(hi - lo < 0.045);
   CHECK(lo < 0.97);  // and it is a visible tone
 }
 
@@ -543,7 +544,9 @@ TEST_CASE("image pipeline: a black-to-white ramp gives a monotone tone", "[image
       for (int x = b * 16; x < b * 16 + 16; ++x) m += I[size_t(y) * w + x];
     bins.push_back(m / (16.0 * h));
   }
-  for (size_t b = 1; b < bins.size(); ++b) CHECK(bins[b] >= bins[b - 1]);
+  // rising, within 0.01: the darkest bins are flat (the lead near its capacity), where the
+  // tooth's clusters (issue 22) leave 512-cell means a few thousandths apart (0.004 measured)
+  for (size_t b = 1; b < bins.size(); ++b) CHECK(bins[b] >= bins[b - 1] - 0.01);
   CHECK(bins.back() - bins.front() > 0.1);  // a real ramp, not a flat tone
 }
 

@@ -273,7 +273,7 @@ TEST_CASE("dense meshes: far fewer outline strokes, the silhouette kept, tones n
     size_t all_strokes = 0, chosen_strokes = 0;
     for (const auto& st : full.steps) {
       if (st.outline.method == plb::OutlineMethod::None) continue;
-      const size_t per = st.outline.method == plb::OutlineMethod::Sketchy ? size_t(st.outline.sketch_strokes) : 1;
+      const size_t per = size_t(plb::outline_passes(st.outline));
       // the chains the outline draws (not dots, nor the rims of shadow islands)
       const double lw = plb::line_width_cells(plb::make_pencil(st.outline.pencils.front(), "")->state(),
                                               paper->committed().get_float("dpi"));

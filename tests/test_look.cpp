@@ -3,6 +3,7 @@
 // the grain instead of darkening.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -11,6 +12,7 @@
 
 #include "image/line_metrics.h"
 #include "image/metrics.h"
+#include "model/paper_texture.h"
 #include "scene/camera.h"
 #include "scene/marks.h"
 #include "scene/render.h"
@@ -115,17 +117,22 @@ TEST_CASE("hatched faces show their strokes' directions", "[look][opencl]") {
 
 TEST_CASE("mass shading has no direction", "[look][opencl]") {
   // Mass is an even tone: inside each face, no direction stands out of the power spectrum more
-  // than the paper's own grain lets it (white noise gives about 1.2 in a 128-px window, the
-  // semi-rough paper's heights 1.3-1.6; hatching gives 3 and more).
+  // than the paper's own grain lets it (white noise gives about 1.2 in a 128-px window; hatching
+  // 3 and more). The paper's heights are measured in the same window: since issue 22 gathered the
+  // tooth into clusters, their chance peaks read 1.6-1.9 in these windows, and mass drawn on them
+  // may show what they show (1.55-1.61 measured), but nothing of its strokes beyond that.
   auto dev = plbtest::opencl_device();
   const Rendered r = render_768(dev, "cube_mass");
+  const auto& heights = *plb::procedural_heights("semi-rough", r.paper->width(), r.paper->height(), 1);
   int faces = 0;
   for (const plb::ShadedArea& ar : r.an.areas) {
     int x, y;
     if (!window_inside(ar, 128, x, y)) continue;
     const plb::Anisotropy a = plb::anisotropy(r.img(), x, y, 128);
+    const plb::Anisotropy p = plb::anisotropy({r.paper->width(), r.paper->height(), heights.data()}, x, y, 128);
     INFO("area " << ar.region << ", window " << x << "," << y << ": anisotropy " << a.ratio << " at " << a.stroke_deg);
-    CHECK(a.ratio <= 1.6);
+    std::printf("mass window %d,%d: anisotropy %.2f at %.0f (next %.2f at %.0f); the paper's heights %.2f at %.0f\n", x, y, a.ratio, a.stroke_deg, a.second_ratio, a.second_deg, p.ratio, p.stroke_deg);
+    CHECK(a.ratio <= std::max(1.6, p.ratio));
     ++faces;
   }
   CHECK(faces >= 3);  // the cube's three visible faces
@@ -284,11 +291,12 @@ TEST_CASE("outlines are lines: a lead's width, darker than beside, unbroken, no 
   // mm lead is 1.1-2.6 px at 3.7 px/mm, the soft edge of its dabs and the scan add to it), at
   // least 0.12 darker than the tone beside (the darker side's), no gap over 2 px along a
   // silhouette (one 2-px sample where the line fades by half its depth at most), knots no more
-  // than 0.05 darker than the line. Asserted: the width on all three; depth >= 0.12 and gaps of
-  // at most 4 px (two samples) on the cube and the slab. Not yet reached, printed (issue 22
-  // stays open): knots (0.10-0.11 on the cube and the slab: the tooth breaks a 4B line into
-  // darker and lighter stretches), the slab's gaps of 4 px, and on the smooth mesh the depth
-  // (0.01) and gaps (128 px): on its shadow side the line is no darker than the shading.
+  // than 0.05 darker than the line. With every line gone over twice (outline_passes) the three
+  // measure knots 0.030-0.034, and the cube and the slab depth 0.22-0.26 and gaps of 0 px.
+  // Asserted: the width and the knots on all three; depth >= 0.12 and gaps of at most 2 px on
+  // the cube and the slab. Not yet reached, printed (issue 22 stays open): on the smooth mesh
+  // the depth (0.03) and gaps (14 px): on its shadow side the line is barely darker than the
+  // shading.
   auto dev = plbtest::opencl_device();
   const std::string slab = plbtest::write_text("look_slab.obj",
       "v -1 -0.05 -0.7\nv -1 -0.05 0.7\nv -1 0.05 -0.7\nv -1 0.05 0.7\nv 1 -0.05 -0.7\nv 1 -0.05 0.7\n"
@@ -303,10 +311,11 @@ TEST_CASE("outlines are lines: a lead's width, darker than beside, unbroken, no 
                 all.width, all.depth, all.knot, sil.longest_gap);
     CHECK(all.samples > 200);
     CHECK(all.width <= 4.0);
+    CHECK(all.knot <= 0.05);
     CHECK(sil.samples > 100);
     if (model.find("sphere") != std::string::npos) continue;
     CHECK(all.depth >= 0.12);
-    CHECK(sil.longest_gap <= 4.0);
+    CHECK(sil.longest_gap <= 2.0);
   }
 }
 
@@ -316,12 +325,12 @@ TEST_CASE("flat mass-shaded faces read as graphite on tooth", "[look][character]
   // lead to measure, and the darkest are still even), on the mass-shaded bundled scenes and the
   // default drawing of an OBJ, all on the default paper. A scanned graphite tone has contrast
   // 0.07, beta 1.3-1.5 and blur retention 0.37-0.50 (white noise: beta 0, retention 0.07); the
-  // drawings before issue 22 had 0.021, 0.74 and 0.20 on cube_mass's front face. The faces
-  // now measure contrast 0.023-0.039, beta 0.70-1.05 and retention 0.20-0.30: the issue's
-  // targets (0.045, 1.0-1.8, 0.30) are not reached yet, and are printed, not asserted (issue
-  // 22 stays open). Asserted: the wandering hand keeps each face's mean tone within 0.03 of
-  // its target (the render report's interior mean), and no face is as even as before (contrast
-  // at least 0.022).
+  // drawings before issue 22 had 0.021, 0.74 and 0.20 on cube_mass's front face. With the
+  // paper's tooth in clusters the faces measure contrast 0.032-0.055, beta 1.36-1.60 and
+  // retention 0.35-0.38. Asserted: the issue's targets for beta ([1.0, 1.8]) and retention
+  // (0.30), each face's mean tone within 0.03 of its target (the render report's interior
+  // mean), and contrast at least 0.03 (the issue's 0.045 is reached on the OBJ's face, 0.055,
+  // not yet on cube_mass's, 0.032 and 0.041: printed, and issue 22 says so).
   auto dev = plbtest::opencl_device();
   int faces = 0;
   for (const std::string& name : {std::string("cube_mass"), std::string("parallelepipeds"), std::string("cube.obj")}) {
@@ -345,7 +354,10 @@ TEST_CASE("flat mass-shaded faces read as graphite on tooth", "[look][character]
       std::printf("texture of %s area %d (target %.3f, achieved %.3f): contrast %.4f, beta %.2f, blur retention %.2f\n",
                   name.c_str(), ar.region, t->target, t->achieved, f.contrast, f.beta, f.blur_retention);
       CHECK(std::fabs(t->achieved - t->target) <= 0.03);
-      CHECK(f.contrast >= 0.022);
+      CHECK(f.contrast >= 0.03);
+      CHECK(f.beta >= 1.0);
+      CHECK(f.beta <= 1.8);
+      CHECK(f.blur_retention >= 0.30);
       ++faces;
     }
   }

@@ -17,11 +17,13 @@
 namespace {
 struct Preset {
   double lo, hi, octave[7], fibre_density, fibre_height, fibre_length;
+  int cluster_period;
+  double cluster_gain, cluster_floor, cluster_least;
 };
 Preset preset_of(const std::string& name) {
-  if (name == "smooth") return {0.55, 0.90, {0.30, 0.25, 0.15, 0.10, 0.05, 0.00, 0.00}, 0.004, 0.2, 14};
-  if (name == "semi-rough") return {0.10, 1.00, {0.15, 0.30, 0.25, 0.12, 0.08, 0.05, 0.05}, 0.010, 0.3, 20};
-  return {0.00, 1.00, {0.25, 0.20, 0.15, 0.15, 0.15, 0.10, 0.10}, 0.016, 0.4, 28};
+  if (name == "smooth") return {0.55, 0.90, {0.30, 0.25, 0.15, 0.10, 0.05, 0.00, 0.00}, 0.004, 0.2, 14, 0, 0, 0, 0};
+  if (name == "semi-rough") return {0.10, 1.00, {0.15, 0.30, 0.25, 0.12, 0.08, 0.05, 0.05}, 0.010, 0.1, 20, 4, 6.0, 0.32, 0.15};
+  return {0.00, 1.00, {0.25, 0.20, 0.15, 0.15, 0.15, 0.10, 0.10}, 0.016, 0.15, 28, 4, 6.0, 0.32, 0.15};
 }
 double smooth(double t) { return t * t * (3 - 2 * t); }
 // Lattice value: the octave's weight times the hash's top 24 bits over 2^24.
@@ -48,15 +50,35 @@ std::vector<float> heights_by_cell(const std::string& name, int width, int heigh
   const Preset pr = preset_of(name);
   std::vector<float> f(n, 0.f);
   static const int periods[7] = {1, 2, 4, 8, 16, 32, 64};
-  double shift = 0;
-  for (int o = 0; o < 7; ++o) {
-    if (pr.octave[o] == 0) continue;
-    shift += 0.5 * pr.octave[o];
+  double shift = 0, tooth = 0;
+  const auto add_octave = [&](int o) {
     const float scale = float(pr.octave[o] / 16777216.0);
     for (int y = 0; y < height; ++y)
       for (int x = 0; x < width; ++x)
         f[size_t(y) * width + x] += value_noise(seed, uint32_t(o), x, y, periods[o], scale);
+  };
+  // the tooth (periods 1, 2, 4), scaled about its mean by its clusters, then the coarse octaves
+  for (int o = 0; o < 3; ++o)
+    if (pr.octave[o] != 0) add_octave(o), tooth += 0.5 * pr.octave[o];
+  if (pr.cluster_gain > 0) {
+    // the clusters: isotropic noise (three turned lattices, lib/core/random.h) at P and 4P cells
+    const double q1 = pr.cluster_period, q2 = 4.0 * pr.cluster_period;
+    const uint32_t s1 = plb::hash4(seed, 7, 0, 900), s2 = plb::hash4(seed, 8, 0, 900);
+    const float tm = float(tooth), fl = float(pr.cluster_floor), g = float(pr.cluster_gain), least = float(pr.cluster_least);
+    for (int y = 0; y < height; ++y)
+      for (int x = 0; x < width; ++x) {
+        const double cx = x + 0.5, cy = y + 0.5;
+        const double n1 = 0.5 + 0.5 * plb::isotropic_noise(cx / q1, cy / q1, s1);
+        const double n2 = 0.5 + 0.5 * plb::isotropic_noise(cx / q2, cy / q2, s2);
+        const float m = float(0.6 * n1 + 0.4 * n2);
+        float& v = f[size_t(y) * width + x];
+        v = (v - tm) * std::min(1.5f, std::max(least, (m - fl) * g));
+      }
+  } else {
+    shift += tooth;
   }
+  for (int o = 3; o < 7; ++o)
+    if (pr.octave[o] != 0) add_octave(o), shift += 0.5 * pr.octave[o];
   const size_t fibres = size_t(pr.fibre_density * double(n)) + 1;
   for (size_t i = 0; i < fibres; ++i) {
     uint32_t k = uint32_t(i);
@@ -168,14 +190,15 @@ TEST_CASE("the presets keep their statistics", "[texture]") {
   // mean, standard deviation, lowest and highest height of each preset at 256² (seed 7), as
   // the double-precision definition before the float one gave them (the two agree within 1e-6
   // per cell): 1e-5 holds them to the look, not to the bits (semi-rough measured again when
-  // issue 22 made it toothier: floor 0.10, more weight at periods 2 and 4)
+  // issue 22 made it toothier: floor 0.10, more weight at periods 2 and 4; semi-rough and rough
+  // measured by this float definition when issue 22 gathered their tooth into clusters)
   struct Stats {
     const char* preset;
     double mean, sd, lo, hi;
   };
   const Stats want[] = {{"smooth", 0.7250072, 0.0742550, 0.5631100, 0.8891916},
-                        {"semi-rough", 0.5497940, 0.1886657, 0.1233541, 0.9874616},
-                        {"rough", 0.4987051, 0.2094066, 0.0303950, 0.9855043}};
+                        {"semi-rough", 0.5501276, 0.1804592, 0.1087519, 0.9928458},
+                        {"rough", 0.4998333, 0.2048122, 0.0163809, 0.9880951}};
   for (const Stats& w : want) {
     INFO(w.preset);
     const auto& h = *plb::procedural_heights(w.preset, 256, 256, 7);
@@ -200,5 +223,5 @@ TEST_CASE("a texture's bits are the same on every machine", "[texture]") {
   const auto* bytes = reinterpret_cast<const unsigned char*>(h.data());
   for (size_t i = 0; i < h.size() * sizeof(float); ++i) fnv = (fnv ^ bytes[i]) * 1099511628211ull;
   INFO("FNV-1a 0x" << std::hex << fnv);
-  CHECK(fnv == 0x4e27e1cc4dd22686ull);
+  CHECK(fnv == 0xa11b6df0cba5d965ull);
 }

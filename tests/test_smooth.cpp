@@ -138,8 +138,10 @@ TEST_CASE("a smooth sphere is shaded without face borders, lit to dark", "[smoot
 
   // Lit to dark along the light direction on the paper: from where the normal points at the
   // light to the far side, in 8-cell steps, the blurred tone (sigma 3, averaged over 11 cells
-  // across the walk) never gets lighter by more than 0.02 (the grain and stroke texture left
-  // after the blur), and it falls by more than 0.3 in all (the walk crosses the tonal range).
+  // across the walk) never gets lighter by more than 0.03 (the grain and stroke texture left
+  // after the blur: 0.02 before issue 22 gathered the tooth into clusters of 4-16 cells, which
+  // keep about 0.35 of a tone's spread through a blur where the even grain kept 0.2), and it
+  // falls by more than 0.3 in all (the walk crosses the tonal range).
   const plb::Vec3 L = plb::light_direction(s.scene.light, s.view);
   double cx, cy, cd, lx, ly, ld;
   REQUIRE(s.view.project({0, 0, 0}, cx, cy, cd));
@@ -160,7 +162,7 @@ TEST_CASE("a smooth sphere is shaded without face borders, lit to dark", "[smoot
   for (size_t i = 1; i < walk.size(); ++i) rise = std::max(rise, walk[i] - walk[i - 1]);
   std::printf("smooth sphere: walk of %zu steps from %.3f to %.3f, largest rise %.4f\n", walk.size(), walk.front(),
               walk.back(), rise);
-  CHECK(rise <= 0.02);
+  CHECK(rise <= 0.03);
   CHECK(walk.front() - walk.back() > 0.3);
 }
 

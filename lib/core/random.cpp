@@ -1,5 +1,7 @@
 #include "core/random.h"
 
+#include <cmath>
+
 #include "core/vector_clones.h"
 
 namespace plb {
@@ -34,6 +36,33 @@ PLB_VECTOR_CLONES void hash4_row(uint32_t seed, uint32_t a0, uint32_t count, uin
     h = mix((h + 0x632be5abU) ^ b);
     out[i] = mix(h ^ cc);
   }
+}
+
+// Smooth value noise in [-1, 1] with unit period (smoothstep between hashed lattice values).
+double value_noise(double x, double y, uint32_t seed) {
+  const double fx = std::floor(x), fy = std::floor(y), tx = x - fx, ty = y - fy;
+  const double sx = tx * tx * (3 - 2 * tx), sy = ty * ty * (3 - 2 * ty);
+  const uint32_t ix = uint32_t(int64_t(fx) & 0xffffffff), iy = uint32_t(int64_t(fy) & 0xffffffff);
+  const auto v = [&](uint32_t a, uint32_t b) { return unit_hash(seed, a, b, 831); };
+  const double top = v(ix, iy) + (v(ix + 1, iy) - v(ix, iy)) * sx;
+  const double bottom = v(ix, iy + 1) + (v(ix + 1, iy + 1) - v(ix, iy + 1)) * sx;
+  return 2 * (top + (bottom - top) * sy) - 1;
+}
+
+// Value noise without the lattice's axes: a lattice's power gathers along its two axes, so three
+// lattices turned 15, 75 and 135 degrees (off the paper's axes and 60 degrees apart) are summed
+// and scaled back to one lattice's spread, so that no direction stands out of the spectrum
+// (mass shading has none).
+double isotropic_noise(double x, double y, uint32_t seed) {
+  constexpr double kTurns[3][2] = {{0.9659258262890683, 0.25881904510252074},   // cos, sin 15
+                                   {0.25881904510252074, 0.9659258262890683},   // 75
+                                   {-0.7071067811865476, 0.7071067811865476}};  // 135
+  double sum = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double c = kTurns[k][0], s = kTurns[k][1];
+    sum += value_noise(c * x - s * y, s * x + c * y, seed + 7 * uint32_t(k));
+  }
+  return sum / 1.7320508075688772;
 }
 
 }  // namespace plb

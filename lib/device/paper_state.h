@@ -13,7 +13,7 @@ namespace plb {
 // The paper parameters a batch of dabs reads: the lead that fills a grain's surface (Fs) and
 // volume (Fv), and the damage weight (lib/model/params.cpp).
 struct PaperConstants {
-  double Fs = 500, Fv = 2000, weight = 0.1;
+  double Fs = 500, Fv = 2000, weight = 0.03;
 };
 
 // The effects a paper can show, worked out from its parameters at commit (docs/accuracy.md).

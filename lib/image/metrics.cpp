@@ -91,7 +91,13 @@ bool is_speck(const GreyView& img, const Blob& b, const SpeckOptions& opt) {
     }
   // lighter all round: a dark grain on the edge of a dark patch next to white paper has a ring
   // lighter on average, but a part of it as dark as the grain (the patch it belongs to)
-  return n > 0 && ring / double(n) - inside > opt.contrast && double(alike) <= opt.alike * double(n);
+  if (!(n > 0 && ring / double(n) - inside > opt.contrast && double(alike) <= opt.alike * double(n))) return false;
+  // and compact still where the threshold is looser by half the contrast: the darkest stretch of a
+  // line that the tooth breaks is a blob at `dark`, but at dark + contrast / 2 it joins the line
+  // it is part of, which runs on past max_extent
+  std::vector<uint8_t> loose_seen(size_t(w) * size_t(h), 0);
+  const Blob loose = grow_blob(img, float(opt.dark + 0.5 * opt.contrast), b.cells.front(), loose_seen);
+  return loose.x1 - loose.x0 + 1 < opt.max_extent && loose.y1 - loose.y0 + 1 < opt.max_extent;
 }
 
 void fft1(std::vector<std::complex<double>>& a) {

@@ -18,7 +18,9 @@ struct GreyView {
 // A speck is a compact dark blob: an 8-connected set of pixels darker than `dark`, of
 // min_pixels..max_pixels pixels and under max_extent pixels across, whose ring (the pixels
 // within `ring` of it, the blob and other dark pixels excluded) is lighter than the blob's
-// mean by more than `contrast`. Drawn area: pixels whose 5 x 5 mean is below `drawn`.
+// mean by more than `contrast`, and which stays under max_extent across at the looser threshold
+// dark + contrast / 2 (else it is the darkest stretch of a line or an edge the tooth broke, not
+// a speck on its own). Drawn area: pixels whose 5 x 5 mean is below `drawn`.
 struct SpeckOptions {
   float dark = 0.3f;
   size_t min_pixels = 3, max_pixels = 150;

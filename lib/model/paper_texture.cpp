@@ -19,12 +19,15 @@ const std::vector<PaperTexture>& paper_textures() {
   // The grain of the thesis is the cell: the tooth that makes light pressure skid over the tops
   // (D_l above h_min, eq. 3.7) is the height difference between neighbouring cells, so every
   // preset keeps strong noise at periods 1 and 2, and roughness adds larger clusters of peaks and
-  // valleys (fig. 3.7) and fibres on top.
+  // valleys (fig. 3.7) and fibres on top. The tooth of semi-rough and rough paper comes in
+  // clusters about a millimetre across (period 4 at 127 dpi): a grain bites in proportion to its
+  // own roughness (V_g, eq. 3.4), so rough patches among smooth ones give the tone the patchy
+  // tooth of a scanned graphite tone (docs/model.md, "Clusters of tooth").
   static const std::vector<PaperTexture> table = {
       {"flat", TextureSource::Flat, {}},
       {"smooth", TextureSource::Procedural, {0.55, 0.90, {0.30, 0.25, 0.15, 0.10, 0.05, 0.00, 0.00}, 0.004, 0.2, 14}},
-      {"semi-rough", TextureSource::Procedural, {0.10, 1.00, {0.15, 0.30, 0.25, 0.12, 0.08, 0.05, 0.05}, 0.010, 0.3, 20}},
-      {"rough", TextureSource::Procedural, {0.00, 1.00, {0.25, 0.20, 0.15, 0.15, 0.15, 0.10, 0.10}, 0.016, 0.4, 28}},
+      {"semi-rough", TextureSource::Procedural, {0.10, 1.00, {0.15, 0.30, 0.25, 0.12, 0.08, 0.05, 0.05}, 0.010, 0.1, 20, 4, 6.0, 0.32, 0.15}},
+      {"rough", TextureSource::Procedural, {0.00, 1.00, {0.25, 0.20, 0.15, 0.15, 0.15, 0.10, 0.10}, 0.016, 0.15, 28, 4, 6.0, 0.32, 0.15}},
       {"image", TextureSource::Image, {}},
   };
   return table;
@@ -101,6 +104,11 @@ PLB_VECTOR_CLONES void add_octave_row(int p, const float* c, const float* s, int
     case 32: add_intervals<32>(c, s, width, f); break;
     default: add_intervals<64>(c, s, width, f); break;
   }
+}
+
+// f[x] = (f[x] - mean) * clamp((m[x] - floor) * gain, least, 1.5): the tooth scaled by its cluster.
+PLB_VECTOR_CLONES void scale_tooth(float* f, const float* m, int width, float mean, float floor, float gain, float least) {
+  for (int x = 0; x < width; ++x) f[x] = (f[x] - mean) * std::min(1.5f, std::max(least, (m[x] - floor) * gain));
 }
 
 // The mean and variance are summed per row in 8 lanes (lane k takes the cells x = k mod 8 in
@@ -233,24 +241,47 @@ namespace {
 struct Octave {
   int p;
   uint32_t o;
+  int role;              // kTooth or kCoarse
   float scale;           // weight / 2^24
   std::vector<float> s;  // float(smooth(k / p)), k < p
 };
 
-// The preset's octaves of non-zero weight, in order; `shift` gets the noise's mean, near the
-// field's.
-std::vector<Octave> make_octaves(const PresetShape& pr, double& shift) {
+constexpr int kTooth = 0, kCoarse = 1;
+constexpr int kToothOctaves = 3;  // periods 1, 2 and 4
+
+// The preset's octaves of non-zero weight in the order a cell sums them: the tooth's, then the
+// coarse ones. `shift` gets the noise's mean, near the field's; `tooth_mean` the tooth octaves'
+// mean, about which the clusters scale them (a preset with clusters centres its tooth).
+std::vector<Octave> make_octaves(const PresetShape& pr, double& shift, float& tooth_mean) {
   std::vector<Octave> octaves;
   static const int periods[7] = {1, 2, 4, 8, 16, 32, 64};
-  shift = 0;
-  for (int o = 0; o < 7; ++o) {
-    if (pr.octave[o] == 0) continue;
-    Octave oc{periods[o], uint32_t(o), float(pr.octave[o] / 16777216.0), {}};
+  const auto add = [&](int o, int role) {
+    Octave oc{periods[o], uint32_t(o), role, float(pr.octave[o] / 16777216.0), {}};
     for (int k = 0; k < oc.p; ++k) oc.s.push_back(float(smooth(double(k) / oc.p)));
     octaves.push_back(std::move(oc));
-    shift += 0.5 * pr.octave[o];
-  }
+  };
+  shift = 0;
+  double tooth = 0;
+  for (int o = 0; o < 7; ++o)
+    if (pr.octave[o] != 0) add(o, o < kToothOctaves ? kTooth : kCoarse), (o < kToothOctaves ? tooth : shift) += 0.5 * pr.octave[o];
+  tooth_mean = float(tooth);
+  if (!(pr.cluster_gain > 0 && pr.cluster_period > 0)) shift += tooth;
   return octaves;
+}
+
+// The clusters' noise of row y: m = float(0.6 n(P) + 0.4 n(4P)) with n(q) = 0.5 + 0.5
+// isotropic_noise((x + 0.5) / q, (y + 0.5) / q, seed_q) (turned lattices: no axis of the paper
+// stands out), seed_P = hash4(seed, 7, 0, 900), seed_4P = hash4(seed, 8, 0, 900). In double
+// without vector clones: the same bits on every machine.
+void cluster_row(uint32_t seed, int period, int y, int width, float* m) {
+  const uint32_t s1 = hash4(seed, 7, 0, 900), s2 = hash4(seed, 8, 0, 900);
+  const double q1 = period, q2 = 4.0 * period, cy = y + 0.5;
+  for (int x = 0; x < width; ++x) {
+    const double cx = x + 0.5;
+    const double n1 = 0.5 + 0.5 * isotropic_noise(cx / q1, cy / q1, s1);
+    const double n2 = 0.5 + 0.5 * isotropic_noise(cx / q2, cy / q2, s2);
+    m[x] = float(0.6 * n1 + 0.4 * n2);
+  }
 }
 
 using Fibres = std::vector<Fibre, ZeroedAllocator<Fibre>>;
@@ -316,12 +347,21 @@ BandFibres band_fibres(const Fibres& fib, size_t bands) {
 struct BandScratch {
   std::vector<uint32_t> hashes;
   std::vector<std::vector<float>> lattice, column;
-  BandScratch(size_t width, size_t octaves) : hashes(width + 2), lattice(octaves), column(octaves) {}
+  std::vector<float> cluster;  // one row of the clusters' noise
+  BandScratch(size_t width, size_t octaves) : hashes(width + 2), lattice(octaves), column(octaves), cluster(width) {}
+};
+
+// How the tooth octaves are scaled (PresetShape's clusters): about `mean`, by the clusters'
+// noise; `on` false for a preset without clusters.
+struct ToothScale {
+  bool on;
+  int period;
+  float mean, floor, gain, least;
 };
 
 // The octaves of the rows [y0, y1) of f.
-void band_octaves(const std::vector<Octave>& octaves, uint32_t seed, int width, int y0, int y1, BandScratch& t,
-                  float* f) {
+void band_octaves(const std::vector<Octave>& octaves, const ToothScale& ts, uint32_t seed, int width, int y0, int y1,
+                  BandScratch& t, float* f) {
   const size_t W = size_t(width);
   for (size_t o = 0; o < octaves.size(); ++o) {
     const Octave& oc = octaves[o];
@@ -339,8 +379,11 @@ void band_octaves(const std::vector<Octave>& octaves, uint32_t seed, int width, 
     // A period-1 octave (white noise) has fx = fy = 0: its value is the lattice's, and as the
     // first octave it is the row's start (0 + v = v).
     if (octaves.empty() || octaves[0].p != 1) std::fill(row, row + W, 0.f);
+    if (ts.on) cluster_row(seed, ts.period, y, width, t.cluster.data());
+    bool scaled = !ts.on;
     for (size_t o = 0; o < octaves.size(); ++o) {
       const Octave& oc = octaves[o];
+      if (oc.role == kCoarse && !scaled) scale_tooth(row, t.cluster.data(), width, ts.mean, ts.floor, ts.gain, ts.least), scaled = true;
       if (oc.p == 1) {
         hash4_row(seed, 0, uint32_t(width), uint32_t(y), oc.o, t.hashes.data());
         lattice_values(t.hashes.data(), width, oc.scale, row);
@@ -351,6 +394,7 @@ void band_octaves(const std::vector<Octave>& octaves, uint32_t seed, int width, 
       column_values(r0, r0 + lw, oc.s[size_t(y % oc.p)], lw, t.column[o].data());
       add_octave_row(oc.p, t.column[o].data(), oc.s.data(), width, row);
     }
+    if (!scaled) scale_tooth(row, t.cluster.data(), width, ts.mean, ts.floor, ts.gain, ts.least);
   }
 }
 
@@ -360,7 +404,10 @@ Heights compute_heights(const std::string& name, int width, int height, uint32_t
   Heights f;
   f.resize(n);  // zeros not yet touched: the bands' threads touch their rows first
   double shift = 0;  // the noise's mean, near the field's
-  const std::vector<Octave> octaves = make_octaves(pr, shift);
+  float tooth_mean = 0;
+  const std::vector<Octave> octaves = make_octaves(pr, shift, tooth_mean);
+  const ToothScale ts{pr.cluster_gain > 0 && pr.cluster_period > 0, pr.cluster_period, tooth_mean,
+                      float(pr.cluster_floor), float(pr.cluster_gain), float(pr.cluster_least)};
   const Fibres fib = make_fibres(pr, width, height, seed);
   const size_t bands = size_t((height + kBand - 1) / kBand);
   const BandFibres lists = band_fibres(fib, bands);
@@ -369,7 +416,7 @@ Heights compute_heights(const std::string& name, int width, int height, uint32_t
     BandScratch scratch(W, octaves.size());
     for (size_t k = k0; k < k1; ++k) {
       const int y0 = int(k) * kBand, y1 = std::min(height, y0 + kBand);
-      band_octaves(octaves, seed, width, y0, y1, scratch, f.data());
+      band_octaves(octaves, ts, seed, width, y0, y1, scratch, f.data());
       draw_fibres(fib.data(), &lists.reach[lists.first[k]], lists.first[k + 1] - lists.first[k], y0, y1, f.data(),
                   width);
       for (int y = y0; y < y1; ++y) row_sums(&f[size_t(y) * W], width, shift, &sums[2 * size_t(y)], &sums[2 * size_t(y) + 1]);

@@ -26,6 +26,12 @@ struct PresetShape {
   double fibre_density;   // fibres per cell
   double fibre_height;    // ridge height, relative to the noise's unit amplitude
   double fibre_length;    // mean length in cells
+  // Clusters of tooth (issue 22): the octaves of periods 1-4 (the tooth) scaled about their mean
+  // by m = clamp((0.6 n(P) + 0.4 n(4P) - floor) gain, least, 1.5), n isotropic noise in [0, 1],
+  // so that rough patches (where the lead bites) lie among smoother ones (where it slides).
+  // gain 0: none.
+  int cluster_period = 0;
+  double cluster_gain = 0, cluster_floor = 0, cluster_least = 0;
 };
 
 // One paper texture, a value of the paper's "texture" parameter.

@@ -131,33 +131,6 @@ MarkSpec area_mark(const ShadedArea& area, const ShadingSpec& s, Vec2 sd, double
   return m;
 }
 
-// Smooth value noise in [-1, 1] with unit period (smoothstep between hashed lattice values).
-double value_noise(double x, double y, uint32_t seed) {
-  const double fx = std::floor(x), fy = std::floor(y), tx = x - fx, ty = y - fy;
-  const double sx = tx * tx * (3 - 2 * tx), sy = ty * ty * (3 - 2 * ty);
-  const uint32_t ix = uint32_t(int64_t(fx) & 0xffffffff), iy = uint32_t(int64_t(fy) & 0xffffffff);
-  const auto v = [&](uint32_t a, uint32_t b) { return unit_hash(seed, a, b, 831); };
-  const double top = v(ix, iy) + (v(ix + 1, iy) - v(ix, iy)) * sx;
-  const double bottom = v(ix, iy + 1) + (v(ix + 1, iy + 1) - v(ix, iy + 1)) * sx;
-  return 2 * (top + (bottom - top) * sy) - 1;
-}
-
-// Value noise without the lattice's axes: a lattice's power gathers along its two axes, so three
-// lattices turned 15, 75 and 135 degrees (off the paper's axes and 60 degrees apart) are summed
-// and scaled back to one lattice's spread, so that no direction stands out of the spectrum
-// (mass shading has none).
-double isotropic_noise(double x, double y, uint32_t seed) {
-  constexpr double kTurns[3][2] = {{0.9659258262890683, 0.25881904510252074},   // cos, sin 15
-                                   {0.25881904510252074, 0.9659258262890683},   // 75
-                                   {-0.7071067811865476, 0.7071067811865476}};  // 135
-  double sum = 0;
-  for (int k = 0; k < 3; ++k) {
-    const double c = kTurns[k][0], s = kTurns[k][1];
-    sum += value_noise(c * x - s * y, s * x + c * y, seed + 7 * uint32_t(k));
-  }
-  return sum / 1.7320508075688772;
-}
-
 // The hand's pressure over a patch of shading, as a factor around 1: it wanders at the scale of
 // the strokes (`scale` cells, and half of it), partly the same for every layer of the area (the
 // hand comes back to the same places) and partly the layer's own.
@@ -280,7 +253,7 @@ size_t outline_dabs(DabBatch& batch, const std::vector<VisibleSegment>& segments
       at.push_back(at.back() + std::hypot(ch.points[i].x - ch.points[i - 1].x, ch.points[i].y - ch.points[i - 1].y));
     const double len = at.back();
     if (len < 1e-9 || !outline_chain_drawn(ch, line_width_cells(pencils.front()->state(), dpi))) continue;
-    const int strokes = o.method == OutlineMethod::Sketchy ? o.sketch_strokes : 1;
+    const int strokes = outline_passes(o);
     for (int k = 0; k < strokes; ++k) {
       const uint32_t sd = hash4(seed, uint32_t(ch.first), uint32_t(k), 811);
       DrawItem item;
@@ -309,6 +282,8 @@ size_t outline_dabs(DabBatch& batch, const std::vector<VisibleSegment>& segments
 }
 
 double line_width_cells(const PencilState& s, double dpi) { return line_width_mm(s.grade) * s.point_size * dpi / 25.4; }
+
+int outline_passes(const OutlineSpec& o) { return o.method == OutlineMethod::Sketchy ? o.sketch_strokes : 2; }
 
 bool outline_chain_drawn(const OutlineChain& c, double line_width) {
   double len = 0;

@@ -41,6 +41,11 @@ size_t outline_dabs(DabBatch& batch, const std::vector<VisibleSegment>& segments
 double line_width_cells(const PencilState& s, double dpi);
 inline double accent_width_scale(double dark) { return 0.75 + 0.75 * dark; }
 
+// The strokes an outline draws along each chain: a sketch's sketch_strokes; every other method
+// goes over its line twice (each pass with its own wobble and pressure noise), so the second
+// fills where the tooth broke the first and evens its joins.
+int outline_passes(const OutlineSpec& o);
+
 // Whether outline_dabs draws a chain with lines of this width (cells): a chain shorter than two
 // widths would be a dot, not a line, and a cast shadow's outline shorter than fifteen is the rim
 // of an island of a few cells of shadow (the shadow map's own speckle on a curved surface);
