@@ -42,8 +42,8 @@ double line_width_cells(const PencilState& s, double dpi);
 inline double accent_width_scale(double dark) { return 0.75 + 0.75 * dark; }
 
 // The strokes an outline draws along each chain: a sketch's sketch_strokes; every other method
-// goes over its line twice (each pass with its own wobble and pressure noise), so the second
-// fills where the tooth broke the first and evens its joins.
+// goes over its line twice (each pass with its own wobble and pressure noise): twice the lead
+// per cell, enough that the paper's tooth no longer breaks the line (docs/model.md, Lines).
 int outline_passes(const OutlineSpec& o);
 
 // Whether outline_dabs draws a chain with lines of this width (cells): a chain shorter than two
