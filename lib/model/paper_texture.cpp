@@ -272,14 +272,16 @@ std::vector<Octave> make_octaves(const PresetShape& pr, double& shift, float& to
 // The clusters' noise of row y: m = float(0.6 n(P) + 0.4 n(4P)) with n(q) = 0.5 + 0.5
 // isotropic_noise((x + 0.5) / q, (y + 0.5) / q, seed_q) (turned lattices: no axis of the paper
 // stands out), seed_P = hash4(seed, 7, 0, 900), seed_4P = hash4(seed, 8, 0, 900). In double
-// without vector clones: the same bits on every machine.
+// without vector clones: the same bits on every machine. Each lattice square is hashed once
+// along the row (LatticeCorners): the same values as cell by cell, 4-7 times fewer hashes.
 void cluster_row(uint32_t seed, int period, int y, int width, float* m) {
   const uint32_t s1 = hash4(seed, 7, 0, 900), s2 = hash4(seed, 8, 0, 900);
   const double q1 = period, q2 = 4.0 * period, cy = y + 0.5;
+  LatticeCorners c1[3], c2[3];  // along the row each lattice square is hashed once
   for (int x = 0; x < width; ++x) {
     const double cx = x + 0.5;
-    const double n1 = 0.5 + 0.5 * isotropic_noise(cx / q1, cy / q1, s1);
-    const double n2 = 0.5 + 0.5 * isotropic_noise(cx / q2, cy / q2, s2);
+    const double n1 = 0.5 + 0.5 * isotropic_noise(cx / q1, cy / q1, s1, c1);
+    const double n2 = 0.5 + 0.5 * isotropic_noise(cx / q2, cy / q2, s2, c2);
     m[x] = float(0.6 * n1 + 0.4 * n2);
   }
 }
