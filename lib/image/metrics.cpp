@@ -42,12 +42,14 @@ struct Blob {
   int x0, y0, x1, y1;
 };
 
-// The 8-connected blob of dark pixels around a seed; marks its pixels in `seen`.
-Blob grow_blob(const GreyView& img, float dark, size_t seed, std::vector<uint8_t>& seen) {
+// The 8-connected blob of dark pixels around a seed; marks its pixels in `seen`. With `stop_at`,
+// the growth stops once the blob is that many pixels across (what it holds then is marked).
+Blob grow_blob(const GreyView& img, float dark, size_t seed, std::vector<uint8_t>& seen, int stop_at = 0) {
   const int w = img.width, h = img.height;
   Blob b{{seed}, int(seed % size_t(w)), int(seed / size_t(w)), int(seed % size_t(w)), int(seed / size_t(w))};
   seen[seed] = 1;
   for (size_t i = 0; i < b.cells.size(); ++i) {
+    if (stop_at > 0 && (b.x1 - b.x0 + 1 >= stop_at || b.y1 - b.y0 + 1 >= stop_at)) break;
     const int x = int(b.cells[i] % size_t(w)), y = int(b.cells[i] / size_t(w));
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx) {
@@ -63,7 +65,8 @@ Blob grow_blob(const GreyView& img, float dark, size_t seed, std::vector<uint8_t
   return b;
 }
 
-bool is_speck(const GreyView& img, const Blob& b, const SpeckOptions& opt) {
+// `scratch`: an image's worth of zeros, returned as zeros (the looser blob's marks are cleared).
+bool is_speck(const GreyView& img, const Blob& b, const SpeckOptions& opt, std::vector<uint8_t>& scratch) {
   if (b.cells.size() < opt.min_pixels || b.cells.size() > opt.max_pixels) return false;
   if (b.x1 - b.x0 + 1 >= opt.max_extent || b.y1 - b.y0 + 1 >= opt.max_extent) return false;
   double inside = 0;
@@ -95,8 +98,8 @@ bool is_speck(const GreyView& img, const Blob& b, const SpeckOptions& opt) {
   // and compact still where the threshold is looser by half the contrast: the darkest stretch of a
   // line that the tooth breaks is a blob at `dark`, but at dark + contrast / 2 it joins the line
   // it is part of, which runs on past max_extent
-  std::vector<uint8_t> loose_seen(size_t(w) * size_t(h), 0);
-  const Blob loose = grow_blob(img, float(opt.dark + 0.5 * opt.contrast), b.cells.front(), loose_seen);
+  const Blob loose = grow_blob(img, float(opt.dark + 0.5 * opt.contrast), b.cells.front(), scratch, opt.max_extent);
+  for (size_t c : loose.cells) scratch[c] = 0;
   return loose.x1 - loose.x0 + 1 < opt.max_extent && loose.y1 - loose.y0 + 1 < opt.max_extent;
 }
 
@@ -150,10 +153,10 @@ SpeckCount count_specks(const GreyView& img, const SpeckOptions& opt) {
   check_view(img, "count_specks");
   SpeckCount out;
   for (double m : box_mean5(img)) out.drawn_pixels += m < opt.drawn;
-  std::vector<uint8_t> seen(size_t(img.width) * size_t(img.height), 0);
+  std::vector<uint8_t> seen(size_t(img.width) * size_t(img.height), 0), scratch(seen.size(), 0);
   for (size_t c = 0; c < seen.size(); ++c) {
     if (seen[c] || img.pixels[c] >= opt.dark) continue;
-    out.specks += is_speck(img, grow_blob(img, opt.dark, c, seen), opt);
+    out.specks += is_speck(img, grow_blob(img, opt.dark, c, seen), opt, scratch);
   }
   out.per_megapixel = out.drawn_pixels ? double(out.specks) * 1e6 / double(out.drawn_pixels) : 0;
   return out;

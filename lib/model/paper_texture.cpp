@@ -247,6 +247,8 @@ struct Octave {
 };
 
 constexpr int kTooth = 0, kCoarse = 1;
+
+bool has_clusters(const PresetShape& pr) { return pr.cluster_gain > 0 && pr.cluster_period > 0; }
 constexpr int kToothOctaves = 3;  // periods 1, 2 and 4
 
 // The preset's octaves of non-zero weight in the order a cell sums them: the tooth's, then the
@@ -265,7 +267,7 @@ std::vector<Octave> make_octaves(const PresetShape& pr, double& shift, float& to
   for (int o = 0; o < 7; ++o)
     if (pr.octave[o] != 0) add(o, o < kToothOctaves ? kTooth : kCoarse), (o < kToothOctaves ? tooth : shift) += 0.5 * pr.octave[o];
   tooth_mean = float(tooth);
-  if (!(pr.cluster_gain > 0 && pr.cluster_period > 0)) shift += tooth;
+  if (!has_clusters(pr)) shift += tooth;
   return octaves;
 }
 
@@ -408,7 +410,7 @@ Heights compute_heights(const std::string& name, int width, int height, uint32_t
   double shift = 0;  // the noise's mean, near the field's
   float tooth_mean = 0;
   const std::vector<Octave> octaves = make_octaves(pr, shift, tooth_mean);
-  const ToothScale ts{pr.cluster_gain > 0 && pr.cluster_period > 0, pr.cluster_period, tooth_mean,
+  const ToothScale ts{has_clusters(pr), pr.cluster_period, tooth_mean,
                       float(pr.cluster_floor), float(pr.cluster_gain), float(pr.cluster_least)};
   const Fibres fib = make_fibres(pr, width, height, seed);
   const size_t bands = size_t((height + kBand - 1) / kBand);

@@ -97,7 +97,7 @@ const std::vector<ParamSpec>& param_table() {
        "Resolution in cells per inch, one cell a grain of the paper (127: 5 cells per mm, a grain of "
        "0.2 mm); converts the lead thickness (mm) to cells."},
       {"paper", "weight", ParamType::Float, 0, 0.03, 1, "", nullptr, 0, 0,
-       "Paper weight term w of the damage (3.4.5): 0 = very heavy paper, never damaged; 0.1 a heavy drawing "
+       "Paper weight term w of the damage (3.4.5): 0 = very heavy paper, never damaged; 0.03 a heavy drawing "
        "paper, whose tooth survives layers of shading."},
       {"paper", "Fs", ParamType::Float, 0, 500, 100000, "", nullptr, 0, 0,
        "F_s, lead (lpu) that fills a flat grain's surface (3.4.3)."},
