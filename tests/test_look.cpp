@@ -291,12 +291,12 @@ TEST_CASE("outlines are lines: a lead's width, darker than beside, unbroken, no 
   // mm lead is 1.1-2.6 px at 3.7 px/mm, the soft edge of its dabs and the scan add to it), at
   // least 0.12 darker than the tone beside (the darker side's), no gap over 2 px along a
   // silhouette (one 2-px sample where the line fades by half its depth at most), knots no more
-  // than 0.05 darker than the line. With every line gone over twice (outline_passes) the three
-  // measure knots 0.030-0.034, and the cube and the slab depth 0.22-0.26 and gaps of 0 px.
-  // Asserted: the width and the knots on all three; depth >= 0.12 and gaps of at most 2 px on
-  // the cube and the slab. Not yet reached, printed (issue 22 stays open): on the smooth mesh
-  // the depth (0.03) and gaps (14 px): on its shadow side the line is barely darker than the
-  // shading.
+  // than 0.05 darker than the line. A gap is a hole in the line against its own tone along 32
+  // px (line_metrics.h): a line whose weight follows the light is lighter on the lit side by
+  // design. With every line gone over twice (outline_passes) the cube and the slab measure depth
+  // 0.22-0.26, gaps of 0 px, knots 0.031-0.034; the sphere, with the reflected light along its
+  // shadow side's rim (light.reflected 0.4), depth 0.158, a 2-px gap, knots 0.038 (without it:
+  // 0.03 and 14 px, the line dark on dark). All asserted on all three.
   auto dev = plbtest::opencl_device();
   const std::string slab = plbtest::write_text("look_slab.obj",
       "v -1 -0.05 -0.7\nv -1 -0.05 0.7\nv -1 0.05 -0.7\nv -1 0.05 0.7\nv 1 -0.05 -0.7\nv 1 -0.05 0.7\n"
@@ -313,7 +313,6 @@ TEST_CASE("outlines are lines: a lead's width, darker than beside, unbroken, no 
     CHECK(all.width <= 4.0);
     CHECK(all.knot <= 0.05);
     CHECK(sil.samples > 100);
-    if (model.find("sphere") != std::string::npos) continue;
     CHECK(all.depth >= 0.12);
     CHECK(sil.longest_gap <= 2.0);
   }

@@ -4,11 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <vector>
 
 #include "core/errors.h"
 #include "core/geometry.h"
 #include "core/random.h"
+#include "image/line_metrics.h"
 #include "image/metrics.h"
 
 namespace {
@@ -229,4 +231,45 @@ TEST_CASE("texture figures: white noise, power-law fields, stripes, flat windows
   Img holed = flat;
   holed.at(10, 20) = std::nanf("");
   CHECK(code(holed, 0, 0, 64) == PLB_ERROR_INVALID_ARGUMENT);
+}
+
+TEST_CASE("line figures: width, depth, knots; a hole is a gap, a lighter stretch is not", "[metrics]") {
+  // A horizontal line at y = 50.5 on paper of 0.9: a Gaussian profile of sigma 1 px (width at
+  // half depth 2 sqrt(2 ln 2) = 2.35 px), its darkest tone `core(x)`. Sampled every 2 px with
+  // profiles averaged over 3 px along and bilinear samples (width within 0.3 px, depth 0.02).
+  const auto draw = [](const std::function<double(int)>& core) {
+    Img im(400, 100, 0.9f);
+    for (int x = 0; x < im.w; ++x)
+      for (int y = 40; y < 61; ++y) {
+        const double d = y - 50.0;  // pixel 50 is the core (centre at 50.5)
+        im.at(x, y) = float(0.9 - (0.9 - core(x)) * std::exp(-d * d / 2));
+      }
+    return im;
+  };
+  const std::vector<std::vector<plb::Vec2>> line{{{10, 50.5}, {390, 50.5}}};
+  const plb::LineFigures even = plb::line_figures(draw([](int) { return 0.3; }).view(), line);
+  CHECK(even.samples > 150);
+  CHECK(even.width == Approx(2.355).margin(0.3));
+  CHECK(even.depth == Approx(0.6).margin(0.02));
+  CHECK(even.line_tone == Approx(0.3).margin(0.02));
+  CHECK(even.longest_gap == 0);
+  CHECK(even.knot < 0.01);
+  // weight following the light: the core from 0.2 to 0.75 along the line (0.044 across the 32-px
+  // window each side against a fade of half the median depth, 0.21): no gap. Against the median
+  // of the whole line (0.475 + 0.21) its last 30 px or so would read as one.
+  const auto ramp_core = [](int x) { return 0.2 + 0.55 * x / 400.0; };
+  const plb::LineFigures ramp = plb::line_figures(draw(ramp_core).view(), line);
+  CHECK(ramp.longest_gap == 0);
+  // a hole: 12 px undrawn in the middle of the light half and of the dark one; the samples
+  // whose averaged profile (3 px along) still sees no line: about 12 - 3 = 9 px, at 2-px steps
+  for (int at : {120, 300}) {
+    const plb::LineFigures hole =
+        plb::line_figures(draw([&](int x) { return x >= at && x < at + 12 ? 0.9 : ramp_core(x); }).view(), line);
+    INFO("hole at " << at << ": longest gap " << hole.longest_gap);
+    CHECK(hole.longest_gap >= 6);
+    CHECK(hole.longest_gap <= 14);
+  }
+  // a knot: a 6-px stretch 0.15 darker among 0.3 reads in the lowest percentile of the tones
+  const plb::LineFigures knot = plb::line_figures(draw([](int x) { return x >= 200 && x < 206 ? 0.15 : 0.3; }).view(), line);
+  CHECK(knot.knot > 0.08);
 }

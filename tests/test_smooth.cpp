@@ -44,6 +44,9 @@ const SphereRender& sphere_render() {
     s.scene.camera.azimuth = 30, s.scene.camera.elevation = 20;
     s.scene.light.azimuth = -50, s.scene.light.elevation = 35;
     s.scene.light.ambient = 0.2, s.scene.light.diffuse = 0.8, s.scene.light.specular = 0;
+    // Phong alone: the walk below checks that lit runs to dark; the reflected light along the
+    // shadow side's rim (which lightens it by design) has its own case at the end
+    s.scene.light.reflected = 0;
     auto dev = plbtest::opencl_device();
     auto paper = plb::render_scene(dev, s.scene, {}, &s.rep);
     s.w = paper->width(), s.h = paper->height();
@@ -236,4 +239,56 @@ TEST_CASE("a file's vertex normals decide smooth and hard edges", "[smooth][open
   CHECK(regions(50, true) == std::make_pair(1, true));
   // split normals: a hard edge, even at a 10-degree fold (below the crease angle)
   CHECK(regions(10, false).first == 2);
+}
+
+TEST_CASE("reflected light lightens the rim of a smooth form's shadow side and nothing else", "[smooth][opencl]") {
+  // The analysis of the demo sphere (384 cells) with light.reflected 0 and 0.4 (the default):
+  // the term is kr (1 - N.V)^4 faded in from N.L = 0.25 to -0.25 (analysis_areas.cpp). Where the
+  // sphere is lit at N.L >= 0.25 it must not change (float rounding of the lighting: 1e-6); in
+  // the shadow the cells within 1% of the radius of the rim (N.V <= 0.14: at least
+  // 0.4 * 0.86^4 = 0.22 where N.L <= -0.25) gain at least 0.1, those more than 30% of the
+  // radius inside (N.V >= 0.71: at most 0.4 * 0.29^4 = 0.003) at most 0.01; no cell darkens,
+  // none passes 1.
+  plb::write_demo_model("reflected_sphere.obj", "sphere");
+  plb::SceneSpec scene;
+  scene.model = "reflected_sphere.obj";
+  const plb::Mesh mesh = plb::load_obj(scene.model);
+  const plb::View view = plb::make_view(scene.camera, mesh, 384, 384);
+  auto dev = plbtest::opencl_device();
+  const auto lighting_with = [&](double kr) {
+    plb::LightSpec light = scene.light;
+    light.reflected = kr;
+    const plb::SceneAnalysis an = plb::analyse_scene(*dev, mesh, view, light, plb::AnalysisOptions{});
+    REQUIRE(an.areas.size() == 1);
+    REQUIRE(!an.areas[0].lighting.empty());
+    return an.areas[0];
+  };
+  const plb::ShadedArea none = lighting_with(0), kr = lighting_with(0.4);
+  REQUIRE(none.mask == kr.mask);
+  const double cx = 0.5 * (none.x0 + none.x1), cy = 0.5 * (none.y0 + none.y1);
+  const double R = 0.25 * ((none.x1 - none.x0) + (none.y1 - none.y0));
+  const double lit = scene.light.ambient + scene.light.diffuse * 0.25;
+  size_t rim = 0, deep = 0, kept = 0;
+  double rim_least = 1, deep_most = 0, kept_most = 0, least_change = 0, most = 0;
+  const int w = none.x1 - none.x0;
+  for (size_t m = 0; m < none.mask.size(); ++m) {
+    if (!none.mask[m]) continue;
+    const double x = none.x0 + double(m % size_t(w)) + 0.5, y = none.y0 + double(m / size_t(w)) + 0.5;
+    const double from_rim = R - std::hypot(x - cx, y - cy), d = double(kr.lighting[m]) - double(none.lighting[m]);
+    least_change = std::min(least_change, d), most = std::max(most, double(kr.lighting[m]));
+    if (none.lighting[m] >= lit + 1e-3) ++kept, kept_most = std::max(kept_most, std::fabs(d));
+    const bool shadow = none.lighting[m] <= scene.light.ambient + 1e-6;
+    if (shadow && from_rim >= 1 && from_rim <= 0.01 * R) ++rim, rim_least = std::min(rim_least, d);
+    if (shadow && from_rim > 0.3 * R) ++deep, deep_most = std::max(deep_most, d);
+  }
+  INFO("lit cells " << kept << " change up to " << kept_most << "; rim cells " << rim << " gain at least " << rim_least
+                    << "; deep shadow cells " << deep << " gain up to " << deep_most);
+  REQUIRE(kept > 1000);
+  REQUIRE(rim > 20);
+  REQUIRE(deep > 1000);
+  CHECK(kept_most <= 1e-6);
+  CHECK(rim_least >= 0.1);
+  CHECK(deep_most <= 0.01);
+  CHECK(least_change >= -1e-6);
+  CHECK(most <= 1.0);
 }

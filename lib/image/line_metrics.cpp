@@ -102,11 +102,23 @@ LineFigures line_figures(const GreyView& img, const std::vector<std::vector<Vec2
   f.depth = percentile(depths, 0.5);
   f.line_tone = percentile(tones, 0.5);
   f.knot = f.line_tone - percentile(tones, 0.01);
-  const double faded = f.line_tone + o.gap_fade * f.depth;
+  // a gap: the line fades by gap_fade of the median depth against its own tone along the
+  // neighbouring gap_window pixels each side (a line whose weight follows the light is lighter
+  // on the lit side by design: that is not a gap, a hole in it is)
+  const int win = std::max(1, int(std::lround(o.gap_window / o.step)));
+  std::vector<float> near;
   for (const auto& run : runs) {
     double gap = 0;
-    for (float t : run) {
-      gap = std::isnan(t) ? 0 : t > faded ? gap + o.step : 0;
+    for (size_t i = 0; i < run.size(); ++i) {
+      const float t = run[i];
+      if (std::isnan(t)) {
+        gap = 0;
+        continue;
+      }
+      near.clear();
+      for (size_t j = i > size_t(win) ? i - size_t(win) : 0; j < std::min(run.size(), i + size_t(win) + 1); ++j)
+        if (!std::isnan(run[j])) near.push_back(run[j]);
+      gap = t > percentile(near, 0.5) + o.gap_fade * f.depth ? gap + o.step : 0;
       f.longest_gap = std::max(f.longest_gap, gap);
     }
   }

@@ -18,8 +18,10 @@ struct LineOptions {
   double beside = 5;        // the tone beside the line: the median of the profile beyond this
   double along = 1.5;       // each profile is the mean of profiles from -along to +along
   double gap_fade = 0.5;    // a sample is part of a gap where the line's darkest tone is lighter
-                            // than the median line tone by more than this share of the median
-                            // depth (the line fades by half: not drawn there)
+                            // than the line's median tone within gap_window by more than this
+                            // share of the median depth (the line fades by half: not drawn there)
+  double gap_window = 32;   // pixels each side along the line: the line's own tone there (its
+                            // weight may follow the light; a gap is a hole, not a lighter stretch)
 };
 
 struct LineFigures {

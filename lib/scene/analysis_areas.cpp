@@ -34,6 +34,18 @@ double phong(Vec3 n, Vec3 L, Vec3 V, const LightSpec& l) {
   return std::clamp(I, 0.0, 1.0);
 }
 
+// The light a draughtsman leaves along the rim of a rounded form's shadow side (light thrown
+// back from what surrounds it): kr (1 - N.V)^4 where the surface turns away from the viewer,
+// faded in from N.L = 0.25 (lit) to N.L = -0.25 (in shadow), so the lit side keeps its Phong
+// value. It puts the core shadow a little inside the silhouette, and the outline of the shadow
+// side is then a line against a lighter tone instead of a dark line on a dark tone
+// (docs/scenes.md, Light). Smooth regions only: a flat face has no rim.
+double reflected_light(Vec3 n, Vec3 L, Vec3 V, const LightSpec& l) {
+  if (!(l.reflected > 0)) return 0;
+  const double grazing = 1 - std::clamp(dot(n, V), 0.0, 1.0), side = std::clamp((0.25 - dot(n, L)) / 0.5, 0.0, 1.0);
+  return l.reflected * (grazing * grazing) * (grazing * grazing) * side;
+}
+
 // The normal of each corner of the faces of smooth regions, oriented as the face: the file's
 // normal, or the area-weighted mean of the normals of the region's faces at the vertex.
 std::vector<std::vector<Vec3>> corner_normals(const Mesh& mesh, const SceneAnalysis& a) {
@@ -110,7 +122,7 @@ struct SmoothLighting {
     }
     const Vec3 V = view.to_viewer(P);
     if (dot(F.normal, V) < 0) n = n * -1.0;  // two-sided, as the face is lit
-    return phong(n, L, V, light);
+    return std::min(1.0, phong(n, L, V, light) + reflected_light(n, L, V, light));
   }
 };
 

@@ -28,6 +28,7 @@ struct LightSpec {
   Vec3 direction{0, 1, 0};  // towards the light, when explicit
   double ambient = field(Field::LightAmbient).def, diffuse = field(Field::LightDiffuse).def;
   double specular = field(Field::LightSpecular).def, shininess = field(Field::LightShininess).def;
+  double reflected = field(Field::LightReflected).def;  // kr, smooth regions only (docs/scenes.md)
   bool shadows = true;
 };
 

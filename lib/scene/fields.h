@@ -11,7 +11,7 @@ namespace plb {
 
 enum class Field : int {
   CameraAzimuth, CameraElevation, CameraFov, CameraMargin, CameraHeight,
-  LightAzimuth, LightElevation, LightAmbient, LightDiffuse, LightSpecular, LightShininess,
+  LightAzimuth, LightElevation, LightAmbient, LightDiffuse, LightSpecular, LightShininess, LightReflected,
   PaperSize, PaperMm, PaperAspect, Seed, CreaseAngle, CoplanarAngle,
   PressureScale, Repeat,
   OutlinePressure, OutlineStrokes, OutlineOvershoot, OutlineOffset,
@@ -32,7 +32,7 @@ struct FieldSpec {
 constexpr double kByMethod = std::numeric_limits<double>::quiet_NaN();
 
 // clang-format off
-inline constexpr std::array<FieldSpec, 28> kFields{{
+inline constexpr std::array<FieldSpec, 29> kFields{{
   {Field::CameraAzimuth, "camera", "azimuth", false, -3600, 3600, false, 35, "degrees around the vertical axis; 0 looks along -z"},
   {Field::CameraElevation, "camera", "elevation", false, -89.9, 89.9, false, 25, "degrees above the horizon"},
   {Field::CameraFov, "camera", "fov", false, 1, 170, false, 30, "vertical field of view (degrees), perspective"},
@@ -44,6 +44,7 @@ inline constexpr std::array<FieldSpec, 28> kFields{{
   {Field::LightDiffuse, "light", "diffuse", false, 0, 1, false, 0.75, "kd"},
   {Field::LightSpecular, "light", "specular", false, 0, 1, false, 0, "ks"},
   {Field::LightShininess, "light", "shininess", false, 1, 1000, false, 10, "n"},
+  {Field::LightReflected, "light", "reflected", false, 0, 1, false, 0.4, "kr: reflected light along the shadow side's rim of a smooth form"},
   {Field::PaperSize, "top level", "paper.size", true, 16, 16384, true, 0, "longest side of the output image in pixels; 0 = the paper's cells"},
   {Field::PaperMm, "top level", "paper.size_mm", false, 5, 2000, false, 210, "longest side of the paper in mm (210: A5)"},
   {Field::PaperAspect, "top level", "paper.aspect", false, 0.1, 10, true, 0, "width / height; 0 = the shape of the model's projection"},

@@ -94,9 +94,10 @@ LightSpec light(const json& j, const std::string& where) {
     else if (k == "diffuse") l.diffuse = number(v, w, Field::LightDiffuse);
     else if (k == "specular") l.specular = number(v, w, Field::LightSpecular);
     else if (k == "shininess") l.shininess = number(v, w, Field::LightShininess);
+    else if (k == "reflected") l.reflected = number(v, w, Field::LightReflected);
     else if (k == "shadows") l.shadows = boolean(v, w);
     else json_bad(w, "unknown light field (azimuth, elevation, relative_to, direction, ambient, diffuse, specular, "
-                     "shininess, shadows)");
+                     "shininess, reflected, shadows)");
   });
   return l;
 }

@@ -61,6 +61,7 @@ void validate_scene(const SceneSpec& scene) {
   check_field(Field::LightDiffuse, l.diffuse);
   check_field(Field::LightSpecular, l.specular);
   check_field(Field::LightShininess, l.shininess);
+  check_field(Field::LightReflected, l.reflected);
   if (!std::isfinite(l.azimuth) || !std::isfinite(l.elevation))
     fail(PLB_ERROR_OUT_OF_RANGE, "light: azimuth and elevation must be finite");
   // every step times its repeats is one pass over the drawing: refused before any work
