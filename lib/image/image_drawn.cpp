@@ -168,7 +168,9 @@ std::vector<std::vector<Vec2>> hatch_paths(const HatchField& f, double turn, dou
     const double stagger = unit_hash(seed, j, 0, 2207) * length;
     uint32_t i = 0;
     for (double u = -reach - stagger; u <= reach; u += length, ++i) {
-      const double sx = cx + u * d.x + v * n.x, sy = cy + u * d.y + v * n.y;
+      // a hand spaces its strokes by eye: each one up to a third of the spacing off the lattice
+      const double vj = v + (unit_hash(seed, j, i, 2211) - 0.5) * (2.0 / 3.0) * spacing;
+      const double sx = cx + u * d.x + vj * n.x, sy = cy + u * d.y + vj * n.y;
       // seeds up to half a stroke outside the paper too: their strokes reach into its margins
       if (std::max({-sx, -sy, sx - f.w, sy - f.h}) > length / 2) continue;
       const double half = 0.5 * length * (0.8 + 0.3 * unit_hash(seed, j, i, 2208));
