@@ -17,7 +17,10 @@
 # the shading leaving their cells, mass pressed by a wandering hand, a heavier paper (weight
 # 0.1) and a toothier semi-rough texture (the swatch, strokes and image renders change with the
 # paper). Issue 22 stored them all once more when the semi-rough and rough tooth was gathered
-# into clusters, the paper's weight became 0.03 and outlines are gone over twice.
+# into clusters, the paper's weight became 0.03 and outlines are gone over twice. Its reflected
+# light (light.reflected) changes none of them (no stored scene has a smooth region);
+# image_drawn.png was stored again when the drawn method's strokes left their lattice (each up
+# to a third of the spacing off it).
 # -DCLI=<plumbago> -DSRC=<source root> -DWORK=<scratch folder> [-DUPDATE=ON to store new images]
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
