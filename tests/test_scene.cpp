@@ -202,3 +202,29 @@ TEST_CASE("scenes beyond the documented limits are refused before any work (issu
   CHECK(error_of([&] { plb::load_obj("/dev/zero"); }, &message) == PLB_ERROR_IO);
   CHECK(message.find("not a regular file") != std::string::npos);
 }
+
+TEST_CASE("light.reflected: read, its range's ends accepted, outside it refused", "[scene]") {
+  // the field added by issue 22 (docs/scenes.md, Light): [0, 1], default 0.4
+  const auto with = [](const std::string& v) {
+    return plb::parse_scene(R"({"model": "cube.obj", "light": {"reflected": )" + v + "}}", ".");
+  };
+  CHECK(plb::SceneSpec{}.light.reflected == 0.4);
+  CHECK(with("0").light.reflected == 0);
+  CHECK(with("1").light.reflected == 1);
+  CHECK(with("0.25").light.reflected == 0.25);
+  std::string message;
+  CHECK(error_of([&] { with("1.5"); }, &message) == PLB_ERROR_OUT_OF_RANGE);
+  CHECK(message.find("light.reflected") != std::string::npos);
+  CHECK(message.find("[0, 1]") != std::string::npos);
+  CHECK(error_of([&] { with("-0.01"); }) == PLB_ERROR_OUT_OF_RANGE);
+  CHECK(error_of([&] { with("\"strong\""); }) == PLB_ERROR_INVALID_ARGUMENT);
+  // specs built in code: the same range, NaN refused
+  plb::SceneSpec scene;
+  scene.model = "none.obj";
+  scene.light.reflected = std::nan("");
+  CHECK(error_of([&] { plb::validate_scene(scene); }) == PLB_ERROR_OUT_OF_RANGE);
+  scene.light.reflected = 2;
+  CHECK(error_of([&] { plb::validate_scene(scene); }) == PLB_ERROR_OUT_OF_RANGE);
+  scene.light.reflected = 1;
+  CHECK_NOTHROW(plb::validate_scene(scene));
+}
