@@ -26,11 +26,14 @@ struct ErrorSlot {
   std::string message;
   std::string returned;  // the message handed out by the last take_error
 };
-// This thread's error slots. The map is a thread_local with a destructor, destroyed when the
+// This thread's error slots, by the device's handle token (never reused), not its address: a
+// device freed on one thread while another thread holds an unread error for it would hand that
+// error to a new device made at the same address. The map is a thread_local with a destructor, destroyed when the
 // thread ends (for the main thread: at exit, before static objects): a device released after
 // that (a static C++ wrapper object, an atexit handler) must not touch it. The flag and pointer
 // are trivially destructible, so they stay readable to the very end of the thread.
 using ErrorMap = std::map<const void*, ErrorSlot>;
+const void* slot_key(const PlbDeviceImpl* device) { return device ? device->handle : nullptr; }
 thread_local ErrorMap* t_errors_ptr = nullptr;
 thread_local bool t_errors_gone = false;
 struct ErrorMapOwner {
@@ -130,7 +133,7 @@ void release_handle(const void* handle, Tag tag, const char* what) {
 
 void record_error(PlbDeviceImpl* device, PlbError code, const std::string& message) {
   if (ErrorMap* errors = thread_errors()) {  // else the thread is ending: the callback still sees it
-    ErrorSlot& slot = (*errors)[device];
+    ErrorSlot& slot = (*errors)[slot_key(device)];
     if (slot.code == PLB_ERROR_NONE) {
       slot.code = code;
       slot.message = message;
@@ -156,7 +159,7 @@ PlbError take_error(PlbDeviceImpl* device, const char** message) {
     if (message) *message = "";
     return PLB_ERROR_NONE;
   }
-  ErrorSlot& slot = (*errors)[device];
+  ErrorSlot& slot = (*errors)[slot_key(device)];
   PlbError code = slot.code;
   slot.returned = slot.message;
   slot.code = PLB_ERROR_NONE;
@@ -166,7 +169,7 @@ PlbError take_error(PlbDeviceImpl* device, const char** message) {
 }
 
 void forget_device(PlbDeviceImpl* device) {
-  if (ErrorMap* errors = thread_errors()) errors->erase(device);
+  if (ErrorMap* errors = thread_errors()) errors->erase(slot_key(device));
 }
 
 }  // namespace plb

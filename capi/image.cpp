@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "core/image_io.h"
+#include "core/safe_file.h"
 #include "device/paper_io.h"
 #include "image/image_ops.h"
 #include "image/metrics.h"
@@ -105,6 +106,21 @@ PLB_API PlbError plbWriteGreyImage(const char* path, int width, int height, cons
     if (!path || !*path || !values) fail(PLB_ERROR_INVALID_ARGUMENT, "path and values must not be NULL");
     if (width < 1 || height < 1) fail(PLB_ERROR_INVALID_ARGUMENT, "the image needs at least 1x1 pixels");
     write_grey(path, width, height, std::vector<float>(values, values + size_t(width) * size_t(height)));
+  });
+}
+
+PLB_API PlbError plbReadFile(const char* path, size_t maxBytes, PlbBytesFunction func, void* userPtr) {
+  return code("plbReadFile", [&] {
+    if (!path || !func) fail(PLB_ERROR_INVALID_ARGUMENT, "path and func must not be NULL");
+    const std::string bytes = read_file(path, "file", maxBytes);
+    func(userPtr, bytes.data(), bytes.size());
+  });
+}
+
+PLB_API PlbError plbWriteFile(const char* path, const void* data, size_t size) {
+  return code("plbWriteFile", [&] {
+    if (!path || (!data && size)) fail(PLB_ERROR_INVALID_ARGUMENT, "path and data must not be NULL");
+    write_file(path, std::string(static_cast<const char*>(data), size));
   });
 }
 

@@ -47,11 +47,12 @@ __kernel void plb_edge_visible(__global const float* restrict s, __global const 
   const int i = get_global_id(0);
   if (i >= count) return;
   const float x = s[3 * i], y = s[3 * i + 1], d = s[3 * i + 2];
-  const int ix = (int)floor(x), iy = (int)floor(y);
-  if (!(x >= 0.0f && y >= 0.0f && ix < width && iy < height)) {
+  /* the range before the cast: a conversion of a float beyond int's range is undefined */
+  if (!(x >= 0.0f && y >= 0.0f && x < (float)width && y < (float)height)) {
     out[i] = 0;
     return;
   }
+  const int ix = (int)floor(x), iy = (int)floor(y);
   const int e = sample_edge[i];
   const int f0 = edge_faces[2 * e], f1 = edge_faces[2 * e + 1];
   float lo = PLB_FAR_DEPTH, hi = -PLB_FAR_DEPTH;
@@ -111,9 +112,10 @@ __kernel void plb_shadow(__global const float* restrict depth, __global const in
   const float3 r = P - leye;
   const float sx = (dot(r, lr) - lv[PLB_SP_U0]) / (lv[PLB_SP_U1] - lv[PLB_SP_U0]) * side;
   const float sy = (lv[PLB_SP_V1] - dot(r, lu)) / (lv[PLB_SP_V1] - lv[PLB_SP_V0]) * side;
-  const int ix = (int)floor(sx), iy = (int)floor(sy);
+  const int inside = sx >= 0.0f && sy >= 0.0f && sx < (float)side && sy < (float)side;
+  const int ix = inside ? (int)floor(sx) : 0, iy = inside ? (int)floor(sy) : 0;
   uchar res = PLB_SHADOW_LIT;
-  if (ix >= 0 && iy >= 0 && ix < side && iy < side) {
+  if (inside) {
     const float slope = sqrt(max(1.0f - nl * nl, 0.0f)) / max(nl, 0.1f);
     const float bias = p[PLB_SP_BIAS] + p[PLB_SP_TEXEL] * (1.5f + 1.5f * slope);
     if (dot(r, lf) > smap[iy * side + ix] + bias) res = PLB_SHADOW_CAST;

@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -14,6 +13,7 @@
 
 #include "cli_paths.h"
 #include "image_cmd.h"
+#include "json_file.h"
 #include "swatch.h"
 #include "plumbago/plumbago.hpp"
 
@@ -124,10 +124,8 @@ Result mass(const plumbago::Device& dev, const std::string& mode, bool quick, un
 // The scenes were checked before any work (check_scenes); reading them can still fail.
 nlohmann::json read_scene(const std::string& dir, const std::string& name) {
   const std::string path = dir + "/" + name + ".json";
-  std::ifstream f(path);
-  if (!f) throw std::runtime_error("bench: cannot read the scene '" + path + "'");
   try {
-    return nlohmann::json::parse(f);
+    return nlohmann::json::parse(plumbago::read_file(path, kMaxJsonFileBytes));
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error("bench: '" + path + "': " + e.what());
   }
@@ -243,8 +241,12 @@ std::string check_scenes(const BenchOptions& o, const std::vector<std::string>& 
     throw std::runtime_error("bench: the bundled scenes are not installed beside the program; give their folder with "
                              "--scenes DIR, or skip them (--no-figures, and workloads without church-2048, desk-2048)");
   for (const auto& n : needed) {
-    std::ifstream f(dir + "/" + n + ".json");
-    if (!f) throw std::runtime_error("bench: no scene '" + dir + "/" + n + ".json'; give the folder of the scenes with --scenes DIR");
+    try {
+      plumbago::read_file(dir + "/" + n + ".json", kMaxJsonFileBytes);
+    } catch (const plumbago::ApiError& e) {
+      throw std::runtime_error("bench: no scene '" + dir + "/" + n + ".json'; give the folder of the scenes with --scenes DIR (" +
+                               e.what() + ")");
+    }
   }
   return dir;
 }
@@ -380,8 +382,7 @@ void write_json(const BenchOptions& o, const std::string& name, const std::vecto
                          {"blurred_error_max", r.blur_max},
                          {"cpu_per_wall", r.cpu},
                          {"psnr", std::isinf(r.psnr) ? nlohmann::json(nullptr) : nlohmann::json(r.psnr)}});
-  std::ofstream f(o.json);
-  if (!f || !(f << j.dump(2) << "\n")) throw std::runtime_error("bench: cannot write " + o.json);
+  plumbago::write_file(o.json, j.dump(2) + "\n");
 }
 
 }  // namespace

@@ -3,21 +3,27 @@
 // deeper nesting too), so a hostile file is a clear error before anything deep is built, copied
 // or printed.
 #pragma once
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 
-#include "plumbago/plumbago.h"
+#include "plumbago/plumbago.hpp"
 
 namespace plbcli {
 
+// The largest JSON file read (the library's cap for scene files, plb::kMaxSceneBytes).
+constexpr size_t kMaxJsonFileBytes = size_t(64) << 20;
+
 inline nlohmann::json read_json_file(const std::string& path, const std::string& what) {
-  std::ifstream f(path);
-  if (!f) throw std::runtime_error("cannot read " + what + " '" + path + "'");
+  std::string text;
+  try {
+    text = plumbago::read_file(path, kMaxJsonFileBytes);  // a regular file, checked on its descriptor
+  } catch (const std::exception& e) {
+    throw std::runtime_error(what + ": " + e.what());
+  }
   struct TooDeep {};
   try {
-    return nlohmann::json::parse(f, [](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
+    return nlohmann::json::parse(text, [](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
       if (depth > PLB_MAX_JSON_DEPTH) throw TooDeep{};
       return true;
     });

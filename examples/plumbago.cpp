@@ -10,7 +10,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <functional>
 #include <iostream>
 #include <memory>
@@ -56,8 +55,7 @@ void emit(const std::string& path, const std::string& text) {
     std::cout << text;
     return;
   }
-  std::ofstream f(path);
-  if (!f || !(f << text)) throw std::runtime_error("cannot write '" + path + "'");
+  plumbago::write_file(path, text);
 }
 
 plumbago::Device open_device(const std::string& config, bool quiet) {

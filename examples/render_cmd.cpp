@@ -6,7 +6,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <nlohmann/json.hpp>
 
 namespace plbcli {
@@ -97,8 +96,7 @@ void run_render(const plumbago::Device& dev, const RenderOptions& o) {
     nlohmann::json j = nlohmann::json::parse(rep.json());
     j["scene"] = o.input;
     j["device"] = dev.string("name");
-    std::ofstream f(o.report);
-    if (!f || !(f << j.dump(2) << "\n")) throw std::runtime_error("cannot write '" + o.report + "'");
+    plumbago::write_file(o.report, j.dump(2) + "\n");
   }
 }
 

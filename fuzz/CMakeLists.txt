@@ -3,7 +3,7 @@
 # built twice: as a libFuzzer program (fuzz_<target>) when PLUMBAGO_FUZZ is on, and, in every
 # build with tests, as a replay program (fuzz_replay_<target>) that runs the stored corpus and
 # crash inputs as the ctest test fuzz_replay_<target>.
-set(PLB_FUZZ_TARGETS obj scene strokes image capi)
+set(PLB_FUZZ_TARGETS obj scene ranges strokes image capi)
 
 function(plb_fuzz_program name target)
   add_executable(${name} fuzz_${target}.cpp ${ARGN})
@@ -22,7 +22,7 @@ foreach(t IN LISTS PLB_FUZZ_TARGETS)
   if(PLUMBAGO_FUZZ)
     plb_fuzz_program(fuzz_${t} ${t})
     target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
-    if(t STREQUAL "obj" OR t STREQUAL "scene")
+    if(t STREQUAL "obj" OR t STREQUAL "scene" OR t STREQUAL "ranges")
       target_sources(fuzz_${t} PRIVATE tinyobj_impl.cpp)
     endif()
   endif()

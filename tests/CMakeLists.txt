@@ -59,6 +59,8 @@ endfunction()
 plb_test(test_device_vs_reference test_device_vs_reference.cpp)
 plb_test(test_hard_cases test_hard_cases.cpp)
 plb_test(test_io test_io.cpp)
+plb_test(test_files test_files.cpp)
+plb_test(test_ranges test_ranges.cpp)
 plb_test(test_scheduler test_scheduler.cpp)
 plb_test(test_paper_texture test_paper_texture.cpp)
 # the definition per cell must round as the library does: no fused multiply-adds

@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <future>
+#include <thread>
 #include <string>
 #include <vector>
 
@@ -108,6 +110,35 @@ TEST_CASE("a released handle stays invalid when its memory is reused (issue 12)"
     plbReleasePencil(fresh);
   }
   CHECK(caught == 200);
+}
+
+TEST_CASE("a thread's unread error stays with its device, never a new device at the same address (issue 23)", "[capi]") {
+  // before: the slots were keyed by the device's address, so a device made where a released one
+  // had been was handed the other thread's unread error for it
+  int inherited = 0;
+  for (int i = 0; i < 50; ++i) {
+    PlbDevice old = plbNewDevice("reference");
+    PlbPencil pencil = plbNewPencil(old);
+    std::promise<void> recorded, renewed;
+    std::future<void> renewed_f = renewed.get_future();
+    PlbError seen = PLB_ERROR_NONE;
+    PlbDevice fresh = nullptr;
+    std::thread worker([&] {
+      plbSetPencilFloat(pencil, "no-such-parameter", 1.f);  // an error for `old`, left unread here
+      recorded.set_value();
+      renewed_f.wait();
+      seen = plbGetDeviceError(fresh, nullptr);
+    });
+    recorded.get_future().wait();
+    plbReleasePencil(pencil);
+    plbReleaseDevice(old);
+    fresh = plbNewDevice("reference");
+    renewed.set_value();
+    worker.join();
+    if (seen != PLB_ERROR_NONE) ++inherited;
+    plbReleaseDevice(fresh);
+  }
+  CHECK(inherited == 0);
 }
 
 TEST_CASE("a device released twice while a pencil keeps it alive: the second is an error (issue 12)", "[capi]") {

@@ -96,6 +96,27 @@ PLB_API PlbError plbReadImageLuminance(const char* path, int* width, int* height
  */
 PLB_API PlbError plbWriteGreyImage(const char* path, int width, int height, const float* values);
 
+/* ---- files, the library's one careful way (docs/architecture.md, "Files") --------------- */
+
+/* Receives a file's bytes (plbReadFile); data is valid during the call only. */
+typedef void (*PlbBytesFunction)(void* userPtr, const void* data, size_t size);
+
+/*
+ * Reads a whole file as every reader of the library does: a regular file only, checked on the
+ * opened descriptor (a FIFO, a device, a folder or a /proc or /sys file is PLB_ERROR_IO at once),
+ * of at most maxBytes (PLB_ERROR_OUT_OF_RANGE), its bytes handed to func once. Errors go to the
+ * NULL device.
+ */
+PLB_API PlbError plbReadFile(const char* path, size_t maxBytes, PlbBytesFunction func, void* userPtr);
+/*
+ * Writes size bytes to path as every writer of the library does: into a temporary created
+ * exclusively in the target's folder (no link followed), checked, flushed to the disk, given the
+ * target's mode (a new file: 0666 less the umask) and renamed over the target, so that a full
+ * disk or a failed write leaves the old file as it was. A path that names something other than a
+ * regular file is PLB_ERROR_IO (NULL device).
+ */
+PLB_API PlbError plbWriteFile(const char* path, const void* data, size_t size);
+
 /* ---- measuring a drawing (docs/look.md) ------------------------------------------------- */
 
 /* What plbMeasureImage finds in an image of intensities (1 = white paper). */

@@ -268,6 +268,21 @@ inline TextureFigures measure_texture(const GreyImage& image, int x0, int y0, in
   return t;
 }
 // Writes the demo models as OBJ files into dir.
+// Reads a whole regular file of at most max_bytes (plbReadFile).
+inline std::string read_file(const std::string& path, size_t max_bytes) {
+  std::string out;
+  detail::check(plbReadFile(path.c_str(), max_bytes,
+                            [](void* user, const void* data, size_t size) {
+                              static_cast<std::string*>(user)->assign(static_cast<const char*>(data), size);
+                            },
+                            &out),
+                nullptr);
+  return out;
+}
+// Writes a file whole, through a temporary renamed over it (plbWriteFile).
+inline void write_file(const std::string& path, const std::string& bytes) {
+  detail::check(plbWriteFile(path.c_str(), bytes.data(), bytes.size()), nullptr);
+}
 inline void write_demo_models(const std::string& dir) { detail::check(plbWriteDemoModels(dir.c_str()), nullptr); }
 
 class Pencil : public detail::Handle<PlbPencil, plbRetainPencil, plbReleasePencil> {

@@ -21,6 +21,11 @@ inline Vec3 cross(Vec3 a, Vec3 b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 inline double length(Vec3 a) { return std::sqrt(dot(a, a)); }
+// v as an int within [lo, hi]: saturated at the ends, NaN to lo. For cell indices of unbounded
+// coordinates: a cast of a double outside int's range is undefined (on x86 it gives INT_MIN, and
+// a loop from there walks 2^31 rows).
+inline int clamp_to_int(double v, int lo, int hi) { return v >= double(hi) ? hi : v > double(lo) ? int(v) : lo; }
+
 inline Vec3 normalized(Vec3 a) {
   const double l = length(a);
   return l > 0 ? a * (1 / l) : Vec3{};

@@ -11,7 +11,7 @@
 #include <memory>
 
 #include "core/errors.h"
-#include "core/text_file.h"
+#include "core/safe_file.h"
 
 namespace plb {
 
@@ -35,16 +35,14 @@ namespace {
 // numbers, whatever their extensions) are walked first: each attribute or chunk must fit in the
 // file, and a PNG must reach its IEND chunk. Only the headers are read; the readers check the
 // rest.
-void check_declared_sizes(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
+void check_declared_sizes(const std::string& path, const InputFile& file) {
+  std::ifstream f(file.name(), std::ios::binary);
   unsigned char head[8];
   if (!f.read(reinterpret_cast<char*>(head), 8)) return;  // too short for either: left to the readers
   const bool exr = head[0] == 0x76 && head[1] == 0x2f && head[2] == 0x31 && head[3] == 0x01;
   const bool png = std::memcmp(head, "\x89PNG\r\n\x1a\n", 8) == 0;
   if (!exr && !png) return;
-  std::error_code ec;
-  const uint64_t bytes = std::filesystem::file_size(path, ec);
-  if (ec) return;
+  const uint64_t bytes = file.size();
   const auto corrupt = [&](const std::string& why) {
     fail(PLB_ERROR_IO, "cannot read image '" + path + "': not a valid " + (exr ? "OpenEXR" : "PNG") + " file (" +
                            why + ")");
@@ -96,11 +94,33 @@ void check_declared_sizes(const std::string& path) {
   }
 }
 
-// Opens an image and checks its header: not empty, not larger than kMaxImagePixels or
-// kMaxImageSide, one slice.
-std::unique_ptr<OIIO::ImageInput> open_checked(const std::string& path) {
-  check_declared_sizes(path);
-  auto in = OIIO::ImageInput::open(path);
+// An image file opened for reading: the file (a regular file of at most kMaxImageBytes, held
+// open so that the reader reads the file checked) and OpenImageIO's reader on it, its header
+// checked: not empty, not larger than kMaxImagePixels or kMaxImageSide, one slice.
+struct OpenImage {
+  InputFile file;
+  std::unique_ptr<OIIO::ImageInput> in;
+  explicit OpenImage(const std::string& path) : file(path, "image", kMaxImageBytes) {}
+};
+
+std::unique_ptr<OpenImage> open_checked(const std::string& path) {
+  auto image = std::make_unique<OpenImage>(path);
+  check_declared_sizes(path, image->file);
+  // by the descriptor's name (/proc/self/fd/N): no extension, so OpenImageIO is told the format
+  // the path's extension names and tries the others by their contents when it is not that
+  OIIO::ImageSpec config;
+  std::unique_ptr<OIIO::ImageInput> in;
+  const std::string ext = lower_extension(path);
+  if (image->file.name() != path && ext.size() > 1) {
+    in = OIIO::ImageInput::create(ext.substr(1));
+    if (in && !in->valid_file(image->file.name())) in.reset();
+    if (in) {
+      OIIO::ImageSpec spec;
+      if (!in->open(image->file.name(), spec)) in.reset();
+    }
+    OIIO::geterror();  // a format that did not fit: the next try says what is wrong
+  }
+  if (!in) in = OIIO::ImageInput::open(image->file.name());
   if (!in) {
     std::string why = OIIO::geterror();
     fail(PLB_ERROR_IO, "cannot read image '" + path + "': " + (why.empty() ? "unknown format" : why));
@@ -116,19 +136,22 @@ std::unique_ptr<OIIO::ImageInput> open_checked(const std::string& path) {
   if (pixels > kMaxImagePixels || spec.width > kMaxImageSide || spec.height > kMaxImageSide || spec.nchannels > 64)
     fail(PLB_ERROR_IO, "image '" + path + "' is too large (" + std::to_string(spec.width) + "x" +
                            std::to_string(spec.height) + "x" + std::to_string(spec.nchannels) + ")");
-  return in;
+  image->in = std::move(in);
+  return image;
 }
 }  // namespace
 
 void image_dimensions(const std::string& path, int& width, int& height) {
-  auto in = open_checked(path);
+  const auto image = open_checked(path);
+  OIIO::ImageInput* in = image->in.get();
   width = in->spec().width;
   height = in->spec().height;
   in->close();
 }
 
 GreyImage read_luminance(const std::string& path) {
-  auto in = open_checked(path);
+  const auto image = open_checked(path);
+  OIIO::ImageInput* in = image->in.get();
   const OIIO::ImageSpec spec = in->spec();
   const int w = spec.width, h = spec.height, nc = spec.nchannels;
   const bool colour = nc - (spec.alpha_channel >= 0 ? 1 : 0) >= 3;
@@ -187,81 +210,76 @@ struct Expect {
   bool grey_as_rgb = false;  // one channel of grey may be stored as RGB where the format has no grey
 };
 
-// Writes interleaved float pixels with `spec` beside the target, reads the file back (size,
-// channels and, when asked, depth), then renames it over the target: a full disk, a failed
-// write or a format that cannot store what was asked never leaves a broken file where a good
-// one stood.
+// Writes interleaved float pixels with `spec` through write_file (a temporary beside the
+// target), reads the file back (size, channels and, when asked, depth), then renames it over the
+// target: a full disk, a failed write or a format that cannot store what was asked never leaves
+// a broken file where a good one stood.
 void write_verified(const std::string& path, OIIO::ImageSpec spec, const std::vector<float>& pixels, const Expect& want) {
   const std::string ext = lower_extension(path);
   if (ext.empty() || ext == ".")
     fail(PLB_ERROR_INVALID_ARGUMENT, "cannot save '" + path + "': it has no extension to choose the format by (.png, .tif, .exr, .jpg, ...)");
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  const fs::path tmp = scratch_beside(path, "save", fs::path(path).stem().string(), ext);
-  auto out = OIIO::ImageOutput::create(tmp.string());
-  if (!out) {
-    OIIO::geterror();  // consumed: the message below says it
-    fail(PLB_ERROR_INVALID_ARGUMENT, "cannot save '" + path + "': unknown extension " + ext +
-                                         " (OpenImageIO writes none by that name; use .png, .tif, .exr, .jpg, .webp, ...)" +
-                                         (ext == ".svg" ? "; the strokes go to SVG with plbWriteStrokesSVG (--svg)" : ""));
+  std::string format;
+  {
+    // the format, by the extension alone (nothing is opened yet)
+    auto probe = OIIO::ImageOutput::create(path);
+    if (!probe) {
+      OIIO::geterror();  // consumed: the message below says it
+      fail(PLB_ERROR_INVALID_ARGUMENT, "cannot save '" + path + "': unknown extension " + ext +
+                                           " (OpenImageIO writes none by that name; use .png, .tif, .exr, .jpg, .webp, ...)" +
+                                           (ext == ".svg" ? "; the strokes go to SVG with plbWriteStrokesSVG (--svg)" : ""));
+    }
+    format = probe->format_name();
+    if (format == "null" || format == "term")
+      fail(PLB_ERROR_INVALID_ARGUMENT, "cannot save '" + path + "': the " + format + " format writes no file");
+    if (spec.alpha_channel >= 0 && !probe->supports("alpha"))
+      fail(PLB_ERROR_INVALID_ARGUMENT, "cannot save '" + path + "' with alpha: the " + format + " format has no alpha channel");
+    if (spec.nchannels > 4 && !probe->supports("nchannels"))
+      fail(PLB_ERROR_INVALID_ARGUMENT, "cannot save '" + path + "': the " + format + " format cannot hold " +
+                                           std::to_string(spec.nchannels) + " channels");
   }
-  const std::string format = out->format_name();
-  if (format == "null" || format == "term")
-    fail(PLB_ERROR_INVALID_ARGUMENT, "cannot save '" + path + "': the " + format + " format writes no file");
-  if (spec.alpha_channel >= 0 && !out->supports("alpha"))
-    fail(PLB_ERROR_INVALID_ARGUMENT, "cannot save '" + path + "' with alpha: the " + format + " format has no alpha channel");
-  if (spec.nchannels > 4 && !out->supports("nchannels"))
-    fail(PLB_ERROR_INVALID_ARGUMENT, "cannot save '" + path + "': the " + format + " format cannot hold " +
-                                         std::to_string(spec.nchannels) + " channels");
-  const auto cleanup = [&] { fs::remove(tmp, ec); };
   spec.attribute("Software", "Plumbago");
-  const std::vector<float>* data = &pixels;
-  std::vector<float> rgb;
-  bool opened = out->open(tmp.string(), spec);
-  std::string err = opened ? "" : out->geterror();
-  if (!opened && spec.nchannels == 1 && want.grey_as_rgb) {
-    // a format without grey images (WebP) takes the grey as RGB
-    spec.nchannels = 3;
-    spec.channelnames = {"R", "G", "B"};
-    rgb.resize(pixels.size() * 3);
-    for (size_t i = 0; i < pixels.size(); ++i) rgb[3 * i] = rgb[3 * i + 1] = rgb[3 * i + 2] = pixels[i];
-    data = &rgb;
-    out = OIIO::ImageOutput::create(tmp.string());
-    opened = out && out->open(tmp.string(), spec);
-    if (!opened && out) err = out->geterror();
-  }
-  if (!opened) {
-    cleanup();
-    fail(PLB_ERROR_IO, "cannot write '" + path + "': " + err);
-  }
-  if (!out->write_image(OIIO::TypeDesc::FLOAT, data->data()) || !out->close()) {
-    const std::string err = out->geterror();
-    cleanup();
-    fail(PLB_ERROR_IO, "failed writing '" + path + "': " + err);
-  }
-  out.reset();
+  const auto write = [&](const std::string& tmp, int) {
+    const std::vector<float>* data = &pixels;
+    std::vector<float> rgb;
+    auto out = OIIO::ImageOutput::create(tmp);
+    bool opened = out && out->open(tmp, spec);
+    std::string err = opened || !out ? OIIO::geterror() : out->geterror();
+    if (!opened && spec.nchannels == 1 && want.grey_as_rgb) {
+      // a format without grey images (WebP) takes the grey as RGB
+      spec.nchannels = 3;
+      spec.channelnames = {"R", "G", "B"};
+      rgb.resize(pixels.size() * 3);
+      for (size_t i = 0; i < pixels.size(); ++i) rgb[3 * i] = rgb[3 * i + 1] = rgb[3 * i + 2] = pixels[i];
+      data = &rgb;
+      out = OIIO::ImageOutput::create(tmp);
+      opened = out && out->open(tmp, spec);
+      if (!opened && out) err = out->geterror();
+    }
+    if (!opened) fail(PLB_ERROR_IO, "cannot write '" + path + "': " + err);
+    if (!out->write_image(OIIO::TypeDesc::FLOAT, data->data()) || !out->close())
+      fail(PLB_ERROR_IO, "failed writing '" + path + "': " + out->geterror());
+  };
   // the check: the file decodes to an image of this size and these channels (a truncated or
   // empty file does not), in the depth asked for
-  bool good = fs::file_size(tmp, ec) > 0 && !ec;
-  OIIO::TypeDesc stored = OIIO::TypeDesc::UNKNOWN;
-  if (good) {
-    auto in = OIIO::ImageInput::open(tmp.string());
-    std::vector<float> back(size_t(spec.width) * size_t(spec.height) * size_t(spec.nchannels));
-    good = in && in->spec().width == spec.width && in->spec().height == spec.height &&
-           in->spec().nchannels == spec.nchannels &&
-           in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, back.data());
-    if (in) stored = in->spec().format, in->close();
-  }
-  if (!good) {
-    cleanup();
-    fail(PLB_ERROR_IO, "failed writing '" + path + "': the file written does not read back (is the disk full?)");
-  }
-  if (want.type != OIIO::TypeDesc::UNKNOWN && stored != want.type) {
-    cleanup();
-    fail(PLB_ERROR_INVALID_ARGUMENT, "cannot save '" + path + "' in " + std::to_string(want.bits) + " bits: the " +
-                                         format + " format stores it as " + stored.c_str());
-  }
-  rename_over(tmp, path);
+  const auto check = [&](const std::string& tmp) {
+    std::error_code ec;
+    bool good = std::filesystem::file_size(tmp, ec) > 0 && !ec;
+    OIIO::TypeDesc stored = OIIO::TypeDesc::UNKNOWN;
+    if (good) {
+      auto in = OIIO::ImageInput::open(tmp);
+      std::vector<float> back(size_t(spec.width) * size_t(spec.height) * size_t(spec.nchannels));
+      good = in && in->spec().width == spec.width && in->spec().height == spec.height &&
+             in->spec().nchannels == spec.nchannels &&
+             in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, back.data());
+      if (in) stored = in->spec().format, in->close();
+      if (!in) OIIO::geterror();
+    }
+    if (!good) fail(PLB_ERROR_IO, "failed writing '" + path + "': the file written does not read back (is the disk full?)");
+    if (want.type != OIIO::TypeDesc::UNKNOWN && stored != want.type)
+      fail(PLB_ERROR_INVALID_ARGUMENT, "cannot save '" + path + "' in " + std::to_string(want.bits) + " bits: the " +
+                                           format + " format stores it as " + stored.c_str());
+  };
+  write_file(path, "save", ext, write, check);
 }
 
 bool valid_color(const float* c) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/errors.h"
+#include "core/geometry.h"
 
 namespace plb {
 
@@ -16,9 +17,10 @@ Tiles bin(const ScreenTriangles& t, int width, int height) {
     const float* v = &t.xyz[PLB_TRIANGLE_FLOATS * i];
     const double lx = std::min({v[0], v[3], v[6]}), hx = std::max({v[0], v[3], v[6]});
     const double ly = std::min({v[1], v[4], v[7]}), hy = std::max({v[1], v[4], v[7]});
-    if (hx < 0 || hy < 0 || lx >= width || ly >= height) return false;
-    x0 = int(std::max(0.0, lx)) / PLB_TILE, x1 = std::min(int(std::min(hx, double(width - 1))) / PLB_TILE, b.tiles_x - 1);
-    y0 = int(std::max(0.0, ly)) / PLB_TILE, y1 = std::min(int(std::min(hy, double(height - 1))) / PLB_TILE, b.tiles_y - 1);
+    // off the paper, or not finite (NaN compares false): no tile
+    if (!(hx >= 0 && hy >= 0 && lx < width && ly < height)) return false;
+    x0 = clamp_to_int(lx, 0, width - 1) / PLB_TILE, x1 = std::min(clamp_to_int(hx, 0, width - 1) / PLB_TILE, b.tiles_x - 1);
+    y0 = clamp_to_int(ly, 0, height - 1) / PLB_TILE, y1 = std::min(clamp_to_int(hy, 0, height - 1) / PLB_TILE, b.tiles_y - 1);
     return true;
   };
   // Pass 0 counts the triangles of each tile, pass 1 lists them.

@@ -6,6 +6,7 @@
 
 #include "model/grades.h"
 #include "model/model_host.h"
+#include "core/budget.h"
 #include "core/errors.h"
 #include "core/geometry.h"
 
@@ -15,6 +16,10 @@ void DabBatch::add(const PencilState& pencil, uint64_t version, const float* rec
                    size_t count, size_t stride) {
   if (count && !records) fail(PLB_ERROR_INVALID_ARGUMENT, "dab records are NULL");
   if (stride < 5) fail(PLB_ERROR_INVALID_ARGUMENT, "dab record stride must be at least 5 floats");
+  const uint64_t budget = max_batch_dabs();
+  if (count > budget || dabs.size() > budget - count)
+    over_budget("a batch of " + std::to_string(dabs.size()) + " + " + std::to_string(count) + " dabs",
+                uint64_t(dabs.size()) + count, budget, "dabs", "PLUMBAGO_MAX_DABS");
   for (size_t i = 0; i < count; ++i) {
     const float* r = records + i * stride;
     for (int k = 0; k < 5; ++k)
@@ -218,6 +223,13 @@ void write_tool(const RawDab& d, const PencilState& pen, double dpi, const ToolS
                 int& R, int32_t* di, std::vector<uint64_t>& resource_ids, int32_t& resource) {
   if (!slots) fail(PLB_ERROR_INVALID_OPERATION, "blender dabs need a paper's tool buffers");
   if (R < 0) R = tool_radius(pen, dpi);
+  // its buffer (as the host reference holds it, in double) against the host budget: one stump
+  // dab of 50 mm at 4800 dpi made a buffer 9,457 cells on a side, 4.3 GB on a 16x16 paper
+  const uint64_t bytes = tool_buffer_floats(R) * sizeof(double), budget = max_render_bytes();
+  if (bytes > budget)
+    over_budget("a blender's or eraser's buffer " + std::to_string(2 * R + 1) + " cells on a side (its width at " +
+                    std::to_string(int(dpi)) + " dpi)",
+                bytes >> 20, budget >> 20, "MiB", "PLUMBAGO_MAX_MEMORY_MB");
   ToolSlot slot = slots(pen.id, R);
   di[PLB_DI_BUF] = slot.offset;
   di[PLB_DI_BUFR] = slot.R;

@@ -5,11 +5,11 @@
 #include <cstring>
 #include <memory>
 #include <mutex>
-#include <thread>
 
 #include "core/errors.h"
 #include "core/image_io.h"
 #include "core/memory.h"
+#include "core/parallel.h"
 #include "core/random.h"
 #include "core/vector_clones.h"
 
@@ -51,16 +51,8 @@ const PresetShape& preset_of(const std::string& name) {
 
 double smooth(double t) { return t * t * (3 - 2 * t); }
 
-// Runs body(first, last) over [0, n) in contiguous bands, one per thread. Every caller's
-// results depend only on the item, never on the band that holds it.
-template <class F>
-void parallel_bands(size_t n, const F& body) {
-  const size_t threads = std::max<size_t>(1, std::min<size_t>({8, std::thread::hardware_concurrency(), n / 64 + 1}));
-  std::vector<std::thread> pool;
-  for (size_t t = 1; t < threads; ++t) pool.emplace_back([&, t] { body(n * t / threads, n * (t + 1) / threads); });
-  body(0, n / threads);
-  for (auto& th : pool) th.join();
-}
+// parallel_bands (core/parallel.h): every caller's results here depend only on the item, never
+// on the band that holds it.
 
 // The definition per cell, in float (the heights are floats; the mean and variance are summed
 // in double). Lattice values: L_o(i, j) = float(hash4(seed, i, j, o) >> 8) * float(w_o / 2^24),

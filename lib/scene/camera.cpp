@@ -4,6 +4,7 @@
 
 #include "core/errors.h"
 #include "core/geometry.h"
+#include "core/number_text.h"
 
 namespace plb {
 
@@ -108,6 +109,14 @@ View make_view(const CameraSpec& cam, const Mesh& mesh, int width, int height) {
   } else {
     v.near_depth = 0;
     if (cam.ortho_height > 0) {
+      // the paper's height against the model's size: below 1e-6 of it the model's coordinates
+      // on the paper pass 1e6 cells per unit of the view, past what the float screen
+      // coordinates resolve (at 1e-30 they reached 1e32)
+      const double R = radius(mesh);
+      if (cam.ortho_height < 1e-6 * R)
+        fail(PLB_ERROR_OUT_OF_RANGE, "camera.height " + number_text(cam.ortho_height) +
+                                         " is below 1e-6 of the model's radius (" + number_text(R) +
+                                         "): the view would magnify it past what the renderer resolves");
       const double h = cam.ortho_height / 2;
       v.u0 = -h * aspect, v.u1 = h * aspect, v.v0 = -h, v.v1 = h;
     } else {

@@ -4,14 +4,13 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <map>
 #include <regex>
 #include <sstream>
 #include <tiny_obj_loader.h>
 
 #include "core/errors.h"
+#include "core/safe_file.h"
 
 namespace plb {
 
@@ -32,8 +31,8 @@ constexpr const char* kNamesLibrary = "plumbago-usemtl-names";
 // normal) lose the slashes, a vertex coordinate that is not a finite number (nan, inf, which the
 // reader takes for 0) is an error naming its line, and mtllib statements give way to one line
 // naming the usemtl names (kNamesLibrary).
-ObjText obj_as_written(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
+ObjText obj_as_written(const std::string& path, const InputFile& file) {
+  std::istringstream in(file.read_all());
   ObjText o;
   std::string line, joined;
   size_t number = 0, first = 0;
@@ -107,21 +106,6 @@ std::string file_lines(const std::string& message, const std::vector<size_t>& li
   }
   out.append(rest, message.cend());
   return out;
-}
-
-// A regular file of bounded size ("/dev/zero" read one endless line into gigabytes).
-void check_model_file(const std::string& path) {
-  {
-    std::ifstream probe(path, std::ios::binary);
-    if (!probe) fail(PLB_ERROR_IO, "cannot open model '" + path + "'");
-  }
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    fail(PLB_ERROR_IO, "model '" + path + "' is not a regular file");
-  const auto bytes = std::filesystem::file_size(path, ec);
-  if (ec || bytes > kMaxModelBytes)
-    fail(PLB_ERROR_OUT_OF_RANGE, "model '" + path + "' is " + std::to_string(bytes) + " bytes; at most " +
-                                     std::to_string(kMaxModelBytes) + " (docs/scenes.md, limits)");
 }
 
 // MTL files are not read: a pencil drawing takes its tones from the light, so an MTL file
@@ -204,8 +188,8 @@ void add_shape_faces(Mesh& m, const tinyobj::shape_t& s, const tinyobj::attrib_t
 }  // namespace
 
 Mesh load_obj(const std::string& path, UpAxis up) {
-  check_model_file(path);
-  const ObjText obj = obj_as_written(path);
+  // a regular file of bounded size ("/dev/zero" read one endless line into gigabytes)
+  const ObjText obj = obj_as_written(path, InputFile(path, "model", kMaxModelBytes));
   const ObjData d = read_obj(path, obj);
   Mesh m;
   for (const auto& mat : d.materials) m.materials.push_back(mat.name);
@@ -234,8 +218,7 @@ Mesh load_obj(const std::string& path, UpAxis up) {
 
 void write_obj(const std::string& path, const std::vector<Vec3>& positions,
                const std::vector<std::vector<int>>& polygons, const std::string& comment) {
-  std::ofstream o(path);
-  if (!o) fail(PLB_ERROR_IO, "cannot write '" + path + "'");
+  std::ostringstream o;
   o << "# " << comment << "\n";
   o.precision(9);
   for (const Vec3& p : positions) o << "v " << p.x << ' ' << p.y << ' ' << p.z << "\n";
@@ -244,7 +227,7 @@ void write_obj(const std::string& path, const std::vector<Vec3>& positions,
     for (int i : f) o << ' ' << i + 1;
     o << "\n";
   }
-  if (!o) fail(PLB_ERROR_IO, "writing '" + path + "' failed");
+  write_file(path, o.str());
 }
 
 }  // namespace plb

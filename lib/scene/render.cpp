@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 
+#include "core/budget.h"
 #include "core/errors.h"
 #include "core/number_text.h"
 #include "core/random.h"
@@ -282,6 +283,13 @@ std::unique_ptr<Paper> render_scene(const std::shared_ptr<Device>& device, const
   int W, H;
   scene_paper_size(scene, mesh, W, H);
   rep.width = W, rep.height = H;
+  // the plan against the host budget, before anything large is made: the paper's fields, the
+  // analysis's buffers and the output, per cell (measured 42-66 bytes a cell for the cube at
+  // 600-1800 dpi; 64 planned)
+  const uint64_t plan = uint64_t(W) * uint64_t(H) * 64, budget = max_render_bytes();
+  if (plan > budget)
+    over_budget("a render on a paper of " + std::to_string(W) + "x" + std::to_string(H) + " cells", plan >> 20,
+                budget >> 20, "MiB", "PLUMBAGO_MAX_MEMORY_MB");
   report_sizes(rep, scene, scene.paper.get_float("dpi"));
   const View view = make_view(scene.camera, mesh, W, H);
   // the paper first: a paper too large for the device fails before any work

@@ -1,9 +1,8 @@
 #include "scene/scene_json.h"
 
-#include <fstream>
-#include <sstream>
 
 #include "core/errors.h"
+#include "core/safe_file.h"
 #include "model/params_json.h"
 #include "strokes/stroke_kinds.h"
 
@@ -246,13 +245,10 @@ SceneSpec parse_scene(const std::string& body, const std::string& base_dir) {
 }
 
 SceneSpec load_scene_file(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) fail(PLB_ERROR_IO, "cannot open scene '" + path + "'");
-  std::stringstream ss;
-  ss << f.rdbuf();
+  const std::string text = read_file(path, "scene", kMaxSceneBytes);
   const size_t slash = path.find_last_of('/');
   try {
-    return parse_scene(ss.str(), slash == std::string::npos ? "." : path.substr(0, slash));
+    return parse_scene(text, slash == std::string::npos ? "." : path.substr(0, slash));
   } catch (const Error& e) {
     fail(e.code(), path + ": " + e.what());
   }

@@ -7,6 +7,7 @@
 
 #include "core/errors.h"
 #include "core/geometry.h"
+#include "core/number_text.h"
 #include "model/grades.h"
 #include "scene/marks.h"
 
@@ -47,6 +48,7 @@ std::string chart_key(const ParamSet& paper, const ShadingSpec& shading) {
 
 // A swatch on the scene's paper and what is measured on it: large against the tip, measured
 // inside, away from the clipped border.
+constexpr int kMaxSwatch = 256;
 struct Swatch {
   int S, inner;
   double r;  // the tip's radius (cells)
@@ -55,7 +57,7 @@ struct Swatch {
   std::vector<float> I;
 
   Swatch(const std::shared_ptr<Device>& device, const ParamSet& params, double tip_radius)
-      : S(int(std::clamp(std::ceil(6 * tip_radius), 64.0, 256.0))), inner(int(std::ceil(tip_radius)) + 1),
+      : S(int(std::clamp(std::ceil(6 * tip_radius), 64.0, double(kMaxSwatch)))), inner(int(std::ceil(tip_radius)) + 1),
         r(tip_radius), paper(device, S, S), I(size_t(S) * size_t(S)) {
     paper.pending = params;
     paper.commit();
@@ -176,7 +178,17 @@ void chart_image(ToneChart& chart, Swatch& sw, const ShadingSpec& shading, Penci
 std::shared_ptr<const ToneChart> build_chart(const std::shared_ptr<Device>& device, const ParamSet& paper,
                                              const ShadingSpec& shading, bool pressure_scales) {
   auto chart = std::make_shared<ToneChart>();
-  const double r = shading_tip_radius(make_pencil(shading.pencil, "")->state(), paper.get_float("dpi"), shading.method);
+  const double dpi = paper.get_float("dpi");
+  const double r = shading_tip_radius(make_pencil(shading.pencil, "")->state(), dpi, shading.method);
+  // the swatch (at most kMaxSwatch cells) must keep a measured inside of 16 cells or more past
+  // the tip's reach from its border: at 3600 dpi the tip passed the whole swatch, which left
+  // nothing to measure (a crash), and near it charts took minutes on a 16-cell paper
+  constexpr double kMaxRadius = (kMaxSwatch - 16) / 2.0 - 1;
+  if (!(r <= kMaxRadius))
+    fail(PLB_ERROR_OUT_OF_RANGE, "at " + number_text(dpi) + " dpi the shading's tip is " + number_text(std::round(2 * r)) +
+                                     " cells across, too wide for the tone chart's swatch of " +
+                                     std::to_string(kMaxSwatch) + " cells: use at most " +
+                                     number_text(std::floor(dpi * kMaxRadius / r)) + " dpi for this pencil");
   Swatch sw(device, paper, r);
   chart->swatch = sw.S;
   Pencils pencils;

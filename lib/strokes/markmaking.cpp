@@ -5,7 +5,9 @@
 #include <cmath>
 #include <thread>
 
+#include "core/budget.h"
 #include "core/errors.h"
+#include "core/parallel.h"
 #include "core/random.h"
 #include "core/geometry.h"
 
@@ -141,9 +143,9 @@ size_t expand_mark(const MarkSpec& m, const std::function<void(const float*, siz
   std::vector<std::vector<size_t>> starts(kBlock);  // per stroke: the floats where its pieces start
   for (size_t first = 0; first < strokes.size(); first += kBlock) {
     const size_t n = std::min(kBlock, strokes.size() - first);
-    std::atomic<size_t> next{0};
-    auto work = [&]() {
-      for (size_t i; (i = next.fetch_add(1)) < n;) {
+    std::atomic<size_t> next{0}, expanded{0};
+    auto work = [&](const std::function<bool()>& stop) {
+      for (size_t i; !stop() && (i = next.fetch_add(1)) < n;) {
         StrokeSpec s;
         s.points = strokes[first + i];
         s.path = PathKind::Polyline;
@@ -154,6 +156,11 @@ size_t expand_mark(const MarkSpec& m, const std::function<void(const float*, siz
         starts[i].clear();
         bool inside = false;  // the previous dab was kept
         expand_stroke(s, [&](const float* r, size_t k) {
+          // the mark's total against the batch's budget, before its dabs are stored: one
+          // hatching item of 10^4 strokes grew to 7.3 GB before bad_alloc
+          const uint64_t so_far = total + expanded.fetch_add(k) + k, budget = max_batch_dabs();
+          if (so_far > budget) over_budget("the mark's " + std::to_string(strokes.size()) + " strokes", so_far, budget,
+                                           "dabs", "PLUMBAGO_MAX_DABS");
           for (size_t j = 0; j < k; ++j) {
             const bool in = inside_clip(m, r[7 * j], r[7 * j + 1]);
             if (in && !inside) starts[i].push_back(out[i].size());
@@ -163,10 +170,7 @@ size_t expand_mark(const MarkSpec& m, const std::function<void(const float*, siz
         }, chunk);
       }
     };
-    std::vector<std::thread> pool;
-    for (size_t t = 1; t < std::min(threads, n); ++t) pool.emplace_back(work);
-    work();
-    for (auto& t : pool) t.join();
+    run_workers(std::min(threads, n), work);  // an exception on any thread comes back here
     for (size_t i = 0; i < n; ++i)
       for (size_t p = 0; p < starts[i].size(); ++p) {
         if (piece) piece();

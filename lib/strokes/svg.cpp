@@ -9,7 +9,7 @@
 
 #include "core/errors.h"
 #include "core/image_io.h"
-#include "core/text_file.h"
+#include "core/safe_file.h"
 #include "model/grades.h"
 #include "model/tip.h"
 #include "strokes/polyline.h"
@@ -239,7 +239,7 @@ std::string strokes_svg(const SvgPaper& paper, const PlbStroke* strokes, size_t 
 
 void write_strokes_svg(const std::string& path, const SvgPaper& paper, const PlbStroke* strokes, size_t stroke_count,
                        const PlbDab* dabs, size_t dab_count, const PlbSvgOptions& options) {
-  write_text_file(path, strokes_svg(paper, strokes, stroke_count, dabs, dab_count, options));
+  write_file(path, strokes_svg(paper, strokes, stroke_count, dabs, dab_count, options));
 }
 
 }  // namespace plb

@@ -21,8 +21,8 @@ from ._core import (DAB_DTYPE, Batch, Device, DeviceInfo, EdgeKind, Field, NameS
                     Stroke, StrokeKind, ToneResult, Tool, default_device, devices, field_range, names,
                     parameter_markdown, parameters, version, version_info)
 from ._render import (Anisotropy, AreaTone, ImageMetrics, RenderReport, TextureFigures, ToneChartEntry, anisotropy,
-                      measure, read_image, render, render_paper, scan, texture_figures, tone_chart, write_demo_models,
-                      write_image)
+                      measure, read_image, read_file, render, render_paper, scan, texture_figures, tone_chart,
+                      write_demo_models, write_file, write_image)
 from ._strokes import StrokeSet, write_svg
 from .errors import (BuildFailed, Cancelled, DeviceFailure, Error, FileError, FileNotFound, InvalidArgument,
                      InvalidHandle, InvalidOperation, NoDevice, OutOfMemory, OutOfRange, UnknownError,
@@ -38,7 +38,7 @@ __all__ = [
     "field_range", "names", "NameSet",
     # rendering and images
     "render", "render_paper", "scan", "RenderReport", "AreaTone", "tone_chart", "ToneChartEntry", "write_demo_models",
-    "read_image", "write_image", "measure", "ImageMetrics", "anisotropy", "Anisotropy", "texture_figures",
+    "read_image", "write_image", "read_file", "write_file", "measure", "ImageMetrics", "anisotropy", "Anisotropy", "texture_figures",
     "TextureFigures", "ToneResult",
     # strokes as data
     "Stroke", "StrokeSet", "StrokeKind", "EdgeKind", "Tool", "DAB_DTYPE", "write_svg",

@@ -612,7 +612,7 @@ class Paper(_Handle):
     _retain = staticmethod(lambda h: _L.plbRetainPaper(h))
 
     def __init__(self, device: Device, width: int, height: int, **params: Any):
-        h = _L.plbNewPaper(device._h, int(width), int(height))
+        h = _L.plbNewPaper(device._h, width, height)
         if not h:
             fail(device._h)
         self._adopt(h, device._dev)
@@ -819,9 +819,9 @@ class Paper(_Handle):
         for field, value in (("spacing", spacing), ("length", length), ("blendPressure", blend_pressure),
                              ("highlight", highlight), ("erasePressure", erase_pressure)):
             if value is not None:
-                setattr(o, field, float(value))
+                _lib.set_field(o, field, value)
         if seed is not None:
-            o.seed = int(seed)
+            _lib.set_field(o, "seed", seed)
         a = self._image(intensity)
         self._check(_L.plbSmudgeImage(self._h, blender._h, eraser._h if eraser else None,
                                       _fptr(a), a.size, ctypes.byref(o)))

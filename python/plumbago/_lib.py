@@ -8,7 +8,15 @@ of the package with the symbols the built library exports.
 from __future__ import annotations
 
 import ctypes
+import math
+import operator
 import os
+from typing import Any
+
+try:
+    from numpy import floating as np_floating
+except ImportError:  # numpy is a dependency; this keeps the module importable without it
+    np_floating = float
 
 # ---- structs of plumbago.h, field for field ----------------------------------------------------
 
@@ -150,6 +158,8 @@ SIGNATURES: dict[str, tuple[object, list[object]]] = {
     "plbGetVersionString": (_s, []),
     "plbReadImageLuminance": (_i, [_s, _ip, _ip, _fp, _z]),
     "plbWriteGreyImage": (_i, [_s, _i, _i, _fp]),
+    "plbReadFile": (_i, [_s, _z, _v, _v]),
+    "plbWriteFile": (_i, [_s, _v, _z]),
     "plbMeasureImage": (_i, [_fp, _i, _i, _fp, _P(ImageMetrics)]),
     "plbMeasureAnisotropy": (_i, [_fp, _i, _i, _i, _i, _i, _dp, _dp, _dp, _dp]),
     "plbMeasureTexture": (_i, [_fp, _i, _i, _i, _i, _i, _dp, _dp, _dp]),
@@ -249,16 +259,91 @@ def library_path() -> str:
     return here if os.path.exists(here) else "libplumbago.so.0"
 
 
-def _load() -> ctypes.CDLL:
-    lib = ctypes.CDLL(library_path())
+# What crosses into C is checked first (ctypes itself wraps integers silently to the C type's
+# width, passes NaN on, and cuts a string at its first NUL): integers must be integers within
+# the C type's range, floating-point values finite numbers, strings free of NUL.
+_INT_RANGES = {ctypes.c_int: (-2**31, 2**31 - 1), ctypes.c_int64: (-2**63, 2**63 - 1),
+               ctypes.c_uint32: (0, 2**32 - 1), ctypes.c_size_t: (0, 2**64 - 1)}
+_REALS = (ctypes.c_float, ctypes.c_double)
+
+
+def _bad(kind: str, message: str) -> Exception:
+    from . import errors  # errors imports this module: imported when needed
+
+    cls = {"type": errors.WrongType, "range": errors.OutOfRange, "value": errors.InvalidArgument}[kind]
+    return cls(message, {"type": 5, "range": 6, "value": 2}[kind])
+
+
+def checked(kind: Any, v: Any, where: str) -> Any:
+    """v as the C type `kind` takes it, or the package's error: an integer (an integral float
+    too) within the type's range, a finite number, bytes without NUL; other kinds as given."""
+    if kind in _INT_RANGES:
+        if isinstance(v, (float, np_floating)):
+            if not float(v).is_integer():  # 8.5, NaN and infinities
+                raise _bad("type", f"{where} must be an integer, not {v!r}")
+            v = int(v)
+        if v is None or not hasattr(v, "__index__"):
+            raise _bad("type", f"{where} must be an integer, not {v!r}")
+        lo, hi = _INT_RANGES[kind]
+        n = operator.index(v)
+        if not lo <= n <= hi:
+            raise _bad("range", f"{where} is {n}, outside [{lo}, {hi}] (the C type {kind.__name__})")
+        return n
+    if kind in _REALS:
+        if v is None or isinstance(v, (str, bytes)):
+            raise _bad("type", f"{where} must be a number, not {v!r}")
+        x = float(v)
+        if not math.isfinite(x):
+            raise _bad("range", f"{where} must be a finite number, not {x}")
+        return x
+    if kind is ctypes.c_char_p and isinstance(v, bytes) and b"\0" in v:
+        raise _bad("value", f"{where} holds a NUL character")
+    return v
+
+
+def set_field(struct: ctypes.Structure, name: str, value: Any, what: str = "") -> None:
+    """Sets a struct field, the value checked against the field's C type first (ctypes wraps
+    integers silently: a seed of 2**32 + 1 became 1)."""
+    kind = dict((f[0], f[1]) for f in type(struct)._fields_)[name]
+    setattr(struct, name, checked(kind, value, what or name))
+
+
+class _Checked:
+    """A C function whose arguments are checked (_check_arg) before each call."""
+
+    __slots__ = ("fn", "name", "kinds")
+
+    def __init__(self, name: str, fn: Any, kinds: list[Any]):
+        self.fn, self.name = fn, name
+        self.kinds = [(i, k) for i, k in enumerate(kinds) if k in _INT_RANGES or k in _REALS or k is ctypes.c_char_p]
+
+    def __call__(self, *args: Any) -> Any:
+        values = list(args)
+        for i, k in self.kinds:
+            if i < len(values):
+                values[i] = checked(k, values[i], f"{self.name}: argument {i + 1}")
+        return self.fn(*values)
+
+
+class _Library:
+    """The library's functions by name, each checked; the CDLL itself is .cdll."""
+
+    def __init__(self, cdll: ctypes.CDLL):
+        self.cdll = cdll
+
+
+def _load() -> _Library:
+    cdll = ctypes.CDLL(library_path())
+    lib = _Library(cdll)
     for name, (res, args) in SIGNATURES.items():
         # A library older than this package lacks the newest functions: those stay unbound and
         # raise AttributeError when called, the rest keep working.
-        fn = getattr(lib, name, None)
+        fn = getattr(cdll, name, None)
         if fn is None:
             continue
         fn.restype = res
         fn.argtypes = args
+        setattr(lib, name, _Checked(name, fn, args))
     return lib
 
 

@@ -132,7 +132,8 @@ def render_paper(scene: Scene, *, device: Optional[Device] = None, size: int = 0
     dev = device if device is not None else default_device()
     opt = _lib.RenderOptions()
     _L.plbDefaultRenderOptions(ctypes.byref(opt))
-    opt.paperSize, opt.dpi, opt.paperMm, opt.seed = int(size), float(dpi), float(paper_mm), int(seed)
+    for field, value in (("paperSize", size), ("dpi", dpi), ("paperMm", paper_mm), ("seed", seed)):
+        _lib.set_field(opt, field, value)
     opt.up = _b(up) if up is not None else None
     if frames is not None:
         os.makedirs(frames, exist_ok=True)
@@ -275,6 +276,31 @@ def read_image(path: PathLike) -> np.ndarray:
     check(_L.plbReadImageLuminance(_b(p), ctypes.byref(w), ctypes.byref(h), _fptr(arr), arr.size), None, p,
           reading=True)
     return arr
+
+
+def write_file(path: PathLike, data: Union[bytes, bytearray, memoryview, str]) -> None:
+    """Writes a file whole as the library's writers do (plbWriteFile): into a temporary created
+    exclusively beside it, flushed, given the target's mode and renamed over it, so a full disk
+    or a failed write leaves the old file as it was. A str is written as UTF-8."""
+    p = os.fspath(path)
+    raw = data.encode("utf-8") if isinstance(data, str) else bytes(data)
+    buf = ctypes.create_string_buffer(raw, len(raw))
+    check(_L.plbWriteFile(_b(p), ctypes.cast(buf, ctypes.c_void_p), len(raw)), None, p)
+
+
+def read_file(path: PathLike, max_bytes: int = 1 << 30) -> bytes:
+    """A whole regular file of at most max_bytes, read as the library's readers read (plbReadFile):
+    a FIFO, a device, a folder or a /proc file raises FileError at once."""
+    p = os.fspath(path)
+    if not isinstance(max_bytes, int) or isinstance(max_bytes, bool) or not 0 <= max_bytes < 1 << 63:
+        raise ValueError(f"max_bytes must be an integer in [0, 2^63), not {max_bytes!r}")
+    got: list[bytes] = []
+    sink = _BYTES_FN(lambda _user, data, size: got.append(ctypes.string_at(data, size)))
+    check(_L.plbReadFile(_b(p), max_bytes, sink, None), None, p, reading=True)
+    return got[0] if got else b""
+
+
+_BYTES_FN = ctypes.CFUNCTYPE(None, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_size_t)
 
 
 def write_image(path: PathLike, values: ArrayLike, *, bits: Optional[int] = None, alpha: bool = False,

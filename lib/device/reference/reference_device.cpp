@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "core/budget.h"
 #include "core/errors.h"
 #include "device/back_end.h"
 #include "device/reference/reference_paper.h"
@@ -49,12 +50,6 @@ class ReferenceState final : public PaperState {
  private:
   ReferencePaper ref_;
 };
-
-// The host's physical memory (bytes), 8 GiB when unknown.
-uint64_t host_memory() {
-  long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGE_SIZE);
-  return (pages > 0 && size > 0) ? uint64_t(pages) * uint64_t(size) : (uint64_t(8) << 30);
-}
 
 }  // namespace
 

@@ -18,10 +18,12 @@ void raster_host(const ScreenTriangles& t, bool perspective, DepthBuffer& out) {
   for (size_t i = 0; i < t.size(); ++i) {
     const float* v = &t.xyz[PLB_TRIANGLE_FLOATS * i];
     const double x0 = v[0], y0 = v[1], x1 = v[3], y1 = v[4], x2 = v[6], y2 = v[7];
-    const int bx0 = int(std::max(0.0, std::floor(std::min({x0, x1, x2}) - 0.5)));
-    const int by0 = int(std::max(0.0, std::floor(std::min({y0, y1, y2}) - 0.5)));
-    const int bx1 = int(std::min(double(w - 1), std::ceil(std::max({x0, x1, x2}))));
-    const int by1 = int(std::min(double(h - 1), std::ceil(std::max({y0, y1, y2}))));
+    // the box, clamped to the paper before any cast (coordinates may be huge or not finite: an
+    // orthographic camera of height 1e-30 puts them near 1e32)
+    const int bx0 = clamp_to_int(std::floor(std::min({x0, x1, x2}) - 0.5), 0, w);
+    const int by0 = clamp_to_int(std::floor(std::min({y0, y1, y2}) - 0.5), 0, h);
+    const int bx1 = clamp_to_int(std::ceil(std::max({x0, x1, x2})), -1, w - 1);
+    const int by1 = clamp_to_int(std::ceil(std::max({y0, y1, y2})), -1, h - 1);
     for (int y = by0; y <= by1; ++y)
       for (int x = bx0; x <= bx1; ++x) {
         double d;
@@ -45,8 +47,8 @@ std::vector<uint8_t> edge_visibility_host(const VisibilityInput& in, const Depth
   std::vector<uint8_t> out(ns, 0);
   for (size_t i = 0; i < ns; ++i) {
     const double x = in.samples[3 * i], y = in.samples[3 * i + 1], d = in.samples[3 * i + 2];
+    if (!(x >= 0 && y >= 0 && x < w && y < h)) continue;  // before the cast (x may be huge or NaN)
     const int ix = int(std::floor(x)), iy = int(std::floor(y));
-    if (!(x >= 0 && y >= 0 && ix < w && iy < h)) continue;
     double lo = kFarDepth, hi = -double(kFarDepth);
     int surfaces = 0;
     bool own = false;
@@ -90,8 +92,8 @@ void shadow_host(const VisibilityInput& in, const DepthBuffer& buf, std::vector<
       const Vec3 q = P - in.light.eye;
       const double sx = (dot(q, in.light.right) - in.light.u0) / (in.light.u1 - in.light.u0) * smap.width;
       const double sy = (in.light.v1 - dot(q, in.light.up)) / (in.light.v1 - in.light.v0) * smap.height;
+      if (!(sx >= 0 && sy >= 0 && sx < smap.width && sy < smap.height)) continue;  // before the cast
       const int ix = int(std::floor(sx)), iy = int(std::floor(sy));
-      if (ix < 0 || iy < 0 || ix >= smap.width || iy >= smap.height) continue;
       const double slope = std::sqrt(std::max(1 - nl * nl, 0.0)) / std::max(nl, 0.1);
       const double bias = in.shadow_bias + texel * (1.5 + 1.5 * slope);
       if (dot(q, in.light.forward) > smap.depth[size_t(iy) * size_t(smap.width) + size_t(ix)] + bias) shadow[c] = kCastShadow;

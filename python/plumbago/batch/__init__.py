@@ -31,8 +31,12 @@ import numpy as np
 
 from .. import _core
 from .._core import PathLike
-from .._render import render_paper, scan, write_image
+from .._render import read_file, render_paper, scan, write_file, write_image
 from ..errors import Error
+
+# the library's caps (docs/scenes.md, limits): a scene's JSON and a model file
+_MAX_SCENE_BYTES = 64 << 20
+_MAX_MODEL_BYTES = 1 << 30
 
 __all__ = ["Job", "Result", "scene_jobs", "turntable_jobs", "render_job", "run", "write_index", "local_cluster", "cli"]
 
@@ -60,9 +64,8 @@ class Job:
             return self
         path = model if os.path.isabs(model) or self.base_dir is None else os.path.join(self.base_dir, model)
         try:
-            with open(path, "rb") as f:
-                data = f.read()
-        except OSError:
+            data = read_file(path, _MAX_MODEL_BYTES)
+        except Error:
             return self  # the worker reports the missing model as the render's error
         job = copy.deepcopy(self)
         name = os.path.basename(path)
@@ -103,9 +106,8 @@ def _load_scene(scene: Union[PathLike, Mapping[str, Any]]) -> tuple[str, Union[d
     if path.lower().endswith(".obj"):
         return stem, {"model": path}, os.path.dirname(path)
     try:
-        with open(path, encoding="utf-8") as f:
-            obj = json.load(f)
-    except (OSError, ValueError):
+        obj = json.loads(read_file(path, _MAX_SCENE_BYTES).decode("utf-8"))
+    except (Error, ValueError):
         return stem, path, None
     return stem, obj if isinstance(obj, dict) else path, os.path.dirname(path)
 
@@ -167,9 +169,7 @@ def _model_dir(models: Mapping[str, bytes]) -> str:
     for name, data in models.items():
         target = os.path.join(folder, os.path.basename(name))
         if not os.path.exists(target):
-            with open(target + ".part", "wb") as f:
-                f.write(data)
-            os.replace(target + ".part", target)
+            write_file(target, data)
     return folder
 
 
@@ -194,8 +194,7 @@ def render_job(job: Job, image_format: str = "png", array: bool = False, device:
             with tempfile.TemporaryDirectory(prefix="plumbago-") as tmp:
                 out = os.path.join(tmp, f"image.{image_format}")
                 write_image(out, scanned)
-                with open(out, "rb") as f:
-                    data = f.read()
+                data = read_file(out)
         return Result(job.name, True, time.perf_counter() - t0, _where(), image=image, data=data,
                       report=report.to_dict())
     except Exception as e:  # every failure is this job's entry
@@ -268,8 +267,7 @@ def run(jobs: Sequence[Job], out_dir: Optional[PathLike] = None, *, client: Any 
     def finish(r: Result) -> None:
         if r.ok and folder and r.data is not None:
             r.file = os.path.join(folder, f"{r.name}.{fmt}")
-            with open(r.file, "wb") as f:
-                f.write(r.data)
+            write_file(r.file, r.data)
         r.data = None
         results[r.name] = r
         if report:
@@ -321,9 +319,7 @@ def write_index(results: Sequence[Result], path: PathLike, seconds: float = 0.0)
     ok = sum(r.ok for r in results)
     index = {"plumbago": _core.version(), "jobs": len(results), "ok": ok, "failed": len(results) - ok,
              "seconds": round(seconds, 3), "results": [r.entry() for r in results]}
-    with open(path, "w", encoding="utf-8") as f:
-        json.dump(index, f, indent=1)
-        f.write("\n")
+    write_file(path, json.dumps(index, indent=1) + "\n")
 
 
 # ---- command line ----------------------------------------------------------------------------
