@@ -7,6 +7,7 @@
 // and a shading step) goes through fuzz/scene_run.h's checks; a value outside its range that
 // the scene accepts breaks the invariant.
 #include <cstring>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "model/params.h"
@@ -54,9 +55,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   json scene = {{"model", plbfuzz::scratch_dir() + "/cube.obj"},
                 {"steps", json::array({json{{"outline", {{"method", "uniform"}}}},
                                        json{{"shading", {{"method", "mass"}, {"pencil", json::object()}}}}})}};
-  bool outside = false;  // a value outside its range was set
+  std::map<size_t, std::string> outside;  // per target: its last value, if outside its range
   for (size_t i = 0; i + 1 < size && i < 64; i += 2) {
-    const Target& t = targets()[data[i] % targets().size()];
+    const size_t which = data[i] % targets().size();
+    const Target& t = targets()[which];
     const double lo = t.lo(), hi = t.hi(), step = t.integer() ? 1 : std::min(1.0, (hi - lo) * 0.01);
     double v = lo;
     bool out = false;
@@ -73,10 +75,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         v = lo + (hi - lo) * (double(u) / 4294967295.0);
         break;
       }
-      case 7: v = lo - step, out = !(t.zero_ok() && v == 0); break;
-      default: v = hi + step, out = true; break;
+      case 7: v = lo - std::max(step, std::abs(lo) * 1e-6); break;  // a step a double can tell from lo
+      default: v = hi + std::max(step, std::abs(hi) * 1e-6); break;
     }
     if (t.integer()) v = std::round(v);
+    out = (v < lo || v > hi) && !(t.zero_ok() && v == 0);
     const json value = t.integer() ? json(static_cast<long long>(v)) : json(v);
     if (t.field) {
       const std::string group = t.field->group, name = t.field->name;
@@ -91,11 +94,18 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     } else {
       scene["steps"][1]["shading"]["pencil"][t.param->name] = value;
     }
-    outside = outside || out;
+    // a later setting of the same target replaces the earlier
+    outside[which] = out ? (t.field ? plb::field_path(*t.field) : std::string(t.param->object) + "." + t.param->name) +
+                               " = " + value.dump()
+                         : "";
   }
+  std::string any_outside;
+  for (const auto& o : outside)
+    if (!o.second.empty()) any_outside = o.second;
   const bool accepted = plbfuzz::check_scene_text(scene.dump());
   // the scene's fields are checked as it is read, the paper's and pencils' parameters when they
   // are set (scene_run.h commits them); either way, an outside value must not pass
-  if (accepted && outside) plbfuzz::broken("a value outside its documented range was accepted");
+  if (accepted && !any_outside.empty()) std::fprintf(stderr, "fuzz: accepted %s\n", any_outside.c_str());
+  if (accepted && !any_outside.empty()) plbfuzz::broken("a value outside its documented range was accepted");
   return 0;
 }
