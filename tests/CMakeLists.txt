@@ -110,6 +110,7 @@ plb_needs_opencl(test_errors test_no_platform)
 
 # The C API tests use only the public header and the shared library.
 plb_public_test(test_capi test_capi.cpp)
+plb_public_test(test_threads test_threads.cpp)
 target_compile_definitions(test_capi PRIVATE PLB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Strokes as data and image options through the public header and the shared library.
