@@ -62,7 +62,12 @@ PLB_API PlbError plbScanIntensity(const float* intensity, int width, int height,
 PLB_API PlbError plbRenderScene(PlbDevice d, const char* path, const PlbRenderOptions* options, PlbPaper* outPaper,
                                 PlbRenderReport* report) {
   return code("plbRenderScene", [&](PlbDeviceImpl& dev) {
-    render_into(dev, scene_from_path(path), options, outPaper, report);
+    SceneSpec scene = scene_from_path(path);
+    if (confine_files(options)) {
+      const std::string p(path);
+      confine_scene_files(scene, p.find('/') == std::string::npos ? "." : p.substr(0, p.find_last_of('/')));
+    }
+    render_into(dev, std::move(scene), options, outPaper, report);
   }, d);
 }
 
@@ -70,7 +75,9 @@ PLB_API PlbError plbRenderSceneJSON(PlbDevice d, const char* json, const char* b
                                     PlbPaper* outPaper, PlbRenderReport* report) {
   return code("plbRenderSceneJSON", [&](PlbDeviceImpl& dev) {
     if (!json) fail(PLB_ERROR_INVALID_ARGUMENT, "the scene JSON is NULL");
-    render_into(dev, parse_scene(json, baseDir ? baseDir : ""), options, outPaper, report);
+    SceneSpec scene = parse_scene(json, baseDir ? baseDir : "");
+    if (confine_files(options)) confine_scene_files(scene, baseDir ? baseDir : "");
+    render_into(dev, std::move(scene), options, outPaper, report);
   }, d);
 }
 

@@ -573,6 +573,13 @@ typedef struct PlbRenderOptions {
   /* added after 0.1.0, like up: */
   double paperMm;               /* longest side of the paper in mm, in [5, 2000]; 0 = the scene's
                                    (default 210, A5); its cells are paperMm * dpi / 25.4 */
+  /* added after 0.1.0, like up: */
+  int confineFiles;             /* nonzero for scene text from an untrusted source (a server's
+                                   plbRenderSceneJSON): the model and the paper's height image
+                                   must lie inside baseDir (the scene file's folder for
+                                   plbRenderScene) once symbolic links are resolved, and errors
+                                   about them say no more than "cannot read the model" (or the
+                                   height image); 0 = files as given, as before */
 } PlbRenderOptions;
 
 /* One shaded area of a render (a region of the model as seen, or the part of one in cast

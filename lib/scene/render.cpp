@@ -277,7 +277,13 @@ std::unique_ptr<Paper> render_scene(const std::shared_ptr<Device>& device, const
       fail(PLB_ERROR_CANCELLED, "rendering was cancelled during " + stage);
   };
   progress("model", 0);
-  Mesh mesh = load_obj(scene.model, scene.up);
+  Mesh mesh;
+  try {
+    mesh = load_obj(scene.model, scene.up);
+  } catch (const Error& e) {
+    if (scene.confined) fail(e.code(), "cannot read the model");  // a confined scene's errors name no file
+    throw;
+  }
   rep.notices = mesh.notices;
   rep.faces = mesh.faces.size(), rep.triangles = mesh.triangles.size(), rep.edges = mesh.edges.size();
   int W, H;
@@ -295,7 +301,12 @@ std::unique_ptr<Paper> render_scene(const std::shared_ptr<Device>& device, const
   // the paper first: a paper too large for the device fails before any work
   auto paper = std::make_unique<Paper>(device, W, H);
   paper->pending = scene.paper;
-  paper->commit();
+  try {
+    paper->commit();
+  } catch (const Error& e) {
+    if (scene.confined && e.code() == PLB_ERROR_IO) fail(e.code(), "cannot read the paper's height image");
+    throw;
+  }
   progress("visibility", 0.01);
   AnalysisOptions ao;
   ao.crease_angle = scene.crease_angle, ao.coplanar_angle = scene.coplanar_angle, ao.shadows = scene.light.shadows;

@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cstddef>
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
 
 #include "core/errors.h"
@@ -58,6 +59,36 @@ void apply_render_options(SceneSpec& scene, const PlbRenderOptions* opt) {
       fail(e.code(), std::string("PlbRenderOptions.up: ") + e.what());
     }
   }
+}
+
+bool confine_files(const PlbRenderOptions* opt) {
+  return opt && opt->size >= offsetof(PlbRenderOptions, confineFiles) + sizeof opt->confineFiles && opt->confineFiles;
+}
+
+void confine_scene_files(SceneSpec& scene, const std::string& base) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path root = fs::weakly_canonical(fs::absolute(base.empty() ? "." : base, ec), ec);
+  // the file's real path when it lies inside the root, else ""
+  const auto inside = [&](const std::string& p) -> std::string {
+    if (p.empty() || ec) return "";
+    std::error_code e2;
+    const fs::path full = fs::path(p).is_absolute() ? fs::path(p) : root / p;
+    const fs::path real = fs::weakly_canonical(full, e2);
+    if (e2) return "";
+    const fs::path rel = real.lexically_relative(root);
+    if (rel.empty() || *rel.begin() == ".." || rel.is_absolute()) return "";
+    return real.string();
+  };
+  const std::string model = inside(scene.model);
+  if (model.empty()) fail(PLB_ERROR_IO, "cannot read the model");
+  scene.model = model;
+  if (scene.paper.is_set("height_image") && !scene.paper.get_string("height_image").empty()) {
+    const std::string h = inside(scene.paper.get_string("height_image"));
+    if (h.empty()) fail(PLB_ERROR_IO, "cannot read the paper's height image");
+    scene.paper.set_string("height_image", h);
+  }
+  scene.confined = true;
 }
 
 decltype(RenderCallbacks::progress) progress_of(const PlbRenderOptions* opt) {

@@ -21,6 +21,12 @@ SceneSpec scene_from_path(const char* path);
 // Applies the options' output size, paper size (mm), dpi, seed and up axis (NULL: none); validates them. A size
 // that stops before a later field leaves that field at its default.
 void apply_render_options(SceneSpec& scene, const PlbRenderOptions* options);
+// Whether the options ask for confined files (PlbRenderOptions.confineFiles).
+bool confine_files(const PlbRenderOptions* options);
+// Confines the scene's files to `base`: the model and the paper's height image (relative paths
+// taken from base) must lie inside it once symbolic links are resolved, else PLB_ERROR_IO
+// "cannot read the model" (or "... the paper's height image"), which names no path.
+void confine_scene_files(SceneSpec& scene, const std::string& base);
 // The progress callback of the options (empty when there is none).
 decltype(RenderCallbacks::progress) progress_of(const PlbRenderOptions* options);
 // The strokes callback of the options, handing out each batch's strokes and dabs in C form

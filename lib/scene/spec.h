@@ -63,6 +63,7 @@ struct StepSpec {
 
 struct SceneSpec {
   std::string model;                // OBJ path (relative paths: to the scene file)
+  bool confined = false;            // the model and height image were confined (confine_scene_files)
   UpAxis up = UpAxis::Y;            // the model's axis that is turned to +y before the camera
   CameraSpec camera;
   LightSpec light;

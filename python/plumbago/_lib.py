@@ -94,7 +94,8 @@ class RenderOptions(ctypes.Structure):
     _fields_ = [("size", ctypes.c_size_t), ("paperSize", ctypes.c_int), ("dpi", ctypes.c_float),
                 ("seed", ctypes.c_int64), ("framesDir", ctypes.c_char_p), ("progress", PROGRESS),
                 ("progressUserPtr", ctypes.c_void_p), ("up", ctypes.c_char_p),
-                ("strokes", STROKES_FUNCTION), ("strokesUserPtr", ctypes.c_void_p), ("paperMm", ctypes.c_double)]
+                ("strokes", STROKES_FUNCTION), ("strokesUserPtr", ctypes.c_void_p), ("paperMm", ctypes.c_double),
+                ("confineFiles", ctypes.c_int)]
 
 
 class AreaTone(ctypes.Structure):

@@ -125,7 +125,8 @@ def _model_path(text: Optional[str], base: Optional[str]) -> Optional[str]:
 def render_paper(scene: Scene, *, device: Optional[Device] = None, size: int = 0, dpi: float = 0.0,
                  paper_mm: float = 0.0, seed: int = -1, frames: Optional[PathLike] = None, progress: Optional[Progress] = None,
                  base_dir: Optional[PathLike] = None, up: Optional[str] = None,
-                 strokes: Union[None, bool, StrokeSet, StrokesCallback] = None) -> tuple[Paper, RenderReport]:
+                 strokes: Union[None, bool, StrokeSet, StrokesCallback] = None,
+                 confine_files: bool = False) -> tuple[Paper, RenderReport]:
     """As render(), but returns the Paper (to draw on or read further, at its cells) instead of
     the output image (scan(paper.intensity(), report.output_width, report.output_height) is
     that image)."""
@@ -134,6 +135,7 @@ def render_paper(scene: Scene, *, device: Optional[Device] = None, size: int = 0
     _L.plbDefaultRenderOptions(ctypes.byref(opt))
     for field, value in (("paperSize", size), ("dpi", dpi), ("paperMm", paper_mm), ("seed", seed)):
         _lib.set_field(opt, field, value)
+    opt.confineFiles = 1 if confine_files else 0
     opt.up = _b(up) if up is not None else None
     if frames is not None:
         os.makedirs(frames, exist_ok=True)
@@ -190,7 +192,8 @@ def render_paper(scene: Scene, *, device: Optional[Device] = None, size: int = 0
 def render(scene: Scene, *, device: Optional[Device] = None, size: int = 0, dpi: float = 0.0,
            paper_mm: float = 0.0, seed: int = -1, frames: Optional[PathLike] = None, progress: Optional[Progress] = None,
            base_dir: Optional[PathLike] = None, up: Optional[str] = None,
-           strokes: Union[None, bool, StrokeSet, StrokesCallback] = None) -> tuple[np.ndarray, RenderReport]:
+           strokes: Union[None, bool, StrokeSet, StrokesCallback] = None,
+           confine_files: bool = False) -> tuple[np.ndarray, RenderReport]:
     """Draws a 3D model in pencil; returns the intensity as a (height, width) float32 array and
     the report.
 
@@ -209,9 +212,14 @@ def render(scene: Scene, *, device: Optional[Device] = None, size: int = 0, dpi:
     a callable strokes(step_name, chunk) gets each batch as it is drawn, before it is applied
     (chunk a StrokeSet of that batch alone), and cancels the render by returning False; an
     exception it raises is re-raised here, as with progress.
+
+    confine_files: for scene text from an untrusted source, the model and the paper's height
+    image must lie inside base_dir (the scene file's folder), and errors about them name no file
+    (PlbRenderOptions.confineFiles).
     """
     paper, report = render_paper(scene, device=device, size=size, dpi=dpi, paper_mm=paper_mm, seed=seed,
-                                 frames=frames, progress=progress, base_dir=base_dir, up=up, strokes=strokes)
+                                 frames=frames, progress=progress, base_dir=base_dir, up=up, strokes=strokes,
+                                 confine_files=confine_files)
     with paper:
         return scan(paper.intensity(), report.output_width, report.output_height), report
 

@@ -75,8 +75,9 @@ def test_struct_sizes_match_the_library():
     # the library refuses a report or metrics struct whose size field is below its sizeof; a
     # smaller ctypes struct would fail every render and measure
     import ctypes
-    # ... up, strokes, strokesUserPtr, paperMm (after 0.1.0): plbDefaultRenderOptions writes all of it
-    assert ctypes.sizeof(_lib.RenderOptions) == 8 + 4 + 4 + 8 + 8 + 8 + 8 + 8 + 8 + 8 + 8
+    # ... up, strokes, strokesUserPtr, paperMm, confineFiles (after 0.1.0; the int padded to 8):
+    # plbDefaultRenderOptions writes all of it
+    assert ctypes.sizeof(_lib.RenderOptions) == 8 + 4 + 4 + 8 + 8 + 8 + 8 + 8 + 8 + 8 + 8 + 4 + 4
     assert ctypes.sizeof(_lib.AreaTone) == 4 + 4 + 8 + 8 + 8
     assert ctypes.sizeof(_lib.Dab) == 8 * 4 + 4 + 4 + 4
     assert ctypes.sizeof(_lib.Stroke) == 8 + 8 + 6 * 4

@@ -76,3 +76,27 @@ def test_write_file_keeps_the_mode_and_leaves_nothing_behind(tmp_path):
         plumbago.write_file(fifo, b"x")
     with pytest.raises(plumbago.FileError, match="not a regular file"):
         plumbago.write_image(fifo, np.zeros((2, 2)))
+
+
+def test_confined_scene_files_stay_in_the_base_folder(tmp_path, ref):
+    base = tmp_path / "site"
+    base.mkdir()
+    plumbago.write_demo_models(str(base))
+    outside = tmp_path / "secret.obj"
+    outside.write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+    (base / "link.obj").symlink_to(outside)
+    ok = {"model": "cube.obj", "paper": {"size_mm": 20}, "steps": [{"outline": {"method": "uniform"}}]}
+    image, _ = plumbago.render(ok, device=ref, base_dir=str(base), confine_files=True)
+    assert image.shape[0] > 0
+    for model in (str(outside), "../secret.obj", "link.obj", "missing.obj", "/dev/zero"):
+        scene = dict(ok, model=model)
+        with pytest.raises(plumbago.FileError) as e:
+            plumbago.render(scene, device=ref, base_dir=str(base), confine_files=True)
+        assert "cannot read the model" in e.value.message and "secret" not in e.value.message
+        assert str(tmp_path) not in e.value.message
+    # without the option, files are read as given (the default for the command line)
+    image, _ = plumbago.render(dict(ok, model=str(outside)), device=ref, base_dir=str(base))
+    assert image.shape[0] > 0
+    with pytest.raises(plumbago.FileError, match="cannot read the paper's height image"):
+        plumbago.render(dict(ok, paper={"size_mm": 20, "texture": "image", "height_image": "/etc/hostname"}),
+                        device=ref, base_dir=str(base), confine_files=True)
