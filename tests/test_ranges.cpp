@@ -34,7 +34,15 @@ namespace {
 // plan more are refused before they allocate, so no run nears 1 GiB), and a wall time checked
 // per run. The target is 10 s on an idle machine (the slowest run is printed, about 5 s); the
 // check allows 60 s, for a loaded machine and the sanitizers' builds, to catch hangs.
-constexpr double kSecondsAllowed = 60;
+// Under AddressSanitizer (.ci/sanitizers) the host reference runs about 25 times slower: there
+// the scenes are drawn on an 8 mm paper instead of 24 mm (9 times fewer cells; the same fields,
+// the same ends) and the wall check allows 120 s. Before, the sanitizers' run took 783 s and its
+// slowest scene (repeat = 100) 150 s.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr double kSecondsAllowed = 120, kPaperMm = 8;
+#else
+constexpr double kSecondsAllowed = 60, kPaperMm = 24;
+#endif
 struct MemoryBudget {
   MemoryBudget() { ::setenv("PLUMBAGO_MAX_MEMORY_MB", "256", 1); }
   ~MemoryBudget() { ::unsetenv("PLUMBAGO_MAX_MEMORY_MB"); }
@@ -74,7 +82,7 @@ void set_field(json& scene, const plb::FieldSpec& f, double v) {
 // field is the orthographic height.
 json base_scene(const std::string& model, plb::Field field) {
   json s = {{"model", model},
-            {"paper", {{"size_mm", 24}}},
+            {"paper", {{"size_mm", kPaperMm}}},
             {"steps", json::array({json{{"outline", {{"method", "uniform"}}}},
                                    json{{"shading", {{"method", "mass"}, {"chart", {{"size", 5}, {"max_passes", 3}}}}}}})}};
   if (field == plb::Field::CameraHeight)

@@ -265,6 +265,17 @@ void write_verified(const std::string& path, OIIO::ImageSpec spec, const std::ve
     std::error_code ec;
     bool good = std::filesystem::file_size(tmp, ec) > 0 && !ec;
     OIIO::TypeDesc stored = OIIO::TypeDesc::UNKNOWN;
+    // a file cut short (a full disk) is refused by its declared sizes before it is decoded: a
+    // PNG without its IEND chunk made libpng longjmp out of OpenImageIO's read callback, which
+    // leaks the message it built (OpenImageIO 2.4, found by LeakSanitizer in test_files)
+    if (good) {
+      try {
+        InputFile file(tmp, "image", kMaxImageBytes);
+        check_declared_sizes(tmp, file);
+      } catch (const Error&) {
+        good = false;
+      }
+    }
     if (good) {
       auto in = OIIO::ImageInput::open(tmp);
       std::vector<float> back(size_t(spec.width) * size_t(spec.height) * size_t(spec.nchannels));
