@@ -63,10 +63,7 @@ PLB_API PlbError plbRenderScene(PlbDevice d, const char* path, const PlbRenderOp
                                 PlbRenderReport* report) {
   return code("plbRenderScene", [&](PlbDeviceImpl& dev) {
     SceneSpec scene = scene_from_path(path);
-    if (confine_files(options)) {
-      const std::string p(path);
-      confine_scene_files(scene, p.find('/') == std::string::npos ? "." : p.substr(0, p.find_last_of('/')));
-    }
+    if (confine_files(options)) confine_scene_files(scene, scene_folder(path));
     render_into(dev, std::move(scene), options, outPaper, report);
   }, d);
 }

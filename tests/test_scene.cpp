@@ -228,3 +228,11 @@ TEST_CASE("light.reflected: read, its range's ends accepted, outside it refused"
   scene.light.reflected = 1;
   CHECK_NOTHROW(plb::validate_scene(scene));
 }
+
+TEST_CASE("a scene file's folder: a bare name is '.', a file at the root is '/'", "[scene]") {
+  // before: "/x.json" gave "", so its model's relative path was taken from the current folder
+  CHECK(plb::scene_folder("x.json") == ".");
+  CHECK(plb::scene_folder("/x.json") == "/");
+  CHECK(plb::scene_folder("a/b/x.json") == "a/b");
+  CHECK(plb::scene_folder("/a/x.json") == "/a");
+}

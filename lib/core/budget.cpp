@@ -23,8 +23,12 @@ uint64_t env_number(const char* name, uint64_t fallback) {
 }  // namespace
 
 uint64_t host_memory() {
-  const long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGE_SIZE);
-  return (pages > 0 && size > 0) ? uint64_t(pages) * uint64_t(size) : (uint64_t(8) << 30);
+  // once: the budgets are checked per batch call (plbBatchAddDab adds one dab a call)
+  static const uint64_t bytes = [] {
+    const long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGE_SIZE);
+    return (pages > 0 && size > 0) ? uint64_t(pages) * uint64_t(size) : (uint64_t(8) << 30);
+  }();
+  return bytes;
 }
 
 uint64_t max_batch_dabs() {

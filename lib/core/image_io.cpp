@@ -108,7 +108,6 @@ std::unique_ptr<OpenImage> open_checked(const std::string& path) {
   check_declared_sizes(path, image->file);
   // by the descriptor's name (/proc/self/fd/N): no extension, so OpenImageIO is told the format
   // the path's extension names and tries the others by their contents when it is not that
-  OIIO::ImageSpec config;
   std::unique_ptr<OIIO::ImageInput> in;
   const std::string ext = lower_extension(path);
   if (image->file.name() != path && ext.size() > 1) {

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <map>
 #include <regex>
 #include <sstream>
@@ -32,7 +33,7 @@ constexpr const char* kNamesLibrary = "plumbago-usemtl-names";
 // reader takes for 0) is an error naming its line, and mtllib statements give way to one line
 // naming the usemtl names (kNamesLibrary).
 ObjText obj_as_written(const std::string& path, const InputFile& file) {
-  std::istringstream in(file.read_all());
+  std::ifstream in(file.name(), std::ios::binary);  // the checked file itself, streamed (a copy would double a 1 GiB model)
   ObjText o;
   std::string line, joined;
   size_t number = 0, first = 0;

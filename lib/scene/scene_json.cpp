@@ -244,11 +244,15 @@ SceneSpec parse_scene(const std::string& body, const std::string& base_dir) {
   return s;
 }
 
+std::string scene_folder(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+}
+
 SceneSpec load_scene_file(const std::string& path) {
   const std::string text = read_file(path, "scene", kMaxSceneBytes);
-  const size_t slash = path.find_last_of('/');
   try {
-    return parse_scene(text, slash == std::string::npos ? "." : path.substr(0, slash));
+    return parse_scene(text, scene_folder(path));
   } catch (const Error& e) {
     fail(e.code(), path + ": " + e.what());
   }

@@ -11,6 +11,8 @@ namespace plb {
 SceneSpec parse_scene(const std::string& text, const std::string& base_dir);
 // Reads and parses a scene file (PLB_ERROR_IO when it cannot be read).
 SceneSpec load_scene_file(const std::string& path);
+// The folder a scene file's relative paths are taken from: "." for a bare name, "/" at the root.
+std::string scene_folder(const std::string& path);
 // The scene of `plumbago render model.obj`: automatic camera and light, default steps.
 SceneSpec default_scene(const std::string& model_path);
 

@@ -138,6 +138,7 @@ size_t expand_mark(const MarkSpec& m, const std::function<void(const float*, siz
   // randoms come from its own seed, so the dabs do not depend on the threads.
   const size_t threads = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
   constexpr size_t kBlock = 256;
+  const uint64_t budget = max_batch_dabs();  // the mark's dabs, against the batch's budget
   size_t total = 0;
   std::vector<std::vector<float>> out(kBlock);
   std::vector<std::vector<size_t>> starts(kBlock);  // per stroke: the floats where its pieces start
@@ -158,7 +159,7 @@ size_t expand_mark(const MarkSpec& m, const std::function<void(const float*, siz
         expand_stroke(s, [&](const float* r, size_t k) {
           // the mark's total against the batch's budget, before its dabs are stored: one
           // hatching item of 10^4 strokes grew to 7.3 GB before bad_alloc
-          const uint64_t so_far = total + expanded.fetch_add(k) + k, budget = max_batch_dabs();
+          const uint64_t so_far = total + expanded.fetch_add(k) + k;
           if (so_far > budget) over_budget("the mark's " + std::to_string(strokes.size()) + " strokes", so_far, budget,
                                            "dabs", "PLUMBAGO_MAX_DABS");
           for (size_t j = 0; j < k; ++j) {
