@@ -1176,3 +1176,54 @@ TEST_CASE("inputs beyond the limits are refused before memory grows", "[capi][ho
   plbReleasePencil(pen);
   plbReleaseDevice(dev);
 }
+
+TEST_CASE("plbReadFile and plbWriteFile refuse bad input with a clear error (issue 23)", "[capi][files]") {
+  const auto sink = [](void* user, const void*, size_t size) { *static_cast<size_t*>(user) = size; };
+  size_t got = 0;
+  const char* msg = nullptr;
+  CHECK(plbReadFile(nullptr, 10, sink, &got) == PLB_ERROR_INVALID_ARGUMENT);
+  CHECK(plbGetDeviceError(nullptr, &msg) == PLB_ERROR_INVALID_ARGUMENT);
+  CHECK(std::string(msg).find("NULL") != std::string::npos);
+  CHECK(plbReadFile("x", 10, nullptr, nullptr) == PLB_ERROR_INVALID_ARGUMENT);
+  CHECK(plbReadFile("", 10, sink, &got) == PLB_ERROR_INVALID_ARGUMENT);
+  CHECK(plbReadFile("/no/such/file", 10, sink, &got) == PLB_ERROR_IO);
+  CHECK(plbReadFile("/tmp", 10, sink, &got) == PLB_ERROR_IO);
+  CHECK(plbWriteFile(nullptr, "x", 1) == PLB_ERROR_INVALID_ARGUMENT);
+  CHECK(plbWriteFile("files-test.txt", nullptr, 5) == PLB_ERROR_INVALID_ARGUMENT);
+  CHECK(plbWriteFile("", "x", 1) == PLB_ERROR_INVALID_ARGUMENT);
+  CHECK(plbWriteFile("/tmp/", "x", 1) != PLB_ERROR_NONE);  // a folder
+  CHECK(plbWriteFile("/no/such/folder/x.txt", "x", 1) == PLB_ERROR_IO);
+  take(nullptr);
+  // a round trip, and the cap
+  REQUIRE(plbWriteFile("files-test.txt", "hello", 5) == PLB_ERROR_NONE);
+  CHECK(plbReadFile("files-test.txt", 5, sink, &got) == PLB_ERROR_NONE);
+  CHECK(got == 5);
+  CHECK(plbReadFile("files-test.txt", 4, sink, &got) == PLB_ERROR_OUT_OF_RANGE);
+  CHECK(plbWriteFile("files-test.txt", nullptr, 0) == PLB_ERROR_NONE);  // an empty file
+  CHECK(plbReadFile("files-test.txt", 0, sink, &got) == PLB_ERROR_NONE);
+  CHECK(got == 0);
+  take(nullptr);
+}
+
+TEST_CASE("a budget set to something that is not a positive integer is a clear error (issue 23)", "[capi][budget]") {
+  Fixture f;
+  PlbPencil pen = plbNewPencil(f.dev);
+  PlbBatch b = plbNewBatch(f.dev);
+  REQUIRE(plbCommitPencil(pen) == PLB_ERROR_NONE);
+  for (const char* bad : {"abc", "-5", "0", "12x"}) {
+    INFO(bad);
+    setenv("PLUMBAGO_MAX_DABS", bad, 1);
+    CHECK(plbBatchAddDab(b, pen, 4, 4, 0.5f, 0, 0) == PLB_ERROR_INVALID_ARGUMENT);
+    const char* msg = nullptr;
+    CHECK(plbGetDeviceError(f.dev, &msg) == PLB_ERROR_INVALID_ARGUMENT);
+    CHECK(std::string(msg).find("PLUMBAGO_MAX_DABS") != std::string::npos);
+  }
+  setenv("PLUMBAGO_MAX_DABS", "3", 1);
+  for (int i = 0; i < 3; ++i) CHECK(plbBatchAddDab(b, pen, 4, 4, 0.5f, 0, 0) == PLB_ERROR_NONE);
+  CHECK(plbBatchAddDab(b, pen, 4, 4, 0.5f, 0, 0) == PLB_ERROR_OUT_OF_MEMORY);
+  CHECK(plbGetBatchSize(b) == 3);
+  unsetenv("PLUMBAGO_MAX_DABS");
+  take(f.dev);
+  plbReleaseBatch(b);
+  plbReleasePencil(pen);
+}

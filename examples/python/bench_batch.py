@@ -72,10 +72,11 @@ def main():
           f"unrestricted: {runs[3]['batch_s'] / runs[2]['batch_s']:.2f}x")
     print(f"images identical in every configuration: {same}")
     if args.json:
-        with open(args.json, "w") as f:
-            json.dump({"views": args.views, "size": args.size, "cpus": os.cpu_count(),
-                       "load_before": load_before, "load_after": load_after, "identical": same,
-                       "runs": [{k: v for k, v in r.items() if k != "images"} for r in runs]}, f, indent=1)
+        # through the library's writer: a temporary beside the target, renamed over it
+        plumbago.write_file(args.json, json.dumps(
+            {"views": args.views, "size": args.size, "cpus": os.cpu_count(),
+             "load_before": load_before, "load_after": load_after, "identical": same,
+             "runs": [{k: v for k, v in r.items() if k != "images"} for r in runs]}, indent=1) + "\n")
     return 0 if same else 1
 
 
