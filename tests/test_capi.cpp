@@ -1181,6 +1181,7 @@ TEST_CASE("plbReadFile and plbWriteFile refuse bad input with a clear error (iss
   const auto sink = [](void* user, const void*, size_t size) { *static_cast<size_t*>(user) = size; };
   size_t got = 0;
   const char* msg = nullptr;
+  take(nullptr);  // an error an earlier case left unread on this thread would be read first
   CHECK(plbReadFile(nullptr, 10, sink, &got) == PLB_ERROR_INVALID_ARGUMENT);
   CHECK(plbGetDeviceError(nullptr, &msg) == PLB_ERROR_INVALID_ARGUMENT);
   CHECK(std::string(msg).find("NULL") != std::string::npos);
@@ -1210,6 +1211,7 @@ TEST_CASE("a budget set to something that is not a positive integer is a clear e
   PlbPencil pen = plbNewPencil(f.dev);
   PlbBatch b = plbNewBatch(f.dev);
   REQUIRE(plbCommitPencil(pen) == PLB_ERROR_NONE);
+  take(f.dev);
   for (const char* bad : {"abc", "-5", "0", "12x"}) {
     INFO(bad);
     setenv("PLUMBAGO_MAX_DABS", bad, 1);
