@@ -11,8 +11,8 @@
 
 namespace plbcli {
 
-// The largest JSON file read (the library's cap for scene files, plb::kMaxSceneBytes).
-constexpr size_t kMaxJsonFileBytes = size_t(64) << 20;
+// The largest JSON file read: the library's cap for scene files (PLB_MAX_JSON_FILE_BYTES).
+constexpr size_t kMaxJsonFileBytes = PLB_MAX_JSON_FILE_BYTES;
 
 inline nlohmann::json read_json_file(const std::string& path, const std::string& what) {
   std::string text;

@@ -362,6 +362,9 @@ PLB_API PlbError plbBatchAddDabs(PlbBatch batch, PlbPencil pencil, const float* 
 /* The deepest nesting of arrays and objects the JSON readers (strokes, scenes) accept: deeper
  * text is PLB_ERROR_INVALID_ARGUMENT, found while parsing. */
 #define PLB_MAX_JSON_DEPTH 64
+/* The largest JSON file (a scene, a stroke file) the readers open, in bytes (64 MiB): a larger
+ * file is PLB_ERROR_OUT_OF_RANGE before it is read. */
+#define PLB_MAX_JSON_FILE_BYTES (64u << 20)
 /*
  * Appends a stroke (5.1) or a mark (5.2: hatching, zigzag, feathering) of the pencil, described
  * in JSON as docs/strokes.md says: the path, the character function C(t) and, for marks, the

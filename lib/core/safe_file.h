@@ -6,10 +6,12 @@
 #include <functional>
 #include <string>
 
+#include "plumbago/plumbago.h"
+
 namespace plb {
 
 // Size caps per kind of file read (bytes).
-constexpr uint64_t kMaxSceneBytes = uint64_t(64) << 20;   // a scene or stroke file's JSON
+constexpr uint64_t kMaxSceneBytes = PLB_MAX_JSON_FILE_BYTES;  // a scene or stroke file's JSON
 constexpr uint64_t kMaxImageBytes = uint64_t(2) << 30;    // an image file (compressed)
 
 // A file opened for reading, checked on the opened descriptor (not on the path, which may change
