@@ -61,7 +61,7 @@ inline void step_strokes(const plb::SceneAnalysis& an, plb::StepSpec st, uint32_
     e.pressure = 0.5, e.passes = 1, e.av = 0.5, e.scaled_av = {0.9, 0.8, 0.7, 0.6};
     const auto pen = make_pencil(st.shading.pencil, e.grade);
     const double r = shading_tip_radius(pen->state(), 150, st.shading.method);
-    for (const ShadedArea& a : an.areas) shade_area_dabs(batch, a, st.shading, e, *pen, st.pressure_scale, r, seed);
+    for (const ShadedArea& a : an.areas) shade_area_dabs(batch, a, st.shading, e, *pen, st.pressure_scale, r, 150, seed);
   }
 }
 

@@ -59,6 +59,7 @@ endfunction()
 plb_test(test_device_vs_reference test_device_vs_reference.cpp)
 plb_test(test_hard_cases test_hard_cases.cpp)
 plb_test(test_io test_io.cpp)
+target_compile_definitions(test_io PRIVATE PLB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # a fuzzing seed it reads
 plb_test(test_files test_files.cpp)
 plb_test(test_ranges test_ranges.cpp)
 plb_test(test_scheduler test_scheduler.cpp)

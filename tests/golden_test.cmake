@@ -21,6 +21,9 @@
 # light (light.reflected) changes none of them (no stored scene has a smooth region);
 # image_drawn.png was stored again when the drawn method's strokes left their lattice (each up
 # to a third of the spacing off it).
+# Issue 23 made the shading's spacings lengths on the paper (cells of 127 dpi, scaled by the
+# paper's dpi): the renders at the default dpi stayed byte-identical; church.json's 150 dpi
+# renders and its chart were stored again (mean unchanged at 0.851, mean difference 0.005).
 # -DCLI=<plumbago> -DSRC=<source root> -DWORK=<scratch folder> [-DUPDATE=ON to store new images]
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})

@@ -327,6 +327,45 @@ TEST_CASE("OpenEXR attributes and PNG chunks larger than their file are refused 
   CHECK(img.pixels[7] == 0.25f);
 }
 
+TEST_CASE("an OpenEXR header is read as OpenEXR reads it: channel lists, data windows (issue 23)", "[io][hostile]") {
+  // fuzz_image's seed fuzz/corpus/image/3428796...: a channel list of 19 bytes whose empty name
+  // lies past its size, so that OpenEXR went on reading the next attributes as its own and found
+  // a 65537 x 65791 data window the walk never saw; it allocated 1 GB line buffers at open (16 s
+  // under AddressSanitizer)
+  std::string seed;
+  {
+    std::ifstream in(std::string(PLB_SOURCE_DIR) + "/fuzz/corpus/image/342879625affe381a3094d6ce7ca42b7aa556b01",
+                     std::ios::binary);
+    seed.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  REQUIRE(seed.size() == 201);
+  const auto path = scratch("runaway_chlist.exr");
+  std::ofstream(path, std::ios::binary) << seed.substr(1);  // its first byte chose the extension
+  std::string message;
+  int w = 0, h = 0;
+  CHECK(error_of([&] { plb::image_dimensions(path.string(), w, h); }, &message) == PLB_ERROR_IO);
+  CHECK(message.find("the channel list 'channels' runs past its size") != std::string::npos);
+  // a real file whose data window is patched to 70000 x 3: refused by the walk, before OpenEXR
+  // sizes a buffer by it (and a window of the same count of pixels inside the limits still reads)
+  const auto good = scratch("window.exr");
+  plb::write_grey(good.string(), 5, 3, std::vector<float>(15, 0.25f));
+  std::string data;
+  {
+    std::ifstream in(good, std::ios::binary);
+    data.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  const size_t at = data.find(std::string("dataWindow\0box2i\0", 17));
+  REQUIRE(at != std::string::npos);
+  const size_t xmax = at + 17 + 4 + 8;  // after the name, the type, the size and xMin, yMin
+  REQUIRE(data[xmax] == 4);             // xMax of a 5-pixel row
+  const auto wide = scratch("wide_window.exr");
+  data[xmax] = char(0x6f), data[xmax + 1] = char(0x11), data[xmax + 2] = char(0x01);  // 69999
+  std::ofstream(wide, std::ios::binary) << data;
+  CHECK(error_of([&] { plb::image_dimensions(wide.string(), w, h); }, &message) == PLB_ERROR_IO);
+  CHECK(message.find("a data window of 70000x3 pixels") != std::string::npos);
+  CHECK(plb::read_luminance(good.string()).width == 5);
+}
+
 TEST_CASE("images are read a strip at a time: tiled files, hostile sizes, volumes (fuzzing)", "[io][hostile]") {
   // a tiled TIFF (16 x 16 tiles) of 40 x 21 pixels reads back as written
   const auto tiled = scratch("tiled.tif");

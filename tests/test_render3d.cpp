@@ -459,6 +459,50 @@ TEST_CASE("tone fidelity: each region's mean is near its target, darker targets 
   }
 }
 
+// Issue 23: the shading's spacings are lengths on the paper (cells of 127 dpi). A square of 12
+// mm takes as many dabs at every dpi, each method's: the work follows the paper, not the tip's
+// area. With the spacings in cells it took (dpi / 127)^2 times the dabs: 16 times at 508 dpi,
+// and a chart at 2000 dpi on a 5 mm paper took 65 s instead of 3.5 s. Tolerance: a quarter
+// either way, for the strokes and dabs rounded to whole counts at the square's borders.
+TEST_CASE("the shading lays as many dabs on a square of paper at every dpi", "[render3d][shading][ranges]") {
+  const std::pair<const char*, plb::ShadingMethod> methods[] = {
+      {"mass", plb::ShadingMethod::Mass}, {"hatching", plb::ShadingMethod::Hatching},
+      {"feathering", plb::ShadingMethod::Feathering}};
+  for (const auto& [method, kind] : methods) {
+    plb::StepSpec st;
+    st.shading.method = kind;
+    plb::apply_method_defaults(st);
+    plb::Pencil pen;
+    pen.pending = st.shading.pencil;
+    pen.commit();
+    plb::ToneEntry e;
+    e.grade = st.shading.pencil.get_string("grade");
+    e.pressure = 0.7;
+    e.passes = 2;
+    std::map<double, size_t> dabs;
+    for (double dpi : {64.0, 127.0, 508.0}) {
+      const int S = int(std::lround(12 / 25.4 * dpi));
+      plb::ShadedArea ar;
+      ar.x0 = ar.y0 = 0;
+      ar.x1 = ar.y1 = S;
+      ar.mask.assign(size_t(S) * size_t(S), 1);
+      ar.cells = size_t(S) * size_t(S);
+      ar.centre = {S / 2.0, S / 2.0};
+      ar.direction = {std::cos(0.7), std::sin(0.7)};
+      plb::DabBatch b;
+      const double r = plb::shading_tip_radius(pen.state(), dpi, st.shading.method);
+      dabs[dpi] = plb::shade_area_dabs(b, ar, st.shading, e, pen, 1, r, dpi, 3);
+      CHECK(dabs[dpi] == b.dabs.size());
+    }
+    INFO(method << ": dabs at 64, 127 and 508 dpi: " << dabs[64] << ", " << dabs[127] << ", " << dabs[508]);
+    REQUIRE(dabs[127] > 100);
+    for (double dpi : {64.0, 508.0}) {
+      CHECK(double(dabs[dpi]) >= 0.75 * double(dabs[127]));
+      CHECK(double(dabs[dpi]) <= 1.25 * double(dabs[127]));
+    }
+  }
+}
+
 TEST_CASE("shading strokes stay inside their region, dilated by the tip", "[render3d][clip][opencl]") {
   auto dev = opencl_device();
   const plb::Mesh m = plb::demo_mesh("parallelepipeds");
@@ -487,7 +531,7 @@ TEST_CASE("shading strokes stay inside their region, dilated by the tip", "[rend
     for (size_t i = 0; i + 1 < pen.state().polygon.size(); i += 2)
       r = std::max(r, std::hypot(pen.state().polygon[i], pen.state().polygon[i + 1]));
     r *= plb::tip_scale_cells(pen.state(), dpi, 1) / std::cos(50 * 3.14159265358979 / 180);
-    plb::shade_area_dabs(b, ar, st.shading, e, pen, 1, r, 5);
+    plb::shade_area_dabs(b, ar, st.shading, e, pen, 1, r, dpi, 5);
     paper->apply(b);
     const auto G = field(*paper, PLB_FIELD_GRAPHITE);
     const int R = int(std::ceil(r)) + 1;  // + the grain corner a dab touches

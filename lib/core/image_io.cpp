@@ -35,6 +35,46 @@ namespace {
 // numbers, whatever their extensions) are walked first: each attribute or chunk must fit in the
 // file, and a PNG must reach its IEND chunk. Only the headers are read; the readers check the
 // rest.
+// One attribute of an OpenEXR header read by its type:
+// - chlist: entries (a name, 16 bytes) up to an empty name that must end the value. OpenEXR reads
+//   the entries up to an empty name wherever it lies, so a list that runs past its declared
+//   size makes OpenEXR read the following attributes differently from the walk (a dataWindow
+//   the walk never saw);
+// - box2i dataWindow: at most kMaxImageSide a side and kMaxImagePixels in all;
+// - tiledesc: tiles of at most kMaxImageSide a side and kMaxImagePixels.
+template <class Corrupt>
+void check_exr_attribute(const std::string& attr, const std::string& type, const std::string& v, const Corrupt& corrupt) {
+  const auto i32 = [&](size_t at) {
+    return int32_t(uint32_t(uint8_t(v[at])) | uint32_t(uint8_t(v[at + 1])) << 8 | uint32_t(uint8_t(v[at + 2])) << 16 |
+                   uint32_t(uint8_t(v[at + 3])) << 24);
+  };
+  const auto sides = [&](int64_t w, int64_t h, const std::string& what) {
+    if (w < 1 || h < 1 || w > kMaxImageSide || h > kMaxImageSide || uint64_t(w) * uint64_t(h) > kMaxImagePixels)
+      corrupt(what + " of " + std::to_string(w) + "x" + std::to_string(h) + " pixels: more than the reader takes");
+  };
+  if (type == "chlist") {
+    size_t at = 0;
+    for (;;) {
+      const size_t end = v.find('\0', at);
+      if (end == std::string::npos) corrupt("the channel list '" + attr + "' runs past its size");
+      if (end == at) {
+        if (end + 1 != v.size()) corrupt("the channel list '" + attr + "' ends before its size");
+        return;
+      }
+      at = end + 1 + 16;
+      if (at > v.size()) corrupt("the channel list '" + attr + "' runs past its size");
+    }
+  }
+  if (type == "box2i" && attr == "dataWindow") {
+    if (v.size() != 16) corrupt("a data window of " + std::to_string(v.size()) + " bytes");
+    sides(int64_t(i32(8)) - i32(0) + 1, int64_t(i32(12)) - i32(4) + 1, "a data window");
+  }
+  if (type == "tiledesc") {
+    if (v.size() != 9) corrupt("a tile description of " + std::to_string(v.size()) + " bytes");
+    sides(int64_t(uint32_t(i32(0))), int64_t(uint32_t(i32(4))), "tiles");
+  }
+}
+
 void check_declared_sizes(const std::string& path, const InputFile& file) {
   std::ifstream f(file.name(), std::ios::binary);
   unsigned char head[8];
@@ -88,7 +128,17 @@ void check_declared_sizes(const std::string& path, const InputFile& file) {
       if (!f.read(reinterpret_cast<char*>(b), 4)) corrupt("the header ends early");
       const int32_t size = int32_t(uint32_t(b[0]) | uint32_t(b[1]) << 8 | uint32_t(b[2]) << 16 | uint32_t(b[3]) << 24);
       if (size < 0 || uint64_t(size) > left()) too_large("attribute '" + attr + "'", size);
-      f.seekg(size, std::ios::cur);
+      if (type == "chlist" || type == "box2i" || type == "tiledesc") {
+        // read as OpenEXR reads them: it sizes its line and tile buffers by these before
+        // OpenImageIO returns the header, so a 200-byte file whose channel list ran past its size
+        // had OpenEXR allocate 1 GB buffers at open (16 s under AddressSanitizer; fuzz_image)
+        if (size > 65536) corrupt("attribute '" + attr + "' of " + std::to_string(size) + " bytes");
+        std::string v(size_t(size), '\0');
+        if (!f.read(v.data(), size)) corrupt("the header ends early");
+        check_exr_attribute(attr, type, v, corrupt);
+      } else {
+        f.seekg(size, std::ios::cur);
+      }
     }
     if (!multipart || !attributes) return;
   }

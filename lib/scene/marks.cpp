@@ -94,7 +94,9 @@ std::vector<Vec2> outline_points(const OutlineSpec& o, const OutlineChain& c, co
 double even_hand_scale(const ShadingStyle& style) { return (1 - 0.3 * 0.55) / (1 - 0.3 * style.finger); }
 
 // A pass's mark across the area, its strokes along sd (the shading direction turned).
-MarkSpec area_mark(const ShadedArea& area, const ShadingSpec& s, Vec2 sd, double tip_radius) {
+double spacing_cells(double spacing, double dpi) { return spacing * dpi / kSpacingDpi; }
+
+MarkSpec area_mark(const ShadedArea& area, const ShadingSpec& s, Vec2 sd, double tip_radius, double dpi) {
   const ShadingStyle& style = shading_style(s.method);
   const int bw = area.x1 - area.x0, bh = area.y1 - area.y0;
   const Vec2 pd{-sd.y, sd.x};  // the path runs across the shading direction (6.3.2 b)
@@ -120,11 +122,11 @@ MarkSpec area_mark(const ShadedArea& area, const ShadingSpec& s, Vec2 sd, double
   // clipped before it reaches the paper.
   const double reach = style.mark == MarkSpec::Kind::Zigzag ? 3 : 1;
   m.extent = reach * (smax - smin) + 2 * margin;
-  m.d = std::clamp(s.spacing / plen, 1e-4, 1.0);
+  m.d = std::clamp(spacing_cells(s.spacing, dpi) / plen, 1e-4, 1.0);
   m.l = style.l;
   m.t1 = 1.0, m.t2 = 0.0;
   m.noise = style.noise;
-  m.spacing = s.dab_spacing;
+  m.spacing = std::max(spacing_cells(s.dab_spacing, dpi), 0.05);
   m.clip_mask = area.mask;
   m.mask_width = bw, m.mask_height = bh;
   m.mask_x0 = area.x0, m.mask_y0 = area.y0;
@@ -366,7 +368,7 @@ std::vector<float> tone_pressure(const ShadedArea& area, const ToneEntry& entry,
 }
 
 size_t shade_area_dabs(DabBatch& batch, const ShadedArea& area, const ShadingSpec& s, const ToneEntry& entry,
-                       const Pencil& pencil, double pressure_scale, double tip_radius, uint32_t seed,
+                       const Pencil& pencil, double pressure_scale, double tip_radius, double dpi, uint32_t seed,
                        int first_pass, const std::vector<float>* cell_pressure) {
   if (s.method == ShadingMethod::None || entry.passes <= 0 || area.cells == 0) return 0;
   const ShadingStyle& style = shading_style(s.method);
@@ -375,7 +377,7 @@ size_t shade_area_dabs(DabBatch& batch, const ShadedArea& area, const ShadingSpe
     DrawItem item;
     item.is_mark = true;
     MarkSpec& m = item.mark;
-    m = area_mark(area, s, rotate(area.direction, style.turns[size_t(pass % 8)]), tip_radius);
+    m = area_mark(area, s, rotate(area.direction, style.turns[size_t(pass % 8)]), tip_radius, dpi);
     m.seed = hash4(seed, uint32_t(pass), 0, 821);
     Character& ch = m.character;
     ch.pressure = Curve::constant(std::clamp(entry.pressure * pressure_scale, 0.0, 1.0) * even_hand_scale(style));

@@ -69,8 +69,15 @@ std::vector<uint8_t> line_band(const std::vector<VisibleSegment>& segments, cons
 // Layers first_pass .. entry.passes - 1 only, when first_pass > 0 (the chart adds them one by one).
 // With `cell_pressure` (aligned with the area's mask), each dab's pressure is scaled by the
 // value of the cell under it: the tone follows a smooth region's lighting.
+// The shading's spacings are lengths on the paper, given in cells of kSpacingDpi (0.2 mm): on a
+// paper of `dpi` they lie spacing * dpi / kSpacingDpi cells apart (dabs never closer than the
+// strokes' 0.05 cells), so each cell takes as many dabs at every resolution, the drawing looks the
+// same, and its work follows the paper's cells, not the tip's area (at 2000 dpi, with spacings in
+// cells, every cell took 250 times the dabs of 127 dpi).
+constexpr double kSpacingDpi = 127;
+double spacing_cells(double spacing, double dpi);
 size_t shade_area_dabs(DabBatch& batch, const ShadedArea& area, const ShadingSpec& s, const ToneEntry& entry,
-                       const Pencil& pencil, double pressure_scale, double tip_radius, uint32_t seed,
+                       const Pencil& pencil, double pressure_scale, double tip_radius, double dpi, uint32_t seed,
                        int first_pass = 0, const std::vector<float>* cell_pressure = nullptr);
 // The pressure scale per cell of a smooth area (empty for a flat one) laid with `entry` (the
 // layer its darkest cell needs): a cell whose tone should be t on paper of tone `now` needs

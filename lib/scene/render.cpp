@@ -118,7 +118,7 @@ void shade(Paper& paper, StepRun& run, uint32_t seed, RenderReport& rep, const B
       if (!pen) pen = make_pencil(run.st.shading.pencil, e->grade);
       const double r = shading_tip_radius(pen->state(), run.dpi, run.st.shading.method);
       const std::vector<float> cell_pressure = tone_pressure(ar, *e, white, now[k], tone);
-      rep.shading_dabs += shade_area_dabs(batch, ar, run.st.shading, *e, *pen, run.st.pressure_scale, r,
+      rep.shading_dabs += shade_area_dabs(batch, ar, run.st.shading, *e, *pen, run.st.pressure_scale, r, run.dpi,
                                           hash4(seed, uint32_t(ar.region), ar.shadow ? 1u : 0u, 911), 0,
                                           cell_pressure.empty() ? nullptr : &cell_pressure);
     }

@@ -49,7 +49,7 @@ struct ShadingSpec {
   ShadingMethod method = ShadingMethod::None;
   ParamSet pencil{"pencil"};        // the pencil of the single-pencil chart (grade, tip, ...)
   ChartSpec chart;
-  double spacing = -1;              // cells between strokes; < 0: the method's default
+  double spacing = -1;              // between strokes (cells of 127 dpi); < 0: the method's default
   double dab_spacing = field(Field::ShadingDabSpacing).def;
 };
 

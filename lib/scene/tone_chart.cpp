@@ -51,14 +51,15 @@ std::string chart_key(const ParamSet& paper, const ShadingSpec& shading) {
 constexpr int kMaxSwatch = 256;
 struct Swatch {
   int S, inner;
-  double r;  // the tip's radius (cells)
+  double r;    // the tip's radius (cells)
+  double dpi;  // the paper's
   Paper paper;
   ShadedArea area;
   std::vector<float> I;
 
   Swatch(const std::shared_ptr<Device>& device, const ParamSet& params, double tip_radius)
       : S(int(std::clamp(std::ceil(6 * tip_radius), 64.0, double(kMaxSwatch)))), inner(int(std::ceil(tip_radius)) + 1),
-        r(tip_radius), paper(device, S, S), I(size_t(S) * size_t(S)) {
+        r(tip_radius), dpi(params.get_float("dpi")), paper(device, S, S), I(size_t(S) * size_t(S)) {
     paper.pending = params;
     paper.commit();
     area.x0 = area.y0 = 0;
@@ -100,7 +101,7 @@ void series(Swatch& sw, const ShadingSpec& shading, Pencils& pencils, const std:
   for (int np = 1; np <= shading.chart.max_passes; ++np) {
     e.passes = np;
     DabBatch b;
-    shade_area_dabs(b, sw.area, shading, e, *pen, 1.0, sw.r, 0x51a7c4u, np - 1);
+    shade_area_dabs(b, sw.area, shading, e, *pen, 1.0, sw.r, sw.dpi, 0x51a7c4u, np - 1);
     sw.paper.apply(b);
     sw.measure(e);
     candidates.push_back(e);
@@ -166,7 +167,7 @@ void chart_image(ToneChart& chart, Swatch& sw, const ShadingSpec& shading, Penci
     const ToneEntry& e = chart.entries[size_t(i)];
     sw.paper.clear();
     DabBatch b;
-    shade_area_dabs(b, sw.area, shading, e, *pencils[e.grade], 1.0, sw.r, 0x51a7c4u);
+    shade_area_dabs(b, sw.area, shading, e, *pencils[e.grade], 1.0, sw.r, sw.dpi, 0x51a7c4u);
     sw.paper.apply(b);
     sw.paper.read(PLB_FIELD_INTENSITY, sw.I.data());
     for (int y = 0; y < S; ++y)
@@ -210,7 +211,7 @@ std::shared_ptr<const ToneChart> build_chart(const std::shared_ptr<Device>& devi
     for (int k = 1; k <= 4; ++k) {
       sw.paper.clear();
       DabBatch b;
-      shade_area_dabs(b, sw.area, shading, e, *pencils[e.grade], 0.2 * k, sw.r, 0x51a7c4u);
+      shade_area_dabs(b, sw.area, shading, e, *pencils[e.grade], 0.2 * k, sw.r, sw.dpi, 0x51a7c4u);
       sw.paper.apply(b);
       ToneEntry m;
       sw.measure(m);
