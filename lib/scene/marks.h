@@ -65,10 +65,6 @@ struct LineSpec {
 // beside it (docs/model.md, "Lines").
 std::vector<uint8_t> line_band(const std::vector<VisibleSegment>& segments, const std::vector<LineSpec>& lines,
                                int width, int height);
-// Appends the shading of one area with a chart entry: entry.passes layers of the method's mark.
-// Layers first_pass .. entry.passes - 1 only, when first_pass > 0 (the chart adds them one by one).
-// With `cell_pressure` (aligned with the area's mask), each dab's pressure is scaled by the
-// value of the cell under it: the tone follows a smooth region's lighting.
 // The shading's spacings are lengths on the paper, given in cells of kSpacingDpi (0.2 mm): on a
 // paper of `dpi` they lie spacing * dpi / kSpacingDpi cells apart (dabs never closer than the
 // strokes' 0.05 cells), so each cell takes as many dabs at every resolution, the drawing looks the
@@ -76,6 +72,10 @@ std::vector<uint8_t> line_band(const std::vector<VisibleSegment>& segments, cons
 // cells, every cell took 250 times the dabs of 127 dpi).
 constexpr double kSpacingDpi = 127;
 double spacing_cells(double spacing, double dpi);
+// Appends the shading of one area with a chart entry: entry.passes layers of the method's mark.
+// Layers first_pass .. entry.passes - 1 only, when first_pass > 0 (the chart adds them one by one).
+// With `cell_pressure` (aligned with the area's mask), each dab's pressure is scaled by the
+// value of the cell under it: the tone follows a smooth region's lighting.
 size_t shade_area_dabs(DabBatch& batch, const ShadedArea& area, const ShadingSpec& s, const ToneEntry& entry,
                        const Pencil& pencil, double pressure_scale, double tip_radius, double dpi, uint32_t seed,
                        int first_pass = 0, const std::vector<float>* cell_pressure = nullptr);
