@@ -283,3 +283,15 @@ target_compile_definitions(test_smooth PRIVATE PLB_SOURCE_DIR="${PROJECT_SOURCE_
 # OBJ as people write it (issue 12): faces with holes, up axes, material edges.
 plb_test(test_obj test_obj.cpp)
 target_compile_definitions(test_obj PRIVATE PLB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The longest tests start first (COST: seconds in a plain build on CI's machine, roughly): on a
+# clean clone ctest has no timings of its own and would start them in the order above, leaving
+# one core idle at the end while the last long one runs.
+foreach(t_cost cli_options=90 cli_swatch=70 test_look=45 test_ranges=40 golden_renders=25)
+  string(REPLACE "=" ";" t_cost ${t_cost})
+  list(GET t_cost 0 t)
+  list(GET t_cost 1 cost)
+  if(TEST ${t})
+    set_tests_properties(${t} PROPERTIES COST ${cost})
+  endif()
+endforeach()
