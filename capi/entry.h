@@ -168,7 +168,7 @@ PlbError set_param(const char* fn, T* handle, const char* name, F&& set) {
 
 // Strings returned to C, one buffer per kind, each valid until the next call of its kind on
 // this thread.
-enum class Text { Device, Paper, Chart, ReportJSON };
+enum class Text { Device, Paper, Chart, ReportJSON, CacheFolder };
 template <Text kind>
 std::string& text_buffer() {
   static thread_local std::string t;

@@ -1,4 +1,5 @@
 // 3D models in pencil (chapter 6): renders, the render report, tone charts, demo models.
+#include "core/disk_cache.h"
 #include "scene/demo_models.h"
 #include "scene/render_request.h"
 #include "scene/report.h"
@@ -94,6 +95,24 @@ PLB_API PlbError plbMakeToneChart(PlbDevice d, const char* scenePath, int step, 
     const char* table = returned<Text::Chart>(tone_chart_text(*chart));
     if (outTable) *outTable = table;
   }, d);
+}
+
+PLB_API PlbError plbGetCacheInfo(const char** folder, uint64_t* files, uint64_t* bytes, uint64_t* limitBytes) {
+  return code("plbGetCacheInfo", [&] {
+    const DiskCacheInfo info = disk_cache_info();
+    const char* f = returned<Text::CacheFolder>(info.folder);
+    if (folder) *folder = f;
+    if (files) *files = info.files;
+    if (bytes) *bytes = info.bytes;
+    if (limitBytes) *limitBytes = info.limit_bytes;
+  });
+}
+
+PLB_API PlbError plbClearCache(uint64_t* removed) {
+  return code("plbClearCache", [&] {
+    const uint64_t n = disk_cache_clear();
+    if (removed) *removed = n;
+  });
 }
 
 PLB_API PlbError plbWriteDemoModels(const char* dir) {

@@ -228,6 +228,32 @@ Command swatch_command(CLI::App& app) {
           }};
 }
 
+// cache: the cache on disk of tone value charts (plbGetCacheInfo), and --clear to empty it.
+Command cache_command(CLI::App& app) {
+  auto* cache = app.add_subcommand("cache", "show the cache on disk of tone value charts (folder, entries, size); --clear empties it");
+  auto c = std::make_shared<Common>();
+  auto clear = std::make_shared<bool>(false);
+  add_common(cache, *c, "-", kOutput);
+  cache->add_flag("--clear", *clear, "remove every entry (the next render of each scene simulates its charts again)");
+  return {cache, [c, clear]() {
+            plbcli::prepare_output(c->output, "the text");
+            std::string text;
+            if (*clear) text += "removed " + std::to_string(plumbago::clear_cache()) + " entries\n";
+            const plumbago::CacheInfo info = plumbago::cache_info();
+            if (info.folder.empty()) {
+              text += "the cache on disk is off (PLUMBAGO_CACHE_DIR=off, or no home folder)\n";
+            } else {
+              char line[160];
+              std::snprintf(line, sizeof line, "%llu entries, %.2f MiB of at most %.0f MiB (PLUMBAGO_CACHE_MB)\n",
+                            static_cast<unsigned long long>(info.files), double(info.bytes) / 1048576.0,
+                            double(info.limit_bytes) / 1048576.0);
+              text += "folder: " + info.folder + " (PLUMBAGO_CACHE_DIR)\n" + line;
+            }
+            emit(c->output, text);
+            return 0;
+          }};
+}
+
 // devices and params: text to the output (stdout by default).
 Command text_command(CLI::App& app, const char* name, const char* help, std::string (*text)()) {
   auto* sub = app.add_subcommand(name, help);
@@ -443,6 +469,7 @@ int main(int argc, char** argv) {
       models_command(app),
       swatch_command(app),
       text_command(app, "devices", "list the devices --device can choose", devices_text),
+      cache_command(app),
       text_command(app, "params", "print every parameter with its range and default", parameters_text),
       bench_command(app),
       image_command(app),

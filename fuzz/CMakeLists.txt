@@ -30,6 +30,7 @@ foreach(t IN LISTS PLB_FUZZ_TARGETS)
     plb_fuzz_program(fuzz_replay_${t} ${t} replay_main.cpp)
     add_test(NAME fuzz_replay_${t} COMMAND fuzz_replay_${t}
              ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t} ${CMAKE_CURRENT_SOURCE_DIR}/crashes/${t})
-    set_tests_properties(fuzz_replay_${t} PROPERTIES TIMEOUT 300 ENVIRONMENT "PLUMBAGO_DEVICE=reference")
+    # no chart cache on disk: each input is run as if it were the first
+    set_tests_properties(fuzz_replay_${t} PROPERTIES TIMEOUT 300 ENVIRONMENT "PLUMBAGO_DEVICE=reference;PLUMBAGO_CACHE_DIR=off")
   endif()
 endforeach()

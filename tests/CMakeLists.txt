@@ -4,6 +4,11 @@ add_library(plumbago_test_support STATIC support.cpp)
 target_link_libraries(plumbago_test_support PUBLIC plumbago_internal Catch2::Catch2)
 target_compile_options(plumbago_test_support PRIVATE ${PLB_WARNINGS})
 
+# Where the tests' PoCL caches live, one folder per test program under it. The sanitizer stage of
+# CI points it at the plain build's (.ci/sanitizers): the kernels are the same, so its tests find
+# them built instead of compiling each program again under AddressSanitizer's allocator.
+set(PLUMBAGO_TEST_POCL_CACHE "${CMAKE_BINARY_DIR}/pocl-cache" CACHE PATH "folder of the tests' PoCL caches")
+
 # A build without OpenCL (-DPLUMBAGO_OPENCL=OFF, .ci/no-opencl) runs every test that does not
 # need it. A Catch2 program's cases tagged [opencl] are left out of its run and registered apart
 # as <test>_opencl, disabled; tests that need OpenCL throughout are registered disabled. ctest
@@ -43,7 +48,7 @@ function(plb_catch_program name library)
   target_link_libraries(${name} PRIVATE ${library} Catch2::Catch2WithMain)
   target_compile_options(${name} PRIVATE ${PLB_WARNINGS})
   plb_catch(${name} ${name})
-  set(env "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/${name}" "PLUMBAGO_DEVICE=")
+  set(env "POCL_CACHE_DIR=${PLUMBAGO_TEST_POCL_CACHE}/${name}" "PLUMBAGO_DEVICE=")
   if(NOT PLUMBAGO_OPENCL)
     list(APPEND env "PLB_TEST_DEVICE=reference")
   endif()
@@ -82,12 +87,12 @@ foreach(mode sparse:2 sparse:16)
   string(REPLACE ":" "_" tag ${mode})
   plb_catch(test_hard_cases_${tag} test_hard_cases)
   set_tests_properties(test_hard_cases_${tag} PROPERTIES ENVIRONMENT
-    "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/test_hard_cases_${tag};PLUMBAGO_DEVICE=;PLB_TEST_ACCURACY=${mode}")
+    "POCL_CACHE_DIR=${PLUMBAGO_TEST_POCL_CACHE}/test_hard_cases_${tag};PLUMBAGO_DEVICE=;PLB_TEST_ACCURACY=${mode}")
 endforeach()
 # the OpenCL papers in the device's own buffers (filled) instead of host memory on a CPU device
 add_test(NAME test_device_vs_reference_device_buffers COMMAND test_device_vs_reference)
 set_tests_properties(test_device_vs_reference_device_buffers PROPERTIES ENVIRONMENT
-  "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/test_device_vs_reference_db;PLUMBAGO_DEVICE=;PLUMBAGO_CL_HOST_FIELDS=0")
+  "POCL_CACHE_DIR=${PLUMBAGO_TEST_POCL_CACHE}/test_device_vs_reference_db;PLUMBAGO_DEVICE=;PLUMBAGO_CL_HOST_FIELDS=0")
 plb_needs_opencl(test_device_vs_reference_device_buffers)
 target_compile_definitions(test_render3d PRIVATE PLB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_definitions(test_scene PRIVATE PLB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -101,7 +106,7 @@ if(NOT PLUMBAGO_OPENCL)
 endif()
 add_test(NAME test_errors COMMAND test_errors "~[noplatform]")
 set_tests_properties(test_errors PROPERTIES ENVIRONMENT
-  "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/test_errors;PLUMBAGO_DEVICE=")
+  "POCL_CACHE_DIR=${PLUMBAGO_TEST_POCL_CACHE}/test_errors;PLUMBAGO_DEVICE=")
 # The no-platform case runs on its own, with OpenCL's vendor folder pointed at an empty one.
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/no-opencl-vendors)
 add_test(NAME test_no_platform COMMAND test_errors "[noplatform]")
@@ -131,7 +136,7 @@ set_target_properties(test_c99 PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C
 target_compile_options(test_c99 PRIVATE -std=c99 -pedantic -Wall -Wextra -Werror)
 add_test(NAME test_c99 COMMAND test_c99)
 set_tests_properties(test_c99 PROPERTIES ENVIRONMENT
-  "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/test_c99;PLUMBAGO_DEVICE=reference")
+  "POCL_CACHE_DIR=${PLUMBAGO_TEST_POCL_CACHE}/test_c99;PLUMBAGO_DEVICE=reference")
 
 # The parameter docs are generated from the table that validates the setters: they must match,
 # and each range, printed in its type, is what the setters (model/params.h) accept.
@@ -143,7 +148,7 @@ add_test(NAME test_docs COMMAND test_docs)
 
 # The command line: the swatch sheet is written, devices are listed, bad arguments exit 2.
 if(PLUMBAGO_BUILD_EXAMPLES)
-  set(PLB_CLI_ENV "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/cli;PLUMBAGO_DEVICE=")
+  set(PLB_CLI_ENV "POCL_CACHE_DIR=${PLUMBAGO_TEST_POCL_CACHE}/cli;PLUMBAGO_DEVICE=")
   add_test(NAME cli_swatch COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:plumbago_cli> -DSRC=${PROJECT_SOURCE_DIR}
            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cmake)
   set_tests_properties(cli_swatch PROPERTIES ENVIRONMENT "${PLB_CLI_ENV}")
@@ -166,7 +171,7 @@ if(PLB_PYTHON)
   add_test(NAME python_package COMMAND ${PLB_PYTHON} -m pytest -q -p no:cacheprovider
            ${PROJECT_SOURCE_DIR}/python/tests)
   set_tests_properties(python_package PROPERTIES ENVIRONMENT
-    "PLUMBAGO_LIBRARY=$<TARGET_FILE:plumbago>;PYTHONPATH=${PROJECT_SOURCE_DIR}/python;PYTHONDONTWRITEBYTECODE=1;POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/python;PLUMBAGO_DEVICE=")
+    "PLUMBAGO_LIBRARY=$<TARGET_FILE:plumbago>;PYTHONPATH=${PROJECT_SOURCE_DIR}/python;PYTHONDONTWRITEBYTECODE=1;POCL_CACHE_DIR=${PLUMBAGO_TEST_POCL_CACHE}/python;PLUMBAGO_DEVICE=")
   plb_needs_opencl(python_package)  # its fixtures open "opencl" (.ci/python runs it all)
 endif()
 
@@ -196,7 +201,7 @@ add_test(NAME install_consumer COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_D
          -DSRC=${CMAKE_CURRENT_SOURCE_DIR} -DCC=${CMAKE_C_COMPILER} -DCLI=${PLUMBAGO_BUILD_EXAMPLES}
          -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
 set_tests_properties(install_consumer PROPERTIES RUN_SERIAL ON ENVIRONMENT
-  "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache/install;PLUMBAGO_DEVICE=")
+  "POCL_CACHE_DIR=${PLUMBAGO_TEST_POCL_CACHE}/install;PLUMBAGO_DEVICE=")
 plb_needs_opencl(install_consumer)  # the installed `bench` measures the OpenCL device
 
 # Only plb* symbols leave the shared library.
@@ -294,4 +299,11 @@ foreach(t_cost cli_options=90 cli_swatch=70 test_look=45 test_ranges=40 golden_r
   if(TEST ${t})
     set_tests_properties(${t} PROPERTIES COST ${cost})
   endif()
+endforeach()
+
+# The tests' cache on disk of tone value charts is the build's own, not the user's: they share
+# it, as one user's processes do (each test that needs another sets its own).
+get_property(plb_all_tests DIRECTORY PROPERTY TESTS)
+foreach(t IN LISTS plb_all_tests)
+  set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT "PLUMBAGO_CACHE_DIR=${CMAKE_BINARY_DIR}/plumbago-cache")
 endforeach()

@@ -138,6 +138,8 @@ opt(swatch --no-labels cli_swatch 2 "--no-labels" swatch --no-labels=maybe)
 
 opt(devices --output cli_swatch 1 "cannot write the text" devices -o ${NOWRITE}/d.txt)
 opt(params --output cli_swatch 1 "cannot write the text" params -o ${NOWRITE}/p.md)
+opt(cache --output cli_swatch 1 "cannot write the text" cache -o ${NOWRITE}/c.txt)
+opt(cache --clear cli_swatch 2 "--clear" cache --clear=maybe)
 
 set(B bench --quick --workloads hatching-200 --no-reference --no-scaling --no-figures)
 opt(bench --device cli_swatch 1 "no device matches" ${B} --device "no such device")

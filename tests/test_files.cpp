@@ -18,12 +18,15 @@
 #include <iterator>
 #include <thread>
 
+#include "core/disk_cache.h"
 #include "core/errors.h"
 #include "core/image_io.h"
 #include "core/safe_file.h"
 #include "model/paper_texture.h"
 #include "scene/mesh.h"
 #include "scene/scene_json.h"
+#include "scene/spec.h"
+#include "scene/tone_chart.h"
 #include "strokes/svg.h"
 #include "support.h"
 
@@ -313,4 +316,186 @@ TEST_CASE("a signal that ends the process during a write leaves no temporary", "
   CHECK((WIFSIGNALED(status) && WTERMSIG(status) == SIGHUP));
   CHECK(contents(target) == "old\n");
   CHECK(others(dir, {"out.txt"}) == std::vector<std::string>{});
+}
+
+namespace {
+
+// PLUMBAGO_CACHE_DIR (and PLUMBAGO_CACHE_MB) for one test, restored after it.
+struct CacheFolder {
+  std::string before;
+  bool had;
+  explicit CacheFolder(const std::string& dir) {
+    const char* b = std::getenv("PLUMBAGO_CACHE_DIR");
+    had = b != nullptr, before = b ? b : "";
+    ::setenv("PLUMBAGO_CACHE_DIR", dir.c_str(), 1);
+  }
+  ~CacheFolder() {
+    if (had) ::setenv("PLUMBAGO_CACHE_DIR", before.c_str(), 1);
+    else ::unsetenv("PLUMBAGO_CACHE_DIR");
+    ::unsetenv("PLUMBAGO_CACHE_MB");
+  }
+};
+
+std::vector<fs::path> cache_entries(const fs::path& dir) {
+  std::vector<fs::path> out;
+  if (!fs::exists(dir)) return out;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".cache") out.push_back(e.path());
+  return out;
+}
+
+bool same_entries(const std::vector<plb::ToneEntry>& a, const std::vector<plb::ToneEntry>& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i) {
+    const plb::ToneEntry &x = a[i], &y = b[i];
+    // bit for bit: the doubles as stored (memcmp, so that even a NaN would have to match)
+    if (std::memcmp(&x.vmin, &y.vmin, 8) || std::memcmp(&x.vmax, &y.vmax, 8) || std::memcmp(&x.av, &y.av, 8) ||
+        std::memcmp(&x.pressure, &y.pressure, 8) || x.passes != y.passes || x.grade != y.grade ||
+        x.scaled_av.size() != y.scaled_av.size() ||
+        (!x.scaled_av.empty() && std::memcmp(x.scaled_av.data(), y.scaled_av.data(), 8 * x.scaled_av.size())))
+      return false;
+  }
+  return true;
+}
+bool same_chart(const plb::ToneChart& a, const plb::ToneChart& b) {
+  return a.swatch == b.swatch && same_entries(a.entries, b.entries) && same_entries(a.palette, b.palette) &&
+         a.image.size() == b.image.size() && std::memcmp(a.image.data(), b.image.data(), 4 * a.image.size()) == 0;
+}
+
+plb::ShadingSpec cache_test_shading() {
+  plb::StepSpec st;
+  st.shading.method = plb::ShadingMethod::Mass;
+  st.shading.chart.size = 3;  // small charts: the test simulates a dozen
+  st.shading.chart.max_passes = 2;
+  plb::apply_method_defaults(st);
+  return st.shading;
+}
+
+}  // namespace
+
+TEST_CASE("tone value charts are kept on disk: a new device reads them back bit for bit, a damaged entry is simulated again", "[files][cache]") {
+  REQUIRE_FALSE(plb::build_identity().empty());  // Debian's toolchains link with a GNU build ID
+  const fs::path dir = folder("chart-cache") / "made" / "as needed";
+  CacheFolder env(dir.string());
+  REQUIRE(plb::disk_cache_info().folder == dir.string());
+  CHECK(plb::disk_cache_clear() == 0);
+  plb::ParamSet paper("paper");
+  paper.set_float("dpi", 100);
+  const plb::ShadingSpec shading = cache_test_shading();
+  plb::ChartSource from;
+  const auto fresh = [] { return plb::Device::open("reference"); };  // an empty memory cache each
+  const auto built = plb::tone_chart(fresh(), paper, shading, true, &from);
+  CHECK(from == plb::ChartSource::Built);
+  REQUIRE(cache_entries(dir).size() == 1);
+  const plb::DiskCacheInfo info = plb::disk_cache_info();
+  CHECK(info.files == 1);
+  CHECK(info.bytes == fs::file_size(cache_entries(dir)[0]));
+  CHECK(info.limit_bytes == (uint64_t(256) << 20));
+
+  auto dev = fresh();
+  const auto read = plb::tone_chart(dev, paper, shading, true, &from);
+  CHECK(from == plb::ChartSource::Disk);
+  CHECK(same_chart(*built, *read));
+  plb::tone_chart(dev, paper, shading, true, &from);
+  CHECK(from == plb::ChartSource::Memory);
+  // what the key holds: another paper, or the chart without the pressure scales, is another entry
+  paper.set_float("dpi", 101);
+  plb::tone_chart(fresh(), paper, shading, true, &from);
+  CHECK(from == plb::ChartSource::Built);
+  paper.set_float("dpi", 100);
+  plb::tone_chart(fresh(), paper, shading, false, &from);
+  CHECK(from == plb::ChartSource::Built);
+  CHECK(cache_entries(dir).size() == 3);
+  REQUIRE(plb::disk_cache_clear() == 3);
+  CHECK(cache_entries(dir).empty());
+
+  // every entry damaged in turn: a byte changed, the file cut short, emptied, or not a regular
+  // file; each is a miss, the chart is simulated again (the same chart) and the entry rewritten
+  plb::tone_chart(fresh(), paper, shading, true, &from);
+  REQUIRE(cache_entries(dir).size() == 1);
+  const fs::path entry = cache_entries(dir)[0];
+  const std::string good = contents(entry);
+  const std::vector<std::pair<const char*, std::function<void()>>> damage = {
+      {"a byte of the payload changed", [&] { std::string b = good; b[b.size() / 2] ^= 0x10; write_text(entry.string(), b); }},
+      {"a byte of the key changed", [&] { std::string b = good; b[20] ^= 0x01; write_text(entry.string(), b); }},
+      {"the checksum changed", [&] { std::string b = good; b.back() ^= 0x80; write_text(entry.string(), b); }},
+      {"cut short", [&] { write_text(entry.string(), good.substr(0, good.size() / 3)); }},
+      {"empty", [&] { write_text(entry.string(), ""); }},
+      {"past the entry cap", [&] {
+         std::ofstream f(entry, std::ios::binary | std::ios::trunc);
+         f.seekp((std::streamoff(64) << 20) + 1);
+         f.put('x');
+       }},
+  };
+  for (const auto& [what, harm] : damage) {
+    INFO(what);
+    harm();
+    const auto again = plb::tone_chart(fresh(), paper, shading, true, &from);
+    CHECK(from == plb::ChartSource::Built);
+    CHECK(same_chart(*built, *again));
+    CHECK(contents(entry) == good);  // written again, whole
+  }
+  // a FIFO or a folder at the entry's name: read at once as a miss, left as it is (the chart is
+  // not cached), never an error or a wait
+  for (const char* kind : {"fifo", "folder"}) {
+    INFO(kind);
+    fs::remove(entry);
+    if (std::string(kind) == "fifo") REQUIRE(::mkfifo(entry.c_str(), 0600) == 0);
+    else fs::create_directory(entry);
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto again = plb::tone_chart(fresh(), paper, shading, true, &from);
+    CHECK(from == plb::ChartSource::Built);
+    CHECK(same_chart(*built, *again));
+    CHECK_FALSE(fs::is_regular_file(entry));
+    CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(30));  // not blocked in open()
+    fs::remove(entry);
+  }
+}
+
+TEST_CASE("the cache on disk keeps to its bound, least recently used first; off, or unwritable, it caches nothing", "[files][cache]") {
+  const fs::path dir = folder("bounded-cache");
+  CacheFolder env(dir.string());
+  ::setenv("PLUMBAGO_CACHE_MB", "1", 1);
+  const std::string payload(300 * 1024, 'p');  // three fit in 1 MiB, four do not
+  for (int i = 0; i < 3; ++i) plb::disk_cache_write("key " + std::to_string(i), payload);
+  CHECK(plb::disk_cache_info().files == 3);
+  // key 0 used again: key 1 is now the least recently used
+  for (const fs::path& e : cache_entries(dir)) {  // the order of use is by modification time
+    const auto old = fs::file_time_type::clock::now() - std::chrono::hours(1);
+    fs::last_write_time(e, old);
+  }
+  REQUIRE(plb::disk_cache_read("key 0") == payload);
+  plb::disk_cache_write("key 3", payload);
+  const plb::DiskCacheInfo info = plb::disk_cache_info();
+  CHECK(info.files == 3);
+  CHECK(info.bytes <= info.limit_bytes);
+  CHECK(plb::disk_cache_read("key 0").has_value());
+  CHECK(plb::disk_cache_read("key 3").has_value());
+  CHECK(int(plb::disk_cache_read("key 1").has_value()) + int(plb::disk_cache_read("key 2").has_value()) == 1);
+  // an entry larger than the whole bound is not kept (and removes nothing)
+  plb::disk_cache_write("huge", std::string(2 << 20, 'h'));
+  CHECK_FALSE(plb::disk_cache_read("huge").has_value());
+  CHECK(plb::disk_cache_info().files == 3);
+  // another build's entry (the key is prefixed with the build's identity) is never read: an
+  // entry written under a key reads back under that key only
+  CHECK_FALSE(plb::disk_cache_read("key").has_value());
+  ::setenv("PLUMBAGO_CACHE_MB", "-5", 1);
+  std::string msg;
+  CHECK(error_of([] { plb::disk_cache_info(); }, &msg) == PLB_ERROR_INVALID_ARGUMENT);
+  CHECK(msg.find("PLUMBAGO_CACHE_MB") != std::string::npos);
+  ::unsetenv("PLUMBAGO_CACHE_MB");
+
+  // off: nothing read or written
+  ::setenv("PLUMBAGO_CACHE_DIR", "off", 1);
+  CHECK(plb::disk_cache_info().folder.empty());
+  plb::disk_cache_write("key 9", payload);
+  CHECK_FALSE(plb::disk_cache_read("key 0").has_value());
+  // a folder that cannot be made (inside a file): charts are simulated, uncached, no error
+  write_text((dir / "a-file").string(), "x");
+  ::setenv("PLUMBAGO_CACHE_DIR", (dir / "a-file" / "cache").c_str(), 1);
+  plb::ParamSet paper("paper");
+  plb::ChartSource from;
+  CHECK_NOTHROW(plb::tone_chart(plb::Device::open("reference"), paper, cache_test_shading(), false, &from));
+  CHECK(from == plb::ChartSource::Built);
+  CHECK(plb::disk_cache_info().files == 0);
 }

@@ -622,6 +622,11 @@ typedef struct PlbRenderReport {
   double paperWidthMm, paperHeightMm; /* the paper's size in mm */
   double cellsPerMm;        /* paper cells (grains) per mm: the paper's dpi / 25.4 */
   double outputPixelsPerMm; /* output pixels per mm of paper */
+  /* added after 0.1.0, like outlineStrokes: where the tone value charts came from (a chart is
+     simulated once, then kept in the device's memory and in the cache on disk, see
+     plbGetCacheInfo); a step's chart from the device's memory counts in neither */
+  uint64_t chartsBuilt;    /* charts simulated by this render */
+  uint64_t chartsFromDisk; /* charts read from the disk cache */
 } PlbRenderReport;
 
 /* Fills options with the defaults (and its size field). */
@@ -660,6 +665,20 @@ PLB_API PlbError plbMakeToneChart(PlbDevice device, const char* scenePath, int s
                                   const char* imagePath, const char** outTable);
 /* Writes the demo models (cube, parallelepipeds, church, desk, chair, sphere) as OBJ files into dir. */
 PLB_API PlbError plbWriteDemoModels(const char* dir);
+/*
+ * The cache on disk: tone value charts kept between processes (a chart is simulated once per
+ * build of the library, device and everything the chart depends on; an entry is used only when
+ * its whole key and checksum read back). Its folder is $PLUMBAGO_CACHE_DIR, else
+ * $XDG_CACHE_HOME/plumbago, else ~/.cache/plumbago; PLUMBAGO_CACHE_DIR=off turns it off. Its
+ * bound is $PLUMBAGO_CACHE_MB (default 256): the least recently used entries are removed first.
+ * A folder that cannot be written leaves charts uncached, never an error.
+ * plbGetCacheInfo gives the folder ("" when off; valid until the next call on this thread), its
+ * entries, their bytes and the bound in bytes; each pointer may be NULL.
+ * PLB_ERROR_INVALID_ARGUMENT when PLUMBAGO_CACHE_MB is not a positive integer.
+ */
+PLB_API PlbError plbGetCacheInfo(const char** folder, uint64_t* files, uint64_t* bytes, uint64_t* limitBytes);
+/* Removes every entry of the cache on disk; *removed (if not NULL) gets how many. */
+PLB_API PlbError plbClearCache(uint64_t* removed);
 
 #ifdef __cplusplus
 }

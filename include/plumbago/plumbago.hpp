@@ -284,6 +284,24 @@ inline void write_file(const std::string& path, const std::string& bytes) {
   detail::check(plbWriteFile(path.c_str(), bytes.data(), bytes.size()), nullptr);
 }
 inline void write_demo_models(const std::string& dir) { detail::check(plbWriteDemoModels(dir.c_str()), nullptr); }
+// The cache on disk (plbGetCacheInfo): folder ("" when off), entries, bytes and bound.
+struct CacheInfo {
+  std::string folder;
+  uint64_t files = 0, bytes = 0, limit_bytes = 0;
+};
+inline CacheInfo cache_info() {
+  CacheInfo c;
+  const char* folder = nullptr;
+  detail::check(plbGetCacheInfo(&folder, &c.files, &c.bytes, &c.limit_bytes), nullptr);
+  c.folder = folder ? folder : "";
+  return c;
+}
+// Removes every entry of the cache on disk; returns how many (plbClearCache).
+inline uint64_t clear_cache() {
+  uint64_t n = 0;
+  detail::check(plbClearCache(&n), nullptr);
+  return n;
+}
 
 class Pencil : public detail::Handle<PlbPencil, plbRetainPencil, plbReleasePencil> {
  public:

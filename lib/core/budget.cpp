@@ -9,8 +9,6 @@
 
 namespace plb {
 
-namespace {
-// A positive integer from the environment, or `fallback`.
 uint64_t env_number(const char* name, uint64_t fallback) {
   const char* e = std::getenv(name);
   if (!e || !*e) return fallback;
@@ -20,7 +18,6 @@ uint64_t env_number(const char* name, uint64_t fallback) {
     fail(PLB_ERROR_INVALID_ARGUMENT, std::string(name) + "='" + e + "' is not a positive integer");
   return v;
 }
-}  // namespace
 
 uint64_t host_memory() {
   // once: the budgets are checked per batch call (plbBatchAddDab adds one dab a call)

@@ -8,6 +8,10 @@
 
 namespace plb {
 
+// A positive integer from the environment variable `name`, or `fallback` when it is unset or
+// empty; PLB_ERROR_INVALID_ARGUMENT naming the variable when it is anything else.
+uint64_t env_number(const char* name, uint64_t fallback);
+
 // The host's physical memory (bytes), 8 GiB when unknown.
 uint64_t host_memory();
 

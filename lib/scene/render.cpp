@@ -131,11 +131,15 @@ void shade(Paper& paper, StepRun& run, uint32_t seed, RenderReport& rep, const B
 
 // The tone value chart of every step that shades.
 std::vector<std::shared_ptr<const ToneChart>> step_charts(const std::shared_ptr<Device>& device, const SceneSpec& scene,
-                                                          const ParamSet& paper, bool smooth, const Progress& progress) {
+                                                          const ParamSet& paper, bool smooth, const Progress& progress,
+                                                          RenderReport& rep) {
   std::vector<std::shared_ptr<const ToneChart>> charts(scene.steps.size());
   for (size_t i = 0; i < scene.steps.size(); ++i)
     if (scene.steps[i].shading.method != ShadingMethod::None) {
-      charts[i] = tone_chart(device, paper, scene.steps[i].shading, smooth);
+      ChartSource from;
+      charts[i] = tone_chart(device, paper, scene.steps[i].shading, smooth, &from);
+      rep.charts_built += from == ChartSource::Built;
+      rep.charts_from_disk += from == ChartSource::Disk;
       progress("tone value charts", 0.05 + 0.1 * double(i + 1) / double(scene.steps.size()));
     }
   return charts;
@@ -322,7 +326,7 @@ std::unique_ptr<Paper> render_scene(const std::shared_ptr<Device>& device, const
   // the pressure scales of the charts only where a smooth area will use them
   bool smooth = false;
   for (const ShadedArea& ar : an.areas) smooth = smooth || !ar.lighting.empty();
-  const auto charts = step_charts(device, scene, paper->committed(), smooth, progress);
+  const auto charts = step_charts(device, scene, paper->committed(), smooth, progress, rep);
   rep.chart_seconds = seconds_since(tc);
   draw_steps(*paper, scene, an, charts, cb, progress, rep);
   rep.area_tones = area_report(*paper, scene, an, charts);

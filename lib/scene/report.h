@@ -45,7 +45,9 @@
   X(paperWidthMm, paper_width_mm, double, double, "paper/width_mm", "paper width in mm")             \
   X(paperHeightMm, paper_height_mm, double, double, "paper/height_mm", "paper height in mm")         \
   X(cellsPerMm, cells_per_mm, double, double, "paper/cells_per_mm", "paper cells (grains) per mm")   \
-  X(outputPixelsPerMm, output_pixels_per_mm, double, double, "output/pixels_per_mm", "output pixels per mm of paper")
+  X(outputPixelsPerMm, output_pixels_per_mm, double, double, "output/pixels_per_mm", "output pixels per mm of paper") \
+  X(chartsBuilt, charts_built, size_t, uint64_t, "charts/built", "tone value charts simulated by this render")         \
+  X(chartsFromDisk, charts_from_disk, size_t, uint64_t, "charts/from_disk", "tone value charts read from the disk cache")
 
 namespace plb {
 

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <sstream>
 
+#include "core/disk_cache.h"
 #include "core/errors.h"
 #include "core/geometry.h"
 #include "core/number_text.h"
@@ -256,13 +258,107 @@ double ToneChart::tone_for(double lighting, double ambient) const {
   return tonal_target(lighting, ambient, entries.front().av, entries.back().av);
 }
 
+namespace {
+
+// A chart as bytes for the disk cache: every number as the machine holds it, so that a chart read
+// back is the chart built, bit for bit (the key names the build and the device).
+void put_bytes(std::string& s, const void* p, size_t n) { s.append(static_cast<const char*>(p), n); }
+template <class T>
+void put(std::string& s, T v) {
+  put_bytes(s, &v, sizeof v);
+}
+void put_entries(std::string& s, const std::vector<ToneEntry>& es) {
+  put<uint64_t>(s, es.size());
+  for (const ToneEntry& e : es) {
+    put(s, e.vmin), put(s, e.vmax), put(s, e.av), put(s, e.pressure), put<int64_t>(s, e.passes);
+    put<uint64_t>(s, e.grade.size()), put_bytes(s, e.grade.data(), e.grade.size());
+    put<uint64_t>(s, e.scaled_av.size()), put_bytes(s, e.scaled_av.data(), e.scaled_av.size() * sizeof(double));
+  }
+}
+std::string chart_bytes(const ToneChart& c) {
+  std::string s;
+  put_entries(s, c.entries);
+  put_entries(s, c.palette);
+  put<int64_t>(s, c.swatch);
+  put<uint64_t>(s, c.image.size()), put_bytes(s, c.image.data(), c.image.size() * sizeof(float));
+  return s;
+}
+// Reads what chart_bytes wrote; false for anything else (every count checked against the bytes
+// left before it is used).
+class ChartReader {
+ public:
+  explicit ChartReader(const std::string& s) : s_(s) {}
+  bool read(ToneChart& c) {
+    int64_t swatch = 0;
+    uint64_t n = 0;
+    if (!entries(c.entries) || !entries(c.palette) || !get(swatch) || !get(n) || n > left() / sizeof(float)) return false;
+    c.swatch = int(swatch);
+    c.image.resize(n);
+    bytes(c.image.data(), n * sizeof(float));
+    return at_ == s_.size() && !c.entries.empty() && swatch > 0 && swatch <= 1 << 16;
+  }
+
+ private:
+  size_t left() const { return s_.size() - at_; }
+  void bytes(void* p, size_t n) {
+    if (n) std::memcpy(p, s_.data() + at_, n);
+    at_ += n;
+  }
+  template <class T>
+  bool get(T& v) {
+    if (left() < sizeof v) return false;
+    bytes(&v, sizeof v);
+    return true;
+  }
+  bool entries(std::vector<ToneEntry>& es) {
+    uint64_t n = 0;
+    if (!get(n) || n > left() / 56) return false;  // an entry takes at least 56 bytes
+    es.resize(n);
+    for (ToneEntry& e : es) {
+      int64_t passes = 0;
+      uint64_t len = 0, scaled = 0;
+      if (!get(e.vmin) || !get(e.vmax) || !get(e.av) || !get(e.pressure) || !get(passes) || !get(len) || len > left())
+        return false;
+      e.passes = int(passes);
+      e.grade.resize(len);
+      bytes(e.grade.data(), len);
+      if (!get(scaled) || scaled > left() / sizeof(double)) return false;
+      e.scaled_av.resize(scaled);
+      bytes(e.scaled_av.data(), scaled * sizeof(double));
+    }
+    return true;
+  }
+  const std::string& s_;
+  size_t at_ = 0;
+};
+
+}  // namespace
+
 std::shared_ptr<const ToneChart> tone_chart(const std::shared_ptr<Device>& device, const ParamSet& paper,
-                                            const ShadingSpec& shading, bool pressure_scales) {
+                                            const ShadingSpec& shading, bool pressure_scales, ChartSource* source) {
   const std::string key = std::string(pressure_scales ? "tone chart, pressure scales|" : "tone chart|") +
                           chart_key(paper, shading);
+  ChartSource unused;
+  ChartSource& from = source ? *source : unused;
+  from = ChartSource::Memory;
   if (auto hit = device->results().find<ToneChart>(key)) return hit;
+  // then the disk cache, where the device's identity is part of the key (the memory cache is
+  // the device's own)
+  std::ostringstream disk_key;
+  disk_key << "tone chart 1|" << device->kind << '|' << device->name << '|' << device->version << '|'
+           << device->compute_units << '|' << key;
+  if (const auto bytes = disk_cache_read(disk_key.str())) {
+    auto chart = std::make_shared<ToneChart>();
+    if (ChartReader(*bytes).read(*chart)) {
+      device->results().insert<ToneChart>(key, chart);
+      from = ChartSource::Disk;
+      return chart;
+    }
+  }
   auto chart = build_chart(device, paper, shading, pressure_scales);
+  from = ChartSource::Built;
   device->results().insert<ToneChart>(key, chart);
+  disk_cache_write(disk_key.str(), chart_bytes(*chart));
   return chart;
 }
 

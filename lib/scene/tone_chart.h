@@ -42,12 +42,17 @@ struct ToneChart {
 // illustrators keep them.
 double tonal_target(double lighting, double ambient, double dark, double white);
 
-// Builds (or returns from the device's bounded result cache) the chart of a shading method on
-// this paper (its parameters) with these pencils, by simulating swatches. The shading's
-// method defaults must be applied (apply_method_defaults).
+// Where a chart came from: simulated now, the device's memory cache, or the disk cache
+// (core/disk_cache.h: kept between processes, keyed by the build, the device and the key).
+enum class ChartSource { Built, Memory, Disk };
+
+// Builds (or returns from the device's bounded result cache, or from the disk cache) the chart
+// of a shading method on this paper (its parameters) with these pencils, by simulating swatches.
+// The shading's method defaults must be applied (apply_method_defaults).
 // With `pressure_scales`, each entry is also measured at lighter pressures (scaled_av), which
 // only the smooth areas of a scene use: a scene without them does not pay for those swatches.
 std::shared_ptr<const ToneChart> tone_chart(const std::shared_ptr<Device>& device, const ParamSet& paper,
-                                            const ShadingSpec& shading, bool pressure_scales = false);
+                                            const ShadingSpec& shading, bool pressure_scales = false,
+                                            ChartSource* source = nullptr);
 
 }  // namespace plb

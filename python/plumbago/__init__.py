@@ -20,8 +20,8 @@ from __future__ import annotations
 from ._core import (DAB_DTYPE, Batch, Device, DeviceInfo, EdgeKind, Field, NameSet, Paper, Parameter, Pencil,
                     Stroke, StrokeKind, ToneResult, Tool, default_device, devices, field_range, names,
                     parameter_markdown, parameters, version, version_info)
-from ._render import (Anisotropy, AreaTone, ImageMetrics, RenderReport, TextureFigures, ToneChartEntry, anisotropy,
-                      measure, read_image, read_file, render, render_paper, scan, texture_figures, tone_chart,
+from ._render import (Anisotropy, AreaTone, CacheInfo, ImageMetrics, RenderReport, TextureFigures, ToneChartEntry, anisotropy,
+                      cache_info, clear_cache, measure, read_image, read_file, render, render_paper, scan, texture_figures, tone_chart,
                       write_demo_models, write_file, write_image)
 from ._strokes import StrokeSet, write_svg
 from .errors import (BuildFailed, Cancelled, DeviceFailure, Error, FileError, FileNotFound, InvalidArgument,
@@ -38,6 +38,7 @@ __all__ = [
     "field_range", "names", "NameSet",
     # rendering and images
     "render", "render_paper", "scan", "RenderReport", "AreaTone", "tone_chart", "ToneChartEntry", "write_demo_models",
+    "cache_info", "clear_cache", "CacheInfo",
     "read_image", "write_image", "read_file", "write_file", "measure", "ImageMetrics", "anisotropy", "Anisotropy", "texture_figures",
     "TextureFigures", "ToneResult",
     # strokes as data

@@ -142,6 +142,8 @@ class RenderReport(ctypes.Structure):
         ("paperHeightMm", ctypes.c_double),
         ("cellsPerMm", ctypes.c_double),
         ("outputPixelsPerMm", ctypes.c_double),
+        ("chartsBuilt", ctypes.c_uint64),
+        ("chartsFromDisk", ctypes.c_uint64),
     ]
 
 
@@ -243,6 +245,8 @@ SIGNATURES: dict[str, tuple[object, list[object]]] = {
     "plbGetRenderReportJSON": (_s, [_P(RenderReport)]),
     "plbMakeToneChart": (_i, [_v, _s, _i, _s, _P(_s)]),
     "plbWriteDemoModels": (_i, [_s]),
+    "plbGetCacheInfo": (_i, [_P(_s), _P(ctypes.c_uint64), _P(ctypes.c_uint64), _P(ctypes.c_uint64)]),
+    "plbClearCache": (_i, [_P(ctypes.c_uint64)]),
 }
 
 # ---- loading -----------------------------------------------------------------------------------

@@ -75,6 +75,8 @@ class RenderReport:
     paper_height_mm: float
     cells_per_mm: float
     output_pixels_per_mm: float
+    charts_built: int
+    charts_from_disk: int
     json_text: str = field(default="", repr=False)
     strokes: Optional[StrokeSet] = field(default=None, repr=False)  # render(..., strokes=True)
 
@@ -270,6 +272,33 @@ def tone_chart(scene: PathLike, step: int, image: Optional[PathLike] = None,
 def write_demo_models(folder: PathLike) -> None:
     """Writes the demo models (cube, parallelepipeds, church, desk, chair, sphere) as OBJ files."""
     check(_L.plbWriteDemoModels(_b(folder)), None, os.fspath(folder))
+
+
+@dataclass(frozen=True)
+class CacheInfo:
+    """The cache on disk (plbGetCacheInfo): its folder ("" when off), entries, their bytes and
+    the bound in bytes."""
+    folder: str
+    files: int
+    bytes: int
+    limit_bytes: int
+
+
+def cache_info() -> CacheInfo:
+    """Where the cache on disk of tone value charts lives and what it holds (plbGetCacheInfo:
+    $PLUMBAGO_CACHE_DIR, else $XDG_CACHE_HOME/plumbago, else ~/.cache/plumbago; "off" turns it
+    off; bound $PLUMBAGO_CACHE_MB, default 256)."""
+    folder = ctypes.c_char_p()
+    files, size, limit = ctypes.c_uint64(), ctypes.c_uint64(), ctypes.c_uint64()
+    check(_L.plbGetCacheInfo(ctypes.byref(folder), ctypes.byref(files), ctypes.byref(size), ctypes.byref(limit)), None)
+    return CacheInfo(_str(folder.value), int(files.value), int(size.value), int(limit.value))
+
+
+def clear_cache() -> int:
+    """Removes every entry of the cache on disk; returns how many (plbClearCache)."""
+    n = ctypes.c_uint64()
+    check(_L.plbClearCache(ctypes.byref(n)), None)
+    return int(n.value)
 
 
 # ---- image files and measures ------------------------------------------------------------------

@@ -72,3 +72,27 @@ def test_render_up_axis_reaches_the_library(scenes, cl):
         raise AssertionError("up='w' was accepted")
     except plumbago.Error as e:
         assert "PlbRenderOptions.up" in str(e)
+
+
+def test_charts_kept_on_disk_between_devices(scenes, tmp_path, monkeypatch):
+    """A chart simulated once is read back by a new device (as by a new process) from the cache
+    on disk, with the same drawing; clear_cache empties it; "off" turns it off."""
+    monkeypatch.setenv("PLUMBAGO_CACHE_DIR", str(tmp_path / "charts"))
+    info = plumbago.cache_info()
+    assert info.folder == str(tmp_path / "charts") and info.files == 0 and info.limit_bytes == 256 << 20
+    cube = os.path.join(scenes, "cube.obj")
+    img1, rep1 = plumbago.render(cube, device=plumbago.Device("reference"), size=48, paper_mm=9.6)
+    img2, rep2 = plumbago.render(cube, device=plumbago.Device("reference"), size=48, paper_mm=9.6)
+    assert rep1.charts_built >= 1 and rep1.charts_from_disk == 0
+    assert rep2.charts_built == 0 and rep2.charts_from_disk == rep1.charts_built
+    assert rep2.to_dict()["charts"] == {"built": 0, "from_disk": rep1.charts_built}
+    assert np.array_equal(img1, img2)
+    info = plumbago.cache_info()
+    assert info.files == rep1.charts_built and info.bytes > 0
+    assert plumbago.clear_cache() == rep1.charts_built and plumbago.cache_info().files == 0
+    monkeypatch.setenv("PLUMBAGO_CACHE_DIR", "off")
+    assert plumbago.cache_info().folder == ""
+    monkeypatch.setenv("PLUMBAGO_CACHE_MB", "0")
+    monkeypatch.setenv("PLUMBAGO_CACHE_DIR", str(tmp_path / "charts"))
+    with pytest.raises(plumbago.InvalidArgument, match="PLUMBAGO_CACHE_MB"):
+        plumbago.cache_info()
