@@ -464,11 +464,7 @@ TEST_CASE("tone fidelity: each region's mean is near its target, darker targets 
 // area. With the spacings in cells it took (dpi / 127)^2 times the dabs: 16 times at 508 dpi,
 // and a chart at 2000 dpi on a 5 mm paper took 65 s instead of 3.5 s. Tolerance: a quarter
 // either way, for the strokes and dabs rounded to whole counts at the square's borders.
-// Spacings are lengths at 127 dpi and above (a square of paper takes as many dabs at every such
-// dpi), cells below (a cell takes as many dabs as at 127 dpi, never more): work follows the cells
-// at both ends of the dpi range. 25% covers the strokes' ends and the zigzags' turns, which do not
-// scale with the area.
-TEST_CASE("the shading lays as many dabs on a square of paper at 127 dpi and above, per cell below", "[render3d][shading][ranges]") {
+TEST_CASE("the shading lays as many dabs on a square of paper at every dpi", "[render3d][shading][ranges]") {
   const std::pair<const char*, plb::ShadingMethod> methods[] = {
       {"mass", plb::ShadingMethod::Mass}, {"hatching", plb::ShadingMethod::Hatching},
       {"feathering", plb::ShadingMethod::Feathering}};
@@ -484,11 +480,8 @@ TEST_CASE("the shading lays as many dabs on a square of paper at 127 dpi and abo
     e.pressure = 0.7;
     e.passes = 2;
     std::map<double, size_t> dabs;
-    std::map<double, double> cells;
-    for (double dpi : {10.0, 64.0, 127.0, 508.0}) {
-      // 12 mm on a side, and at least 60 cells (below 127 dpi the strokes' ends would outweigh
-      // the area)
-      const int S = std::max(int(std::lround(12 / 25.4 * dpi)), 60);
+    for (double dpi : {16.0, 64.0, 127.0, 508.0}) {
+      const int S = int(std::lround(12 / 25.4 * dpi));
       plb::ShadedArea ar;
       ar.x0 = ar.y0 = 0;
       ar.x1 = ar.y1 = S;
@@ -499,22 +492,32 @@ TEST_CASE("the shading lays as many dabs on a square of paper at 127 dpi and abo
       plb::DabBatch b;
       const double r = plb::shading_tip_radius(pen.state(), dpi, st.shading.method);
       dabs[dpi] = plb::shade_area_dabs(b, ar, st.shading, e, pen, 1, r, dpi, 3);
-      cells[dpi] = double(ar.cells);
       CHECK(dabs[dpi] == b.dabs.size());
     }
-    INFO(method << ": dabs at 10, 64, 127 and 508 dpi: " << dabs[10] << ", " << dabs[64] << ", " << dabs[127] << ", "
-                << dabs[508]);
+    INFO(method << ": dabs at 16, 64, 127 and 508 dpi: " << dabs[16] << ", " << dabs[64] << ", " << dabs[127] << ", " << dabs[508]);
     REQUIRE(dabs[127] > 100);
-    // 508 dpi: a square of 4 x 4 times the cells of 127's
-    CHECK(double(dabs[508]) >= 0.75 * double(dabs[127]) * cells[508] / cells[127] / 16);
-    CHECK(double(dabs[508]) <= 1.25 * double(dabs[127]) * cells[508] / cells[127] / 16);
-    const double per_cell = double(dabs[127]) / cells[127];
-    for (double dpi : {10.0, 64.0}) {
-      INFO(dpi << " dpi: " << double(dabs[dpi]) / cells[dpi] << " dabs a cell, " << per_cell << " at 127");
-      CHECK(double(dabs[dpi]) / cells[dpi] <= 1.25 * per_cell);
-      CHECK(double(dabs[dpi]) / cells[dpi] >= 0.75 * per_cell);
+    for (double dpi : {16.0, 64.0, 508.0}) {
+      CHECK(double(dabs[dpi]) >= 0.75 * double(dabs[127]));
+      CHECK(double(dabs[dpi]) <= 1.25 * double(dabs[127]));
     }
   }
+}
+
+// At the low end of the dpi range a cell (2.5 mm at 10 dpi) is far coarser than the lead: the
+// spacings as lengths keep the strokes as close as the lead is wide, so the chart still reaches a
+// dark tone (with the spacings in cells the strokes lay 12 lead widths apart and the darkest
+// entry was 0.965, a drawing near blank), and its swatch keeps to the 12.8 mm of 127 dpi (at 64
+// cells, 163 mm, the chart took 44 s). The bound 0.6 is loose: 127 dpi reaches 0.29, 10 dpi 0.47.
+TEST_CASE("a tone chart at 10 dpi still reaches a dark tone, on a swatch of 16 cells", "[render3d][chart][ranges]") {
+  plb::ParamSet paper("paper");
+  paper.set_float("dpi", 10);
+  plb::StepSpec st;
+  st.shading.method = plb::ShadingMethod::Mass;
+  plb::apply_method_defaults(st);
+  const auto chart = plb::tone_chart(plb::Device::open("reference"), paper, st.shading, false);
+  INFO("darkest " << chart->entries.front().av << ", white " << chart->entries.back().av);
+  CHECK(chart->entries.front().av < 0.6);
+  CHECK(chart->swatch == 16);
 }
 
 TEST_CASE("shading strokes stay inside their region, dilated by the tip", "[render3d][clip][opencl]") {

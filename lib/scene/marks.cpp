@@ -94,7 +94,7 @@ std::vector<Vec2> outline_points(const OutlineSpec& o, const OutlineChain& c, co
 double even_hand_scale(const ShadingStyle& style) { return (1 - 0.3 * 0.55) / (1 - 0.3 * style.finger); }
 
 // A pass's mark across the area, its strokes along sd (the shading direction turned).
-double spacing_cells(double spacing, double dpi) { return spacing * std::max(dpi, kSpacingDpi) / kSpacingDpi; }
+double spacing_cells(double spacing, double dpi) { return spacing * dpi / kSpacingDpi; }
 
 MarkSpec area_mark(const ShadedArea& area, const ShadingSpec& s, Vec2 sd, double tip_radius, double dpi) {
   const ShadingStyle& style = shading_style(s.method);

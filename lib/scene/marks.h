@@ -66,14 +66,11 @@ struct LineSpec {
 std::vector<uint8_t> line_band(const std::vector<VisibleSegment>& segments, const std::vector<LineSpec>& lines,
                                int width, int height);
 // The shading's spacings are lengths on the paper, given in cells of kSpacingDpi (0.2 mm): on a
-// paper of `dpi` >= kSpacingDpi they lie spacing * dpi / kSpacingDpi cells apart (dabs never closer
-// than the strokes' 0.05 cells), so each square of paper takes as many dabs at every such
-// resolution, the drawing looks the same, and its work follows the paper's cells, not the tip's
-// area (at 2000 dpi, with spacings in cells, every cell took 250 times the dabs of 127 dpi).
-// Below kSpacingDpi a cell is coarser than the spacing: they stay in cells, so that a cell takes
-// no more dabs than at kSpacingDpi (as lengths, a 10-dpi paper took 161 times the dabs per cell
-// and its render the time of one at 127 dpi with 161 times the cells); the tone chart, measured at
-// the paper's dpi, still sets the passes and pressure its tones need.
+// paper of `dpi` they lie spacing * dpi / kSpacingDpi cells apart (dabs never closer than the
+// strokes' 0.05 cells), as the lead's width does, so a square of paper takes as many dabs at
+// every resolution and the drawing keeps its tones (at 2000 dpi, with spacings in cells, every
+// cell took 250 times the dabs of 127 dpi; at 10 dpi the strokes lay 12 lead widths apart and
+// the darkest tone a chart reached was 0.965).
 constexpr double kSpacingDpi = 127;
 double spacing_cells(double spacing, double dpi);
 // Appends the shading of one area with a chart entry: entry.passes layers of the method's mark.

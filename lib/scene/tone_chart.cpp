@@ -59,8 +59,14 @@ struct Swatch {
   ShadedArea area;
   std::vector<float> I;
 
+  // 64 cells at 127 dpi (12.8 mm) and above; below, the same 12.8 mm, but never fewer than 16
+  // cells to measure: the shading's spacings are lengths, so a swatch of 64 cells at 10 dpi
+  // (163 mm) took 160 times the dabs of one at 127 dpi (44 s of charts for a 10-dpi render)
+  static double min_side(double dpi) { return std::max(16.0, std::ceil(64 * std::min(dpi, kSpacingDpi) / kSpacingDpi)); }
+
   Swatch(const std::shared_ptr<Device>& device, const ParamSet& params, double tip_radius)
-      : S(int(std::clamp(std::ceil(6 * tip_radius), 64.0, double(kMaxSwatch)))), inner(int(std::ceil(tip_radius)) + 1),
+      : S(int(std::clamp(std::ceil(6 * tip_radius), min_side(params.get_float("dpi")), double(kMaxSwatch)))),
+        inner(int(std::ceil(tip_radius)) + 1),
         r(tip_radius), dpi(params.get_float("dpi")), paper(device, S, S), I(size_t(S) * size_t(S)) {
     paper.pending = params;
     paper.commit();
