@@ -11,6 +11,7 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <vector>
 
 #include "core/budget.h"
@@ -123,16 +124,6 @@ std::vector<Entry> entries(const std::string& dir) {
   return out;
 }
 
-bool make_folders(const std::string& dir) {
-  for (size_t at = 1; at <= dir.size(); ++at) {
-    if (at < dir.size() && dir[at] != '/') continue;
-    const std::string part = dir.substr(0, at);
-    if (mkdir(part.c_str(), 0777) != 0 && errno != EEXIST) return false;
-  }
-  struct stat st;
-  return stat(dir.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
-}
-
 }  // namespace
 
 const std::string& build_identity() {
@@ -191,7 +182,9 @@ void disk_cache_write(const std::string& key, const std::string& payload) {
     put_u64(bytes, payload.size());
     bytes += payload;
     put_u64(bytes, fnv1a(bytes.data(), bytes.size(), 1469598103934665603ull));
-    if (bytes.size() > std::min(limit, kMaxEntryBytes) || !make_folders(dir)) return;
+    std::error_code made;
+    std::filesystem::create_directories(dir, made);
+    if (bytes.size() > std::min(limit, kMaxEntryBytes) || made) return;
     write_file(entry_path(dir, full), bytes);
     // the bound: the least recently used go first (another process may remove them too)
     std::vector<Entry> all = entries(dir);
