@@ -235,6 +235,7 @@ static inline void plb_vstore_part(const plb_vf v, __global float* p, const int 
 __kernel __attribute__((reqd_work_group_size(PLB_LOCAL, 1, 1)))
 void plb_apply_fused(PLB_DAB_ARGS, __global float* restrict scratch, const int plane,
                      __global const int* restrict lane_clip, const float Fs, const float Fv, const float wgt,
+                     __global const float* restrict relief, const float hold,
                      __global float* restrict tools, const int lane_base) {
   const float inv_ft = 1.0f / (Fs + Fv); /* 1/F_t: the cells' capacity (plb_cell_deposit) */
   const int lane = lane_base + get_group_id(0);
@@ -383,7 +384,12 @@ void plb_apply_fused(PLB_DAB_ARGS, __global float* restrict scratch, const int p
       const size_t c = (size_t)y * width + x0;
       const plb_vf g0 = PLB_VLOAD(G + c), c0 = PLB_VLOAD(C + c), w0 = PLB_VLOAD(W + c), s0 = PLB_SVLOAD(c);
       plb_vf gg = g0, cl = c0, wx = w0, sv = s0;
-      plb_cell_deposit(Lsum, Bsum, msat, gp, cp, wp, inv_ft, &gg, &cl, &wx, &sv);
+#if PLB_HOLD
+      const plb_vf cap = plb_capacity(PLB_VLOAD(relief + c), hold);
+#else
+      const plb_vf cap = (plb_vf)1.0f; /* the thesis's F_t in every cell */
+#endif
+      plb_cell_deposit(Lsum, Bsum, msat, gp, cp, wp, inv_ft, cap, &gg, &cl, &wx, &sv);
       const int lo = max(cx0, x0) - x0, hi = min(cx1, x0 + PLB_VW) - x0;
       plb_vstore_part(select(g0, gg, dep), G + c, lo, hi);
       plb_vstore_part(select(c0, cl, dep), C + c, lo, hi);

@@ -121,20 +121,37 @@ PLB_INLINE void plb_grain(const PLB_GREAL* h, const PLB_GREAL* ps, PLB_REAL Fs, 
   }
 }
 
+/* Lowest share of F_t a cell may hold (plb_capacity), so that the deepest hollow of a paper
+   with a strong hold still takes some lead and the division in plb_cell_deposit stays finite. */
+#define PLB_CAP_FLOOR 0.05
+
+/*
+ * The share of F_t a cell can hold (docs/model.md, step 9, "hold"): 1 + hold r, between
+ * PLB_CAP_FLOOR and 1, where r is the paper's relief at the cell (paper_relief in
+ * lib/model/paper_texture.h: the heights as made, smoothed over about two grains, relative to
+ * their mean). A cell in a hollow of the paper holds less lead than one on a rise, which holds
+ * F_t, the most any cell holds; so a tone drawn near the capacity keeps its tooth. hold = 0 is
+ * the thesis's F_t in every cell: the share is exactly 1.
+ */
+PLB_INLINE PLB_GREAL plb_capacity(PLB_GREAL relief, PLB_REAL hold) {
+  return PLB_FMIN(PLB_FMAX((PLB_GREAL)1 + relief * hold, (PLB_GREAL)PLB_CAP_FLOOR), (PLB_GREAL)1);
+}
+
 /*
  * The per-cell end of a dab (3.4.4 steps "paper grain is full" and 5): L and B are the sums over
  * the cell's touched grains. The saturation factor S shrinks by M^p when the lead already there
  * reaches the threshold (eq. 3.13). The deposit is B*S, limited by the room the cell has left
  * below F_t, the maximum amount of lead material (table 3.1; inv_ft = 1/F_t): a cell nears this
  * capacity smoothly and never passes it, however many dabs and passes it takes. It is split by
- * the lead's composition (eq. 3.14). Returns through the pointers.
+ * the lead's composition (eq. 3.14). cap is the cell's share of that capacity (plb_capacity):
+ * 1 everywhere in the thesis's reading. Returns through the pointers.
  */
 PLB_INLINE void plb_cell_deposit(PLB_GREAL L, PLB_GREAL B, PLB_REAL msat, PLB_REAL gp,
-                                 PLB_REAL cp, PLB_REAL wp, PLB_REAL inv_ft, PLB_GREAL* G, PLB_GREAL* C,
-                                 PLB_GREAL* W, PLB_GREAL* S) {
+                                 PLB_REAL cp, PLB_REAL wp, PLB_REAL inv_ft, PLB_GREAL cap,
+                                 PLB_GREAL* G, PLB_GREAL* C, PLB_GREAL* W, PLB_GREAL* S) {
   PLB_GREAL T = *G + *C + *W; /* eq. 3.15 */
   *S = (T >= L && L > (PLB_GREAL)0) ? PLB_FMAX(*S * msat, (PLB_GREAL)PLB_SAT_FLOOR) : *S;
-  PLB_GREAL room = PLB_FMAX((PLB_GREAL)1 - T * inv_ft, (PLB_GREAL)0);
+  PLB_GREAL room = PLB_FMAX((PLB_GREAL)1 - T * inv_ft / cap, (PLB_GREAL)0);
   PLB_GREAL dep = B * *S * room;
   *G += gp * dep;
   *C += cp * dep;

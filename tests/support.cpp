@@ -24,6 +24,7 @@ std::unique_ptr<plb::Paper> make_paper(const std::shared_ptr<plb::Device>& dev, 
   p->pending.set_float("Fs", s.Fs);
   p->pending.set_float("Fv", s.Fv);
   p->pending.set_float("M", s.M);
+  p->pending.set_float("hold", s.hold);
   // ctest runs the hard cases once more under each approximate mode (tests/CMakeLists.txt)
   if (const char* mode = std::getenv("PLB_TEST_ACCURACY")) p->pending.set_string("accuracy", mode);
   p->commit();
@@ -101,7 +102,7 @@ std::unique_ptr<plb::ReferencePaper> run_reference(const PaperSpec& spec, const 
   auto ref = std::make_unique<plb::ReferencePaper>(spec.width, spec.height);
   ref->reset(*plb::procedural_heights(spec.texture, spec.width, spec.height, uint32_t(spec.seed)));
   plb::PaperGeometry g{spec.width, spec.height, spec.dpi, spec.M};
-  plb::PaperConstants k{spec.Fs, spec.Fv, spec.weight};
+  plb::PaperConstants k{spec.Fs, spec.Fv, spec.weight, spec.hold};
   plb::ReferencePaper* r = ref.get();
   ref->apply(plb::prepare_batch(batch, g, spec.weight, 0, batch.dabs.size(),
                                 [r](uint64_t id, int R) { return r->tool_slot(id, R); }),

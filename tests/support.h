@@ -63,6 +63,7 @@ struct PaperSpec {
   std::string texture = "semi-rough";
   int seed = 1;
   double dpi = 100, weight = 0.3, Fs = 500, Fv = 2000, M = 0.98;
+  double hold = 0;  // the paper parameter's default (the thesis's F_t in every cell)
 };
 std::unique_ptr<plb::Paper> make_paper(const std::shared_ptr<plb::Device>& dev, const PaperSpec& s);
 

@@ -89,6 +89,9 @@ void compare_case(uint64_t seed, Stats& st) {
   spec.weight = rng.uniform() < 0.3 ? 0.0 : rng.uniform(0, 1);
   spec.M = rng.uniform(0.97, 0.99);
   spec.dpi = rng.uniform(60, 140);
+  // every other case with the hold (docs/model.md, step 9): capacities that follow the relief,
+  // which the device reads from its relief buffer (no draw from rng: the batches stay as they were)
+  spec.hold = (seed % 2 == 0) ? 1.5 : 0.0;
   const int ndabs = rng.integer(1, 250);
   compare(spec, random_batch(rng, spec.width, spec.height, ndabs), seed, st);
 }
@@ -142,9 +145,46 @@ TEST_CASE("device matches the reference on long single strokes, damaged and unda
       spec.weight = weight;
       spec.M = 0.98;
       spec.dpi = 100;
-      INFO("weight " << weight << (blend ? ", with a blender" : ""));
+      spec.hold = blend ? 1.5 : 0.0;  // the long strokes near their capacity, with and without the hold
+      INFO("weight " << weight << (blend ? ", with a blender and the hold" : ""));
       compare(spec, long_stroke(96, 2.5, "2B", blend), seed, st);
     }
   CHECK(st.cells == 4u * 96u * 96u);
   CHECK(double(st.near_height) < 0.02 * double(st.cells));
+}
+
+TEST_CASE("a hold turned on at a later commit follows the relief of the heights as made", "[device][opencl]") {
+  // The device makes its relief buffer only where the hold asks for it: a paper committed with
+  // hold 0 and then with hold 1.5 (no new heights, so no reset) must get the relief at that commit,
+  // and draw as a paper made with the hold does (the reference's tolerance of compare: 1e-2 lpu
+  // plus 2e-4 relative, float against double).
+  PaperSpec spec;
+  spec.width = spec.height = 48;
+  spec.weight = 0;  // undamaged: the heights as made are the heights on the device
+  const plb::DabBatch batch = long_stroke(48, 2.5, "2B", false);
+  auto dev = make_paper(opencl_device(), spec);
+  CHECK(dev->effects().find("hold") == std::string::npos);
+  dev->pending.set_float("hold", 1.5);
+  dev->commit();
+  CHECK(dev->effects().find("hold") != std::string::npos);
+  dev->apply(batch);
+  spec.hold = 1.5;
+  auto ref = run_reference(spec, batch);
+  auto G = field(*dev, PLB_FIELD_GRAPHITE);
+  double worst = 0;
+  size_t differ = 0;
+  for (size_t c = 0; c < G.size(); ++c) {
+    if (ref->near_flat[c] || ref->near_saturation[c]) continue;
+    const double d = std::fabs(G[c] - ref->G[c]);
+    worst = std::max(worst, d);
+    differ += d > 1e-2 + 2e-4 * std::fabs(ref->G[c]);
+  }
+  INFO("largest |dG| " << worst);
+  CHECK(differ == 0);
+  // and the hold changes the drawing: the same strokes with hold 0 differ
+  spec.hold = 0;
+  auto flat_hold = run_reference(spec, batch);
+  double moved = 0;
+  for (size_t c = 0; c < G.size(); ++c) moved = std::max(moved, std::fabs(flat_hold->G[c] - ref->G[c]));
+  CHECK(moved > 1.0);
 }

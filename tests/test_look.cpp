@@ -318,6 +318,54 @@ TEST_CASE("outlines are lines: a lead's width, darker than beside, unbroken, no 
   }
 }
 
+// The texture figures of each flat face of a middle tone (target 0.4 to 0.9: lighter faces hold
+// too little lead to measure) in a 128-px window of a scan, with the face's target and achieved tone.
+struct FaceFigures {
+  int region;
+  double target, achieved;
+  plb::TextureFigures f;
+};
+std::vector<FaceFigures> middle_tone_faces(const Scanned& r) {
+  std::vector<FaceFigures> out;
+  const int cells = int(std::ceil(128 / r.scale)) + 1;  // the window's cells on the paper
+  for (const plb::ShadedArea& ar : r.an.areas) {
+    int x, y;
+    if (!ar.lighting.empty() || !window_inside(ar, cells, x, y)) continue;
+    const plb::AreaTone* t = nullptr;
+    for (const plb::AreaTone& a : r.rep.area_tones)
+      if (a.region == ar.region && a.shadow == ar.shadow) t = &a;
+    REQUIRE(t);
+    if (t->target >= 0.9 || t->target < 0.4) continue;
+    const int ox = int(std::ceil(x * r.scale)), oy = int(std::ceil(y * r.scale));
+    out.push_back({ar.region, t->target, t->achieved, plb::texture_figures(r.img(), ox, oy, 128)});
+  }
+  return out;
+}
+
+TEST_CASE("the paper's hold keeps the tooth in a tone near its capacity", "[look][character][opencl]") {
+  // docs/model.md, step 9: with hold 1.5 the hollows of the paper hold less lead, so cube_mass's
+  // mass-shaded 2H faces, near the lead's capacity, keep the tooth: measured contrast 0.047-0.058,
+  // beta 1.08-1.33, retention 0.32-0.43 (0.032-0.041 contrast with hold 0, the default). Asserted:
+  // contrast 0.045 (issue 22's target), beta in [1.0, 1.8], retention 0.30, the mean tone within
+  // 0.03 of the target, on at least two faces.
+  auto dev = plbtest::opencl_device();
+  plb::SceneSpec scene = plb::load_scene_file(kScenes + std::string("cube_mass.json"));
+  scene.paper.set_float("hold", 1.5);
+  const std::vector<FaceFigures> faces = middle_tone_faces(scan_768(dev, scene));
+  for (const FaceFigures& ff : faces) {
+    const plb::TextureFigures& f = ff.f;
+    std::printf("with the hold: area %d (target %.3f, achieved %.3f): contrast %.4f, beta %.2f, blur retention %.2f\n",
+                ff.region, ff.target, ff.achieved, f.contrast, f.beta, f.blur_retention);
+    INFO("area " << ff.region << ": contrast " << f.contrast << ", beta " << f.beta << ", retention " << f.blur_retention);
+    CHECK(std::fabs(ff.achieved - ff.target) <= 0.03);
+    CHECK(f.contrast >= 0.045);
+    CHECK(f.beta >= 1.0);
+    CHECK(f.beta <= 1.8);
+    CHECK(f.blur_retention >= 0.30);
+  }
+  CHECK(faces.size() >= 2);
+}
+
 TEST_CASE("flat mass-shaded faces read as graphite on tooth", "[look][character][opencl]") {
   // Issue 22's texture figures (lib/image/metrics.h) in a 128-px window of the 768-px output
   // inside each flat face of a middle tone (target 0.4 to 0.9: lighter faces hold too little
@@ -329,30 +377,20 @@ TEST_CASE("flat mass-shaded faces read as graphite on tooth", "[look][character]
   // retention 0.35-0.38. Asserted: the issue's targets for beta ([1.0, 1.8]) and retention
   // (0.30), each face's mean tone within 0.03 of its target (the render report's interior
   // mean), and contrast at least 0.03 (the issue's 0.045 is reached on the OBJ's face, 0.055,
-  // not yet on cube_mass's, 0.032 and 0.041: printed, and issue 22 says so).
+  // not yet on cube_mass's, 0.032 and 0.041, without the paper's hold: the case above).
   auto dev = plbtest::opencl_device();
   int faces = 0;
   for (const std::string& name : {std::string("cube_mass"), std::string("parallelepipeds"), std::string("cube.obj")}) {
     plb::SceneSpec scene;
     if (name == "cube.obj") scene.model = kScenes + name;
     else scene = plb::load_scene_file(kScenes + name + ".json");
-    const Scanned r = scan_768(dev, scene);
-    const int cells = int(std::ceil(128 / r.scale)) + 1;  // the window's cells on the paper
-    for (const plb::ShadedArea& ar : r.an.areas) {
-      int x, y;
-      if (!ar.lighting.empty() || !window_inside(ar, cells, x, y)) continue;
-      const plb::AreaTone* t = nullptr;
-      for (const plb::AreaTone& a : r.rep.area_tones)
-        if (a.region == ar.region && a.shadow == ar.shadow) t = &a;
-      REQUIRE(t);
-      if (t->target >= 0.9 || t->target < 0.4) continue;
-      const int ox = int(std::ceil(x * r.scale)), oy = int(std::ceil(y * r.scale));
-      const plb::TextureFigures f = plb::texture_figures(r.img(), ox, oy, 128);
-      INFO(name << " area " << ar.region << " at " << ox << "," << oy << ": target " << t->target << ", achieved "
-                << t->achieved << "; contrast " << f.contrast << ", beta " << f.beta << ", blur retention " << f.blur_retention);
+    for (const FaceFigures& ff : middle_tone_faces(scan_768(dev, scene))) {
+      const plb::TextureFigures& f = ff.f;
+      INFO(name << " area " << ff.region << ": target " << ff.target << ", achieved " << ff.achieved << "; contrast "
+                << f.contrast << ", beta " << f.beta << ", blur retention " << f.blur_retention);
       std::printf("texture of %s area %d (target %.3f, achieved %.3f): contrast %.4f, beta %.2f, blur retention %.2f\n",
-                  name.c_str(), ar.region, t->target, t->achieved, f.contrast, f.beta, f.blur_retention);
-      CHECK(std::fabs(t->achieved - t->target) <= 0.03);
+                  name.c_str(), ff.region, ff.target, ff.achieved, f.contrast, f.beta, f.blur_retention);
+      CHECK(std::fabs(ff.achieved - ff.target) <= 0.03);
       CHECK(f.contrast >= 0.03);
       CHECK(f.beta >= 1.0);
       CHECK(f.beta <= 1.8);

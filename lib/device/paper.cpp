@@ -73,6 +73,7 @@ PaperEffects effects_of(const ParamSet& p, const std::string& texture) {
   fx.saturation = p.get_float("M") < 1;
   fx.textured = texture != "flat";
   fx.flat_height = flat_paper_height();
+  fx.hold = p.get_float("hold") > 0 && fx.textured;
   return fx;
 }
 
@@ -98,7 +99,9 @@ void Paper::commit() {
     state_->reset(*h);
     heights_ = std::move(h);
   } else {
-    state_->configure(effects_of(pending, pending.get_string("texture")), false);
+    const PaperEffects fx = effects_of(pending, pending.get_string("texture"));
+    state_->configure(fx, false);
+    if (fx.hold && !(committed_.get_float("hold") > 0)) state_->set_relief(*heights_);
   }
   committed_ = pending;
 }
@@ -113,6 +116,7 @@ PaperConstants Paper::constants() const {
   k.Fs = committed_.get_float("Fs");
   k.Fv = committed_.get_float("Fv");
   k.weight = committed_.get_float("weight");
+  k.hold = committed_.get_float("hold");
   return k;
 }
 

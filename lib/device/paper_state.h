@@ -14,6 +14,9 @@ namespace plb {
 // volume (Fv), and the damage weight (lib/model/params.cpp).
 struct PaperConstants {
   double Fs = 500, Fv = 2000, weight = 0.03;
+  // How a cell's capacity follows the paper's relief (plb_capacity in cl/model.cl): 0 is the
+  // thesis's F_t in every cell.
+  double hold = 0;
 };
 
 // The effects a paper can show, worked out from its parameters at commit (docs/accuracy.md).
@@ -24,6 +27,7 @@ struct PaperEffects {
   bool saturation = true;   // M < 1: the saturation factor S changes
   bool textured = true;     // the heights are not one constant
   float flat_height = 0.5f;  // the constant height of untextured paper
+  bool hold = false;         // hold > 0 on textured paper: the capacity follows the relief
 };
 
 class PaperState {
@@ -34,8 +38,11 @@ class PaperState {
   virtual void configure(const PaperEffects&, bool /*fresh*/) {}
   // Names the effects simulated and the buffers held, for the API.
   virtual std::string effects() const { return "all effects (host reference)"; }
-  // Sets the heights and clears all lead (S = 1).
+  // Sets the heights (and the relief made from them, paper_relief) and clears all lead (S = 1).
   virtual void reset(const Heights& heights) = 0;
+  // Sets the relief (paper_relief) of the heights as made, where the effects ask for it and a
+  // commit turned the hold on without a reset (a reset makes it from the heights it is given).
+  virtual void set_relief(const Heights& /*heights*/) {}
   // Applies prepared dabs in order.
   virtual void apply(const PreparedBatch& batch, const PaperConstants& k) = 0;
   // Copies a field (width*height floats) to out.

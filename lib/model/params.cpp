@@ -99,6 +99,12 @@ const std::vector<ParamSpec>& param_table() {
       {"paper", "weight", ParamType::Float, 0, 0.03, 1, "", nullptr, 0, 0,
        "Paper weight term w of the damage (3.4.5): 0 = very heavy paper, never damaged; 0.03 a heavy drawing "
        "paper, whose tooth survives layers of shading."},
+      {"paper", "hold", ParamType::Float, 0, 0, 4, "", nullptr, 0, 0,
+       "How far a cell's capacity follows the paper's relief (docs/model.md, step 9): a cell holds at "
+       "most F_t min(1, 1 + hold r) of lead, r its relief (the heights smoothed over about two grains, "
+       "relative to their mean), so the hollows keep lighter than the rises and a tone drawn near the "
+       "capacity keeps the tooth (1.5 meets issue 22's contrast on a 2H face; it also lightens a lead's "
+       "darkest tone); 0 = the thesis's F_t in every cell."},
       {"paper", "Fs", ParamType::Float, 0, 500, 100000, "", nullptr, 0, 0,
        "F_s, lead (lpu) that fills a flat grain's surface (3.4.3)."},
       {"paper", "Fv", ParamType::Float, 1000, 2000, 3000, "", nullptr, 0, 0,

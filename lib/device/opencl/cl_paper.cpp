@@ -64,6 +64,7 @@ class ClPaper final : public PaperState {
       hgt_ = new_field(bytes + kSlack);
       fill(hgt_, const_h_, 0, bytes, "fill heights");
     }
+    if (!fx.hold) rel_ = ClBuffer();  // made again from the heights when the hold returns
     if (want_s && !S_.get()) {
       S_ = new_field(bytes + kSlack);
       fill(S_, 1.f, 0, bytes, "fill saturation");
@@ -80,6 +81,7 @@ class ClPaper final : public PaperState {
     e += fx_.damage || fx_.all ? ", damage" : ", no damage";
     e += S_.get() ? ", saturation" : ", no saturation (M = 1, no S buffer)";
     e += tools_.bytes() > 4 ? ", blender/eraser buffers" : ", no blender or eraser buffers";
+    if (rel_.get()) e += ", hold (relief buffer)";
     if (fx_.all) e += " (effects = all)";
     return e;
   }
@@ -91,6 +93,7 @@ class ClPaper final : public PaperState {
       cl_check(clEnqueueWriteBuffer(ctx_->queue, hgt_.get(), CL_TRUE, 0, bytes, heights.data(), 0,
                                     nullptr, nullptr),
                "upload heights");
+    if (fx_.hold) upload_relief(heights);
     const_h_ = heights.empty() ? fx_.flat_height : heights[0];
     if (!lead_zero_)
       for (auto* b : {&G_, &C_, &W_}) fill(*b, 0.f, 0, bytes, "clear lead");
@@ -98,6 +101,11 @@ class ClPaper final : public PaperState {
     if (S_.get()) fill(S_, 1.f, 0, bytes, "clear saturation");
     // Finishing here makes a device that cannot back the buffers fail now, at commit.
     cl_check(clFinish(ctx_->queue), "clFinish");
+  }
+
+  void set_relief(const Heights& heights) override {
+    std::lock_guard<std::mutex> g(ctx_->lock());
+    if (fx_.hold) upload_relief(heights);
   }
 
   // The effect defines of a batch's kernels (PLB_DAMAGE, PLB_TOOLS, PLB_SATURATION, PLB_CONST_H).
@@ -174,11 +182,13 @@ class ClPaper final : public PaperState {
     if (!tools_.get()) tools_ = ClBuffer(*ctx_, 4);
     std::string defines = effect_defines(b) + "\n#define PLB_LOCAL " + std::to_string(local_size) +
                           "\n#define PLB_VW " + std::to_string(V) + "\n#define PLB_GREAL float" +
-                          (V > 1 ? std::to_string(V) : std::string()) + "\n#define PLB_NARROW " + (narrow ? "1" : "0");
+                          (V > 1 ? std::to_string(V) : std::string()) + "\n#define PLB_NARROW " + (narrow ? "1" : "0") +
+                          "\n#define PLB_HOLD " + (k.hold > 0 && rel_.get() ? "1" : "0");
     cl_kernel kern = ctx_->kernel(kDabProgram, defines, "plb_apply_fused");
     cl_uint a = set_args(kern, field(hgt_), field(G_), field(C_), field(W_), field(S_), cl_int(w_), cl_int(h_),
                          di_, df_, vxy_, vv_, start_, count_, order_);
-    a = set_args_at(kern, a, scratch_, cl_int(plane), clip_, cl_float(k.Fs), cl_float(k.Fv), cl_float(k.weight), tools_);
+    a = set_args_at(kern, a, scratch_, cl_int(plane), clip_, cl_float(k.Fs), cl_float(k.Fv), cl_float(k.weight),
+                    field(rel_), cl_float(k.hold), tools_);
     for (const auto& l : sch.launches) {
       set_arg(kern, a, cl_int(l.first_lane));
       size_t local = size_t(local_size), global = size_t(l.lanes) * size_t(local_size);
@@ -286,7 +296,7 @@ class ClPaper final : public PaperState {
 
   size_t bytes() const override {
     size_t n = 0;
-    for (auto* b : {&hgt_, &G_, &C_, &W_, &S_, &di_, &df_, &vxy_, &vv_, &order_, &start_,
+    for (auto* b : {&hgt_, &rel_, &G_, &C_, &W_, &S_, &di_, &df_, &vxy_, &vv_, &order_, &start_,
                     &count_, &clip_, &scratch_, &tools_})
       n += b->bytes();
     return n;
@@ -297,6 +307,14 @@ class ClPaper final : public PaperState {
   // (the first commit of a large paper then fills only S and uploads only the heights).
   ClBuffer new_field(size_t bytes) {
     return host_fields_ ? ClBuffer::host_zeros(*ctx_, bytes) : ClBuffer(*ctx_, bytes);
+  }
+  // The relief buffer (plb_capacity), made from the heights as made; the lock is held.
+  void upload_relief(const Heights& heights) {
+    const size_t cells = size_t(w_) * size_t(h_), bytes = cells * sizeof(float);
+    const std::vector<float> r = paper_relief(heights, w_, h_);
+    if (!rel_.get()) rel_ = new_field(bytes + kSlack);
+    cl_check(clEnqueueWriteBuffer(ctx_->queue, rel_.get(), CL_TRUE, 0, bytes, r.data(), 0, nullptr, nullptr),
+             "upload relief");
   }
   // A buffer the state holds, or a stand-in where it holds a constant instead.
   const ClBuffer& field(const ClBuffer& b) const { return b.get() ? b : dummy_; }
@@ -318,7 +336,7 @@ class ClPaper final : public PaperState {
   int w_, h_;
   const bool host_fields_ = host_fields(ctx_->info);
   bool lead_zero_ = false;  // G, C and W are fresh zeros: the next reset need not clear them
-  ClBuffer hgt_, G_, C_, W_, S_;
+  ClBuffer hgt_, rel_, G_, C_, W_, S_;  // rel_: paper_relief of the heights, where fx_.hold
   ClBuffer di_, df_, vxy_, vv_, order_, start_, count_, clip_, scratch_, dummy_;
   PaperEffects fx_;
   float const_h_ = 0.5f;

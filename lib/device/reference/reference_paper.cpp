@@ -27,11 +27,14 @@ void zeroed_field(HostField<T>& v, size_t n) {
 ReferencePaper::ReferencePaper(int w, int hgt) : width(w), height(hgt) {
   const size_t n = size_t(w) * size_t(hgt);
   zeroed_field(h, n);
+  zeroed_field(relief, n);
   clear_fields(n);
 }
 
 void ReferencePaper::reset(const Heights& heights) {
   h.assign(heights.begin(), heights.end());
+  const std::vector<float> r = paper_relief(heights, width, height);
+  relief.assign(r.begin(), r.end());
   clear_fields(size_t(width) * size_t(height));
 }
 
@@ -164,8 +167,8 @@ void scatter_grains(ReferencePaper& p, const DabBox& d, const PaperConstants& k,
 }
 
 // per cell: saturation, deposit (3.4.4), damage (3.4.5)
-void deposit_cells(ReferencePaper& p, const DabBox& d, const DabScratch& s, double Ft) {
-  const double inv_ft = 1.0 / Ft;
+void deposit_cells(ReferencePaper& p, const DabBox& d, const DabScratch& s, const PaperConstants& k) {
+  const double inv_ft = 1.0 / (k.Fs + k.Fv);
   const float* df = d.df;
   for (int j = 0; j < d.bh; ++j)
     for (int i = 0; i < d.bw; ++i) {
@@ -178,8 +181,9 @@ void deposit_cells(ReferencePaper& p, const DabBox& d, const DabScratch& s, doub
           p.near_saturation[c] < 65535)
         p.near_saturation[c]++;
       plb_cell_deposit(s.L[l], s.B[l], double(df[PLB_DF_MSAT]), double(df[PLB_DF_GP]),
-                       double(df[PLB_DF_CP]), double(df[PLB_DF_WP]), inv_ft, &p.G[c],
-                       &p.C[c], &p.W[c], &p.S[c]);
+                       double(df[PLB_DF_CP]), double(df[PLB_DF_WP]), inv_ft,
+                       plb_capacity(p.relief[c], k.hold), &p.G[c], &p.C[c], &p.W[c],
+                       &p.S[c]);
       if (s.E[l] > 0) p.h[c] = std::min(std::max(p.h[c] - s.E[l], 0.0), 1.0);
     }
 }
@@ -205,7 +209,7 @@ void ReferencePaper::apply(const PreparedBatch& b, const PaperConstants& k) {
       continue;
     }
     scatter_grains(*this, box, k, s);
-    deposit_cells(*this, box, s, k.Fs + k.Fv);
+    deposit_cells(*this, box, s, k);
   }
 }
 

@@ -33,6 +33,7 @@ class ReferencePaper {
 
   int width, height;
   HostField<double> h, G, C, W, S;
+  HostField<double> relief;  // paper_relief of the heights as reset (plb_capacity)
   // Threshold decisions taken within rounding distance of the threshold, where float and double
   // may branch differently, so the device tests compare those cells more loosely:
   // near_flat marks cells next to a zero-height-sum decision (eq. 3.6); near_saturation
