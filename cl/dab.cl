@@ -385,11 +385,11 @@ void plb_apply_fused(PLB_DAB_ARGS, __global float* restrict scratch, const int p
       const plb_vf g0 = PLB_VLOAD(G + c), c0 = PLB_VLOAD(C + c), w0 = PLB_VLOAD(W + c), s0 = PLB_SVLOAD(c);
       plb_vf gg = g0, cl = c0, wx = w0, sv = s0;
 #if PLB_HOLD
-      const plb_vf cap = plb_capacity(PLB_VLOAD(relief + c), hold);
+      const plb_vf inv_cap = inv_ft / plb_capacity(PLB_VLOAD(relief + c), hold);
 #else
-      const plb_vf cap = (plb_vf)1.0f; /* the thesis's F_t in every cell */
+      const plb_vf inv_cap = (plb_vf)inv_ft; /* the thesis's F_t in every cell */
 #endif
-      plb_cell_deposit(Lsum, Bsum, msat, gp, cp, wp, inv_ft, cap, &gg, &cl, &wx, &sv);
+      plb_cell_deposit(Lsum, Bsum, msat, gp, cp, wp, inv_cap, &gg, &cl, &wx, &sv);
       const int lo = max(cx0, x0) - x0, hi = min(cx1, x0 + PLB_VW) - x0;
       plb_vstore_part(select(g0, gg, dep), G + c, lo, hi);
       plb_vstore_part(select(c0, cl, dep), C + c, lo, hi);

@@ -141,17 +141,18 @@ PLB_INLINE PLB_GREAL plb_capacity(PLB_GREAL relief, PLB_REAL hold) {
  * The per-cell end of a dab (3.4.4 steps "paper grain is full" and 5): L and B are the sums over
  * the cell's touched grains. The saturation factor S shrinks by M^p when the lead already there
  * reaches the threshold (eq. 3.13). The deposit is B*S, limited by the room the cell has left
- * below F_t, the maximum amount of lead material (table 3.1; inv_ft = 1/F_t): a cell nears this
+ * below F_t, the maximum amount of lead material (table 3.1): a cell nears this
  * capacity smoothly and never passes it, however many dabs and passes it takes. It is split by
- * the lead's composition (eq. 3.14). cap is the cell's share of that capacity (plb_capacity):
- * 1 everywhere in the thesis's reading. Returns through the pointers.
+ * the lead's composition (eq. 3.14). inv_cap is 1/F_t over the cell's share of that capacity
+ * (plb_capacity), so exactly inv_ft in the thesis's reading (the same arithmetic, the same bits).
+ * Returns through the pointers.
  */
 PLB_INLINE void plb_cell_deposit(PLB_GREAL L, PLB_GREAL B, PLB_REAL msat, PLB_REAL gp,
-                                 PLB_REAL cp, PLB_REAL wp, PLB_REAL inv_ft, PLB_GREAL cap,
+                                 PLB_REAL cp, PLB_REAL wp, PLB_GREAL inv_cap,
                                  PLB_GREAL* G, PLB_GREAL* C, PLB_GREAL* W, PLB_GREAL* S) {
   PLB_GREAL T = *G + *C + *W; /* eq. 3.15 */
   *S = (T >= L && L > (PLB_GREAL)0) ? PLB_FMAX(*S * msat, (PLB_GREAL)PLB_SAT_FLOOR) : *S;
-  PLB_GREAL room = PLB_FMAX((PLB_GREAL)1 - T * inv_ft / cap, (PLB_GREAL)0);
+  PLB_GREAL room = PLB_FMAX((PLB_GREAL)1 - T * inv_cap, (PLB_GREAL)0);
   PLB_GREAL dep = B * *S * room;
   *G += gp * dep;
   *C += cp * dep;

@@ -58,12 +58,6 @@ const PaperTexture* find_paper_texture(const std::string& name);
 std::shared_ptr<const Heights> procedural_heights(const std::string& preset, int width, int height,
                                                  uint32_t seed);
 
-// The paper's relief (the hold of docs/model.md, step 9): the heights smoothed over about two
-// grains (a binomial 5 x 5 filter four times, sigma 2 cells, edges clamped), less their mean, over
-// their mean; zeros where the mean is zero (or the heights are not width x height). A hold follows the paper's rises and hollows at the scale of
-// its grains, not the height of each cell, which on its own makes a tone noise.
-std::vector<float> paper_relief(const Heights& heights, int width, int height);
-
 // Returns heights from the luminance of an image, tiled to width x height (throws plb::Error).
 Heights image_heights(const std::string& path, int width, int height);
 

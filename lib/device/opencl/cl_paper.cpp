@@ -8,6 +8,7 @@
 
 #include "core/errors.h"
 #include "device/opencl/cl_device.h"
+#include "model/paper_relief.h"
 #include "model/scheduler.h"
 
 namespace plb {

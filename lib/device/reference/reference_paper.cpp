@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "model/model_host.h"
+#include "model/paper_relief.h"
 
 namespace plb {
 
@@ -181,9 +182,9 @@ void deposit_cells(ReferencePaper& p, const DabBox& d, const DabScratch& s, cons
           p.near_saturation[c] < 65535)
         p.near_saturation[c]++;
       plb_cell_deposit(s.L[l], s.B[l], double(df[PLB_DF_MSAT]), double(df[PLB_DF_GP]),
-                       double(df[PLB_DF_CP]), double(df[PLB_DF_WP]), inv_ft,
-                       plb_capacity(p.relief[c], k.hold), &p.G[c], &p.C[c], &p.W[c],
-                       &p.S[c]);
+                       double(df[PLB_DF_CP]), double(df[PLB_DF_WP]),
+                       k.hold > 0 ? inv_ft / plb_capacity(p.relief[c], k.hold) : inv_ft, &p.G[c], &p.C[c],
+                       &p.W[c], &p.S[c]);
       if (s.E[l] > 0) p.h[c] = std::min(std::max(p.h[c] - s.E[l], 0.0), 1.0);
     }
 }
