@@ -122,13 +122,14 @@ PLB_INLINE void plb_grain(const PLB_GREAL* h, const PLB_GREAL* ps, PLB_REAL Fs, 
 }
 
 /* Lowest share of F_t a cell may hold (plb_capacity), so that the deepest hollow of a paper
-   with a strong hold still takes some lead and the division in plb_cell_deposit stays finite. */
+   with a strong hold still takes some lead and 1/F_t over the share (the caller's inv_cap of
+   plb_cell_deposit) stays finite. */
 #define PLB_CAP_FLOOR 0.05
 
 /*
  * The share of F_t a cell can hold (docs/model.md, step 9, "hold"): 1 + hold r, between
  * PLB_CAP_FLOOR and 1, where r is the paper's relief at the cell (paper_relief in
- * lib/model/paper_texture.h: the heights as made, smoothed over about two grains, relative to
+ * lib/model/paper_relief.h: the heights as made, smoothed over about two grains, relative to
  * their mean). A cell in a hollow of the paper holds less lead than one on a rise, which holds
  * F_t, the most any cell holds; so a tone drawn near the capacity keeps its tooth. hold = 0 is
  * the thesis's F_t in every cell: the share is exactly 1.

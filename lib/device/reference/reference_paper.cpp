@@ -169,7 +169,7 @@ void scatter_grains(ReferencePaper& p, const DabBox& d, const PaperConstants& k,
 
 // per cell: saturation, deposit (3.4.4), damage (3.4.5)
 void deposit_cells(ReferencePaper& p, const DabBox& d, const DabScratch& s, const PaperConstants& k) {
-  const double inv_ft = 1.0 / (k.Fs + k.Fv);
+  const double inv_ft = 1.0 / (k.Fs + k.Fv);  // over plb_capacity, exactly 1 at hold 0
   const float* df = d.df;
   for (int j = 0; j < d.bh; ++j)
     for (int i = 0; i < d.bw; ++i) {
@@ -183,8 +183,7 @@ void deposit_cells(ReferencePaper& p, const DabBox& d, const DabScratch& s, cons
         p.near_saturation[c]++;
       plb_cell_deposit(s.L[l], s.B[l], double(df[PLB_DF_MSAT]), double(df[PLB_DF_GP]),
                        double(df[PLB_DF_CP]), double(df[PLB_DF_WP]),
-                       k.hold > 0 ? inv_ft / plb_capacity(p.relief[c], k.hold) : inv_ft, &p.G[c], &p.C[c],
-                       &p.W[c], &p.S[c]);
+                       inv_ft / plb_capacity(p.relief[c], k.hold), &p.G[c], &p.C[c], &p.W[c], &p.S[c]);
       if (s.E[l] > 0) p.h[c] = std::min(std::max(p.h[c] - s.E[l], 0.0), 1.0);
     }
 }
