@@ -24,6 +24,8 @@
 # Issue 23 made the shading's spacings lengths on the paper (cells of 127 dpi, scaled by the
 # paper's dpi): the renders at the default dpi stayed byte-identical; church.json's 150 dpi
 # renders and its chart were stored again (mean unchanged at 0.851, mean difference 0.005).
+# Issue 22 gave cube_mass.json's paper the hold (1.5, docs/model.md step 9): cube_mass.png was
+# stored again; every other image stayed byte-identical (their papers keep hold 0).
 # -DCLI=<plumbago> -DSRC=<source root> -DWORK=<scratch folder> [-DUPDATE=ON to store new images]
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})

@@ -19,6 +19,7 @@
 #include "scene/scan.h"
 #include "scene/scene_json.h"
 #include "scene/tone_chart.h"
+#include "model/paper_relief.h"
 #include "support.h"
 
 namespace {
@@ -62,8 +63,10 @@ struct Rendered {
   plb::GreyView img() const { return {paper->width(), paper->height(), I.data()}; }
 };
 
-Rendered render_768(const std::shared_ptr<plb::Device>& dev, const char* name) {
+// hold: the paper's hold where >= 0, else the scene's own.
+Rendered render_768(const std::shared_ptr<plb::Device>& dev, const char* name, double hold = -1) {
   plb::SceneSpec scene = plb::load_scene_file(kScenes + name + ".json");
+  if (hold >= 0) scene.paper.set_float("hold", hold);
   scene.paper_mm = plbtest::paper_mm_for(768, scene.paper.get_float("dpi"));
   Rendered r;
   r.paper = plb::render_scene(dev, scene, {}, nullptr);
@@ -120,22 +123,32 @@ TEST_CASE("mass shading has no direction", "[look][opencl]") {
   // than the paper's own grain lets it (white noise gives about 1.2 in a 128-px window; hatching
   // 3 and more). The paper's heights are measured in the same window: since issue 22 gathered the
   // tooth into clusters, their chance peaks read 1.6-1.9 in these windows, and mass drawn on them
-  // may show what they show (1.55-1.61 measured), but nothing of its strokes beyond that.
+  // may show what they show (1.55-1.61 measured with hold 0), but nothing of its strokes beyond
+  // that. With the paper's hold (cube_mass.json: 1.5) the tone follows the paper's relief, the
+  // heights smoothed over two grains, whose chance peaks are larger (3.2-4.0 measured): the mass
+  // then reads 1.67-2.37, between the heights' and the relief's, and may show the relief's.
   auto dev = plbtest::opencl_device();
-  const Rendered r = render_768(dev, "cube_mass");
-  const auto& heights = *plb::procedural_heights("semi-rough", r.paper->width(), r.paper->height(), 1);
-  int faces = 0;
-  for (const plb::ShadedArea& ar : r.an.areas) {
-    int x, y;
-    if (!window_inside(ar, 128, x, y)) continue;
-    const plb::Anisotropy a = plb::anisotropy(r.img(), x, y, 128);
-    const plb::Anisotropy p = plb::anisotropy({r.paper->width(), r.paper->height(), heights.data()}, x, y, 128);
-    INFO("area " << ar.region << ", window " << x << "," << y << ": anisotropy " << a.ratio << " at " << a.stroke_deg);
-    std::printf("mass window %d,%d: anisotropy %.2f at %.0f (next %.2f at %.0f); the paper's heights %.2f at %.0f\n", x, y, a.ratio, a.stroke_deg, a.second_ratio, a.second_deg, p.ratio, p.stroke_deg);
-    CHECK(a.ratio <= std::max(1.6, p.ratio));
-    ++faces;
+  for (const double hold : {0.0, -1.0}) {
+    const Rendered r = render_768(dev, "cube_mass", hold);
+    const bool held = r.paper->committed().get_float("hold") > 0;
+    const auto& heights = *plb::procedural_heights("semi-rough", r.paper->width(), r.paper->height(), 1);
+    const std::vector<float> relief = plb::paper_relief(heights, r.paper->width(), r.paper->height());
+    int faces = 0;
+    for (const plb::ShadedArea& ar : r.an.areas) {
+      int x, y;
+      if (!window_inside(ar, 128, x, y)) continue;
+      const plb::Anisotropy a = plb::anisotropy(r.img(), x, y, 128);
+      const plb::Anisotropy p = plb::anisotropy({r.paper->width(), r.paper->height(), heights.data()}, x, y, 128);
+      const plb::Anisotropy q = plb::anisotropy({r.paper->width(), r.paper->height(), relief.data()}, x, y, 128);
+      INFO("hold " << held << ", area " << ar.region << ", window " << x << "," << y << ": anisotropy " << a.ratio << " at " << a.stroke_deg);
+      std::printf("mass window %d,%d (hold %s): anisotropy %.2f at %.0f (next %.2f at %.0f); the paper's heights %.2f at %.0f, relief %.2f at %.0f\n",
+                  x, y, held ? "on" : "off", a.ratio, a.stroke_deg, a.second_ratio, a.second_deg, p.ratio, p.stroke_deg, q.ratio, q.stroke_deg);
+      CHECK(a.ratio <= std::max({1.6, p.ratio, held ? q.ratio : 0.0}));
+      ++faces;
+    }
+    CHECK(faces >= 3);  // the cube's three visible faces
+    CHECK(held == (hold < 0));  // the bundled scene draws with the hold
   }
-  CHECK(faces >= 3);  // the cube's three visible faces
 }
 
 TEST_CASE("after every step, each region's tone is near its target, darker targets darker", "[look][tone][opencl]") {
@@ -343,27 +356,28 @@ std::vector<FaceFigures> middle_tone_faces(const Scanned& r) {
 }
 
 TEST_CASE("the paper's hold keeps the tooth in a tone near its capacity", "[look][character][opencl]") {
-  // docs/model.md, step 9: with hold 1.5 the hollows of the paper hold less lead, so cube_mass's
-  // mass-shaded 2H faces, near the lead's capacity, keep the tooth: measured contrast 0.047-0.058,
-  // beta 1.08-1.33, retention 0.32-0.43 (0.032-0.041 contrast with hold 0, the default). Asserted:
-  // contrast 0.045 (issue 22's target), beta in [1.0, 1.8], retention 0.30, the mean tone within
-  // 0.03 of the target, on at least two faces.
+  // docs/model.md, step 9: with the hold the hollows of the paper hold less lead, so cube_mass's
+  // mass-shaded 2H faces, near the lead's capacity, keep the tooth. Measured on the two faces of
+  // a middle tone: contrast 0.032 and 0.041 with hold 0 (the thesis's F_t), 0.058 and 0.047 with
+  // the scene's hold 1.5. Asserted: on each face the hold raises the contrast by at least 0.005
+  // (a tenth of the gain measured), and the tone stays within 0.03 of its target either way.
   auto dev = plbtest::opencl_device();
   plb::SceneSpec scene = plb::load_scene_file(kScenes + std::string("cube_mass.json"));
-  scene.paper.set_float("hold", 1.5);
-  const std::vector<FaceFigures> faces = middle_tone_faces(scan_768(dev, scene));
-  for (const FaceFigures& ff : faces) {
-    const plb::TextureFigures& f = ff.f;
-    std::printf("with the hold: area %d (target %.3f, achieved %.3f): contrast %.4f, beta %.2f, blur retention %.2f\n",
-                ff.region, ff.target, ff.achieved, f.contrast, f.beta, f.blur_retention);
-    INFO("area " << ff.region << ": contrast " << f.contrast << ", beta " << f.beta << ", retention " << f.blur_retention);
-    CHECK(std::fabs(ff.achieved - ff.target) <= 0.03);
-    CHECK(f.contrast >= 0.045);
-    CHECK(f.beta >= 1.0);
-    CHECK(f.beta <= 1.8);
-    CHECK(f.blur_retention >= 0.30);
+  REQUIRE(scene.paper.get_float("hold") == 1.5);
+  const std::vector<FaceFigures> held = middle_tone_faces(scan_768(dev, scene));
+  scene.paper.set_float("hold", 0);
+  const std::vector<FaceFigures> flat = middle_tone_faces(scan_768(dev, scene));
+  REQUIRE(held.size() == flat.size());
+  CHECK(held.size() >= 2);
+  for (size_t i = 0; i < held.size(); ++i) {
+    REQUIRE(held[i].region == flat[i].region);
+    std::printf("area %d: contrast %.4f with hold 0 (achieved %.3f), %.4f with hold 1.5 (achieved %.3f; target %.3f)\n",
+                held[i].region, flat[i].f.contrast, flat[i].achieved, held[i].f.contrast, held[i].achieved, held[i].target);
+    INFO("area " << held[i].region << ": contrast " << flat[i].f.contrast << " -> " << held[i].f.contrast);
+    CHECK(held[i].f.contrast >= flat[i].f.contrast + 0.005);
+    CHECK(std::fabs(flat[i].achieved - flat[i].target) <= 0.03);
+    CHECK(std::fabs(held[i].achieved - held[i].target) <= 0.03);
   }
-  CHECK(faces.size() >= 2);
 }
 
 TEST_CASE("flat mass-shaded faces read as graphite on tooth", "[look][character][opencl]") {
@@ -373,11 +387,10 @@ TEST_CASE("flat mass-shaded faces read as graphite on tooth", "[look][character]
   // default drawing of an OBJ, all on the default paper. A scanned graphite tone has contrast
   // 0.07, beta 1.3-1.5 and blur retention 0.37-0.50 (white noise: beta 0, retention 0.07); the
   // drawings before issue 22 had 0.021, 0.74 and 0.20 on cube_mass's front face. With the
-  // paper's tooth in clusters the faces measure contrast 0.032-0.055, beta 1.36-1.60 and
-  // retention 0.35-0.38. Asserted: the issue's targets for beta ([1.0, 1.8]) and retention
-  // (0.30), each face's mean tone within 0.03 of its target (the render report's interior
-  // mean), and contrast at least 0.03 (the issue's 0.045 is reached on the OBJ's face, 0.055,
-  // not yet on cube_mass's, 0.032 and 0.041, without the paper's hold: the case above).
+  // paper's tooth in clusters, and cube_mass's paper holding (the case above), the faces measure
+  // contrast 0.047-0.058, beta 1.08-1.42 and retention 0.34-0.43. Asserted: the issue's targets,
+  // contrast 0.045, beta in [1.0, 1.8] and retention 0.30, and each face's mean tone within 0.03
+  // of its target (the render report's interior mean).
   auto dev = plbtest::opencl_device();
   int faces = 0;
   for (const std::string& name : {std::string("cube_mass"), std::string("parallelepipeds"), std::string("cube.obj")}) {
@@ -391,7 +404,7 @@ TEST_CASE("flat mass-shaded faces read as graphite on tooth", "[look][character]
       std::printf("texture of %s area %d (target %.3f, achieved %.3f): contrast %.4f, beta %.2f, blur retention %.2f\n",
                   name.c_str(), ff.region, ff.target, ff.achieved, f.contrast, f.beta, f.blur_retention);
       CHECK(std::fabs(ff.achieved - ff.target) <= 0.03);
-      CHECK(f.contrast >= 0.03);
+      CHECK(f.contrast >= 0.045);
       CHECK(f.beta >= 1.0);
       CHECK(f.beta <= 1.8);
       CHECK(f.blur_retention >= 0.30);
