@@ -36,6 +36,15 @@ int progress(void* user, const char* stage, double f) {
   return 1;
 }
 
+// "; built N OpenCL programs in S s beside the stages", where the render built any.
+std::string builds_text(const plumbago::RenderReport& rep) {
+  if (!rep.programsBuilt) return "";
+  char t[128];
+  std::snprintf(t, sizeof t, "; built %llu OpenCL program%s in %.2f s beside the stages",
+                (unsigned long long)rep.programsBuilt, rep.programsBuilt == 1 ? "" : "s", rep.buildSeconds);
+  return t;
+}
+
 }  // namespace
 
 void run_render(const plumbago::Device& dev, const RenderOptions& o) {
@@ -72,13 +81,13 @@ void run_render(const plumbago::Device& dev, const RenderOptions& o) {
     std::fprintf(stderr,
                  "render: wrote %s (%dx%d px, %.1f px/mm) of a paper of %.1f x %.1f mm in %dx%d cells (%.2f per mm): %llu faces, %llu edges; visible %llu faces in %llu regions, %llu edges; "
                  "%llu outline + %llu shading dabs; visibility %.2f s, charts %.2f s, outline %.2f s, shading %.2f s, "
-                 "total %.2f s on %s\n",
+                 "total %.2f s on %s%s\n",
                  o.output.c_str(), rep.outputWidth, rep.outputHeight, rep.outputPixelsPerMm, rep.paperWidthMm,
                  rep.paperHeightMm, rep.width, rep.height, rep.cellsPerMm, (unsigned long long)rep.faces, (unsigned long long)rep.edges,
                  (unsigned long long)rep.visibleFaces, (unsigned long long)rep.visibleRegions,
                  (unsigned long long)rep.visibleEdges, (unsigned long long)rep.outlineDabs,
                  (unsigned long long)rep.shadingDabs, rep.visibilitySeconds, rep.chartSeconds, rep.outlineSeconds,
-                 rep.shadingSeconds, rep.totalSeconds, dev.string("name").c_str());
+                 rep.shadingSeconds, rep.totalSeconds, dev.string("name").c_str(), builds_text(rep).c_str());
   if (!o.quiet && rep.areaToneCount) {
     // how near the drawing came to the tones the lighting asks for (per area in --report)
     double worst = 0, sum = 0;

@@ -31,6 +31,29 @@ TEST_CASE("programs are built once per device and option set", "[errors]") {
   CHECK(once - before <= 1);
 }
 
+TEST_CASE("a program started on a thread is built once, and its failure reaches the caller", "[errors]") {
+  // ClContext::prebuild starts a build on a thread of its own; program() then waits for that
+  // build instead of starting another, and a failed build throws its log at the caller that needs
+  // the program, and is tried again by the next (as a build on the caller's thread is).
+  auto dev = plb::Device::open("opencl");  // a context of its own: nothing built yet
+  plb::ClContext& ctx = plb::cl_context(*dev);
+  const std::string ok = "#define PLB_DAMAGE 0\n#define PLB_LOCAL 64\n#define PLB_PREBUILD_TEST 1";
+  const int before = dev->program_builds();
+  ctx.prebuild(plb::kDabProgram, ok);
+  ctx.prebuild(plb::kDabProgram, ok);  // already started: no second build
+  CHECK(ctx.program(plb::kDabProgram, ok) != nullptr);
+  CHECK(dev->program_builds() == before + 1);
+  CHECK(dev->build_seconds() > 0);
+  const std::string bad = "#define PLB_LOCAL 64\n#error prebuild_failure_marker";
+  ctx.prebuild(plb::kDabProgram, bad);
+  std::string message;
+  CHECK(error_of([&] { ctx.program(plb::kDabProgram, bad); }, &message) == PLB_ERROR_BUILD_FAILED);
+  CHECK(message.find("prebuild_failure_marker") != std::string::npos);
+  CHECK(dev->program_builds() == before + 2);
+  CHECK(error_of([&] { ctx.program(plb::kDabProgram, bad); }) == PLB_ERROR_BUILD_FAILED);
+  CHECK(dev->program_builds() == before + 3);  // tried again
+}
+
 // Run by ctest with OCL_ICD_VENDORS pointing at an empty folder: no platform at all.
 TEST_CASE("no OpenCL platform: opencl is an error, auto falls back", "[noplatform]") {
   CHECK(plb::cl_enumerate().empty());

@@ -597,6 +597,24 @@ TEST_CASE("every assimp test model renders or gives a clear error", "[render3d][
   CHECK(rendered >= files.size() / 2);
 }
 
+TEST_CASE("the render report names the programs a render built and their time", "[render3d][opencl]") {
+  // A render starts the programs it needs (visibility's, the fused kernel's for the paper, the
+  // intensity readback) before it reads the model; on a device that has built none they are
+  // built once, counted and timed in the report, and a second render builds none.
+  auto dev = plb::Device::open("opencl");  // a context of its own
+  const std::string cube = demo_obj("cube");
+  plb::SceneSpec s = shading_scene(cube, "mass", 96);
+  plb::RenderReport first, second;
+  plb::render_scene(dev, s, {}, &first);
+  INFO("first render: " << first.programs_built << " programs in " << first.build_seconds << " s");
+  CHECK(first.programs_built == 3);
+  CHECK(first.build_seconds > 0);
+  CHECK(dev->program_builds() == 3);  // the programs started early are the ones the render used
+  plb::render_scene(dev, s, {}, &second);
+  CHECK(second.programs_built == 0);
+  CHECK(second.build_seconds == 0);
+}
+
 TEST_CASE("hard scenes: camera inside the model, model behind the camera", "[render3d][robust][opencl]") {
   auto dev = opencl_device();
   const std::string cube = demo_obj("cube");

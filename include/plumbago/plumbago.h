@@ -627,6 +627,13 @@ typedef struct PlbRenderReport {
      plbGetCacheInfo); a step's chart from the device's memory counts in neither */
   uint64_t chartsBuilt;    /* charts simulated by this render */
   uint64_t chartsFromDisk; /* charts read from the disk cache */
+  /* added after 0.1.0, like outlineStrokes: the OpenCL programs this render built (none once a
+     device has built them; PoCL keeps them on disk, so a second process builds them from its
+     cache in a fraction of the time). A render starts the programs it needs on threads of their
+     own before it reads the model, so the builds run beside the stages: buildSeconds is their
+     wall time summed, part of (not added to) the stages' times */
+  uint64_t programsBuilt;
+  double buildSeconds;
 } PlbRenderReport;
 
 /* Fills options with the defaults (and its size field). */

@@ -35,9 +35,13 @@ class Device {
   // Returns a paper state held by this device; throws PLB_ERROR_OUT_OF_MEMORY when it cannot fit.
   virtual std::unique_ptr<PaperState> new_paper(int width, int height) const = 0;
   virtual VisibilityResult compute_visibility(const VisibilityInput& in) const = 0;
-  // Kernel programs built so far and the last build's wall time (none on the host).
+  // Kernel programs built so far, the last build's wall time and every build's, summed (none on
+  // the host).
   virtual int program_builds() const { return 0; }
   virtual double last_build_seconds() const { return 0; }
+  virtual double build_seconds() const { return 0; }
+  // Starts building, beside the caller's work, what visibility will need (nothing on the host).
+  virtual void prebuild_visibility() const {}
 
   // Results simulated on this device (tone value charts), bounded; see result_cache.h.
   ResultCache& results() const { return results_; }

@@ -49,6 +49,11 @@ class Paper {
   ParamSet pending{"paper"};
   void commit();
   void clear();
+  // Starts building, beside the caller's work, what drawing on the committed paper will need
+  // (PaperState::prebuild); does nothing before the first commit.
+  void prebuild() {
+    if (state_) state_->prebuild();
+  }
   // Applies the batch's dabs in order (in chunks, so huge batches need bounded memory).
   void apply(const DabBatch& batch);
   // Copies a field; out holds width*height floats.

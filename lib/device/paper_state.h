@@ -43,6 +43,9 @@ class PaperState {
   // Sets the relief (paper_relief) of the heights as made, where the effects ask for it and a
   // commit turned the hold on without a reset (a reset makes it from the heights it is given).
   virtual void set_relief(const Heights& /*heights*/) {}
+  // Starts building, beside the caller's work, what drawing on this paper will need (OpenCL
+  // programs); nothing where nothing is built.
+  virtual void prebuild() {}
   // Applies prepared dabs in order.
   virtual void apply(const PreparedBatch& batch, const PaperConstants& k) = 0;
   // Copies a field (width*height floats) to out.

@@ -282,6 +282,10 @@ std::unique_ptr<Paper> render_scene(const std::shared_ptr<Device>& device, const
   };
   progress("model", 0);
   Mesh mesh;
+  // the programs visibility needs build while the model is read and planned
+  const int builds0 = device->program_builds();
+  const double build_s0 = device->build_seconds();
+  device->prebuild_visibility();
   try {
     mesh = load_obj(scene.model, scene.up);
   } catch (const Error& e) {
@@ -311,6 +315,7 @@ std::unique_ptr<Paper> render_scene(const std::shared_ptr<Device>& device, const
     if (scene.confined && e.code() == PLB_ERROR_IO) fail(e.code(), "cannot read the paper's height image");
     throw;
   }
+  paper->prebuild();  // the drawing's programs, beside visibility and the charts
   progress("visibility", 0.01);
   AnalysisOptions ao;
   ao.crease_angle = scene.crease_angle, ao.coplanar_angle = scene.coplanar_angle, ao.shadows = scene.light.shadows;
@@ -332,6 +337,8 @@ std::unique_ptr<Paper> render_scene(const std::shared_ptr<Device>& device, const
   rep.area_tones = area_report(*paper, scene, an, charts);
   rep.area_tone_count = rep.area_tones.size();
   rep.total_seconds = seconds_since(t0);
+  rep.programs_built = size_t(device->program_builds() - builds0);
+  rep.build_seconds = device->build_seconds() - build_s0;
   rep.device_bytes = paper->bytes();
   if (report) *report = rep;
   return paper;

@@ -47,7 +47,9 @@
   X(cellsPerMm, cells_per_mm, double, double, "paper/cells_per_mm", "paper cells (grains) per mm")   \
   X(outputPixelsPerMm, output_pixels_per_mm, double, double, "output/pixels_per_mm", "output pixels per mm of paper") \
   X(chartsBuilt, charts_built, size_t, uint64_t, "charts/built", "tone value charts simulated by this render")         \
-  X(chartsFromDisk, charts_from_disk, size_t, uint64_t, "charts/from_disk", "tone value charts read from the disk cache")
+  X(chartsFromDisk, charts_from_disk, size_t, uint64_t, "charts/from_disk", "tone value charts read from the disk cache") \
+  X(programsBuilt, programs_built, size_t, uint64_t, "programs/built", "OpenCL programs built by this render")          \
+  X(buildSeconds, build_seconds, double, double, "seconds/build", "wall time of those builds, summed (beside the stages)")
 
 namespace plb {
 

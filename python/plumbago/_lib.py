@@ -144,6 +144,8 @@ class RenderReport(ctypes.Structure):
         ("outputPixelsPerMm", ctypes.c_double),
         ("chartsBuilt", ctypes.c_uint64),
         ("chartsFromDisk", ctypes.c_uint64),
+        ("programsBuilt", ctypes.c_uint64),
+        ("buildSeconds", ctypes.c_double),
     ]
 
 

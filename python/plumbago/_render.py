@@ -77,6 +77,8 @@ class RenderReport:
     output_pixels_per_mm: float
     charts_built: int
     charts_from_disk: int
+    programs_built: int
+    build_seconds: float
     json_text: str = field(default="", repr=False)
     strokes: Optional[StrokeSet] = field(default=None, repr=False)  # render(..., strokes=True)
 

@@ -16,6 +16,8 @@ class ClDevice final : public Device {
   VisibilityResult compute_visibility(const VisibilityInput& in) const override;
   int program_builds() const override { return ctx_->builds(); }
   double last_build_seconds() const override { return ctx_->last_build_seconds(); }
+  double build_seconds() const override { return ctx_->build_seconds(); }
+  void prebuild_visibility() const override { ctx_->prebuild(kRasterProgram, ""); }
   ClContext& context() const { return *ctx_; }
 
  private:

@@ -109,11 +109,35 @@ class ClPaper final : public PaperState {
     if (fx_.hold) upload_relief(heights);
   }
 
+  // The programs a drawing on this paper will use, started on threads of their own: the fused
+  // kernel for pencil batches (damage where the paper takes it, the narrow fan that strokes of
+  // ordinary tips use) and the intensity readback.
+  void prebuild() override {
+    ctx_->prebuild(kDabProgram, fused_defines(fx_.damage || fx_.all, false, true, fx_.hold && rel_.get()));
+    ctx_->prebuild(kReadbackProgram, intensity_defines());
+  }
+
+  static std::string intensity_defines() {
+    return "#define PLB_LOCAL " + std::to_string(kLocalSize);
+  }
+
+  // The defines of the fused kernel for a batch (apply_fused): its effects, the work-group's
+  // size, the vector width, the fan's integers and the hold.
+  std::string fused_defines(bool damage, bool tools, bool narrow, bool hold) const {
+    const bool cpu = (ctx_->info.type & CL_DEVICE_TYPE_CPU) != 0;
+    const int V = fused_vector_width(ctx_->info);
+    const int local_size = cpu ? 1 : int(std::min<size_t>(64, ctx_->info.max_work_group));
+    return effect_defines(damage, tools) + "\n#define PLB_LOCAL " + std::to_string(local_size) +
+           "\n#define PLB_VW " + std::to_string(V) + "\n#define PLB_GREAL float" +
+           (V > 1 ? std::to_string(V) : std::string()) + "\n#define PLB_NARROW " + (narrow ? "1" : "0") +
+           "\n#define PLB_HOLD " + (hold ? "1" : "0");
+  }
+
   // The effect defines of a batch's kernels (PLB_DAMAGE, PLB_TOOLS, PLB_SATURATION, PLB_CONST_H).
-  std::string effect_defines(const PreparedBatch& b) const {
+  std::string effect_defines(bool damage, bool tools) const {
     const bool all = fx_.all;
-    std::string d = std::string("#define PLB_DAMAGE ") + (all || b.any_damage ? "1" : "0") +
-                    "\n#define PLB_TOOLS " + (all || b.any_tool ? "1" : "0") +
+    std::string d = std::string("#define PLB_DAMAGE ") + (all || damage ? "1" : "0") +
+                    "\n#define PLB_TOOLS " + (all || tools ? "1" : "0") +
                     "\n#define PLB_SATURATION " + (S_.get() ? "1" : "0");
     if (!hgt_.get()) {
       char v[64];
@@ -181,10 +205,7 @@ class ClPaper final : public PaperState {
     if (scratch_.bytes() < scratch) scratch_ = ClBuffer(*ctx_, scratch);
     if (b.any_damage && !hgt_.get()) fail(PLB_ERROR_UNKNOWN, "damage on paper configured without heights");
     if (!tools_.get()) tools_ = ClBuffer(*ctx_, 4);
-    std::string defines = effect_defines(b) + "\n#define PLB_LOCAL " + std::to_string(local_size) +
-                          "\n#define PLB_VW " + std::to_string(V) + "\n#define PLB_GREAL float" +
-                          (V > 1 ? std::to_string(V) : std::string()) + "\n#define PLB_NARROW " + (narrow ? "1" : "0") +
-                          "\n#define PLB_HOLD " + (k.hold > 0 && rel_.get() ? "1" : "0");
+    const std::string defines = fused_defines(b.any_damage, b.any_tool, narrow, k.hold > 0 && rel_.get());
     cl_kernel kern = ctx_->kernel(kDabProgram, defines, "plb_apply_fused");
     cl_uint a = set_args(kern, field(hgt_), field(G_), field(C_), field(W_), field(S_), cl_int(w_), cl_int(h_),
                          di_, df_, vxy_, vv_, start_, count_, order_);
@@ -222,9 +243,7 @@ class ClPaper final : public PaperState {
       case PLB_FIELD_SATURATION: src = &S_; break;
       case PLB_FIELD_INTENSITY: {
         tmp = ClBuffer(*ctx_, bytes);
-        cl_kernel kern = ctx_->kernel(
-            kDabProgram, "#define PLB_DAMAGE 0\n#define PLB_TOOLS 0\n#define PLB_LOCAL " + std::to_string(kLocalSize),
-            "plb_intensity_field");
+        cl_kernel kern = ctx_->kernel(kReadbackProgram, intensity_defines(), "plb_intensity_field");
         set_args(kern, G_, tmp, cl_int(cells), cl_float(Ft));
         size_t local = kLocalSize;
         size_t global = (cells + local - 1) / local * local;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <sstream>
+#include <thread>
 
 #if defined(__linux__)
 #include <sys/mman.h>
@@ -122,25 +123,89 @@ ClContext::ClContext(const ClDeviceInfo& i) : info(i) {
 
 ClContext::~ClContext() {
   for (auto& k : kernels_) clReleaseKernel(k.second);
-  for (auto& p : programs_) clReleaseProgram(p.second);
+  for (auto& p : programs_) {
+    try {
+      clReleaseProgram(p.second.get());  // waits for a build still running
+    } catch (...) {  // a failed build left no program
+    }
+  }
   if (queue) clReleaseCommandQueue(queue);
   if (context) clReleaseContext(context);
 }
 
-cl_program ClContext::program(const ClFiles& files, const std::string& defines,
-                              const std::string& extra_source) {
-  const std::string key = cache_key(files) + "\n" + defines + "\n//extra\n" + extra_source;
-  auto it = programs_.find(key);
-  if (it != programs_.end()) return it->second;
+namespace {
+
+std::string program_key(const std::string& files_key, const std::string& defines, const std::string& extra) {
+  return files_key + "\n" + defines + "\n//extra\n" + extra;
+}
+
+std::string program_source(const ClFiles& files, const std::string& defines, const std::string& extra) {
   std::string src =
       "#define PLB_REAL float\n#define PLB_LONG long\n#define PLB_INLINE static inline\n"
       "#define PLB_FMIN min\n#define PLB_FMAX max\n" + defines + "\n";
   for (const auto& f : files) src += "// ---- " + f + "\n" + source_text(f) + "\n";
-  src += extra_source;
-  cl_program prog = build(src);
-  ++builds_;
-  programs_[key] = prog;
-  return prog;
+  return src + extra;
+}
+
+}  // namespace
+
+cl_program ClContext::program(const ClFiles& files, const std::string& defines,
+                              const std::string& extra_source) {
+  const std::string key = program_key(cache_key(files), defines, extra_source);
+  return start(key, program_source(files, defines, extra_source), true).get();
+}
+
+void ClContext::prebuild(const ClFiles& files, const std::string& defines) {
+  start(program_key(cache_key(files), defines, ""), program_source(files, defines, ""), false);
+}
+
+std::shared_future<cl_program> ClContext::start(const std::string& key, std::string source, bool wait) {
+  std::shared_future<cl_program> f;
+  std::promise<cl_program> made;
+  {
+    std::lock_guard<std::mutex> g(programs_mutex_);
+    auto it = programs_.find(key);
+    if (it != programs_.end()) {
+      // a failed build is tried again by the next caller that needs it (its log may differ)
+      bool failed = false;
+      if (wait && it->second.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+        try {
+          it->second.get();
+        } catch (...) {
+          failed = true;
+        }
+      }
+      if (!failed) return it->second;
+      programs_.erase(it);
+    }
+    f = made.get_future().share();
+    programs_[key] = f;
+  }
+  auto run = [this, src = std::move(source)](std::promise<cl_program> p) {
+    try {
+      p.set_value(build(src));
+    } catch (...) {
+      p.set_exception(std::current_exception());
+    }
+  };
+  if (wait) run(std::move(made));
+  else std::thread(run, std::move(made)).detach();
+  return f;
+}
+
+int ClContext::builds() const {
+  std::lock_guard<std::mutex> g(programs_mutex_);
+  return builds_;
+}
+
+double ClContext::last_build_seconds() const {
+  std::lock_guard<std::mutex> g(programs_mutex_);
+  return last_build_seconds_;
+}
+
+double ClContext::build_seconds() const {
+  std::lock_guard<std::mutex> g(programs_mutex_);
+  return build_seconds_;
 }
 
 cl_program ClContext::build(const std::string& src) {
@@ -153,7 +218,11 @@ cl_program ClContext::build(const std::string& src) {
   auto t0 = std::chrono::steady_clock::now();
   // Subnormals are flushed: they only arise in decaying tool buffers, where they are slow.
   err = clBuildProgram(prog, 1, &dev, "-cl-std=CL1.2 -cl-denorms-are-zero", nullptr, nullptr);
-  last_build_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  {
+    std::lock_guard<std::mutex> g(programs_mutex_);
+    last_build_seconds_ = took, build_seconds_ += took, ++builds_;
+  }
   if (err != CL_SUCCESS) {
     size_t n = 0;
     clGetProgramBuildInfo(prog, dev, CL_PROGRAM_BUILD_LOG, 0, nullptr, &n);

@@ -5,6 +5,7 @@
 #include <CL/cl.h>
 
 #include <cstdint>
+#include <future>
 #include <map>
 #include <mutex>
 #include <string>
@@ -30,7 +31,10 @@ void cl_check(cl_int err, const char* what);
 
 // The files of cl/ a program is built from, in order.
 using ClFiles = std::vector<std::string>;
-inline const ClFiles kDabProgram{"shared.h", "model.cl", "dab.cl", "readback.cl"};
+inline const ClFiles kDabProgram{"shared.h", "model.cl", "dab.cl"};
+// The intensity readback on its own: a render needs it with the fused kernel, and without
+// dab.cl it builds in a fraction of the time (a cold PoCL cache: 0.2 s against 0.7 s).
+inline const ClFiles kReadbackProgram{"shared.h", "model.cl", "readback.cl"};
 inline const ClFiles kRasterProgram{"shared.h", "triangle.h", "raster.cl"};
 
 class ClContext {
@@ -45,23 +49,33 @@ class ClContext {
   // use it to check the failure path).
   cl_program program(const ClFiles& files, const std::string& defines,
                      const std::string& extra_source = "");
+  // Starts building that program on a thread of its own, unless it is built or being built:
+  // program() then waits for it (and throws what the build threw). Renders start the programs
+  // they will need before the host parses and plans, so that builds run beside that work and
+  // beside each other (PoCL builds programs on several threads at once).
+  void prebuild(const ClFiles& files, const std::string& defines);
   // Returns a kernel of a cached program (kernels are cached too; use under lock()).
   cl_kernel kernel(const ClFiles& files, const std::string& defines, const char* name);
   std::mutex& lock() { return mutex_; }
-  int builds() const { return builds_; }
-  double last_build_seconds() const { return last_build_seconds_; }
+  int builds() const;
+  double last_build_seconds() const;
+  // The wall time of every build so far, summed (builds on other threads included).
+  double build_seconds() const;
 
   const ClDeviceInfo info;
   cl_context context = nullptr;
   cl_command_queue queue = nullptr;
 
  private:
+  // The program of a key, built here (wait) or on a thread of its own (!wait).
+  std::shared_future<cl_program> start(const std::string& key, std::string source, bool wait);
   cl_program build(const std::string& source);
   std::mutex mutex_;
-  std::map<std::string, cl_program> programs_;
+  mutable std::mutex programs_mutex_;  // programs_ and the build figures
+  std::map<std::string, std::shared_future<cl_program>> programs_;
   std::map<std::string, cl_kernel> kernels_;
   int builds_ = 0;
-  double last_build_seconds_ = 0;
+  double last_build_seconds_ = 0, build_seconds_ = 0;
 };
 
 // Owns one cl_mem.
