@@ -23,7 +23,10 @@
 # Scenes and models are drawn as a new user would: `render IN --size 768`, defaults otherwise;
 # photographs with `image IN`, defaults. $BEFORE_LABEL and $AFTER_LABEL name the rows (default
 # "before" and "after"; docs/look.md names the commits used). $PLUMBAGO_SHEETS picks some of the
-# sheets: "scenes models photos" (the default) or part of it.
+# sheets: "scenes models photos" (the default) or part of it. $BEFORE_SCENES is the folder of the
+# bundled scenes the before build draws (default examples/scenes; give the before build's own
+# tree's examples/scenes where the scene files changed since, e.g. a scene that sets a parameter
+# the before build lacks).
 set -euo pipefail
 before=$1 after=$2 out_dir=${3:-docs/images}
 obj_dir=${PLUMBAGO_OBJ_DIR:-/usr/share/assimp/models/OBJ}
@@ -31,6 +34,7 @@ photo_dir=${PLUMBAGO_PHOTO_DIR:-/tmp/skimg/skimage/data}
 photo1=${PLUMBAGO_PHOTO1:-$photo_dir/camera.png}
 photo2=${PLUMBAGO_PHOTO2:-$photo_dir/coffee.png}
 before_label=${BEFORE_LABEL:-before} after_label=${AFTER_LABEL:-after}
+before_scenes=${BEFORE_SCENES:-examples/scenes}  # the before build's own bundled scenes
 h=384 crop=128 zoom=3 gap=12 band=26  # panel height, crop side (drawing pixels), its zoom,
                                       # white between panels, label band height
 font=/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf  # as examples/labels.cpp looks for it
@@ -113,8 +117,11 @@ sheet() {
     k=${n%% *}
     for who in before after; do
       cli=${!who}
+      local in=$file
+      # the before build draws the bundled scenes as its own tree had them
+      [ "$who" = before ] && [ "${file#examples/scenes/}" != "$file" ] && in=$before_scenes/${file#examples/scenes/}
       if [ "$how" = render ]; then
-        "$cli" render "$file" --size 768 -q -o "$work/$who-$k.png"
+        "$cli" render "$in" --size 768 -q -o "$work/$who-$k.png"
       else
         "$cli" image "$file" -q -o "$work/$who-$k.png"
       fi
