@@ -15,6 +15,7 @@
 
 #include "scene/demo_models.h"
 #include "core/errors.h"
+#include "device/opencl/cl_device.h"
 #include "scene/render.h"
 #include "scene/scene_json.h"
 #include "support.h"
@@ -613,6 +614,15 @@ TEST_CASE("the render report names the programs a render built and their time", 
   plb::render_scene(dev, s, {}, &second);
   CHECK(second.programs_built == 0);
   CHECK(second.build_seconds == 0);
+  // a render that fails once its builds are under way leaves none running: cancelled as
+  // visibility starts, just after the paper's programs were started (a fresh device again, so
+  // that they are built, not found; each takes 0.1 s or more even from PoCL's cache)
+  auto fresh = plb::Device::open("opencl");
+  plb::RenderCallbacks cancel;
+  cancel.progress = [](const std::string& stage, double) { return stage != "visibility"; };
+  CHECK(error_of([&] { plb::render_scene(fresh, s, cancel, nullptr); }) == PLB_ERROR_CANCELLED);
+  CHECK(plb::cl_context(*fresh).builds_running() == 0);
+  CHECK(fresh->program_builds() == 3);  // the three were started, and all have finished
 }
 
 TEST_CASE("hard scenes: camera inside the model, model behind the camera", "[render3d][robust][opencl]") {

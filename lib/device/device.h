@@ -42,6 +42,8 @@ class Device {
   virtual double build_seconds() const { return 0; }
   // Starts building, beside the caller's work, what visibility will need (nothing on the host).
   virtual void prebuild_visibility() const {}
+  // Waits until no build started beside the caller's work is running.
+  virtual void wait_builds() const {}
 
   // Results simulated on this device (tone value charts), bounded; see result_cache.h.
   ResultCache& results() const { return results_; }

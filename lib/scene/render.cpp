@@ -285,6 +285,11 @@ std::unique_ptr<Paper> render_scene(const std::shared_ptr<Device>& device, const
   // the programs visibility needs build while the model is read and planned
   const int builds0 = device->program_builds();
   const double build_s0 = device->build_seconds();
+  // a render that fails leaves no build running behind it (a caller may exit at once)
+  struct WaitBuilds {
+    const Device& device;
+    ~WaitBuilds() { device.wait_builds(); }
+  } wait_builds{*device};
   device->prebuild_visibility();
   try {
     mesh = load_obj(scene.model, scene.up);

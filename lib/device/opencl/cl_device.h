@@ -18,6 +18,7 @@ class ClDevice final : public Device {
   double last_build_seconds() const override { return ctx_->last_build_seconds(); }
   double build_seconds() const override { return ctx_->build_seconds(); }
   void prebuild_visibility() const override { ctx_->prebuild(kRasterProgram, ""); }
+  void wait_builds() const override { ctx_->wait_builds(); }
   ClContext& context() const { return *ctx_; }
 
  private:

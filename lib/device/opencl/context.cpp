@@ -193,6 +193,22 @@ std::shared_future<cl_program> ClContext::start(const std::string& key, std::str
   return f;
 }
 
+void ClContext::wait_builds() const {
+  std::vector<std::shared_future<cl_program>> running;
+  {
+    std::lock_guard<std::mutex> g(programs_mutex_);
+    for (const auto& p : programs_) running.push_back(p.second);
+  }
+  for (const auto& f : running) f.wait();
+}
+
+int ClContext::builds_running() const {
+  std::lock_guard<std::mutex> g(programs_mutex_);
+  int n = 0;
+  for (const auto& p : programs_) n += p.second.wait_for(std::chrono::seconds(0)) != std::future_status::ready;
+  return n;
+}
+
 int ClContext::builds() const {
   std::lock_guard<std::mutex> g(programs_mutex_);
   return builds_;

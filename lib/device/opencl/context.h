@@ -54,6 +54,10 @@ class ClContext {
   // they will need before the host parses and plans, so that builds run beside that work and
   // beside each other (PoCL builds programs on several threads at once).
   void prebuild(const ClFiles& files, const std::string& defines);
+  // Waits until no build started by prebuild is running (their results stay for program()).
+  void wait_builds() const;
+  // Builds under way now.
+  int builds_running() const;
   // Returns a kernel of a cached program (kernels are cached too; use under lock()).
   cl_kernel kernel(const ClFiles& files, const std::string& defines, const char* name);
   std::mutex& lock() { return mutex_; }
