@@ -15,7 +15,6 @@
 
 #include "scene/demo_models.h"
 #include "core/errors.h"
-#include "device/opencl/cl_device.h"
 #include "scene/render.h"
 #include "scene/scene_json.h"
 #include "support.h"
@@ -621,7 +620,7 @@ TEST_CASE("the render report names the programs a render built and their time", 
   plb::RenderCallbacks cancel;
   cancel.progress = [](const std::string& stage, double) { return stage != "visibility"; };
   CHECK(error_of([&] { plb::render_scene(fresh, s, cancel, nullptr); }) == PLB_ERROR_CANCELLED);
-  CHECK(plb::cl_context(*fresh).builds_running() == 0);
+  CHECK(fresh->builds_running() == 0);
   CHECK(fresh->program_builds() == 3);  // the three were started, and all have finished
 }
 

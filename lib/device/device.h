@@ -42,8 +42,9 @@ class Device {
   virtual double build_seconds() const { return 0; }
   // Starts building, beside the caller's work, what visibility will need (nothing on the host).
   virtual void prebuild_visibility() const {}
-  // Waits until no build started beside the caller's work is running.
+  // Waits until no build started beside the caller's work is running; builds under way now.
   virtual void wait_builds() const {}
+  virtual int builds_running() const { return 0; }
 
   // Results simulated on this device (tone value charts), bounded; see result_cache.h.
   ResultCache& results() const { return results_; }

@@ -19,6 +19,7 @@ class ClDevice final : public Device {
   double build_seconds() const override { return ctx_->build_seconds(); }
   void prebuild_visibility() const override { ctx_->prebuild(kRasterProgram, ""); }
   void wait_builds() const override { ctx_->wait_builds(); }
+  int builds_running() const override { return ctx_->builds_running(); }
   ClContext& context() const { return *ctx_; }
 
  private:
