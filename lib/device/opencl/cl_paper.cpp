@@ -113,7 +113,7 @@ class ClPaper final : public PaperState {
   // kernel for pencil batches (damage where the paper takes it, the narrow fan that strokes of
   // ordinary tips use) and the intensity readback.
   void prebuild() override {
-    ctx_->prebuild(kDabProgram, fused_defines(fx_.damage || fx_.all, false, true, fx_.hold && rel_.get()));
+    ctx_->prebuild(kDabProgram, fused_defines(fx_.damage, false, true, fx_.hold && rel_.get()));
     ctx_->prebuild(kReadbackProgram, intensity_defines());
   }
 

@@ -151,15 +151,14 @@ std::string program_source(const ClFiles& files, const std::string& defines, con
 
 cl_program ClContext::program(const ClFiles& files, const std::string& defines,
                               const std::string& extra_source) {
-  const std::string key = program_key(cache_key(files), defines, extra_source);
-  return start(key, program_source(files, defines, extra_source), true).get();
+  return start(files, defines, extra_source, true).get();
 }
 
-void ClContext::prebuild(const ClFiles& files, const std::string& defines) {
-  start(program_key(cache_key(files), defines, ""), program_source(files, defines, ""), false);
-}
+void ClContext::prebuild(const ClFiles& files, const std::string& defines) { start(files, defines, "", false); }
 
-std::shared_future<cl_program> ClContext::start(const std::string& key, std::string source, bool wait) {
+std::shared_future<cl_program> ClContext::start(const ClFiles& files, const std::string& defines,
+                                                const std::string& extra, bool wait) {
+  const std::string key = program_key(cache_key(files), defines, extra);
   std::shared_future<cl_program> f;
   std::promise<cl_program> made;
   {
@@ -181,9 +180,11 @@ std::shared_future<cl_program> ClContext::start(const std::string& key, std::str
     f = made.get_future().share();
     programs_[key] = f;
   }
-  auto run = [this, src = std::move(source)](std::promise<cl_program> p) {
+  // the source is put together only for a build (a program found needs none), and what that
+  // throws reaches the caller as a failed build's error does
+  auto run = [this, files, defines, extra](std::promise<cl_program> p) {
     try {
-      p.set_value(build(src));
+      p.set_value(build(program_source(files, defines, extra)));
     } catch (...) {
       p.set_exception(std::current_exception());
     }

@@ -71,8 +71,10 @@ class ClContext {
   cl_command_queue queue = nullptr;
 
  private:
-  // The program of a key, built here (wait) or on a thread of its own (!wait).
-  std::shared_future<cl_program> start(const std::string& key, std::string source, bool wait);
+  // The program of these files, defines and extra source: found, or built here (wait) or on a
+  // thread of its own (!wait).
+  std::shared_future<cl_program> start(const ClFiles& files, const std::string& defines,
+                                       const std::string& extra, bool wait);
   cl_program build(const std::string& source);
   std::mutex mutex_;
   mutable std::mutex programs_mutex_;  // programs_ and the build figures
