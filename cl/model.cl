@@ -152,7 +152,7 @@ PLB_INLINE void plb_cell_deposit(PLB_GREAL L, PLB_GREAL B, PLB_REAL msat, PLB_RE
                                  PLB_REAL cp, PLB_REAL wp, PLB_GREAL inv_cap,
                                  PLB_GREAL* G, PLB_GREAL* C, PLB_GREAL* W, PLB_GREAL* S) {
   PLB_GREAL T = *G + *C + *W; /* eq. 3.15 */
-  *S = (T >= L && L > (PLB_GREAL)0) ? PLB_FMAX(*S * msat, (PLB_GREAL)PLB_SAT_FLOOR) : *S;
+  *S = ((T >= L) & (L > (PLB_GREAL)0)) ? PLB_FMAX(*S * msat, (PLB_GREAL)PLB_SAT_FLOOR) : *S;
   PLB_GREAL room = PLB_FMAX((PLB_GREAL)1 - T * inv_cap, (PLB_GREAL)0);
   PLB_GREAL dep = B * *S * room;
   *G += gp * dep;

@@ -251,9 +251,30 @@ std::string check_scenes(const BenchOptions& o, const std::vector<std::string>& 
   return dir;
 }
 
-// The reference runs exact only.
-std::vector<std::string> device_modes(const std::string& device, const std::vector<std::string>& modes) {
+// The reference and the loop run exact only; the loop only the drawing workloads (a render's
+// other stages are not its to bound).
+std::vector<std::string> device_modes(const std::string& device, const std::vector<std::string>& modes,
+                                      const std::string& workload) {
+  if (device == "loop") {
+    const bool drawing = workload == "hatching-200" || workload == "hatching-10k" || workload == "mass";
+    return drawing ? std::vector<std::string>{"exact"} : std::vector<std::string>{};
+  }
   return device == "reference" ? std::vector<std::string>{"exact"} : modes;
+}
+
+// The summary lines of a workload: exact against the reference's speed and the loop's time.
+void print_ratios(const std::vector<Row>& rows, const std::string& w) {
+  double tref = 0, texact = 0, tloop = 0, gloop = 0;
+  for (const auto& r : rows)
+    if (r.workload == w) {
+      if (r.device == "reference") tref = r.r.seconds;
+      else if (r.device == "loop") tloop = r.r.seconds, gloop = r.r.grains / r.r.seconds;
+      else if (r.mode == "exact") texact = r.r.seconds;
+    }
+  if (tref > 0 && texact > 0) std::printf("%-13s exact on the device: %.2fx the reference's speed\n", w.c_str(), tref / texact);
+  if (tloop > 0 && texact > 0)
+    std::printf("%-13s exact on the device: %.2fx the loop's time (the loop: %.3g grains/s on one thread)\n", w.c_str(),
+                texact / tloop, gloop);
 }
 
 // The workloads x modes table; errors against the first (exact) run of each workload.
@@ -268,9 +289,10 @@ std::vector<Row> run_table(const BenchOptions& o, const std::vector<std::string>
   for (const auto& w : workloads) {
     std::vector<float> exact;
     for (const auto& d : devices)
-      for (const auto& mode : device_modes(d.first, modes)) {
+      for (const auto& mode : device_modes(d.first, modes, w)) {
         Row row;
-        row.workload = w, row.mode = mode, row.device = d.first == "reference" ? "reference" : "device";
+        row.workload = w, row.mode = mode;
+        row.device = (d.first == "reference" || d.first == "loop") ? d.first : "device";
         const double c0 = cpu_seconds();
         const auto t0 = Clock::now();
         row.r = run_workload(w, d.second, mode, o.quick, o.seed, scenes);
@@ -285,13 +307,7 @@ std::vector<Row> run_table(const BenchOptions& o, const std::vector<std::string>
         std::fflush(stdout);
         rows.push_back(std::move(row));
       }
-    double tref = 0, texact = 0;
-    for (const auto& r : rows)
-      if (r.workload == w) {
-        if (r.device == "reference") tref = r.r.seconds;
-        else if (r.mode == "exact") texact = r.r.seconds;
-      }
-    if (tref > 0 && texact > 0) std::printf("%-13s exact on the device: %.2fx the reference's speed\n", w.c_str(), tref / texact);
+    print_ratios(rows, w);
   }
   return rows;
 }
@@ -411,11 +427,12 @@ int run_bench(const BenchOptions& o) {
   }
   DeviceList devices = {{name, dev}};
   if (o.reference) devices.push_back({"reference", plumbago::Device("reference")});
+  if (o.loop) devices.push_back({"loop", plumbago::Device("host")});
   // Warm-up: every workload and mode once, small, so the timed runs find every kernel variant
   // built (PoCL compiles each set of effect defines and each local size once per process).
   for (const auto& w : workloads)
     for (const auto& d : devices)
-      for (const auto& mode : device_modes(d.first, modes))
+      for (const auto& mode : device_modes(d.first, modes, w))
         if (d.first != "reference") run_workload(w, d.second, mode, true, o.seed, scenes);
   const std::vector<Row> rows = run_table(o, workloads, modes, devices, name, scenes);
   nlohmann::json scaling = nlohmann::json::array();

@@ -1,5 +1,7 @@
 // `plumbago bench`: what accuracy costs in time (docs/accuracy.md). One table, measured in one
-// run, of workloads x accuracy modes on a device, with the host reference on the same work.
+// run, of workloads x accuracy modes on a device, with the host reference on the same work and,
+// on the drawing workloads, the host loop (the same float arithmetic in a loop on one thread:
+// the bound the fused kernel is measured against).
 #pragma once
 #include <string>
 #include <vector>
@@ -11,6 +13,7 @@ struct BenchOptions {
   std::vector<std::string> modes{"exact", "sparse:2", "sparse:4", "sparse:16"};
   std::vector<std::string> workloads;  // empty = all
   bool reference = true;             // also time the host reference
+  bool loop = true;                  // also time the host loop (the kernel's bound) on the drawing workloads
   bool scaling = true;               // paper 512..4096 and strokes 1,000..100,000
   bool quick = false;                // smaller workloads (a smoke run)
   bool figures = true;               // commit 4096², swatch sheet, scenes at 768 and church at 2048

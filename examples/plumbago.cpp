@@ -294,6 +294,7 @@ Command bench_command(CLI::App& app) {
           "LIST"));
   bench_cmd->add_flag("--quick", bo.quick, "small versions of every workload (a smoke run)");
   bench_cmd->add_flag("!--no-reference", bo.reference, "skip the host reference");
+  bench_cmd->add_flag("!--no-loop", bo.loop, "skip the host loop, the kernel's bound (drawing workloads)");
   bench_cmd->add_flag("!--no-scaling", bo.scaling, "skip the scaling runs");
   bench_cmd->add_flag("!--no-figures", bo.figures, "skip the figures (4096² commit, swatch sheet, scenes at 768, church at 2048)");
   bench_cmd->add_option("--json", bo.json, "also write the results as JSON");

@@ -330,6 +330,15 @@ run(0 bench --quick --workloads hatching-200,image-1mp --modes sparse:4 --no-sca
 if(NOT last_out MATCHES "sparse:4" OR NOT last_out MATCHES "reference")
   message(FATAL_ERROR "bench printed no table:\n${last_out}")
 endif()
+# the host loop, the kernel's bound, on the drawing workload only, with the kernel's ratio to it
+if(NOT last_out MATCHES "hatching-200 +exact +loop" OR NOT last_out MATCHES "hatching-200 +exact on the device: [0-9.]+x the loop's time"
+   OR last_out MATCHES "image-1mp +exact +loop")
+  message(FATAL_ERROR "bench printed no loop row for hatching-200 (or one for image-1mp):\n${last_out}")
+endif()
+run(0 bench --quick --workloads hatching-200 --modes exact --no-reference --no-loop --no-scaling --no-figures)
+if(last_out MATCHES "loop")
+  message(FATAL_ERROR "bench --no-loop ran the loop:\n${last_out}")
+endif()
 file(READ ${WORK}/bench.json bench)
 foreach(key "\"workload\"" "\"mode\"" "\"device\"" "\"seconds\"" "\"error_mean\"" "\"grains_per_second\"" "\"psnr\"" "\"memory_mb\"" "\"blurred_error_mean\"" "\"cpu_per_wall\"")
   if(NOT bench MATCHES "${key}")

@@ -105,7 +105,7 @@ std::unique_ptr<plb::ReferencePaper> run_reference(const PaperSpec& spec, const 
   plb::PaperConstants k{spec.Fs, spec.Fv, spec.weight, spec.hold};
   plb::ReferencePaper* r = ref.get();
   ref->apply(plb::prepare_batch(batch, g, spec.weight, 0, batch.dabs.size(),
-                                [r](uint64_t id, int R) { return r->tool_slot(id, R); }),
+                                [r](uint64_t id, int R) { return r->tools.slot(id, R); }),
              k);
   return ref;
 }

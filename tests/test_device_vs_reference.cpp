@@ -1,6 +1,11 @@
-// The OpenCL kernels against the double-precision host reference on seeded random batches.
+// The OpenCL kernels, and the host loop (the "host" device: the same float arithmetic on the
+// host, lib/device/host/host_loop.cpp), against the double-precision host reference on seeded
+// random batches and long strokes.
 //
-// Tolerances (float device against double reference, same prepared dabs, same float heights):
+// Tolerances (float device against double reference, same prepared dabs, same float heights),
+// the same for both devices: float is float wherever it is computed, and neither follows the
+// reference's order of operations (the kernel contracts to FMA where the device has it, the loop
+// where its AVX2 body does):
 //  - heights: |d| <= 2e-5. Damage is h - E in float, one rounding (<= 6e-8) per damaging dab,
 //    a few hundred dabs per cell at most.
 //  - G, C, W, S: |d| <= 1e-2 + 2e-4 |ref|. Each deposit carries float rounding of T_v, D_k and the
@@ -30,8 +35,10 @@ struct Stats {
   size_t cells = 0, near_height = 0, near_sat = 0;
 };
 
-void compare(const PaperSpec& spec, const plb::DabBatch& batch, uint64_t seed, Stats& st) {
-  auto dev = make_paper(opencl_device(), spec);
+using DevicePtr = std::shared_ptr<plb::Device>;
+
+void compare(const DevicePtr& device, const PaperSpec& spec, const plb::DabBatch& batch, uint64_t seed, Stats& st) {
+  auto dev = make_paper(device, spec);
   dev->apply(batch);
 
   auto refp = run_reference(spec, batch);
@@ -78,7 +85,7 @@ void compare(const PaperSpec& spec, const plb::DabBatch& batch, uint64_t seed, S
   }
 }
 
-void compare_case(uint64_t seed, Stats& st) {
+void compare_case(const DevicePtr& device, uint64_t seed, Stats& st) {
   Rng rng(seed);
   PaperSpec spec;
   spec.width = rng.integer(1, 40);
@@ -93,7 +100,7 @@ void compare_case(uint64_t seed, Stats& st) {
   // which the device reads from its relief buffer (no draw from rng: the batches stay as they were)
   spec.hold = (seed % 2 == 0) ? 1.5 : 0.0;
   const int ndabs = rng.integer(1, 250);
-  compare(spec, random_batch(rng, spec.width, spec.height, ndabs), seed, st);
+  compare(device, spec, random_batch(rng, spec.width, spec.height, ndabs), seed, st);
 }
 
 // One long stroke: a zigzag of legs `gap` cells apart across the paper, one dab a cell, so
@@ -122,18 +129,17 @@ plb::DabBatch long_stroke(int size, double gap, const char* grade, bool blend) {
   }
   return b;
 }
-}  // namespace
 
-TEST_CASE("device matches the reference on 240 seeded random batches", "[device][opencl]") {
+void random_suite(const DevicePtr& device) {
   Stats st;
-  for (uint64_t seed = 1; seed <= 240; ++seed) compare_case(seed, st);
-  std::printf("device vs reference: %zu cells, max |dh| %.3g, max lead rel %.3g, max |dI| %.3g, "
+  for (uint64_t seed = 1; seed <= 240; ++seed) compare_case(device, seed, st);
+  std::printf("%s vs reference: %zu cells, max |dh| %.3g, max lead rel %.3g, max |dI| %.3g, "
               "near saturation %zu, near flat %zu\n",
-              st.cells, st.max_h, st.max_lead_rel, st.max_i, st.near_sat, st.near_height);
+              device->kind.c_str(), st.cells, st.max_h, st.max_lead_rel, st.max_i, st.near_sat, st.near_height);
   CHECK(double(st.near_height) < 0.02 * double(st.cells));
 }
 
-TEST_CASE("device matches the reference on long single strokes, damaged and undamaged, with a blender", "[device][opencl]") {
+void long_strokes(const DevicePtr& device) {
   Stats st;
   uint64_t seed = 1000;
   for (double weight : {0.0, 0.5})
@@ -147,10 +153,27 @@ TEST_CASE("device matches the reference on long single strokes, damaged and unda
       spec.dpi = 100;
       spec.hold = blend ? 1.5 : 0.0;  // the long strokes near their capacity, with and without the hold
       INFO("weight " << weight << (blend ? ", with a blender and the hold" : ""));
-      compare(spec, long_stroke(96, 2.5, "2B", blend), seed, st);
+      compare(device, spec, long_stroke(96, 2.5, "2B", blend), seed, st);
     }
   CHECK(st.cells == 4u * 96u * 96u);
   CHECK(double(st.near_height) < 0.02 * double(st.cells));
+}
+}  // namespace
+
+TEST_CASE("device matches the reference on 240 seeded random batches", "[device][opencl]") {
+  random_suite(opencl_device());
+}
+
+TEST_CASE("device matches the reference on long single strokes, damaged and undamaged, with a blender", "[device][opencl]") {
+  long_strokes(opencl_device());
+}
+
+TEST_CASE("the host loop matches the reference on 240 seeded random batches", "[device][host]") {
+  random_suite(plb::Device::open("host"));
+}
+
+TEST_CASE("the host loop matches the reference on long single strokes, damaged and undamaged, with a blender", "[device][host]") {
+  long_strokes(plb::Device::open("host"));
 }
 
 TEST_CASE("a hold turned on at a later commit follows the relief of the heights as made", "[device][opencl]") {
@@ -187,4 +210,36 @@ TEST_CASE("a hold turned on at a later commit follows the relief of the heights 
   double moved = 0;
   for (size_t c = 0; c < G.size(); ++c) moved = std::max(moved, std::fabs(flat_hold->G[c] - ref->G[c]));
   CHECK(moved > 1.0);
+}
+
+TEST_CASE("the host loop and the kernel compute the same floats", "[device][host][opencl]") {
+  // Both evaluate cl/model.cl in float with the same operations in the same order; they differ
+  // only where one compiler contracts a multiply and an add into an FMA and the other does not
+  // (PoCL, GCC's AVX2 body and its scalar tail each choose for themselves): measured, 3% of the
+  // values differ, by at most 8e-7 relative. The bound, 1e-5, is ten roundings of a float.
+  size_t cells = 0, differ = 0;
+  double worst = 0;
+  for (uint64_t seed = 1; seed <= 60; ++seed) {
+    Rng rng(seed);
+    PaperSpec spec;
+    spec.width = rng.integer(8, 40);
+    spec.height = rng.integer(8, 40);
+    spec.seed = int(seed);
+    spec.weight = rng.uniform(0, 1);
+    spec.hold = (seed % 2 == 0) ? 1.5 : 0.0;
+    const plb::DabBatch batch = random_batch(rng, spec.width, spec.height, rng.integer(1, 250));
+    auto a = make_paper(opencl_device(), spec), b = make_paper(plb::Device::open("host"), spec);
+    a->apply(batch);
+    b->apply(batch);
+    for (PlbField f : {PLB_FIELD_HEIGHT, PLB_FIELD_GRAPHITE, PLB_FIELD_SATURATION}) {
+      const auto x = field(*a, f), y = field(*b, f);
+      for (size_t c = 0; c < x.size(); ++c) {
+        cells++;
+        differ += x[c] != y[c];
+        worst = std::max(worst, double(std::fabs(x[c] - y[c])) / std::max(1.0, double(std::fabs(x[c]))));
+      }
+    }
+  }
+  std::printf("host loop vs kernel: %zu values, %zu differ, largest relative difference %.3g\n", cells, differ, worst);
+  CHECK(worst <= 1e-5);
 }

@@ -79,7 +79,10 @@ void circles(plb::DabBatch& b, const plb::PencilState& tool, float cx, float cy,
 }
 }  // namespace
 
-TEST_CASE("blenders and erasers: device matches the reference on 120 random batches", "[tools][opencl]") {
+namespace {
+// Blenders and erasers interleaved with pencils on 120 random batches, the device against the
+// reference (tolerance: test_device_vs_reference's, 1e-2 lpu plus 2e-4 relative, float against double).
+void tools_match_reference(const std::shared_ptr<plb::Device>& device) {
   static const char* kinds[] = {"tortillon", "stump", "eraser"};
   double max_rel = 0;
   for (uint64_t seed = 1; seed <= 120; ++seed) {
@@ -117,7 +120,7 @@ TEST_CASE("blenders and erasers: device matches the reference on 120 random batc
     }
     std::swap(batch.dabs[0], batch.dabs[n]);  // a tool dab first, too
 
-    auto dev = make_paper(opencl_device(), spec);
+    auto dev = make_paper(device, spec);
     dev->apply(batch);
     auto refp = run_reference(spec, batch);
     plb::ReferencePaper& ref = *refp;
@@ -143,7 +146,7 @@ TEST_CASE("blenders and erasers: device matches the reference on 120 random batc
     for (const auto& t : tools) {
       int side = 0, R = 0;
       auto buf = dev->tool_buffer(t.id, &side);
-      const double* rb = ref.tool_buffer(t.id, &R);
+      const double* rb = ref.tools.buffer(t.id, &R);
       if (!rb) {
         CHECK(side == 0);
         continue;
@@ -153,7 +156,16 @@ TEST_CASE("blenders and erasers: device matches the reference on 120 random batc
       for (size_t i = 0; i < buf.size(); ++i) check(buf[i], rb[i], any_near);
     }
   }
-  std::printf("tools: device vs reference max lead rel %.3g\n", max_rel);
+  std::printf("tools: %s vs reference max lead rel %.3g\n", device->kind.c_str(), max_rel);
+}
+}  // namespace
+
+TEST_CASE("blenders and erasers: device matches the reference on 120 random batches", "[tools][opencl]") {
+  tools_match_reference(opencl_device());
+}
+
+TEST_CASE("blenders and erasers: the host loop matches the reference on 120 random batches", "[tools][host]") {
+  tools_match_reference(plb::Device::open("host"));
 }
 
 TEST_CASE("100,000 blender dabs conserve paper plus buffer lead", "[tools][conservation][opencl]") {

@@ -198,8 +198,8 @@ PLB_API const char* plbGetDeviceConfig(int index);
 PLB_API const char* plbGetDeviceDescription(int index);
 
 /*
- * Creates a device from a config string: "auto", "reference", "opencl",
- * "opencl:platform=N,device=M", or a substring of an OpenCL device name. NULL or "" uses the
+ * Creates a device from a config string: "auto", "reference", "host" (the host loop: float, one
+ * thread), "opencl", "opencl:platform=N,device=M", or a substring of an OpenCL device name. NULL or "" uses the
  * environment variable PLUMBAGO_DEVICE, else "auto". Returns NULL on failure; the error is then
  * read with plbGetDeviceError(NULL, ...).
  */
@@ -216,7 +216,7 @@ PLB_API void plbReleaseDevice(PlbDevice device);
 PLB_API PlbError plbGetDeviceError(PlbDevice device, const char** outMessage);
 /* Sets the function that receives the device's errors as they happen (NULL removes it). */
 PLB_API void plbSetDeviceErrorFunction(PlbDevice device, PlbErrorFunction func, void* userPtr);
-/* Returns a device property: "name", "kind" ("reference" or "opencl"), "version",
+/* Returns a device property: "name", "kind" ("reference", "host" or "opencl"), "version",
    "notice" (why auto chose what it chose; may be ""). NULL on error. */
 PLB_API const char* plbGetDeviceString(PlbDevice device, const char* name);
 /* Returns an integer device property: "compute_units", "global_memory_mb",

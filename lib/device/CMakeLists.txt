@@ -52,6 +52,10 @@ endif()
 
 # ---- the back ends: a new one (CUDA, Metal, ...) is one more line here ----------------------
 plb_back_end(reference SOURCES reference_device.cpp reference_paper.cpp reference_visibility.cpp)
+plb_back_end(host SOURCES host_device.cpp host_loop.cpp)
+# The loop's row functions vectorise only when a masked lane's division may be evaluated (it
+# changes no value: the results of such lanes are discarded; only FP exception flags could differ).
+set_source_files_properties(host/host_loop.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
 plb_back_end(opencl OPTION PLUMBAGO_OPENCL TITLE OpenCL
   SOURCES cl_back_end.cpp context.cpp cl_device.cpp cl_paper.cpp cl_visibility.cpp ${PLB_CL_EMBEDDED}
   LIBS OpenCL::OpenCL)

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <algorithm>
 #include <functional>
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -110,6 +111,36 @@ std::vector<T> relayout_tool_buffer(const T* old, int oldR, int newR) {
 }
 // Returns the number of floats a buffer of half-size R takes.
 inline size_t tool_buffer_floats(int R) { return size_t(2 * R + 1) * size_t(2 * R + 1) * PLB_TOOL_ENTRY_FLOATS; }
+
+// The tool buffers of a paper held on the host (the reference in double, the host loop in
+// float): every buffer in one array, one after another, found by the tool's id.
+template <class T>
+struct HostToolBuffers {
+  std::vector<T> data;
+  std::map<uint64_t, ToolSlot> slots;
+  // The slot of a tool's buffer, made or resized on demand (ToolSlotFn).
+  ToolSlot slot(uint64_t id, int R) {
+    auto it = slots.find(id);
+    if (it != slots.end() && it->second.R == R) return it->second;
+    ToolSlot s{int32_t(data.size()), R};
+    std::vector<T> fresh(tool_buffer_floats(R), T(0));
+    if (it != slots.end()) fresh = relayout_tool_buffer(&data[size_t(it->second.offset)], it->second.R, R);
+    data.insert(data.end(), fresh.begin(), fresh.end());
+    slots[id] = s;
+    return s;
+  }
+  // A tool's buffer, 3 values (G, C, W) per entry, or nullptr if it has none.
+  const T* buffer(uint64_t id, int* R) const {
+    auto it = slots.find(id);
+    if (it == slots.end()) return nullptr;
+    if (R) *R = it->second.R;
+    return &data[size_t(it->second.offset)];
+  }
+  void clear(uint64_t id) {
+    auto it = slots.find(id);
+    if (it != slots.end()) std::fill_n(data.begin() + it->second.offset, tool_buffer_floats(it->second.R), T(0));
+  }
+};
 
 // Largest footprint box one dab may have (cells); larger tips are an error, not a slow crawl.
 constexpr int kMaxDabArea = 1 << 22;

@@ -257,9 +257,10 @@ _error_lock = threading.Lock()
 
 
 class Device(_Handle):
-    """An OpenCL device or the host reference.
+    """An OpenCL device, the host reference or the host loop.
 
-    config: "auto" (the best OpenCL device, else the reference), "reference", "opencl",
+    config: "auto" (the best OpenCL device, else the reference), "reference", "host" (the
+    kernels' float arithmetic in a loop on one thread), "opencl",
     "opencl:platform=N,device=M" or a part of a device name; None or "" uses $PLUMBAGO_DEVICE,
     else "auto". Raises NoDevice when nothing matches.
     """

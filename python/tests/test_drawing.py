@@ -206,7 +206,7 @@ def test_devices_listing_and_properties(cl):
     assert listed[0].config == "reference" and any(d.config.startswith("opencl:") for d in listed)
     for d in listed:
         with plumbago.Device(d.config) as dev:
-            assert dev.kind in ("reference", "opencl") and dev.name
+            assert dev.kind in ("reference", "host", "opencl") and dev.name
     assert cl.kind == "opencl" and cl.compute_units >= 1 and cl.get_int("global_memory_mb") > 0
     assert cl.get_int("program_builds") >= 0 and isinstance(cl.get_string("version"), str)
 

@@ -36,16 +36,16 @@ class ReferenceState final : public PaperState {
     for (size_t i = 0; i < n; ++i) out[i] = float((*src)[i]);
   }
   size_t bytes() const override {
-    return ref_.h.size() * (5 * sizeof(double) + 3) + ref_.tools.size() * sizeof(double);
+    return ref_.h.size() * (5 * sizeof(double) + 3) + ref_.tools.data.size() * sizeof(double);
   }
-  ToolSlot tool_slot(uint64_t id, int R) override { return ref_.tool_slot(id, R); }
+  ToolSlot tool_slot(uint64_t id, int R) override { return ref_.tools.slot(id, R); }
   bool read_tool_buffer(uint64_t id, int* R, std::vector<float>& out) override {
-    const double* b = ref_.tool_buffer(id, R);
+    const double* b = ref_.tools.buffer(id, R);
     if (!b) return false;
     out.assign(b, b + tool_buffer_floats(*R));
     return true;
   }
-  void clear_tool_buffer(uint64_t id) override { ref_.clear_tool_buffer(id); }
+  void clear_tool_buffer(uint64_t id) override { ref_.tools.clear(id); }
 
  private:
   ReferencePaper ref_;

@@ -48,30 +48,6 @@ void ReferencePaper::clear_fields(size_t n) {
   zeroed_field(near_saturation, n);
 }
 
-ToolSlot ReferencePaper::tool_slot(uint64_t id, int R) {
-  auto it = slots.find(id);
-  if (it != slots.end() && it->second.R == R) return it->second;
-  ToolSlot slot{int32_t(tools.size()), R};
-  std::vector<double> data(tool_buffer_floats(R), 0.0);
-  if (it != slots.end()) data = relayout_tool_buffer(&tools[size_t(it->second.offset)], it->second.R, R);
-  tools.insert(tools.end(), data.begin(), data.end());
-  slots[id] = slot;
-  return slot;
-}
-
-const double* ReferencePaper::tool_buffer(uint64_t id, int* R) const {
-  auto it = slots.find(id);
-  if (it == slots.end()) return nullptr;
-  if (R) *R = it->second.R;
-  return &tools[size_t(it->second.offset)];
-}
-
-void ReferencePaper::clear_tool_buffer(uint64_t id) {
-  auto it = slots.find(id);
-  if (it == slots.end()) return;
-  std::fill_n(tools.begin() + it->second.offset, tool_buffer_floats(it->second.R), 0.0);
-}
-
 namespace {
 // One dab's prepared record and box, as apply's steps read them.
 struct DabBox {
@@ -115,7 +91,7 @@ void apply_tool_dab(ReferencePaper& p, const DabBox& d, const std::vector<double
                              di[PLB_DI_SHB], di[PLB_DI_FLIP], R);
       if (e < 0) continue;
       size_t c = size_t(y) * p.width + size_t(x);
-      double* buf = &p.tools[size_t(di[PLB_DI_BUF]) + PLB_TOOL_ENTRY_FLOATS * size_t(e)];
+      double* buf = &p.tools.data[size_t(di[PLB_DI_BUF]) + PLB_TOOL_ENTRY_FLOATS * size_t(e)];
       double paper[3] = {p.G[c], p.C[c], p.W[c]};
       plb_tool_transfer(pr, double(df[PLB_DF_LIFT]), double(df[PLB_DF_DEPOSIT]),
                         double(df[PLB_DF_T]), di[PLB_DI_KIND] == PLB_TOOL_ERASER, paper, buf);

@@ -25,11 +25,6 @@ class ReferencePaper {
   void apply(const PreparedBatch& batch, const PaperConstants& k);
   // Sets heights and clears lead, saturation and the ambiguity marks (tool buffers stay).
   void reset(const Heights& heights);
-  // The slot of a tool's buffer (made or resized on demand), see ToolSlotFn.
-  ToolSlot tool_slot(uint64_t id, int R);
-  // Returns a tool's buffer, 3 values (G, C, W) per entry, or nullptr if it has none.
-  const double* tool_buffer(uint64_t id, int* R) const;
-  void clear_tool_buffer(uint64_t id);
 
   int width, height;
   HostField<double> h, G, C, W, S;
@@ -41,8 +36,7 @@ class ReferencePaper {
   // "close" widens from 1e-4 to 5% relative, the most one flip (one factor M^p) moves it.
   HostField<uint8_t> near_flat;
   HostField<uint16_t> near_saturation;
-  std::vector<double> tools;             // every tool buffer, one after another
-  std::map<uint64_t, ToolSlot> slots;
+  HostToolBuffers<double> tools;
 
  private:
   // Clears lead, saturation and the marks of n cells.
