@@ -232,6 +232,64 @@ static inline void plb_vstore_part(const plb_vf v, __global float* p, const int 
 /* 1 (all bits) in the lanes k with lo <= x0 + k < hi. */
 #define PLB_LANES_IN(x0, lo, hi) (((x0) + PLB_IOTA >= (lo)) & ((x0) + PLB_IOTA < (hi)))
 
+/* The pressures of plb_row_pressure over a region of rows chunks (pch chunks of PLB_VW cells from
+   column x0, rows y0 .. y0 + rows - 1; out[r * stride + k * PLB_VW] is the chunk's first lane), for
+   one work-item: the region is zeroed, then the fan's triangles run in reverse order, each over
+   the chunks of the rows its bounding box covers, and a lane the triangle holds takes its value,
+   so the first triangle holding a lane writes it last. The integers and the float expression
+   are plb_row_pressure's, so are the values; lanes outside the box columns [bx0, bx1) stay 0. */
+static inline void plb_box_pressure(__global float* out, const int stride, const int x0, const int y0,
+                                    const int pch, const int rows, const int bx0, const int bx1, const long cx,
+                                    const long cy, const float cval, __global const int* vx,
+                                    __global const float* vv, const int n) {
+  for (int r = 0; r < rows; ++r)
+    for (int k = 0; k < pch; ++k) {
+#if PLB_VW == 1
+      out[r * stride + k] = 0.0f;
+#else
+      PLB_CAT(vstore, PLB_VW)((plb_vf)0.0f, 0, out + r * stride + k * PLB_VW);
+#endif
+    }
+  const long hc = PLB_FIXED_ONE / 2; /* a cell centre's offset */
+  for (int t = n - 1; t >= 0; --t) {
+    const int j = (t + 1 == n) ? 0 : t + 1;
+    const plb_es ax = (plb_es)(vx[2 * t] - cx), ay = (plb_es)(vx[2 * t + 1] - cy);
+    const plb_es bx = (plb_es)(vx[2 * j] - cx), by = (plb_es)(vx[2 * j + 1] - cy);
+    const long area = (long)ax * (long)by - (long)ay * (long)bx;
+    if (area == 0) continue;
+    /* the cells whose centres lie in the triangle's box: centre x * ONE + ONE / 2 within
+       [c + min, c + max] (>> 8 is floor division by PLB_FIXED_ONE) */
+    const long mx = min(min((long)ax, (long)bx), 0L), Mx = max(max((long)ax, (long)bx), 0L);
+    const long my = min(min((long)ay, (long)by), 0L), My = max(max((long)ay, (long)by), 0L);
+    const int ylo = max(y0, (int)(-((hc - cy - my) >> 8))), yhi = min(y0 + rows - 1, (int)((cy + My - hc) >> 8));
+    const int xlo = (int)(-((hc - cx - mx) >> 8)), xhi = (int)((cx + Mx - hc) >> 8);
+    const int k0 = max(0, (xlo - x0) / PLB_VW), k1 = min(pch - 1, (xhi - x0) < 0 ? -1 : (xhi - x0) / PLB_VW);
+    const float inv = (float)1 / (float)area, va = vv[t], vb = vv[j];
+    for (int y = ylo; y <= yhi; ++y) {
+      const plb_es dpy = (plb_es)((long)y * PLB_FIXED_ONE + hc - cy);
+      for (int k = k0; k <= k1; ++k) {
+        const int xc = x0 + k * PLB_VW;
+        const plb_ev dpx = (plb_ev)(plb_es)((long)xc * PLB_FIXED_ONE + hc - cx) +
+                           PLB_EFROMI(PLB_IOTA) * (plb_es)PLB_FIXED_ONE;
+        const plb_ev e2 = ax * dpy - ay * dpx, e1 = -(bx * dpy - by * dpx);
+        const plb_ev e0 = (bx - ax) * (dpy - ay) - (by - ay) * (dpx - ax);
+        plb_ev in;
+        if (area > 0) in = (e1 >= 0) & (e2 >= 0) & (e0 >= 0);
+        else in = (e1 <= 0) & (e2 <= 0) & (e0 <= 0);
+        const plb_vi m = PLB_E2I(in) & PLB_LANES_IN(xc, bx0, bx1);
+        const plb_vf v = (PLB_TO_F(e0) * cval + PLB_TO_F(e1) * (plb_vf)va + PLB_TO_F(e2) * (plb_vf)vb) * (plb_vf)inv;
+        __global float* o = out + (y - y0) * stride + k * PLB_VW;
+        const plb_vf old = PLB_VLOAD(o);
+#if PLB_VW == 1
+        *o = m ? max(v, 0.0f) : old;
+#else
+        PLB_CAT(vstore, PLB_VW)(select(old, max(v, (plb_vf)0.0f), m), 0, o);
+#endif
+      }
+    }
+  }
+}
+
 __kernel __attribute__((reqd_work_group_size(PLB_LOCAL, 1, 1)))
 void plb_apply_fused(PLB_DAB_ARGS, __global float* restrict scratch, const int plane,
                      __global const int* restrict lane_clip, const float Fs, const float Fv, const float wgt,
@@ -297,6 +355,11 @@ void plb_apply_fused(PLB_DAB_ARGS, __global float* restrict scratch, const int p
       for (int k = lo; k < hi; ++k) plb_tool_cell(G, C, W, tools, di, df, pv[k], x0 + k, y, width);
     }
 #endif
+#if PLB_LOCAL == 1
+    /* one work-item: the fan's triangles one after another over the chunks their boxes cover */
+    plb_box_pressure(sps + (py0 - ay) * SW + (pa - ax), SW, pa, py0, pch, py1 - py0, bx0, bx1, ccx, ccy, cval, vx,
+                     vv, live ? nv : 0);
+#else
     const int pitems = pch * (py1 - py0);
     for (int it = lid; it < pitems; it += PLB_LOCAL) {
       const int y = py0 + it / pch, x0 = pa + (it % pch) * PLB_VW;
@@ -308,6 +371,7 @@ void plb_apply_fused(PLB_DAB_ARGS, __global float* restrict scratch, const int p
       PLB_CAT(vstore, PLB_VW)(m, 0, sps + (y - ay) * SW + (x0 - ax));
 #endif
     }
+#endif
     barrier(CLK_GLOBAL_MEM_FENCE);
 
     /* G: grains bite the lead (3.4.3-3.4.5), from the heights before the dab */

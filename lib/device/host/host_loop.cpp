@@ -93,12 +93,19 @@ PLB_LOOP_CLONES void box_pressure(const Dab& d, float* __restrict__ out) {
       const E dpy = E(dpy0 + one * r);
       const E X0 = eax * dpy, Y0 = ebx * dpy, Z0 = ex * (dpy - eay);
       float* o = out + size_t(r) * size_t(d.W);
-      for (int64_t i = c0; i <= c1; ++i) {
-        const E dpx = E(dpx0 + one * i);
-        const E e2 = X0 - eay * dpx, e1 = eby * dpx - Y0, e0 = Z0 - ey * (dpx - eax);
-        const bool in = ccw ? ((e1 >= 0) & (e2 >= 0) & (e0 >= 0)) : ((e1 <= 0) & (e2 <= 0) & (e0 <= 0));
-        const float v = (float(e0) * cval + float(e1) * va + float(e2) * vb) * inv;
-        o[i] = in ? plb_hostf_fmax(v, 0.f) : o[i];
+      // chunks of 8 cells from a multiple of 8, so that each is one AVX2 vector with no scalar
+      // tail; a lane past the row (i >= W) stores the value it loaded (the next row's, or the
+      // padding after the box)
+      for (int cs = int(c0) & ~7; cs <= int(c1); cs += 8) {
+        const E dpxc = E(dpx0 + one * cs);
+        for (int l = 0; l < 8; ++l) {
+          const E dpx = dpxc + E(one) * E(l);
+          const E e2 = X0 - eay * dpx, e1 = eby * dpx - Y0, e0 = Z0 - ey * (dpx - eax);
+          const bool in = (ccw ? ((e1 >= 0) & (e2 >= 0) & (e0 >= 0)) : ((e1 <= 0) & (e2 <= 0) & (e0 <= 0))) &
+                          (cs + l < d.W);
+          const float v = (float(e0) * cval + float(e1) * va + float(e2) * vb) * inv;
+          o[cs + l] = in ? plb_hostf_fmax(v, 0.f) : o[cs + l];
+        }
       }
     }
   }
@@ -234,13 +241,14 @@ void HostLoopPaper::apply(const PreparedBatch& b, const PaperConstants& k) {
           di[PLB_DI_BX0], di[PLB_DI_BY0], di[PLB_DI_BX1] - di[PLB_DI_BX0], di[PLB_DI_BY1] - di[PLB_DI_BY0], false};
     d.narrow = narrow_dab(d);
     const size_t cols = size_t(d.W), n = cols * size_t(d.H), pad = cols + 1, gs = pad + n;
-    // the box's pressures and heights (one float of padding each) and 12 grain planes of the box
+    // the box's pressures and heights (8 floats of padding each) and 12 grain planes of the box
     // with W + 1 zeros before them (the grains above and left of the box)
-    if (rows_.size() < 2 * (n + 1) + 12 * gs) rows_.resize(2 * (n + 1) + 12 * gs);
+    if (rows_.size() < 2 * (n + 8) + 12 * gs) rows_.resize(2 * (n + 8) + 12 * gs);
     float* P = rows_.data();
-    float* hb = P + n + 1;
-    float* g = hb + n + 1;
-    P[n] = hb[n] = 0.f;
+    float* hb = P + n + 8;
+    float* g = hb + n + 8;
+    std::fill_n(P + n, 8, 0.f);
+    hb[n] = 0.f;
     for (int pl = 0; pl < 12; ++pl) {  // what grain_span leaves: the zeros before and the last row
       std::fill_n(g + size_t(pl) * gs, pad, 0.f);
       std::fill_n(g + size_t(pl) * gs + pad + n - cols, cols, 0.f);
