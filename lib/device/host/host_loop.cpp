@@ -179,13 +179,15 @@ PLB_NO_OVERLAP
   }
 }
 
-// Whether the dab's integers fit 32 bits (cl/dab.cl's PLB_NARROW, for this dab alone).
+// Whether the dab's integers fit 32 bits (cl/dab.cl's PLB_NARROW, for this dab alone): every
+// vertex and every cell centre box_pressure evaluates within 64 cells of the main point.
 bool narrow_dab(const Dab& d) {
   const int64_t cx = d.di[PLB_DI_CX], cy = d.di[PLB_DI_CY], one = PLB_FIXED_ONE, half = one / 2;
   int64_t reach = 0;
   auto far = [&](int64_t x, int64_t y) { reach = std::max({reach, x < cx ? cx - x : x - cx, y < cy ? cy - y : y - cy}); };
   far(int64_t(d.x0) * one + half, int64_t(d.y0) * one + half);
-  far(int64_t(d.x0 + d.W - 1) * one + half, int64_t(d.y0 + d.H - 1) * one + half);
+  // box_pressure's chunks reach up to 7 cells past the box's last column
+  far(int64_t(d.x0 + d.W - 1 + 7) * one + half, int64_t(d.y0 + d.H - 1) * one + half);
   for (int v = 0; v < d.di[PLB_DI_NVERTS]; ++v) far(d.vx[2 * v], d.vx[2 * v + 1]);
   return reach < 16384;
 }
