@@ -206,6 +206,11 @@ if(NOT last_out MATCHES "is off")
 endif()
 set(ENV{PLUMBAGO_CACHE_DIR} "${cache_dir_before}")
 run(0 render ${WORK}/cube.obj -o ${WORK}/cube.png --size 96 --paper-mm 24.384 --dpi 100 --seed 3 -q)
+# the host loop draws a whole render too (its own visibility, charts and drawing), and says so
+run(0 render ${WORK}/cube.obj -o ${WORK}/cube_host.png --size 64 --paper-mm 12.8 --device host)
+if(NOT last_err MATCHES "on Host loop" OR NOT EXISTS ${WORK}/cube_host.png)
+  message(FATAL_ERROR "render --device host did not draw on the host loop:\n${last_out}\n${last_err}")
+endif()
 # --up: the demo chair written Z-up, (x, y, z) as (x, -z, y), drawn with --up z is the chair as it is
 file(STRINGS ${WORK}/chair.obj chair_lines)
 set(zup "")
