@@ -42,7 +42,7 @@ void add_common(CLI::App* app, Common& c, const std::string& default_output, uns
   c.output = default_output;
   if (which & kDevice)
     app->add_option("--device", c.device,
-                    "auto, reference, opencl, opencl:platform=N,device=M or part of a device name "
+                    "auto, reference, host, opencl, opencl:platform=N,device=M or part of a device name "
                     "(default: $PLUMBAGO_DEVICE, else auto)");
   if (which & kSeed) app->add_option("--seed", c.seed, "seed of the paper and of every random choice")->capture_default_str();
   if (which & kOutput) app->add_option("-o,--output", c.output, "output file (folders are made as needed)")->capture_default_str();

@@ -30,7 +30,7 @@ std::vector<DeviceCandidate> all_devices(bool by_name_only) {
   return out;
 }
 
-// "auto, reference, opencl, opencl:platform=N,device=M or a part of a device name"
+// "auto, reference, host, opencl, opencl:platform=N,device=M or a part of a device name"
 std::string usage_hint() {
   std::vector<std::string> items{"auto"};
   bool by_name = false;
