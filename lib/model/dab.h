@@ -140,7 +140,29 @@ struct HostToolBuffers {
     auto it = slots.find(id);
     if (it != slots.end()) std::fill_n(data.begin() + it->second.offset, tool_buffer_floats(it->second.R), T(0));
   }
+  // Copies a tool's buffer as floats (PaperState::read_tool_buffer); false if it has none.
+  bool read(uint64_t id, int* R, std::vector<float>& out) const {
+    const T* b = buffer(id, R);
+    if (!b) return false;
+    out.assign(b, b + tool_buffer_floats(*R));
+    return true;
+  }
 };
+
+// How far (1/PLB_FIXED_ONE cells, in x or y) dab d's tip vertices and the cell centres of the
+// cells [x0, x1] x [y0, y1] lie from its main point. The fan's integers fit 32 bits when this is
+// below 16384 (64 cells: cross products stay below 2^31; PLB_NARROW in cl/dab.cl).
+inline int64_t fan_reach(const PreparedBatch& b, size_t d, int x0, int y0, int x1, int y1) {
+  const int32_t* di = &b.di[d * PLB_DAB_INTS];
+  const int64_t cx = di[PLB_DI_CX], cy = di[PLB_DI_CY], one = PLB_FIXED_ONE, half = one / 2;
+  int64_t reach = 0;
+  auto far = [&](int64_t x, int64_t y) { reach = std::max({reach, x < cx ? cx - x : x - cx, y < cy ? cy - y : y - cy}); };
+  far(x0 * one + half, y0 * one + half);
+  far(x1 * one + half, y1 * one + half);
+  for (int v = 0; v < di[PLB_DI_NVERTS]; ++v)
+    far(b.vxy[2 * size_t(di[PLB_DI_VFIRST] + v)], b.vxy[2 * size_t(di[PLB_DI_VFIRST] + v) + 1]);
+  return reach;
+}
 
 // Largest footprint box one dab may have (cells); larger tips are an error, not a slow crawl.
 constexpr int kMaxDabArea = 1 << 22;

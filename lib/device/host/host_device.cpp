@@ -42,12 +42,7 @@ class HostState final : public PaperState {
     return (p_.h.size() * 5 + p_.relief.size() + p_.tools.data.size()) * sizeof(float);
   }
   ToolSlot tool_slot(uint64_t id, int R) override { return p_.tools.slot(id, R); }
-  bool read_tool_buffer(uint64_t id, int* R, std::vector<float>& out) override {
-    const float* b = p_.tools.buffer(id, R);
-    if (!b) return false;
-    out.assign(b, b + tool_buffer_floats(*R));
-    return true;
-  }
+  bool read_tool_buffer(uint64_t id, int* R, std::vector<float>& out) override { return p_.tools.read(id, R, out); }
   void clear_tool_buffer(uint64_t id) override { p_.tools.clear(id); }
 
  private:

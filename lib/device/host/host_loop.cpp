@@ -179,19 +179,6 @@ PLB_NO_OVERLAP
   }
 }
 
-// Whether the dab's integers fit 32 bits (cl/dab.cl's PLB_NARROW, for this dab alone): every
-// vertex and every cell centre box_pressure evaluates within 64 cells of the main point.
-bool narrow_dab(const Dab& d) {
-  const int64_t cx = d.di[PLB_DI_CX], cy = d.di[PLB_DI_CY], one = PLB_FIXED_ONE, half = one / 2;
-  int64_t reach = 0;
-  auto far = [&](int64_t x, int64_t y) { reach = std::max({reach, x < cx ? cx - x : x - cx, y < cy ? cy - y : y - cy}); };
-  far(int64_t(d.x0) * one + half, int64_t(d.y0) * one + half);
-  // box_pressure's chunks reach up to 7 cells past the box's last column
-  far(int64_t(d.x0 + d.W - 1 + 7) * one + half, int64_t(d.y0 + d.H - 1) * one + half);
-  for (int v = 0; v < d.di[PLB_DI_NVERTS]; ++v) far(d.vx[2 * v], d.vx[2 * v + 1]);
-  return reach < 16384;
-}
-
 }  // namespace
 
 HostLoopPaper::HostLoopPaper(int w, int hgt) : width(w), height(hgt) {
@@ -241,7 +228,9 @@ void HostLoopPaper::apply(const PreparedBatch& b, const PaperConstants& k) {
     const int32_t* di = &b.di[q * PLB_DAB_INTS];
     Dab d{di, &b.df[q * PLB_DAB_REALS], &b.vxy[2 * size_t(di[PLB_DI_VFIRST])], &b.vv[size_t(di[PLB_DI_VFIRST])],
           di[PLB_DI_BX0], di[PLB_DI_BY0], di[PLB_DI_BX1] - di[PLB_DI_BX0], di[PLB_DI_BY1] - di[PLB_DI_BY0], false};
-    d.narrow = narrow_dab(d);
+    // the 32-bit fan integers where every vertex and every cell centre box_pressure evaluates (its
+    // chunks reach up to 7 cells past the box's last column) is within 64 cells of the main point
+    d.narrow = fan_reach(b, q, d.x0, d.y0, d.x0 + d.W - 1 + 7, d.y0 + d.H - 1) < 16384;
     const size_t cols = size_t(d.W), n = cols * size_t(d.H), pad = cols + 1, gs = pad + n;
     // the box's pressures and heights (8 floats of padding each) and 12 grain planes of the box
     // with W + 1 zeros before them (the grains above and left of the box)

@@ -172,13 +172,7 @@ class ClPaper final : public PaperState {
         max_bw = std::max(max_bw, b.box(d, 2) - b.box(d, 0));
         max_bh = std::max(max_bh, b.box(d, 3) - b.box(d, 1));
       }
-      const int64_t cx = di[PLB_DI_CX], cy = di[PLB_DI_CY];
-      auto far = [&](int64_t x, int64_t y) { reach = std::max({reach, x < cx ? cx - x : x - cx, y < cy ? cy - y : y - cy}); };
-      const int64_t one = PLB_FIXED_ONE, half = PLB_FIXED_ONE / 2;
-      far((b.box(d, 0) - V) * one + half, (b.box(d, 1) - 1) * one + half);
-      far((b.box(d, 2) + V) * one + half, (b.box(d, 3) + 1) * one + half);
-      for (int v = 0; v < di[PLB_DI_NVERTS]; ++v)
-        far(b.vxy[2 * size_t(di[PLB_DI_VFIRST] + v)], b.vxy[2 * size_t(di[PLB_DI_VFIRST] + v) + 1]);
+      reach = std::max(reach, fan_reach(b, d, b.box(d, 0) - V, b.box(d, 1) - 1, b.box(d, 2) + V, b.box(d, 3) + 1));
     }
     const bool narrow = reach < 16384;
     // a dab's region (cl/dab.cl): at most its box's rows plus one, and its columns rounded out to

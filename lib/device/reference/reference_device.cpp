@@ -39,12 +39,7 @@ class ReferenceState final : public PaperState {
     return ref_.h.size() * (5 * sizeof(double) + 3) + ref_.tools.data.size() * sizeof(double);
   }
   ToolSlot tool_slot(uint64_t id, int R) override { return ref_.tools.slot(id, R); }
-  bool read_tool_buffer(uint64_t id, int* R, std::vector<float>& out) override {
-    const double* b = ref_.tools.buffer(id, R);
-    if (!b) return false;
-    out.assign(b, b + tool_buffer_floats(*R));
-    return true;
-  }
+  bool read_tool_buffer(uint64_t id, int* R, std::vector<float>& out) override { return ref_.tools.read(id, R, out); }
   void clear_tool_buffer(uint64_t id) override { ref_.tools.clear(id); }
 
  private:
